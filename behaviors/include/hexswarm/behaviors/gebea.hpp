@@ -1,0 +1,54 @@
+#pragma once
+// The gradual expansion-based exploring approach (GEBEA), sections 4.2-4.3 of the paper.
+//
+// An expansion for robot r is a cell r believes unexplored, unclaimed and unoccupied, within radio range
+// of at least one robot other than r (as r believes robots are placed). An idle robot explores the cell
+// it stands on if that is unexplored and free; otherwise it takes its nearest expansion by path length
+// (ties: lowest cell id), claims it and goes there, after the router consult.
+//
+// Where the paper's text has gaps, the choices made here (each counted in counters()):
+// - stall ("stall_fallbacks"): a robot with no expansion while it believes unexplored cells remain goes
+//   to its nearest believed-unexplored free cell, without the connectivity condition, as frontier would.
+//   The paper is silent; waiting instead would stall the team for good once every robot is far from the
+//   remaining cells (a corner of the map left behind).
+// - consult deadlock: a neighbour raises the alarm only when r's departure would cut it off from some
+//   robot other than r (r is the only router between parts of the network, an articulation point). The
+//   departing robot itself is not "the network" a neighbour needs, so a pair that only has each other
+//   never holds each other. Any connected network of two or more robots has at least two robots that are
+//   not the only router for anyone, so some robot can always leave. "consult_waits" counts ticks spent
+//   waiting on an alarm; with consult_patience > 0 a robot leaves after that many ticks of alarm
+//   ("consult_overrides").
+// - fragmentation is not prevented beyond the paper's rules, and is measured (connected_fraction,
+//   largest_network_share in the summary): the expansion rule puts an arriving robot next to one other
+//   robot, and a robot in transit over explored cells may hear nobody.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "hexswarm/sim/strategy.hpp"
+
+namespace hexswarm {
+
+class Gebea final : public Strategy {
+ public:
+  std::string name() const override { return "gebea"; }
+  void reset(const StrategyContext& context) override;
+  Command decide(const RobotView& view) override;
+  std::map<std::string, std::int64_t> counters() const override;
+
+  // r's view of whether c is an expansion (exposed for tests of the paper's definition).
+  bool is_expansion(const Belief& belief, RobotId self, CellId c) const;
+
+ private:
+  const HexMap* map_ = nullptr;
+  int range_ = 1;
+  GebeaConfig config_;
+  std::unique_ptr<PathFinder> paths_;
+  std::vector<int> waited_;  // per robot: consecutive ticks waiting on an alarm
+  std::int64_t stall_fallbacks_ = 0;
+  std::int64_t consult_waits_ = 0;
+  std::int64_t consult_overrides_ = 0;
+  std::int64_t idle_waits_ = 0;
+};
+
+}  // namespace hexswarm

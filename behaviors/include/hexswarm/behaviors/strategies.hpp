@@ -1,0 +1,15 @@
+#pragma once
+// The strategies a scenario can name, built by name.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hexswarm/sim/strategy.hpp"
+
+namespace hexswarm {
+
+std::vector<std::string> strategy_names();
+// Throws std::invalid_argument for a name not in strategy_names().
+std::unique_ptr<Strategy> make_strategy(const std::string& name);
+
+}  // namespace hexswarm

@@ -1,0 +1,26 @@
+#pragma once
+// Pieces the exploring strategies share.
+#include "hexswarm/sim/hex.hpp"
+#include "hexswarm/sim/strategy.hpp"
+
+namespace hexswarm::detail {
+
+// A cell `self` may go and explore: it believes it unexplored, nobody else claims it, and nobody else
+// stands on it.
+inline bool free_to_take(const Belief& b, RobotId self, CellId c) {
+  return !b.explored(c) && !b.claimed_by_other(c, self) && b.others_at(c, self) == 0;
+}
+
+// The robot stands on a cell it believes unexplored, that nobody else is exploring (seen) and whose
+// claim by someone else does not take precedence (heard).
+inline bool should_explore_here(const RobotView& v) {
+  return !v.belief.explored(v.cell) && !v.sensors.cell_taken_by_other(v.self) &&
+         !v.belief.claimed_by_other(v.cell, v.self);
+}
+
+// Go to `target` along a shortest path.
+inline Command go_to(PathFinder& paths, CellId from, CellId target) {
+  return Command::move(target, paths.path(from, target));
+}
+
+}  // namespace hexswarm::detail

@@ -1,0 +1,20 @@
+#include "hexswarm/behaviors/strategies.hpp"
+
+#include <stdexcept>
+
+#include "hexswarm/behaviors/frontier.hpp"
+#include "hexswarm/behaviors/gebea.hpp"
+#include "hexswarm/behaviors/parallel_alignment.hpp"
+
+namespace hexswarm {
+
+std::vector<std::string> strategy_names() { return {"gebea", "parallel_alignment", "frontier"}; }
+
+std::unique_ptr<Strategy> make_strategy(const std::string& name) {
+  if (name == "gebea") return std::make_unique<Gebea>();
+  if (name == "parallel_alignment") return std::make_unique<ParallelAlignment>();
+  if (name == "frontier") return std::make_unique<Frontier>();
+  throw std::invalid_argument("unknown strategy '" + name + "'");
+}
+
+}  // namespace hexswarm

@@ -1,0 +1,77 @@
+#pragma once
+// What one robot believes: its status map (which cells it knows explored) and its status table (what it
+// last heard of every robot: where it was, what it was doing, which cell it had claimed, and when).
+// A belief changes only through learn()/mark_explored()/merge(): what the robot sensed or heard.
+// Several robots may share one Belief object when they provably hold the same belief (see
+// sim/knowledge.hpp); the meaning stays per robot.
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "hexswarm/robots/ids.hpp"
+
+namespace hexswarm {
+
+enum class Activity : std::uint8_t { Idle, Exploring, Moving, Waiting };
+
+struct TableEntry {
+  CellId cell = kNoCell;
+  CellId target = kNoCell;  // the cell the robot has claimed (being explored, or its destination)
+  Tick heard = -1;          // the tick at which this information was current
+  std::uint32_t seq = 0;    // the robot's own change counter: orders several changes within one tick
+  Activity activity = Activity::Idle;
+  bool listed = false;      // de-listed entries keep their last state but count for nothing
+  friend bool operator==(const TableEntry&, const TableEntry&) = default;
+};
+
+class Belief {
+ public:
+  Belief(int cells, int robots);
+
+  int cell_count() const { return cells_; }
+  int robot_count() const { return static_cast<int>(table_.size()); }
+
+  bool explored(CellId c) const { return (explored_[word(c)] >> bit(c)) & 1U; }
+  // Returns true when the cell was not yet known explored.
+  bool mark_explored(CellId c);
+  int explored_count() const { return explored_count_; }
+
+  const TableEntry& entry(RobotId r) const { return table_[r]; }
+  // Takes `e` as r's entry when it is newer (by heard, then seq) than what is held; on a tie a de-listing
+  // wins, so that merging two beliefs never revives a robot one of them already gave up on. Returns true
+  // when it changed.
+  bool learn(RobotId r, const TableEntry& e);
+  // De-lists every listed robot not heard since `cutoff` (heard < cutoff), other than `keep`, which
+  // releases its claim. Returns how many were de-listed.
+  int delist_unheard_since(Tick cutoff, RobotId keep = kNoRobot);
+
+  // Listed robots believed to stand on c.
+  int robots_at(CellId c) const;
+  // Listed robots other than `self` believed to stand on c.
+  int others_at(CellId c, RobotId self) const { return robots_at(c) - (stands_on(self, c) ? 1 : 0); }
+  // The listed robot other than `self` whose claim on c takes precedence over any claim of self's:
+  // one standing on c first, otherwise the lowest id. kNoRobot when no other robot claims c.
+  RobotId rival_claimant(CellId c, RobotId self) const;
+  bool claimed_by_other(CellId c, RobotId self) const { return rival_claimant(c, self) != kNoRobot; }
+
+  // Union with another belief of the same sizes: explored cells are or-ed, table entries take the newer.
+  // `self`'s own entry is left alone: nobody knows better than a robot where it is. Returns true when
+  // anything changed.
+  bool merge(const Belief& other, RobotId self = kNoRobot);
+
+ private:
+  static std::size_t word(CellId c) { return static_cast<std::size_t>(c) >> 6; }
+  static unsigned bit(CellId c) { return static_cast<unsigned>(c) & 63U; }
+  bool stands_on(RobotId r, CellId c) const { return r != kNoRobot && table_[r].listed && table_[r].cell == c; }
+  void index(RobotId r, int sign);
+
+  int cells_;
+  int explored_count_ = 0;
+  std::vector<std::uint64_t> explored_;
+  std::vector<TableEntry> table_;
+  // Derived from the listed entries of table_, kept so that "is a robot near this cell" is a lookup.
+  std::unordered_map<CellId, int> robots_at_;
+  std::unordered_multimap<CellId, RobotId> claims_;
+};
+
+}  // namespace hexswarm

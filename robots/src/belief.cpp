@@ -1,0 +1,106 @@
+#include "hexswarm/robots/belief.hpp"
+
+#include <bit>
+
+namespace hexswarm {
+
+Belief::Belief(int cells, int robots)
+    : cells_(cells), explored_((static_cast<std::size_t>(cells) + 63) / 64, 0),
+      table_(static_cast<std::size_t>(robots)) {}
+
+bool Belief::mark_explored(CellId c) {
+  const std::uint64_t mask = std::uint64_t{1} << bit(c);
+  if (explored_[word(c)] & mask) return false;
+  explored_[word(c)] |= mask;
+  ++explored_count_;
+  return true;
+}
+
+void Belief::index(RobotId r, int sign) {
+  const TableEntry& e = table_[r];
+  if (!e.listed) return;
+  if (e.cell != kNoCell) {
+    int& n = robots_at_[e.cell];
+    n += sign;
+    if (n == 0) robots_at_.erase(e.cell);
+  }
+  if (e.target == kNoCell) return;
+  if (sign > 0) {
+    claims_.emplace(e.target, r);
+    return;
+  }
+  auto [lo, hi] = claims_.equal_range(e.target);
+  for (auto it = lo; it != hi; ++it) {
+    if (it->second == r) {
+      claims_.erase(it);
+      break;
+    }
+  }
+}
+
+bool Belief::learn(RobotId r, const TableEntry& e) {
+  const TableEntry& old = table_[r];
+  const bool newer = e.heard > old.heard || (e.heard == old.heard && e.seq > old.seq) ||
+                     (e.heard == old.heard && e.seq == old.seq && old.listed && !e.listed);
+  if (!newer || e == old) return false;
+  index(r, -1);
+  table_[r] = e;
+  index(r, +1);
+  return true;
+}
+
+int Belief::delist_unheard_since(Tick cutoff, RobotId keep) {
+  int n = 0;
+  for (RobotId r = 0; r < robot_count(); ++r) {
+    const TableEntry& e = table_[r];
+    if (!e.listed || e.heard >= cutoff || r == keep) continue;
+    index(r, -1);
+    table_[r].listed = false;
+    ++n;
+  }
+  return n;
+}
+
+int Belief::robots_at(CellId c) const {
+  const auto it = robots_at_.find(c);
+  return it == robots_at_.end() ? 0 : it->second;
+}
+
+RobotId Belief::rival_claimant(CellId c, RobotId self) const {
+  RobotId best = kNoRobot;
+  bool best_on_cell = false;
+  auto [lo, hi] = claims_.equal_range(c);
+  for (auto it = lo; it != hi; ++it) {
+    const RobotId r = it->second;
+    if (r == self) continue;
+    const bool on_cell = table_[r].cell == c;
+    if (best == kNoRobot || (on_cell && !best_on_cell) || (on_cell == best_on_cell && r < best)) {
+      best = r;
+      best_on_cell = on_cell;
+    }
+  }
+  if (best == kNoRobot || self == kNoRobot) return best;
+  // self keeps the cell if its own claim takes precedence over the best rival's.
+  const TableEntry& mine = table_[self];
+  if (mine.listed && mine.target == c) {
+    const bool self_on_cell = mine.cell == c;
+    if ((self_on_cell && !best_on_cell) || (self_on_cell == best_on_cell && self < best)) return kNoRobot;
+  }
+  return best;
+}
+
+bool Belief::merge(const Belief& other, RobotId self) {
+  bool changed = false;
+  for (std::size_t i = 0; i < explored_.size(); ++i) {
+    const std::uint64_t added = other.explored_[i] & ~explored_[i];
+    if (!added) continue;
+    explored_[i] |= added;
+    explored_count_ += std::popcount(added);
+    changed = true;
+  }
+  for (RobotId r = 0; r < robot_count(); ++r)
+    if (r != self) changed |= learn(r, other.table_[r]);
+  return changed;
+}
+
+}  // namespace hexswarm

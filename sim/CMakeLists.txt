@@ -1,0 +1,13 @@
+add_library(hexswarm_sim
+  src/hex.cpp
+  src/scenario.cpp
+  src/topology.cpp
+  src/knowledge.cpp
+  src/grid_run.cpp
+  src/report.cpp
+  src/batch.cpp)
+add_library(hexswarm::sim ALIAS hexswarm_sim)
+target_include_directories(hexswarm_sim PUBLIC include)
+target_link_libraries(hexswarm_sim
+  PUBLIC hexswarm::robots nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE yaml-cpp hexswarm_warnings)

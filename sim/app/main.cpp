@@ -1,0 +1,181 @@
+// hexswarm: the command line. Verbs: run (one scenario, one seed), compare (paired seeds, several
+// strategies). Exit codes: 0 success, 1 a run that did not complete, 2 bad usage or a bad scenario.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "hexswarm/behaviors/strategies.hpp"
+#include "hexswarm/sim/batch.hpp"
+#include "hexswarm/sim/report.hpp"
+
+namespace hs = hexswarm;
+
+namespace {
+
+struct Common {
+  std::string file;
+  std::vector<std::string> sets;
+  std::string out;
+  std::string level = "grid";
+};
+
+void add_common(CLI::App* cmd, Common& c) {
+  cmd->add_option("FILE", c.file, "scenario file (YAML)")->required();
+  cmd->add_option("--set", c.sets, "override a scenario key, e.g. --set robots.count=50 (repeatable)")
+      ->type_name("KEY.PATH=VALUE");
+  cmd->add_option("--out", c.out, "output directory (default: out/<scenario file name>)");
+}
+
+hs::Scenario load(const Common& c) {
+  std::vector<hs::Override> overrides;
+  for (const auto& s : c.sets) overrides.push_back(hs::parse_override(s));
+  hs::Scenario sc = hs::load_scenario(c.file, overrides, hs::strategy_names());
+  hs::check_runnable(sc);
+  return sc;
+}
+
+// Levels and outputs that other issues bring are refused plainly rather than faked.
+void require_grid(const std::string& level) {
+  if (level != "grid")
+    throw hs::ScenarioError("--level " + level + ": error: only the grid level exists so far (the motion level "
+                            "is not implemented yet)");
+}
+
+std::string default_out(const Common& c, const std::string& suffix) {
+  return (std::filesystem::path("out") / (std::filesystem::path(c.file).stem().string() + suffix)).string();
+}
+
+std::vector<std::string> split(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream ss(list);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+void print_run(const hs::RunResult& r) {
+  std::cout << r.strategy << " on " << r.scenario << " (seed " << r.seed << ", comm.share " << r.share << "): "
+            << r.status << " at tick " << r.completion_time << ", lower bound " << r.lower_bound << ", "
+            << r.cells_explored << "/" << r.cells_total << " cells, connected " << r.connected_fraction * 100
+            << "% of ticks, overlap " << r.overlap_cells << " cells\n";
+}
+
+int cmd_run(const Common& c, const std::string& strategy_name, const std::vector<std::uint64_t>& seed) {
+  require_grid(c.level);
+  hs::Scenario sc = load(c);
+  if (!strategy_name.empty()) {
+    const auto names = hs::strategy_names();
+    if (std::find(names.begin(), names.end(), strategy_name) == names.end()) {
+      const auto near = hs::nearest_word(strategy_name, names);
+      throw hs::ScenarioError("--strategy: error: unknown strategy '" + strategy_name + "'" +
+                              (near.empty() ? "" : "; did you mean '" + near + "'?"));
+    }
+    sc.strategy = strategy_name;
+  }
+  if (!seed.empty()) sc.seed = seed.front();
+  auto strategy = hs::make_strategy(sc.strategy);
+  const hs::RunResult r = hs::run_grid(sc, *strategy);
+  const std::string out = c.out.empty() ? default_out(c, "") : c.out;
+  hs::write_outputs(out, {{"summary.json", hs::summary_json(r).dump(2) + "\n"}, {"coverage.csv", hs::coverage_csv(r)}});
+  print_run(r);
+  std::cout << "wrote " << out << "/summary.json and " << out << "/coverage.csv\n";
+  return r.completed ? 0 : 1;
+}
+
+int cmd_compare(const Common& c, const std::string& strategy_list, const std::string& levels, int runs,
+                unsigned threads) {
+  for (const auto& level : split(levels)) require_grid(level);
+  const hs::Scenario sc = load(c);
+  const auto strategies = split(strategy_list);
+  const auto names = hs::strategy_names();
+  if (strategies.empty()) throw hs::ScenarioError("--strategies: error: name at least one strategy");
+  for (const auto& s : strategies) {
+    if (std::find(names.begin(), names.end(), s) != names.end()) continue;
+    const auto near = hs::nearest_word(s, names);
+    throw hs::ScenarioError("--strategies: error: unknown strategy '" + s + "'" +
+                            (near.empty() ? "" : "; did you mean '" + near + "'?"));
+  }
+  const auto start = std::chrono::steady_clock::now();
+  int last_shown = -1;
+  auto progress = [&](int done, int total) {
+    const int tenth = done * 10 / total;
+    if (tenth == last_shown && done != total) return;
+    last_shown = tenth;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cerr << "compare: " << done << "/" << total << " runs, " << s << " s\n";
+  };
+  const auto results = hs::run_paired(sc, strategies, runs, hs::make_strategy, threads, progress);
+  const auto j = hs::compare_json(sc.name, strategies, results);
+  const std::string out = c.out.empty() ? default_out(c, "-compare") : c.out;
+  hs::write_outputs(out, {{"compare.json", j.dump(2) + "\n"},
+                          {"coverage_mean.csv", hs::compare_coverage_csv(strategies, results)}});
+  bool all_completed = true;
+  for (std::size_t s = 0; s < strategies.size(); ++s) {
+    const auto& e = j["strategies"][strategies[s]];
+    std::cout << strategies[s] << ": completion " << e["completion_time"]["mean"].get<double>() << " +- "
+              << e["completion_time"]["ci95"].get<double>() << " ticks over " << runs << " runs, /lower bound "
+              << e["completion_over_lower_bound"]["mean"].get<double>() << ", connected "
+              << e["connected_fraction"]["mean"].get<double>() * 100 << "%\n";
+    all_completed = all_completed && e["completed"].get<int>() == runs;
+  }
+  for (const auto& [name, r] : j["ratios"].items())
+    std::cout << name << ": " << r["mean"].get<double>() << " +- " << r["ci95"].get<double>() << " (paired)\n";
+  std::cout << "wrote " << out << "/compare.json and " << out << "/coverage_mean.csv\n";
+  return all_completed ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hexswarm: a swarm of robots with local radio searching a hexagonal map (Cui et al. 2004)"};
+  app.require_subcommand(1);
+
+  Common run_opts;
+  std::string run_strategy;
+  std::vector<std::uint64_t> run_seed;
+  bool frames = false;
+  CLI::App* run = app.add_subcommand("run", "run one scenario; writes DIR/summary.json and DIR/coverage.csv");
+  add_common(run, run_opts);
+  run->add_option("--level", run_opts.level, "grid (motion: not implemented yet)");
+  run->add_option("--strategy", run_strategy, "strategy, overriding the scenario's");
+  run->add_option("--seed", run_seed, "seed, overriding the scenario's")->expected(1);
+  run->add_flag("--frames", frames, "write PNG frames (not implemented yet)");
+
+  Common cmp_opts;
+  std::string strategies = "gebea,parallel_alignment,frontier";
+  std::string levels = "grid";
+  int runs = 30;
+  unsigned threads = std::max(1U, std::thread::hardware_concurrency());
+  CLI::App* cmp = app.add_subcommand("compare", "paired seeds across strategies; writes DIR/compare.json");
+  add_common(cmp, cmp_opts);
+  cmp->add_option("--strategies", strategies, "comma-separated strategies")->capture_default_str();
+  cmp->add_option("--levels", levels, "grid (motion: not implemented yet)")->capture_default_str();
+  cmp->add_option("--runs", runs, "paired runs per strategy: seeds seed .. seed+runs-1")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmp->add_option("--threads", threads, "worker threads")->check(CLI::Range(1, 256))->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    if (*run) {
+      if (frames) throw hs::ScenarioError("--frames: error: PNG frames are not implemented yet");
+      return cmd_run(run_opts, run_strategy, run_seed);
+    }
+    return cmd_compare(cmp_opts, strategies, levels, runs, threads);
+  } catch (const hs::ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "hexswarm: error: " << e.what() << "\n";
+    return 1;
+  }
+}

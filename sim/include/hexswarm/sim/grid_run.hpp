@@ -1,0 +1,55 @@
+#pragma once
+// The grid-level executor: the paper's own model in integer ticks.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "hexswarm/sim/scenario.hpp"
+#include "hexswarm/sim/strategy.hpp"
+
+namespace hexswarm {
+
+struct CoverageSample {
+  Tick time;
+  double explored_fraction;
+  int networks;
+  double largest_network_share;
+};
+
+struct RunResult {
+  std::string scenario;
+  std::string strategy;
+  std::string share;  // the comm.share actually used
+  std::uint64_t seed = 0;
+  bool completed = false;
+  std::string status;  // "completed" or why the run ended early
+  Tick completion_time = 0;
+  int cells_total = 0;
+  int cells_explored = 0;
+  Tick lower_bound = 0;
+  double connected_fraction = 0;
+  double largest_network_share = 0;
+  int overlap_cells = 0;
+  std::uint64_t messages = 0;
+  std::uint64_t delistings = 0;
+  int max_belief_objects = 0;
+  std::map<std::string, std::int64_t> strategy_counters;
+  std::vector<CoverageSample> coverage;  // one sample per tick, tick 0 before anything happened
+};
+
+// Per-cell explore times, from the stream that depends only on the seed and the cell id: every strategy
+// sees the same map for the same seed. Blocked cells get 0.
+std::vector<int> explore_times(const Scenario& s, const HexMap& map);
+// Start cells in robot id order, per robots.start.
+std::vector<CellId> start_cells(const Scenario& s, const HexMap& map);
+// max(ceil((sum of explore times + cells not occupied at start) / n),
+//     max over cells of (distance from the nearest start cell + explore time)).
+Tick lower_bound(const HexMap& map, const std::vector<int>& times, const std::vector<CellId>& starts);
+
+// Throws ScenarioError when no run of the scenario could finish (passable cells no start reaches).
+void check_runnable(const Scenario& s);
+
+RunResult run_grid(const Scenario& scenario, Strategy& strategy);
+
+}  // namespace hexswarm

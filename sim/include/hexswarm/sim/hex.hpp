@@ -1,0 +1,131 @@
+#pragma once
+// Hexagonal map geometry: pointy-top hexagons in "odd-r" offset layout (odd rows shifted right by half
+// a cell), converted to axial/cube coordinates for distance, rings and lines.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "hexswarm/robots/ids.hpp"
+
+namespace hexswarm {
+
+struct Offset {
+  int col = 0;
+  int row = 0;
+  friend bool operator==(const Offset&, const Offset&) = default;
+};
+
+struct Axial {
+  int q = 0;
+  int r = 0;
+  friend bool operator==(const Axial&, const Axial&) = default;
+};
+
+Axial to_axial(Offset o);
+Offset to_offset(Axial a);
+int hex_distance(Axial a, Axial b);
+int hex_distance(Offset a, Offset b);
+
+// The six axial directions, in the order neighbours are always visited: E, NE, NW, W, SW, SE.
+inline constexpr std::array<Axial, 6> kDirections{{{1, 0}, {1, -1}, {0, -1}, {-1, 0}, {-1, 1}, {0, 1}}};
+
+// Cells at exactly distance `radius` from `center` (radius 0 gives the center): starting `radius` steps
+// to the SW and walking the six sides in kDirections order, so the order is fixed and results stable.
+std::vector<Axial> ring(Axial center, int radius);
+
+class HexMap {
+ public:
+  HexMap(int width, int height);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int cell_count() const { return width_ * height_; }
+  int passable_count() const { return passable_count_; }
+
+  bool contains(Offset o) const { return o.col >= 0 && o.row >= 0 && o.col < width_ && o.row < height_; }
+  CellId id(Offset o) const { return o.row * width_ + o.col; }
+  Offset offset(CellId c) const { return {c % width_, c / width_}; }
+  Axial axial(CellId c) const { return to_axial(offset(c)); }
+  int distance(CellId a, CellId b) const { return hex_distance(axial(a), axial(b)); }
+
+  void set_blocked(CellId c, bool blocked);
+  bool blocked(CellId c) const { return blocked_[c] != 0; }
+  bool passable(CellId c) const { return blocked_[c] == 0; }
+
+  // In-map neighbours of c (blocked ones included), in kDirections order. Returns how many were written.
+  int neighbours(CellId c, std::array<CellId, 6>& out) const;
+  // Every in-map cell within `radius` of c, c included, in ring order.
+  template <class F>
+  void for_each_within(CellId c, int radius, F&& f) const {
+    const Axial a = axial(c);
+    for (int dr = -radius; dr <= radius; ++dr) {
+      const int q_lo = dr < 0 ? -radius - dr : -radius;
+      const int q_hi = dr < 0 ? radius : radius - dr;
+      for (int dq = q_lo; dq <= q_hi; ++dq) {
+        const Offset o = to_offset({a.q + dq, a.r + dr});
+        if (contains(o)) f(id(o));
+      }
+    }
+  }
+
+ private:
+  int width_;
+  int height_;
+  int passable_count_;
+  std::vector<std::uint8_t> blocked_;
+};
+
+// Breadth-first search over passable cells with a reusable visit stamp, so that a search costs only the
+// cells it touches and never clears a map-sized array. Not thread-safe: one per thread.
+class PathFinder {
+ public:
+  explicit PathFinder(const HexMap& map);
+
+  // Visits passable cells in order of path length from `start` (ties: lowest cell id first within a
+  // distance layer). `accept(cell, distance)` returning true ends the layer's search: the lowest-id
+  // accepted cell of the first layer with any accepted cell is returned, or kNoCell.
+  template <class Accept>
+  CellId nearest(CellId start, Accept&& accept, int max_distance = 1 << 30);
+
+  // Shortest path from start to goal over passable cells, start excluded and goal included; empty when
+  // start == goal or goal is unreachable (check reachable()).
+  std::vector<CellId> path(CellId start, CellId goal);
+  bool reachable(CellId start, CellId goal);
+  // Path lengths from the nearest of `sources` to every cell (-1 where unreachable).
+  std::vector<int> distances_from(const std::vector<CellId>& sources) const;
+
+ private:
+  void begin();
+  bool visit(CellId c, CellId parent);
+
+  const HexMap& map_;
+  std::vector<std::uint32_t> stamp_;
+  std::vector<CellId> parent_;
+  std::uint32_t current_ = 0;
+  std::vector<CellId> layer_;
+  std::vector<CellId> next_;
+};
+
+template <class Accept>
+CellId PathFinder::nearest(CellId start, Accept&& accept, int max_distance) {
+  begin();
+  visit(start, kNoCell);
+  layer_.assign(1, start);
+  std::array<CellId, 6> nb{};
+  for (int d = 0; !layer_.empty() && d <= max_distance; ++d) {
+    CellId best = kNoCell;
+    for (CellId c : layer_)
+      if ((best == kNoCell || c < best) && accept(c, d)) best = c;
+    if (best != kNoCell) return best;
+    next_.clear();
+    for (CellId c : layer_) {
+      const int k = map_.neighbours(c, nb);
+      for (int i = 0; i < k; ++i)
+        if (map_.passable(nb[i]) && visit(nb[i], c)) next_.push_back(nb[i]);
+    }
+    layer_.swap(next_);
+  }
+  return kNoCell;
+}
+
+}  // namespace hexswarm

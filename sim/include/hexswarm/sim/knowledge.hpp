@@ -1,0 +1,51 @@
+#pragma once
+// How beliefs change through the radio. Two models with one meaning:
+//
+// - SharedKnowledge (comm.hop_latency 0 and comm.loss 0, or comm.share global): information crosses a
+//   whole connected network within the tick, so every robot of a network holds the same belief and
+//   they share one Belief object. Networks that meet merge their objects (union); a network that splits
+//   copies its object, so the parts then drift apart as their robots learn different things. Memory is
+//   one belief per network, not per robot, which is what lets thousands of robots run on a large map.
+// - GossipKnowledge (hop_latency > 0 or loss > 0): every robot holds its own belief; every broadcast
+//   (hello, claim, explored cell) is relayed hop by hop, hop_latency ticks per hop, each hop lost with
+//   probability loss; two robots that come into range exchange their whole beliefs. Memory grows as
+//   robots x cells, so this model is for small teams.
+//
+// With zero latency and loss both give the same beliefs; a test holds them to that.
+#include <cstdint>
+#include <memory>
+
+#include "hexswarm/robots/belief.hpp"
+#include "hexswarm/sim/scenario.hpp"
+#include "hexswarm/sim/topology.hpp"
+
+namespace hexswarm {
+
+class Knowledge {
+ public:
+  virtual ~Knowledge() = default;
+
+  virtual const Belief& view(RobotId r) const = 0;
+  // r sensed that it finished exploring c.
+  virtual void record_explored(RobotId r, CellId c) = 0;
+  // r's own status changed (a claim, a move); `e.heard` is the current tick.
+  virtual void record_self(RobotId r, const TableEntry& e) = 0;
+  // The radio round at the start of tick t: hellos carrying `selves` (each live robot's own entry,
+  // heard == t), relays, merges of networks that met, and de-listing of robots not heard for the timeout.
+  virtual void exchange(Tick t, const Topology& topology, const std::vector<TableEntry>& selves) = 0;
+
+  // Radio broadcasts so far, relays included (one broadcast reaches every robot in range).
+  std::uint64_t messages() const { return messages_; }
+  // Robots de-listed from some belief because they went unheard for comm.hello_timeout ticks.
+  std::uint64_t delistings() const { return delistings_; }
+  // Distinct Belief objects currently held: a measure of the memory the model needs.
+  virtual int belief_objects() const = 0;
+
+ protected:
+  std::uint64_t messages_ = 0;
+  std::uint64_t delistings_ = 0;
+};
+
+std::unique_ptr<Knowledge> make_knowledge(const CommConfig& comm, int cells, int robots, std::uint64_t seed);
+
+}  // namespace hexswarm

@@ -1,0 +1,40 @@
+#pragma once
+// Output files (the contract in DESIGN.md): summary.json and coverage.csv for a run, compare.json for a
+// batch of paired runs. Everything is rendered to text first and written only once all of it exists, so
+// a failure never leaves half an output behind.
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "hexswarm/sim/grid_run.hpp"
+
+namespace hexswarm {
+
+struct Stat {
+  int n = 0;
+  double mean = 0;
+  double std = 0;   // sample standard deviation
+  double ci95 = 0;  // half-width of the 95% confidence interval of the mean (Student's t)
+};
+Stat describe(const std::vector<double>& values);
+
+nlohmann::ordered_json summary_json(const RunResult& r);
+std::string coverage_csv(const RunResult& r);
+
+// runs[s][i] is strategy s on seed base + i: pairs share an index.
+nlohmann::ordered_json compare_json(const std::string& scenario, const std::vector<std::string>& strategies,
+                                    const std::vector<std::vector<RunResult>>& runs);
+// The mean coverage curve per strategy, one row per tick up to the longest run (a finished run stays at 1).
+std::string compare_coverage_csv(const std::vector<std::string>& strategies,
+                                 const std::vector<std::vector<RunResult>>& runs);
+
+// Writes every (name, text) into dir, creating dir; each file goes to a temporary name first and is
+// renamed into place, so readers never see a partial file.
+void write_outputs(const std::string& dir, const std::map<std::string, std::string>& files);
+
+// How a strategy is labelled where it is reported (parallel alignment is a reconstruction).
+std::string strategy_note(const std::string& strategy);
+
+}  // namespace hexswarm

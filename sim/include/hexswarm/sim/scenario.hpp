@@ -1,0 +1,82 @@
+#pragma once
+// A scenario file (YAML) turned into a validated, typed Scenario. Every rejection names the file, line
+// and column (or, for a --set override, the key path) and the key, and suggests the nearest valid key
+// when a key is unknown.
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "hexswarm/sim/hex.hpp"
+
+namespace hexswarm {
+
+enum class Share { Network, Global };
+enum class StartMode { Line, Corner, Center, Cells };
+enum class Consult { Off, Alarm };
+
+struct CommConfig {
+  int range = 1;
+  int hop_latency = 0;
+  double loss = 0.0;
+  int hello_timeout = 5;
+  Share share = Share::Network;
+};
+
+struct GebeaConfig {
+  Consult consult = Consult::Alarm;
+  // Ticks a robot keeps waiting on a standing alarm before it leaves anyway; 0 waits for as long as the
+  // alarm stands.
+  int consult_patience = 0;
+};
+
+struct RobotGroup {
+  std::string type;
+  int count = 0;
+};
+
+struct Scenario {
+  std::string source;  // the file it came from
+  std::string name;
+  std::uint64_t seed = 1;
+  int width = 20;
+  int height = 20;
+  int explore_min = 1;
+  int explore_max = 30;
+  std::vector<Offset> blocked;
+  std::vector<RobotGroup> groups;
+  StartMode start = StartMode::Corner;
+  std::vector<Offset> start_cells;  // with StartMode::Cells
+  std::string strategy = "gebea";
+  CommConfig comm;
+  GebeaConfig gebea;
+  int max_ticks = 0;  // 0: a generous bound derived from the map (see default_max_ticks)
+
+  int robot_count() const;
+};
+
+// A --set override: "key.path=value", the value parsed as YAML.
+struct Override {
+  std::string path;
+  std::string value;
+};
+
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// `strategies` lists the strategy names the caller can run; `strategy:` must be one of them.
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides,
+                       const std::vector<std::string>& strategies);
+Scenario parse_scenario(const std::string& text, const std::string& source,
+                        const std::vector<Override>& overrides, const std::vector<std::string>& strategies);
+Override parse_override(const std::string& arg);
+
+HexMap build_map(const Scenario& s);
+int default_max_ticks(const Scenario& s);
+
+// The closest of `candidates` to `word` by edit distance, or "" when none is reasonably close.
+std::string nearest_word(const std::string& word, const std::vector<std::string>& candidates);
+
+}  // namespace hexswarm

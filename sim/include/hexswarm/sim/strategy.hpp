@@ -1,0 +1,67 @@
+#pragma once
+// The one seam between decisions and the executors (DESIGN.md): when a robot is idle the strategy gets
+// the robot's own view (its belief and its sensors) and returns a command. A strategy never sees time
+// units, Box2D or pixels; the grid executor carries a command out in ticks, a motion executor would
+// turn the same path into waypoints.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "hexswarm/robots/belief.hpp"
+#include "hexswarm/sim/hex.hpp"
+#include "hexswarm/sim/scenario.hpp"
+
+namespace hexswarm {
+
+struct Command {
+  enum class Kind { Explore, Move, Wait };
+  Kind kind = Kind::Wait;
+  CellId target = kNoCell;    // Explore: the current cell; Move: the destination; Wait: a claim kept, or none
+  std::vector<CellId> path;   // Move: cells to walk, the current one excluded, the destination last
+
+  static Command explore(CellId here) { return {Kind::Explore, here, {}}; }
+  static Command move(CellId to, std::vector<CellId> path) { return {Kind::Move, to, std::move(path)}; }
+  static Command wait(CellId keep_claim = kNoCell) { return {Kind::Wait, keep_claim, {}}; }
+};
+
+// What a robot can sense here and now, besides its belief.
+class Sensors {
+ public:
+  virtual ~Sensors() = default;
+  // Another robot is exploring the cell this robot stands on (seen, not heard).
+  virtual bool cell_taken_by_other(RobotId self) const = 0;
+  // The router consult: true when a neighbour raises the connection-broken alarm, that is, this robot's
+  // departure would leave some robot with no route to the others.
+  virtual bool departure_alarm(RobotId self) const = 0;
+};
+
+struct RobotView {
+  RobotId self;
+  CellId cell;
+  bool in_transit;  // on its way along a path (re-deciding because its target went stale)
+  const Belief& belief;
+  const Sensors& sensors;
+};
+
+// What a strategy is told once, before a run.
+struct StrategyContext {
+  const Scenario& scenario;
+  const HexMap& map;
+  std::vector<CellId> start_cells;
+};
+
+class Strategy {
+ public:
+  virtual ~Strategy() = default;
+  virtual std::string name() const = 0;
+  // Strategies defined with global communication (frontier) run with comm.share: global whatever the
+  // scenario says.
+  virtual bool needs_global_knowledge() const { return false; }
+  virtual void reset(const StrategyContext& context) = 0;
+  virtual Command decide(const RobotView& view) = 0;
+  // Counts of the strategy's own events (fallbacks taken, consult waits, ...), reported in the summary.
+  virtual std::map<std::string, std::int64_t> counters() const { return {}; }
+};
+
+}  // namespace hexswarm

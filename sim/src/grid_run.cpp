@@ -1,0 +1,297 @@
+#include "hexswarm/sim/grid_run.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+#include "hexswarm/sim/knowledge.hpp"
+#include "hexswarm/sim/rng.hpp"
+#include "hexswarm/sim/topology.hpp"
+
+namespace hexswarm {
+
+std::vector<int> explore_times(const Scenario& s, const HexMap& map) {
+  std::vector<int> t(static_cast<std::size_t>(map.cell_count()), 0);
+  for (CellId c = 0; c < map.cell_count(); ++c) {
+    if (map.blocked(c)) continue;
+    RandomStream rng(s.seed, "explore_time", static_cast<std::uint64_t>(c));
+    t[c] = static_cast<int>(rng.uniform_int(s.explore_min, s.explore_max));
+  }
+  return t;
+}
+
+namespace {
+
+// Passable cells reachable from `origin` (or the first passable cell), nearest first, ties by id.
+std::vector<CellId> cells_nearest_to(const HexMap& map, CellId origin) {
+  if (map.blocked(origin)) {
+    PathFinder pf(map);
+    // The nearest passable cell as the crow flies: search all cells, blocked ones included.
+    CellId best = kNoCell;
+    for (CellId c = 0; c < map.cell_count(); ++c)
+      if (map.passable(c) && (best == kNoCell || map.distance(origin, c) < map.distance(origin, best))) best = c;
+    origin = best;
+  }
+  const std::vector<int> dist = PathFinder(map).distances_from({origin});
+  std::vector<CellId> cells;
+  for (CellId c = 0; c < map.cell_count(); ++c)
+    if (dist[c] >= 0) cells.push_back(c);
+  std::stable_sort(cells.begin(), cells.end(), [&](CellId a, CellId b) { return dist[a] < dist[b]; });
+  return cells;
+}
+
+}  // namespace
+
+std::vector<CellId> start_cells(const Scenario& s, const HexMap& map) {
+  const int n = s.robot_count();
+  std::vector<CellId> out;
+  switch (s.start) {
+    case StartMode::Cells:
+      for (const Offset& o : s.start_cells) out.push_back(map.id(o));
+      break;
+    case StartMode::Line:
+      // Down the west edge, column by column: consecutive rows of one column are always neighbours.
+      for (int col = 0; col < map.width() && static_cast<int>(out.size()) < n; ++col)
+        for (int row = 0; row < map.height() && static_cast<int>(out.size()) < n; ++row)
+          if (map.passable(map.id({col, row}))) out.push_back(map.id({col, row}));
+      break;
+    case StartMode::Corner:
+    case StartMode::Center: {
+      const CellId origin = s.start == StartMode::Corner ? 0 : map.id({map.width() / 2, map.height() / 2});
+      const auto cells = cells_nearest_to(map, origin);
+      out.assign(cells.begin(), cells.begin() + std::min<std::ptrdiff_t>(n, static_cast<std::ptrdiff_t>(cells.size())));
+      break;
+    }
+  }
+  if (static_cast<int>(out.size()) < n)
+    throw ScenarioError(s.source + ": error: robots.count: only " + std::to_string(out.size()) +
+                        " start cells are free for " + std::to_string(n) + " robots");
+  return out;
+}
+
+namespace {
+
+void check_reachable(const Scenario& s, const HexMap& map, const std::vector<CellId>& starts) {
+  const std::vector<int> dist = PathFinder(map).distances_from(starts);
+  int unreachable = 0;
+  for (CellId c = 0; c < map.cell_count(); ++c) unreachable += map.passable(c) && dist[c] < 0;
+  if (unreachable > 0)
+    throw ScenarioError(s.source + ": error: map.blocked: " + std::to_string(unreachable) +
+                        " passable cells cannot be reached from any start cell, so no run could finish");
+}
+
+}  // namespace
+
+void check_runnable(const Scenario& s) {
+  const HexMap map = build_map(s);
+  check_reachable(s, map, start_cells(s, map));
+}
+
+Tick lower_bound(const HexMap& map, const std::vector<int>& times, const std::vector<CellId>& starts) {
+  const std::vector<int> dist = PathFinder(map).distances_from(starts);
+  long long work = 0;
+  Tick far = 0;
+  std::vector<char> occupied(static_cast<std::size_t>(map.cell_count()), 0);
+  for (CellId c : starts) occupied[c] = 1;
+  for (CellId c = 0; c < map.cell_count(); ++c) {
+    if (map.blocked(c)) continue;
+    work += times[c] + (occupied[c] ? 0 : 1);
+    far = std::max(far, dist[c] + times[c]);
+  }
+  const long long n = static_cast<long long>(starts.size());
+  return std::max(static_cast<Tick>((work + n - 1) / n), far);
+}
+
+namespace {
+
+struct Body {
+  CellId cell = kNoCell;
+  Activity activity = Activity::Idle;
+  CellId target = kNoCell;
+  std::vector<CellId> path;
+  std::size_t next = 0;
+  int progress = 0;
+};
+
+class GridRun final : public Sensors {
+ public:
+  GridRun(const Scenario& sc, Strategy& strategy)
+      : sc_(sc), strategy_(strategy), map_(build_map(sc)), times_(explore_times(sc, map_)),
+        starts_(start_cells(sc, map_)), topology_(map_) {
+    check_reachable(sc, map_, starts_);
+    comm_ = sc.comm;
+    if (strategy.needs_global_knowledge()) comm_.share = Share::Global;
+    const int n = static_cast<int>(starts_.size());
+    knowledge_ = make_knowledge(comm_, map_.cell_count(), n, sc.seed);
+    bodies_.resize(static_cast<std::size_t>(n));
+    selves_.resize(static_cast<std::size_t>(n));
+    for (RobotId r = 0; r < n; ++r) {
+      bodies_[r].cell = starts_[r];
+      selves_[r] = TableEntry{starts_[r], kNoCell, 0, 0, Activity::Idle, true};
+    }
+    times_explored_.assign(static_cast<std::size_t>(map_.cell_count()), 0);
+    explorer_on_.assign(static_cast<std::size_t>(map_.cell_count()), kNoRobot);
+    strategy_.reset({sc, map_, starts_});
+  }
+
+  bool cell_taken_by_other(RobotId self) const override {
+    const RobotId o = explorer_on_[bodies_[self].cell];
+    return o != kNoRobot && o != self;
+  }
+  bool departure_alarm(RobotId self) const override { return topology_.only_router(self); }
+
+  RunResult run() {
+    RunResult res;
+    res.scenario = sc_.name;
+    res.strategy = strategy_.name();
+    res.share = comm_.share == Share::Global ? "global" : "network";
+    res.seed = sc_.seed;
+    res.cells_total = map_.passable_count();
+    res.lower_bound = lower_bound(map_, times_, starts_);
+    const Tick max_ticks = sc_.max_ticks > 0 ? sc_.max_ticks : default_max_ticks(sc_);
+    const int n = static_cast<int>(bodies_.size());
+    std::vector<CellId> cells(static_cast<std::size_t>(n));
+    long long connected_ticks = 0;
+    double share_sum = 0;
+    res.coverage.push_back({0, 0.0, 0, 0.0});
+    Tick t = 0;
+    for (;; ++t) {
+      if (explored_total_ == map_.passable_count()) {
+        res.completed = true;
+        res.status = "completed";
+        break;
+      }
+      if (t >= max_ticks) {
+        res.status = "tick_limit";
+        break;
+      }
+      // Sense and hear: who is in range, then the radio round.
+      for (RobotId r = 0; r < n; ++r) cells[r] = bodies_[r].cell;
+      topology_.rebuild(cells, comm_.range);
+      for (RobotId r = 0; r < n; ++r) selves_[r].heard = t;
+      knowledge_->exchange(t, topology_, selves_);
+      // Decide, in robot id order, then act: one thing per robot per tick.
+      for (RobotId r = 0; r < n; ++r)
+        if (needs_decision(r)) apply(r, t, strategy_.decide({r, bodies_[r].cell, in_transit(r), knowledge_->view(r), *this}));
+      for (RobotId r = 0; r < n; ++r) act(r, t);
+
+      const int largest = topology_.largest_component_size();
+      connected_ticks += topology_.component_count() == 1;
+      const double share = n > 0 ? static_cast<double>(largest) / n : 0.0;
+      share_sum += share;
+      res.max_belief_objects = std::max(res.max_belief_objects, knowledge_->belief_objects());
+      res.coverage.push_back({t + 1, static_cast<double>(explored_total_) / map_.passable_count(),
+                              topology_.component_count(), share});
+    }
+    res.completion_time = t;
+    res.cells_explored = explored_total_;
+    res.connected_fraction = t > 0 ? static_cast<double>(connected_ticks) / t : 1.0;
+    res.largest_network_share = t > 0 ? share_sum / t : 1.0;
+    res.overlap_cells = overlap_cells_;
+    res.messages = knowledge_->messages();
+    res.delistings = knowledge_->delistings();
+    res.strategy_counters = strategy_.counters();
+    return res;
+  }
+
+ private:
+  bool in_transit(RobotId r) const { return bodies_[r].activity == Activity::Moving; }
+
+  bool needs_decision(RobotId r) const {
+    const Body& b = bodies_[r];
+    if (b.activity == Activity::Exploring) return false;
+    if (b.activity != Activity::Moving) return true;
+    // In transit: decide again only when what it heard makes its target stale.
+    const Belief& belief = knowledge_->view(r);
+    return belief.explored(b.target) || belief.claimed_by_other(b.target, r);
+  }
+
+  void update_self(RobotId r, Tick t) {
+    const Body& b = bodies_[r];
+    TableEntry e = selves_[r];
+    e.cell = b.cell;
+    e.target = b.target;
+    e.activity = b.activity;
+    if (e == selves_[r]) return;
+    e.heard = t;
+    ++e.seq;
+    selves_[r] = e;
+    knowledge_->record_self(r, e);
+  }
+
+  [[noreturn]] void reject(RobotId r, const std::string& what) const {
+    throw std::logic_error("strategy " + strategy_.name() + ": robot " + std::to_string(r) + " " + what);
+  }
+
+  void apply(RobotId r, Tick t, Command cmd) {
+    Body& b = bodies_[r];
+    switch (cmd.kind) {
+      case Command::Kind::Explore:
+        if (cmd.target != b.cell) reject(r, "was told to explore a cell it is not on");
+        if (cell_taken_by_other(r)) reject(r, "would explore a cell another robot is exploring");
+        explorer_on_[b.cell] = r;
+        b.activity = Activity::Exploring;
+        b.progress = 0;
+        b.target = b.cell;
+        break;
+      case Command::Kind::Move: {
+        if (cmd.path.empty() || cmd.path.back() != cmd.target) reject(r, "got a move whose path does not end at its target");
+        CellId from = b.cell;
+        for (CellId c : cmd.path) {
+          if (!map_.passable(c) || map_.distance(from, c) != 1) reject(r, "got a path through a non-adjacent or blocked cell");
+          from = c;
+        }
+        b.activity = Activity::Moving;
+        b.target = cmd.target;
+        b.path = std::move(cmd.path);
+        b.next = 0;
+        break;
+      }
+      case Command::Kind::Wait:
+        b.activity = Activity::Waiting;
+        b.target = cmd.target;
+        break;
+    }
+    update_self(r, t);
+  }
+
+  void act(RobotId r, Tick t) {
+    Body& b = bodies_[r];
+    if (b.activity == Activity::Exploring) {
+      if (++b.progress < times_[b.cell]) return;
+      if (++times_explored_[b.cell] == 1) ++explored_total_;
+      else if (times_explored_[b.cell] == 2) ++overlap_cells_;
+      explorer_on_[b.cell] = kNoRobot;
+      b.activity = Activity::Idle;
+      b.target = kNoCell;
+      knowledge_->record_explored(r, b.cell);
+    } else if (b.activity == Activity::Moving) {
+      b.cell = b.path[b.next++];
+      if (b.next == b.path.size()) b.activity = Activity::Idle;  // arrived: it decides next tick
+    } else {
+      return;
+    }
+    update_self(r, t);
+  }
+
+  const Scenario& sc_;
+  Strategy& strategy_;
+  HexMap map_;
+  std::vector<int> times_;
+  std::vector<CellId> starts_;
+  CommConfig comm_;
+  Topology topology_;
+  std::unique_ptr<Knowledge> knowledge_;
+  std::vector<Body> bodies_;
+  std::vector<TableEntry> selves_;
+  std::vector<int> times_explored_;
+  std::vector<RobotId> explorer_on_;
+  int explored_total_ = 0;
+  int overlap_cells_ = 0;
+};
+
+}  // namespace
+
+RunResult run_grid(const Scenario& scenario, Strategy& strategy) { return GridRun(scenario, strategy).run(); }
+
+}  // namespace hexswarm

@@ -1,0 +1,257 @@
+#include "hexswarm/sim/knowledge.hpp"
+
+#include <algorithm>
+#include <deque>
+#include <map>
+#include <set>
+
+#include "hexswarm/sim/rng.hpp"
+
+namespace hexswarm {
+namespace {
+
+// A robot not heard for `timeout` ticks (t - heard >= timeout) is de-listed at tick t.
+Tick delist_cutoff(Tick t, int timeout) { return t - timeout + 1; }
+
+class SharedKnowledge final : public Knowledge {
+ public:
+  SharedKnowledge(const CommConfig& comm, int cells, int robots)
+      : comm_(comm), cells_(cells), robots_(robots), store_of_(static_cast<std::size_t>(robots), 0) {
+    // Before the first exchange every robot knows only itself: one store each (or one in all, global).
+    const int stores = comm.share == Share::Global ? 1 : robots;
+    for (int i = 0; i < stores; ++i) allocate();
+    for (RobotId r = 0; r < robots; ++r) {
+      store_of_[r] = comm.share == Share::Global ? 0 : r;
+      users_[store_of_[r]] = comm.share == Share::Global ? robots : 1;
+    }
+  }
+
+  const Belief& view(RobotId r) const override { return *stores_[store_of_[r]]; }
+
+  void record_explored(RobotId r, CellId c) override {
+    stores_[store_of_[r]]->mark_explored(c);
+    messages_ += static_cast<std::uint64_t>(broadcast_reach(r));
+  }
+
+  void record_self(RobotId r, const TableEntry& e) override {
+    stores_[store_of_[r]]->learn(r, e);
+    messages_ += static_cast<std::uint64_t>(broadcast_reach(r));
+  }
+
+  void exchange(Tick t, const Topology& topology, const std::vector<TableEntry>& selves) override {
+    topology_ = &topology;
+    if (comm_.share == Share::Global) {
+      Belief& all = *stores_[0];
+      for (RobotId r = 0; r < robots_; ++r)
+        if (selves[r].listed) all.learn(r, selves[r]);
+      messages_ += static_cast<std::uint64_t>(topology.live_count());
+    } else {
+      for (int k = 0; k < topology.component_count(); ++k) unite(topology.members(k), selves);
+    }
+    const Tick cutoff = delist_cutoff(t, comm_.hello_timeout);
+    for (std::size_t s = 0; s < stores_.size(); ++s)
+      if (users_[s] > 0) delistings_ += static_cast<std::uint64_t>(stores_[s]->delist_unheard_since(cutoff));
+  }
+
+  int belief_objects() const override {
+    int n = 0;
+    for (int u : users_) n += u > 0;
+    return n;
+  }
+
+ private:
+  // Robots a broadcast of r's reaches: its network under network sharing, everyone under global.
+  int broadcast_reach(RobotId r) const {
+    if (comm_.share == Share::Global || topology_ == nullptr) return 1;
+    const int k = topology_->component(r);
+    return k < 0 ? 1 : static_cast<int>(topology_->members(k).size());
+  }
+
+  int allocate() {
+    if (!free_.empty()) {
+      const int s = free_.back();
+      free_.pop_back();
+      return s;
+    }
+    stores_.push_back(std::make_unique<Belief>(cells_, robots_));
+    users_.push_back(0);
+    return static_cast<int>(stores_.size()) - 1;
+  }
+
+  void release(int s) {
+    stores_[s] = std::make_unique<Belief>(cells_, robots_);
+    free_.push_back(s);
+  }
+
+  // One network: afterwards all its members share one store holding the union of what they knew, and
+  // every member's hello of this tick is in it.
+  void unite(const std::vector<RobotId>& members, const std::vector<TableEntry>& selves) {
+    held_.clear();  // (store, members of this network using it), in order of first use
+    for (RobotId r : members) {
+      const int s = store_of_[r];
+      auto it = std::find_if(held_.begin(), held_.end(), [s](const auto& h) { return h.first == s; });
+      if (it == held_.end()) held_.emplace_back(s, 1);
+      else ++it->second;
+    }
+    int base = held_.front().first;
+    if (users_[base] != held_.front().second) {
+      // Robots outside this network still use base: they must not see what this network learns next.
+      const int copy = allocate();
+      *stores_[copy] = *stores_[base];
+      users_[base] -= held_.front().second;
+      base = copy;
+    }
+    for (std::size_t i = 1; i < held_.size(); ++i) {
+      const auto [s, n] = held_[i];
+      stores_[base]->merge(*stores_[s]);
+      users_[s] -= n;
+      if (users_[s] == 0) release(s);
+    }
+    users_[base] = static_cast<int>(members.size());
+    Belief& b = *stores_[base];
+    for (RobotId r : members) {
+      store_of_[r] = base;
+      b.learn(r, selves[r]);
+    }
+    // Every member's hello is relayed once by every member: n broadcasts of n hellos.
+    messages_ += static_cast<std::uint64_t>(members.size()) * members.size();
+  }
+
+  CommConfig comm_;
+  int cells_;
+  int robots_;
+  std::vector<std::unique_ptr<Belief>> stores_;
+  std::vector<int> users_;
+  std::vector<int> free_;
+  std::vector<int> store_of_;
+  std::vector<std::pair<int, int>> held_;
+  const Topology* topology_ = nullptr;
+};
+
+class GossipKnowledge final : public Knowledge {
+ public:
+  GossipKnowledge(const CommConfig& comm, int cells, int robots, std::uint64_t seed)
+      : comm_(comm), loss_rng_(seed, "radio_loss") {
+    beliefs_.reserve(static_cast<std::size_t>(robots));
+    for (int i = 0; i < robots; ++i) beliefs_.emplace_back(cells, robots);
+  }
+
+  const Belief& view(RobotId r) const override { return beliefs_[r]; }
+
+  void record_explored(RobotId r, CellId c) override {
+    if (beliefs_[r].mark_explored(c)) broadcast(r, Packet{{}, {c}, nullptr});
+  }
+
+  void record_self(RobotId r, const TableEntry& e) override {
+    if (beliefs_[r].learn(r, e)) broadcast(r, Packet{{{r, e}}, {}, nullptr});
+  }
+
+  void exchange(Tick t, const Topology& topology, const std::vector<TableEntry>& selves) override {
+    now_ = t;
+    topology_ = &topology;
+    // Packets whose hops end now arrive before anything new is sent.
+    for (auto it = in_flight_.begin(); it != in_flight_.end() && it->first <= t;) {
+      for (auto& [to, packet] : it->second) receive(to, packet);
+      it = in_flight_.erase(it);
+    }
+    // Robots that just came into range exchange their whole beliefs.
+    const int n = topology.robot_count();
+    for (RobotId r = 0; r < n; ++r) {
+      for (const RobotId* o = topology.neighbours_begin(r); o != topology.neighbours_end(r); ++o) {
+        if (linked_before(r, *o)) continue;
+        send(r, *o, Packet{{}, {}, std::make_shared<const Belief>(beliefs_[r])});
+      }
+    }
+    previous_links_.clear();
+    for (RobotId r = 0; r < n; ++r)
+      for (const RobotId* o = topology.neighbours_begin(r); o != topology.neighbours_end(r); ++o)
+        previous_links_.insert(key(r, *o));
+    for (RobotId r = 0; r < n; ++r)
+      if (selves[r].listed) record_self(r, selves[r]);
+    const Tick cutoff = delist_cutoff(t, comm_.hello_timeout);
+    for (RobotId r = 0; r < n; ++r)
+      delistings_ += static_cast<std::uint64_t>(beliefs_[r].delist_unheard_since(cutoff, r));
+  }
+
+  int belief_objects() const override { return static_cast<int>(beliefs_.size()); }
+
+ private:
+  struct Packet {
+    std::vector<std::pair<RobotId, TableEntry>> entries;
+    std::vector<CellId> explored;
+    std::shared_ptr<const Belief> whole;  // a full belief, exchanged when two robots come into range
+  };
+
+  static std::uint64_t key(RobotId a, RobotId b) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+  }
+  bool linked_before(RobotId a, RobotId b) const { return previous_links_.count(key(a, b)) > 0; }
+
+  // One broadcast of `from`'s: every robot in range hears it unless the hop is lost.
+  void broadcast(RobotId from, const Packet& packet) {
+    if (topology_ == nullptr) return;
+    ++messages_;
+    for (const RobotId* o = topology_->neighbours_begin(from); o != topology_->neighbours_end(from); ++o)
+      deliver(*o, packet);
+  }
+
+  // A point-to-point message (the whole-belief exchange), one broadcast.
+  void send(RobotId from, RobotId to, const Packet& packet) {
+    (void)from;
+    ++messages_;
+    deliver(to, packet);
+  }
+
+  void deliver(RobotId to, const Packet& packet) {
+    if (loss_rng_.chance(comm_.loss)) return;
+    if (comm_.hop_latency > 0) {
+      in_flight_[now_ + comm_.hop_latency].emplace_back(to, packet);
+      return;
+    }
+    // Zero latency: the relay happens within the tick, breadth first, so that information crosses the
+    // whole network before anyone acts on it.
+    pending_.emplace_back(to, packet);
+    if (draining_) return;
+    draining_ = true;
+    while (!pending_.empty()) {
+      auto [r, p] = std::move(pending_.front());
+      pending_.pop_front();
+      receive(r, p);
+    }
+    draining_ = false;
+  }
+
+  // What was new to the robot it relays onwards; what it knew already goes no further.
+  void receive(RobotId to, const Packet& packet) {
+    Belief& b = beliefs_[to];
+    Packet relay;
+    for (const auto& [r, e] : packet.entries)
+      if (r != to && b.learn(r, e)) relay.entries.emplace_back(r, e);
+    for (CellId c : packet.explored)
+      if (b.mark_explored(c)) relay.explored.push_back(c);
+    if (packet.whole) {
+      if (b.merge(*packet.whole, to)) relay.whole = std::make_shared<const Belief>(b);
+    }
+    if (!relay.entries.empty() || !relay.explored.empty() || relay.whole) broadcast(to, relay);
+  }
+
+  CommConfig comm_;
+  RandomStream loss_rng_;
+  std::vector<Belief> beliefs_;
+  const Topology* topology_ = nullptr;
+  Tick now_ = 0;
+  std::map<Tick, std::vector<std::pair<RobotId, Packet>>> in_flight_;
+  std::deque<std::pair<RobotId, Packet>> pending_;
+  bool draining_ = false;
+  std::set<std::uint64_t> previous_links_;
+};
+
+}  // namespace
+
+std::unique_ptr<Knowledge> make_knowledge(const CommConfig& comm, int cells, int robots, std::uint64_t seed) {
+  if (comm.share == Share::Global || (comm.hop_latency == 0 && comm.loss == 0.0))
+    return std::make_unique<SharedKnowledge>(comm, cells, robots);
+  return std::make_unique<GossipKnowledge>(comm, cells, robots, seed);
+}
+
+}  // namespace hexswarm

@@ -1,0 +1,196 @@
+#include "hexswarm/sim/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace hexswarm {
+namespace {
+
+// Two-sided 97.5% quantiles of Student's t for 1..30 degrees of freedom; beyond, the normal 1.96 is
+// within 2%.
+double t975(int df) {
+  static const double table[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                                 2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                                 2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  if (df < 1) return 0;
+  return df <= 30 ? table[df - 1] : 1.96;
+}
+
+nlohmann::ordered_json stat_json(const Stat& s) { return {{"mean", s.mean}, {"std", s.std}, {"ci95", s.ci95}}; }
+
+std::vector<double> field(const std::vector<RunResult>& runs, double (*get)(const RunResult&)) {
+  std::vector<double> v;
+  for (const auto& r : runs) v.push_back(get(r));
+  return v;
+}
+
+double ratio_to_bound(const RunResult& r) {
+  return r.lower_bound > 0 ? static_cast<double>(r.completion_time) / r.lower_bound : 0.0;
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << v;
+  return os.str();
+}
+
+}  // namespace
+
+Stat describe(const std::vector<double>& values) {
+  Stat s;
+  s.n = static_cast<int>(values.size());
+  if (s.n == 0) return s;
+  double sum = 0;
+  for (double v : values) sum += v;
+  s.mean = sum / s.n;
+  if (s.n < 2) return s;
+  double sq = 0;
+  for (double v : values) sq += (v - s.mean) * (v - s.mean);
+  s.std = std::sqrt(sq / (s.n - 1));
+  s.ci95 = t975(s.n - 1) * s.std / std::sqrt(static_cast<double>(s.n));
+  return s;
+}
+
+std::string strategy_note(const std::string& strategy) {
+  if (strategy == "parallel_alignment")
+    return "reconstruction: the original text (Schlecht, Altenburg et al. 2003) is not available; see DESIGN.md";
+  if (strategy == "frontier") return "reference: nearest frontier with global communication";
+  return "";
+}
+
+nlohmann::ordered_json summary_json(const RunResult& r) {
+  nlohmann::ordered_json j;
+  j["scenario"] = r.scenario;
+  j["strategy"] = r.strategy;
+  if (const auto note = strategy_note(r.strategy); !note.empty()) j["strategy_note"] = note;
+  j["level"] = "grid";
+  j["seed"] = r.seed;
+  j["comm_share"] = r.share;
+  j["completed"] = r.completed;
+  j["status"] = r.status;
+  j["completion_time"] = r.completion_time;
+  j["cells_total"] = r.cells_total;
+  j["cells_explored"] = r.cells_explored;
+  j["lower_bound"] = r.lower_bound;
+  j["completion_over_lower_bound"] = ratio_to_bound(r);
+  j["connected_fraction"] = r.connected_fraction;
+  j["largest_network_share"] = r.largest_network_share;
+  j["overlap_cells"] = r.overlap_cells;
+  j["messages"] = r.messages;
+  j["delistings"] = r.delistings;
+  j["max_belief_objects"] = r.max_belief_objects;
+  j["strategy_counters"] = r.strategy_counters;
+  return j;
+}
+
+std::string coverage_csv(const RunResult& r) {
+  std::string out = "time,explored_fraction,networks,largest_network_share\n";
+  for (const auto& s : r.coverage)
+    out += std::to_string(s.time) + "," + fixed(s.explored_fraction, 6) + "," + std::to_string(s.networks) + "," +
+           fixed(s.largest_network_share, 6) + "\n";
+  return out;
+}
+
+nlohmann::ordered_json compare_json(const std::string& scenario, const std::vector<std::string>& strategies,
+                                    const std::vector<std::vector<RunResult>>& runs) {
+  nlohmann::ordered_json j;
+  j["scenario"] = scenario;
+  j["level"] = "grid";
+  j["runs"] = runs.empty() ? 0 : runs.front().size();
+  j["seeds"] = runs.empty() || runs.front().empty()
+                   ? nlohmann::ordered_json::array()
+                   : nlohmann::ordered_json::array({runs.front().front().seed, runs.front().back().seed});
+  nlohmann::ordered_json per;
+  for (std::size_t s = 0; s < strategies.size(); ++s) {
+    const auto& rs = runs[s];
+    nlohmann::ordered_json e;
+    if (const auto note = strategy_note(strategies[s]); !note.empty()) e["note"] = note;
+    e["runs"] = rs.size();
+    e["completed"] = std::count_if(rs.begin(), rs.end(), [](const RunResult& r) { return r.completed; });
+    e["comm_share"] = rs.empty() ? "" : rs.front().share;
+    e["completion_time"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.completion_time); })));
+    e["lower_bound"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.lower_bound); })));
+    e["completion_over_lower_bound"] = stat_json(describe(field(rs, ratio_to_bound)));
+    e["runs_below_lower_bound"] =
+        std::count_if(rs.begin(), rs.end(), [](const RunResult& r) { return r.completion_time < r.lower_bound; });
+    e["overlap_cells"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.overlap_cells); })));
+    e["connected_fraction"] = stat_json(describe(field(rs, [](const RunResult& r) { return r.connected_fraction; })));
+    e["largest_network_share"] =
+        stat_json(describe(field(rs, [](const RunResult& r) { return r.largest_network_share; })));
+    e["messages"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.messages); })));
+    std::map<std::string, std::vector<double>> counters;
+    for (const auto& r : rs)
+      for (const auto& [k, v] : r.strategy_counters) counters[k].push_back(double(v));
+    for (const auto& [k, v] : counters) e["strategy_counters"][k] = stat_json(describe(v));
+    per[strategies[s]] = e;
+  }
+  j["strategies"] = per;
+  // Paired ratios: per seed a/b, then their mean and CI; and the ratio of the means beside it.
+  nlohmann::ordered_json ratios;
+  for (std::size_t a = 0; a < strategies.size(); ++a) {
+    for (std::size_t b = a + 1; b < strategies.size(); ++b) {
+      std::vector<double> per_seed;
+      double sa = 0, sb = 0;
+      for (std::size_t i = 0; i < runs[a].size(); ++i) {
+        per_seed.push_back(double(runs[a][i].completion_time) / std::max<Tick>(1, runs[b][i].completion_time));
+        sa += runs[a][i].completion_time;
+        sb += runs[b][i].completion_time;
+      }
+      auto e = stat_json(describe(per_seed));
+      e["ratio_of_means"] = sb > 0 ? sa / sb : 0.0;
+      ratios[strategies[a] + "/" + strategies[b]] = e;
+    }
+  }
+  j["ratios"] = ratios;
+  return j;
+}
+
+std::string compare_coverage_csv(const std::vector<std::string>& strategies,
+                                 const std::vector<std::vector<RunResult>>& runs) {
+  std::size_t longest = 0;
+  for (const auto& rs : runs)
+    for (const auto& r : rs) longest = std::max(longest, r.coverage.size());
+  std::string out = "time";
+  for (const auto& s : strategies) out += "," + s + "_mean," + s + "_min," + s + "_max";
+  out += "\n";
+  for (std::size_t t = 0; t < longest; ++t) {
+    out += std::to_string(t);
+    for (const auto& rs : runs) {
+      double sum = 0, lo = 1, hi = 0;
+      for (const auto& r : rs) {
+        const double f = t < r.coverage.size() ? r.coverage[t].explored_fraction : r.coverage.back().explored_fraction;
+        sum += f;
+        lo = std::min(lo, f);
+        hi = std::max(hi, f);
+      }
+      out += "," + fixed(rs.empty() ? 0 : sum / static_cast<double>(rs.size()), 6) + "," + fixed(lo, 6) + "," + fixed(hi, 6);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+void write_outputs(const std::string& dir, const std::map<std::string, std::string>& files) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(dir + ": error: cannot create the output directory: " + ec.message());
+  for (const auto& [name, text] : files) {
+    const fs::path final_path = fs::path(dir) / name;
+    const fs::path tmp = fs::path(dir) / ("." + name + ".tmp");
+    {
+      std::ofstream out(tmp, std::ios::binary);
+      out << text;
+      if (!out) throw std::runtime_error(tmp.string() + ": error: cannot write");
+    }
+    fs::rename(tmp, final_path, ec);
+    if (ec) throw std::runtime_error(final_path.string() + ": error: cannot write: " + ec.message());
+  }
+}
+
+}  // namespace hexswarm

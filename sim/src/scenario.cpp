@@ -1,0 +1,313 @@
+#include "hexswarm/sim/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace hexswarm {
+namespace {
+
+// The keys a scenario may hold, as dotted paths; "robots[]" stands for each item of a robots list.
+const std::map<std::string, std::vector<std::string>> kSchema = {
+    {"", {"name", "seed", "map", "robots", "strategy", "comm", "gebea", "max_ticks", "failures", "tasks"}},
+    {"map", {"width", "height", "explore_time", "blocked"}},
+    {"robots", {"count", "start", "type"}},
+    {"robots[]", {"type", "count"}},
+    {"comm", {"range", "hop_latency", "loss", "hello_timeout", "share"}},
+    {"gebea", {"consult", "consult_patience"}},
+};
+
+// Keys the contract reserves for work that has not landed yet: rejected with a clear word, not ignored.
+const std::map<std::string, std::string> kNotYet = {
+    {"failures", "robot failures are not implemented yet (issue 3)"},
+    {"tasks", "tasks are not implemented yet (issue 4)"},
+};
+
+class Reader {
+ public:
+  Reader(std::string source, std::set<std::string> overridden)
+      : source_(std::move(source)), overridden_(std::move(overridden)) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& msg) const {
+    std::ostringstream os;
+    if (overridden_.count(key)) {
+      os << "--set " << key << ": error: " << msg;
+    } else {
+      os << source_;
+      if (node.IsDefined() && node.Mark().line >= 0)
+        os << ':' << node.Mark().line + 1 << ':' << node.Mark().column + 1;
+      os << ": error: " << (key.empty() ? "" : key + ": ") << msg;
+    }
+    throw ScenarioError(os.str());
+  }
+
+  void check_keys(const YAML::Node& map, const std::string& path, const std::string& schema_key) const {
+    if (!map.IsMap()) fail(map, path, "expected a mapping of keys");
+    const auto& allowed = kSchema.at(schema_key);
+    for (const auto& kv : map) {
+      const std::string key = kv.first.as<std::string>();
+      const std::string full = path.empty() ? key : path + "." + key;
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        std::string msg = "unknown key '" + key + "'";
+        const std::string near = nearest_word(key, allowed);
+        if (!near.empty()) msg += "; did you mean '" + near + "'?";
+        fail(kv.first, full, msg);
+      }
+      if (path.empty() && kNotYet.count(key)) fail(kv.first, full, kNotYet.at(key));
+    }
+  }
+
+  long long integer(const YAML::Node& n, const std::string& key, long long lo, long long hi) const {
+    long long v = 0;
+    if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) fail(n, key, "expected an integer");
+    if (v < lo || v > hi)
+      fail(n, key, "must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " +
+                       std::to_string(v));
+    return v;
+  }
+
+  int integer32(const YAML::Node& n, const std::string& key, int lo, int hi) const {
+    return static_cast<int>(integer(n, key, lo, hi));
+  }
+
+  double real(const YAML::Node& n, const std::string& key, double lo, double hi_exclusive) const {
+    double v = 0;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) fail(n, key, "expected a number");
+    if (!(v >= lo && v < hi_exclusive))
+      fail(n, key, "must be at least " + std::to_string(lo) + " and below " + std::to_string(hi_exclusive));
+    return v;
+  }
+
+  std::string word(const YAML::Node& n, const std::string& key, const std::vector<std::string>& choices) const {
+    if (!n.IsScalar()) fail(n, key, "expected one of: " + join(choices));
+    const std::string v = n.as<std::string>();
+    if (std::find(choices.begin(), choices.end(), v) != choices.end()) return v;
+    std::string msg = "unknown value '" + v + "'";
+    const std::string near = nearest_word(v, choices);
+    msg += near.empty() ? "; expected one of: " + join(choices) : "; did you mean '" + near + "'?";
+    fail(n, key, msg);
+  }
+
+  Offset cell(const YAML::Node& n, const std::string& key, int width, int height) const {
+    if (!n.IsSequence() || n.size() != 2) fail(n, key, "expected a cell as [col, row]");
+    return {integer32(n[0], key, 0, width - 1), integer32(n[1], key, 0, height - 1)};
+  }
+
+  static std::string join(const std::vector<std::string>& v) {
+    std::string out;
+    for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
+    return out;
+  }
+
+ private:
+  std::string source_;
+  std::set<std::string> overridden_;
+};
+
+void apply_override(YAML::Node& root, const Override& o) {
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError("--set " + o.path + ": error: value is not valid YAML: " + e.msg);
+  }
+  YAML::Node node;
+  node.reset(root);
+  std::stringstream parts(o.path);
+  std::string part;
+  std::vector<std::string> keys;
+  while (std::getline(parts, part, '.')) keys.push_back(part);
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+    if (node.IsDefined() && !node.IsNull() && !node.IsMap())
+      throw ScenarioError("--set " + o.path + ": error: a key on this path is not a mapping");
+    YAML::Node child = node[keys[i]];
+    if (!child.IsDefined() || child.IsNull()) {
+      node[keys[i]] = YAML::Node(YAML::NodeType::Map);
+      child = node[keys[i]];
+    }
+    node.reset(child);
+  }
+  if (!node.IsMap()) throw ScenarioError("--set " + o.path + ": error: the parent of this key is not a mapping");
+  node[keys.back()] = value;
+}
+
+}  // namespace
+
+int Scenario::robot_count() const {
+  int n = 0;
+  for (const auto& g : groups) n += g.count;
+  return n;
+}
+
+Override parse_override(const std::string& arg) {
+  const auto eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ScenarioError("--set " + arg + ": error: expected key.path=value");
+  Override o{arg.substr(0, eq), arg.substr(eq + 1)};
+  if (o.path.front() == '.' || o.path.back() == '.' || o.path.find("..") != std::string::npos)
+    throw ScenarioError("--set " + o.path + ": error: malformed key path");
+  return o;
+}
+
+std::string nearest_word(const std::string& word, const std::vector<std::string>& candidates) {
+  auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      std::size_t diag = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        diag = up;
+      }
+    }
+    return row[b.size()];
+  };
+  std::string best;
+  std::size_t best_d = std::numeric_limits<std::size_t>::max();
+  for (const auto& c : candidates) {
+    const std::size_t d = distance(word, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  // Accept a suggestion only when fewer than half the letters need changing.
+  return best_d * 2 <= std::max<std::size_t>(word.size(), 2) ? best : std::string{};
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides,
+                       const std::vector<std::string>& strategies) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path + ": error: cannot open the scenario file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), path, overrides, strategies);
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& source,
+                        const std::vector<Override>& overrides, const std::vector<std::string>& strategies) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                        ": error: " + e.msg);
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  std::set<std::string> overridden;
+  for (const auto& o : overrides) {
+    apply_override(root, o);
+    overridden.insert(o.path);
+  }
+  Reader rd(source, overridden);
+  rd.check_keys(root, "", "");
+
+  Scenario s;
+  s.source = source;
+  s.name = root["name"] ? root["name"].as<std::string>() : source;
+  if (root["seed"]) s.seed = static_cast<std::uint64_t>(rd.integer(root["seed"], "seed", 0, 1LL << 62));
+
+  if (!root["map"]) rd.fail(root, "map", "missing required key 'map'");
+  const YAML::Node map = root["map"];
+  rd.check_keys(map, "map", "map");
+  if (!map["width"]) rd.fail(map, "map.width", "missing required key");
+  if (!map["height"]) rd.fail(map, "map.height", "missing required key");
+  s.width = rd.integer32(map["width"], "map.width", 1, 4096);
+  s.height = rd.integer32(map["height"], "map.height", 1, 4096);
+  if (const YAML::Node et = map["explore_time"]) {
+    if (!et.IsSequence() || et.size() != 2) rd.fail(et, "map.explore_time", "expected [min, max]");
+    s.explore_min = rd.integer32(et[0], "map.explore_time", 1, 1000000);
+    s.explore_max = rd.integer32(et[1], "map.explore_time", s.explore_min, 1000000);
+  }
+  if (const YAML::Node bl = map["blocked"]) {
+    if (!bl.IsSequence()) rd.fail(bl, "map.blocked", "expected a list of [col, row] cells");
+    for (const auto& c : bl) s.blocked.push_back(rd.cell(c, "map.blocked", s.width, s.height));
+  }
+
+  if (!root["robots"]) rd.fail(root, "robots", "missing required key 'robots'");
+  const YAML::Node robots = root["robots"];
+  YAML::Node start;
+  if (robots.IsSequence()) {
+    for (const auto& g : robots) {
+      rd.check_keys(g, "robots", "robots[]");
+      if (!g["count"]) rd.fail(g, "robots.count", "each robot group needs a count");
+      RobotGroup group;
+      group.type = g["type"] ? g["type"].as<std::string>() : "robot";
+      group.count = rd.integer32(g["count"], "robots.count", 1, 1000000);
+      s.groups.push_back(group);
+    }
+    if (s.groups.empty()) rd.fail(robots, "robots", "needs at least one robot group");
+  } else {
+    rd.check_keys(robots, "robots", "robots");
+    if (!robots["count"]) rd.fail(robots, "robots.count", "missing required key");
+    RobotGroup group;
+    group.type = robots["type"] ? robots["type"].as<std::string>() : "robot";
+    group.count = rd.integer32(robots["count"], "robots.count", 1, 1000000);
+    s.groups.push_back(group);
+    start = robots["start"];
+  }
+  const HexMap m = build_map(s);
+  if (start && start.IsSequence()) {
+    s.start = StartMode::Cells;
+    for (const auto& c : start) {
+      const Offset o = rd.cell(c, "robots.start", s.width, s.height);
+      if (m.blocked(m.id(o))) rd.fail(c, "robots.start", "start cell is blocked");
+      s.start_cells.push_back(o);
+    }
+    if (static_cast<int>(s.start_cells.size()) != s.robot_count())
+      rd.fail(start, "robots.start", "lists " + std::to_string(s.start_cells.size()) + " cells for " +
+                                         std::to_string(s.robot_count()) + " robots");
+  } else if (start) {
+    const std::string w = rd.word(start, "robots.start", {"line", "corner", "center"});
+    s.start = w == "line" ? StartMode::Line : w == "center" ? StartMode::Center : StartMode::Corner;
+  }
+  if (s.robot_count() > m.passable_count())
+    rd.fail(robots, "robots.count", std::to_string(s.robot_count()) + " robots do not fit on " +
+                                        std::to_string(m.passable_count()) + " passable cells");
+
+  if (root["strategy"]) s.strategy = rd.word(root["strategy"], "strategy", strategies);
+
+  if (const YAML::Node comm = root["comm"]) {
+    rd.check_keys(comm, "comm", "comm");
+    if (comm["range"]) s.comm.range = rd.integer32(comm["range"], "comm.range", 1, 64);
+    if (comm["hop_latency"]) s.comm.hop_latency = rd.integer32(comm["hop_latency"], "comm.hop_latency", 0, 1000);
+    if (comm["loss"]) s.comm.loss = rd.real(comm["loss"], "comm.loss", 0.0, 1.0);
+    if (comm["hello_timeout"])
+      s.comm.hello_timeout = rd.integer32(comm["hello_timeout"], "comm.hello_timeout", 1, 1000000);
+    if (comm["share"])
+      s.comm.share = rd.word(comm["share"], "comm.share", {"network", "global"}) == "global" ? Share::Global
+                                                                                          : Share::Network;
+  }
+  if (const YAML::Node g = root["gebea"]) {
+    rd.check_keys(g, "gebea", "gebea");
+    if (g["consult"])
+      s.gebea.consult = rd.word(g["consult"], "gebea.consult", {"off", "alarm"}) == "off" ? Consult::Off
+                                                                                          : Consult::Alarm;
+    if (g["consult_patience"])
+      s.gebea.consult_patience = rd.integer32(g["consult_patience"], "gebea.consult_patience", 0, 1000000);
+  }
+  if (root["max_ticks"]) s.max_ticks = rd.integer32(root["max_ticks"], "max_ticks", 1, 2000000000);
+  return s;
+}
+
+HexMap build_map(const Scenario& s) {
+  HexMap m(s.width, s.height);
+  for (const Offset& b : s.blocked) m.set_blocked(m.id(b), true);
+  return m;
+}
+
+int default_max_ticks(const Scenario& s) {
+  // Generous: one robot exploring every cell at the slowest time, walking the whole map between cells.
+  const long long cells = static_cast<long long>(s.width) * s.height;
+  const long long bound = cells * (s.explore_max + s.width + s.height) + 1000;
+  return static_cast<int>(std::min<long long>(bound, 2000000000LL));
+}
+
+}  // namespace hexswarm

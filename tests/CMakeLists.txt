@@ -1,0 +1,9 @@
+find_package(GTest REQUIRED)
+add_executable(hexswarm_tests
+  hex_test.cpp)
+target_link_libraries(hexswarm_tests PRIVATE hexswarm::sim hexswarm::behaviors GTest::gtest_main hexswarm_warnings)
+target_compile_definitions(hexswarm_tests PRIVATE HEXSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           HEXSWARM_BINARY="$<TARGET_FILE:hexswarm>")
+add_dependencies(hexswarm_tests hexswarm)
+include(GoogleTest)
+gtest_discover_tests(hexswarm_tests DISCOVERY_TIMEOUT 60)
