@@ -36,11 +36,16 @@ Command Gebea::decide(const RobotView& v) {
     ++stall_fallbacks_;
   }
   // The router consult happens before leaving a cell, not on the way.
-  if (config_.consult == Consult::Alarm && !v.in_transit && v.sensors.departure_alarm(v.self)) {
+  const bool alarm = config_.consult != Consult::Off && !v.in_transit &&
+                     v.sensors.departure_alarm(v.self, config_.consult == Consult::AlarmAtTarget ? target : kNoCell);
+  if (alarm) {
     if (config_.consult_patience == 0 || waited_[v.self] < config_.consult_patience) {
       ++waited_[v.self];
       ++consult_waits_;
-      return Command::wait(target);
+      // Waiting releases the claim: a robot held by an alarm must not also hold a cell that a robot free
+      // to leave could take (the last unexplored cell, claimed by a robot that may not go, would
+      // otherwise deadlock the whole team).
+      return Command::wait();
     }
     ++consult_overrides_;
   }

@@ -138,7 +138,10 @@ class GridRun final : public Sensors {
     const RobotId o = explorer_on_[bodies_[self].cell];
     return o != kNoRobot && o != self;
   }
-  bool departure_alarm(RobotId self) const override { return topology_.only_router(self); }
+  bool departure_alarm(RobotId self, CellId destination) const override {
+    if (destination == kNoCell) return topology_.only_router(self);
+    return !topology_.connected_if_moved(self, destination, comm_.range);
+  }
 
   RunResult run() {
     RunResult res;

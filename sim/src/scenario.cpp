@@ -287,9 +287,10 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   }
   if (const YAML::Node g = root["gebea"]) {
     rd.check_keys(g, "gebea", "gebea");
-    if (g["consult"])
-      s.gebea.consult = rd.word(g["consult"], "gebea.consult", {"off", "alarm"}) == "off" ? Consult::Off
-                                                                                          : Consult::Alarm;
+    if (g["consult"]) {
+      const std::string c = rd.word(g["consult"], "gebea.consult", {"off", "alarm", "alarm_at_target"});
+      s.gebea.consult = c == "off" ? Consult::Off : c == "alarm" ? Consult::Alarm : Consult::AlarmAtTarget;
+    }
     if (g["consult_patience"])
       s.gebea.consult_patience = rd.integer32(g["consult_patience"], "gebea.consult_patience", 0, 1000000);
   }

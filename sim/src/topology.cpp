@@ -59,6 +59,33 @@ void Topology::rebuild(const std::vector<CellId>& cells, int range) {
   find_articulation_points();
 }
 
+bool Topology::connected_if_moved(RobotId r, CellId cell, int range) const {
+  if (!only_router(r)) return true;  // the rest stays connected, and r lands next to someone or alone
+  const auto& comp = members_[component_[r]];
+  std::vector<char> seen(static_cast<std::size_t>(robot_count()), 0);
+  std::vector<RobotId> stack{r};
+  seen[r] = 1;
+  std::size_t reached = 1;
+  while (!stack.empty()) {
+    const RobotId u = stack.back();
+    stack.pop_back();
+    auto reach = [&](RobotId v) {
+      if (seen[v] || component_[v] != component_[r]) return;
+      seen[v] = 1;
+      ++reached;
+      stack.push_back(v);
+    };
+    if (u == r) {
+      map_.for_each_within(cell, range, [&](CellId c) { for_each_robot_on(c, reach); });
+      continue;
+    }
+    for (const RobotId* v = neighbours_begin(u); v != neighbours_end(u); ++v)
+      if (*v != r) reach(*v);
+    if (map_.distance(cells_[u], cell) <= range) reach(r);
+  }
+  return reached == comp.size();
+}
+
 int Topology::largest_component_size() const {
   std::size_t best = 0;
   for (const auto& m : members_) best = std::max(best, m.size());

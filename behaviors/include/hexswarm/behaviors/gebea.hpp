@@ -15,7 +15,9 @@
 //   robot other than r (r is the only router between parts of the network, an articulation point). The
 //   departing robot itself is not "the network" a neighbour needs, so a pair that only has each other
 //   never holds each other. Any connected network of two or more robots has at least two robots that are
-//   not the only router for anyone, so some robot can always leave. "consult_waits" counts ticks spent
+//   not the only router for anyone, so some robot can always leave. A robot waiting on an alarm holds
+//   no claim, so a robot free to leave can take the cell instead (otherwise the last unexplored cell,
+//   claimed by a robot that may not go, deadlocks the team). "consult_waits" counts ticks spent
 //   waiting on an alarm; with consult_patience > 0 a robot leaves after that many ticks of alarm
 //   ("consult_overrides").
 // - fragmentation is not prevented beyond the paper's rules, and is measured (connected_fraction,

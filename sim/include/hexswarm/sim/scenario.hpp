@@ -13,7 +13,11 @@ namespace hexswarm {
 
 enum class Share { Network, Global };
 enum class StartMode { Line, Corner, Center, Cells };
-enum class Consult { Off, Alarm };
+// The router consult (section 4.3): Off; Alarm, a neighbour alarms when the departing robot is its only
+// router (the paper's words); AlarmAtTarget, a neighbour alarms only when the robot's move to its
+// destination would leave some robot of the network without a route (the paper's "its navigation to a
+// new unexplored cell may cause ... to lose connection", judged at the destination).
+enum class Consult { Off, Alarm, AlarmAtTarget };
 
 struct CommConfig {
   int range = 1;

@@ -31,9 +31,10 @@ class Sensors {
   virtual ~Sensors() = default;
   // Another robot is exploring the cell this robot stands on (seen, not heard).
   virtual bool cell_taken_by_other(RobotId self) const = 0;
-  // The router consult: true when a neighbour raises the connection-broken alarm, that is, this robot's
-  // departure would leave some robot with no route to the others.
-  virtual bool departure_alarm(RobotId self) const = 0;
+  // The router consult: true when a neighbour raises the connection-broken alarm. With no destination:
+  // this robot is the only router between parts of its network. With a destination: its move there
+  // would leave some robot of its network with no route to the others.
+  virtual bool departure_alarm(RobotId self, CellId destination = kNoCell) const = 0;
 };
 
 struct RobotView {
