@@ -18,9 +18,9 @@ inline bool should_explore_here(const RobotView& v) {
          !v.belief.claimed_by_other(v.cell, v.self);
 }
 
-// Go to `target` along a shortest path.
+// Go to `target` along a shortest path (reusing the search that found it, if it was the last one).
 inline Command go_to(PathFinder& paths, CellId from, CellId target) {
-  return Command::move(target, paths.path(from, target));
+  return Command::move(target, paths.path_after_search(from, target));
 }
 
 }  // namespace hexswarm::detail

@@ -10,7 +10,9 @@ void Gebea::reset(const StrategyContext& context) {
   config_ = context.scenario.gebea;
   paths_ = std::make_unique<PathFinder>(context.map);
   waited_.assign(context.start_cells.size(), 0);
-  stall_fallbacks_ = consult_waits_ = consult_overrides_ = idle_waits_ = 0;
+  mark_.assign(static_cast<std::size_t>(context.map.cell_count()), 0);
+  stamp_ = 0;
+  stall_fallbacks_ = consult_waits_ = consult_overrides_ = idle_waits_ = regroups_ = 0;
 }
 
 bool Gebea::is_expansion(const Belief& belief, RobotId self, CellId c) const {
@@ -20,13 +22,58 @@ bool Gebea::is_expansion(const Belief& belief, RobotId self, CellId c) const {
   return near_other;
 }
 
+CellId Gebea::nearest_expansion(const Belief& b, RobotId self, CellId from) {
+  const bool self_listed = b.entry(self).listed;
+  if (b.listed_count() - (self_listed ? 1 : 0) == 0) return kNoCell;  // it hears nobody: no expansion
+  auto accept = [&](CellId c, int) { return c != from && is_expansion(b, self, c); };
+  // Expansions are usually a few cells away: search there first, cell by cell.
+  const CellId near = paths_->nearest(from, accept, 4 * range_ + 2);
+  if (near != kNoCell) return near;
+  // Further out, only cells in range of a believed robot can qualify: mark those that do, then walk to
+  // the nearest marked one. This keeps a robot far from every expansion from testing the whole map.
+  if (++stamp_ == 0) {
+    std::fill(mark_.begin(), mark_.end(), 0);
+    stamp_ = 1;
+  }
+  bool any = false;
+  b.for_each_robot_cell([&](CellId rc) {
+    map_->for_each_within(rc, range_, [&](CellId c) {
+      if (mark_[c] != stamp_ && c != from && is_expansion(b, self, c)) {
+        mark_[c] = stamp_;
+        any = true;
+      }
+    });
+  });
+  if (!any) return kNoCell;
+  return paths_->nearest(from, [&](CellId c, int) { return mark_[c] == stamp_; });
+}
+
+CellId Gebea::regroup_cell(const Belief& b, RobotId self, CellId from) const {
+  if (b.listed_count() - (b.entry(self).listed ? 1 : 0) > 0) return kNoCell;  // it hears someone
+  RobotId last = kNoRobot;
+  for (RobotId r = 0; r < b.robot_count(); ++r) {
+    const TableEntry& e = b.entry(r);
+    if (r == self || e.heard < 0) continue;
+    if (last == kNoRobot || e.heard > b.entry(last).heard) last = r;
+  }
+  if (last == kNoRobot || b.entry(last).cell == from) return kNoCell;
+  return b.entry(last).cell;
+}
+
 Command Gebea::decide(const RobotView& v) {
   if (detail::should_explore_here(v)) {
     waited_[v.self] = 0;
     return Command::explore(v.cell);
   }
   const Belief& b = v.belief;
-  CellId target = paths_->nearest(v.cell, [&](CellId c, int) { return c != v.cell && is_expansion(b, v.self, c); });
+  CellId target = nearest_expansion(b, v.self, v.cell);
+  if (target == kNoCell && config_.stall == Stall::Regroup) {
+    if (const CellId back = regroup_cell(b, v.self, v.cell); back != kNoCell) {
+      ++regroups_;
+      waited_[v.self] = 0;
+      return detail::go_to(*paths_, v.cell, back);
+    }
+  }
   if (target == kNoCell) {
     target = paths_->nearest(v.cell, [&](CellId c, int) { return c != v.cell && detail::free_to_take(b, v.self, c); });
     if (target == kNoCell) {
@@ -57,7 +104,8 @@ std::map<std::string, std::int64_t> Gebea::counters() const {
   return {{"stall_fallbacks", stall_fallbacks_},
           {"consult_waits", consult_waits_},
           {"consult_overrides", consult_overrides_},
-          {"idle_waits", idle_waits_}};
+          {"idle_waits", idle_waits_},
+          {"regroups", regroups_}};
 }
 
 }  // namespace hexswarm

@@ -19,6 +19,7 @@ bool Belief::mark_explored(CellId c) {
 void Belief::index(RobotId r, int sign) {
   const TableEntry& e = table_[r];
   if (!e.listed) return;
+  listed_count_ += sign;
   if (e.cell != kNoCell) {
     int& n = robots_at_[e.cell];
     n += sign;
@@ -43,6 +44,10 @@ bool Belief::learn(RobotId r, const TableEntry& e) {
   const bool newer = e.heard > old.heard || (e.heard == old.heard && e.seq > old.seq) ||
                      (e.heard == old.heard && e.seq == old.seq && old.listed && !e.listed);
   if (!newer || e == old) return false;
+  if (e.cell == old.cell && e.target == old.target && e.listed == old.listed) {
+    table_[r] = e;  // only fresher: the indexes stay as they are (the common case, every hello)
+    return true;
+  }
   index(r, -1);
   table_[r] = e;
   index(r, +1);

@@ -77,6 +77,12 @@ bool PathFinder::visit(CellId c, CellId parent) {
 std::vector<CellId> PathFinder::path(CellId start, CellId goal) {
   if (start == goal || !map_.passable(goal)) return {};
   if (nearest(start, [goal](CellId c, int) { return c == goal; }) == kNoCell) return {};
+  return path_after_search(start, goal);
+}
+
+std::vector<CellId> PathFinder::path_after_search(CellId start, CellId goal) {
+  if (start == goal) return {};
+  if (stamp_[goal] != current_ || origin_ != start) return path(start, goal);
   std::vector<CellId> out;
   for (CellId c = goal; c != start; c = parent_[c]) out.push_back(c);
   return {out.rbegin(), out.rend()};

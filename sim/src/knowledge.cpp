@@ -49,8 +49,11 @@ class SharedKnowledge final : public Knowledge {
       for (int k = 0; k < topology.component_count(); ++k) unite(topology.members(k), selves);
     }
     const Tick cutoff = delist_cutoff(t, comm_.hello_timeout);
-    for (std::size_t s = 0; s < stores_.size(); ++s)
-      if (users_[s] > 0) delistings_ += static_cast<std::uint64_t>(stores_[s]->delist_unheard_since(cutoff));
+    for (std::size_t s = 0; s < stores_.size(); ++s) {
+      // Its users were all heard just now; only a store listing more robots than use it can hold stale ones.
+      if (users_[s] > 0 && stores_[s]->listed_count() > users_[s])
+        delistings_ += static_cast<std::uint64_t>(stores_[s]->delist_unheard_since(cutoff));
+    }
   }
 
   int belief_objects() const override {

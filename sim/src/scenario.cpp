@@ -19,7 +19,7 @@ const std::map<std::string, std::vector<std::string>> kSchema = {
     {"robots", {"count", "start", "type"}},
     {"robots[]", {"type", "count"}},
     {"comm", {"range", "hop_latency", "loss", "hello_timeout", "share"}},
-    {"gebea", {"consult", "consult_patience"}},
+    {"gebea", {"consult", "consult_patience", "stall"}},
 };
 
 // Keys the contract reserves for work that has not landed yet: rejected with a clear word, not ignored.
@@ -291,6 +291,9 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
       const std::string c = rd.word(g["consult"], "gebea.consult", {"off", "alarm", "alarm_at_target"});
       s.gebea.consult = c == "off" ? Consult::Off : c == "alarm" ? Consult::Alarm : Consult::AlarmAtTarget;
     }
+    if (g["stall"])
+      s.gebea.stall = rd.word(g["stall"], "gebea.stall", {"frontier", "regroup"}) == "regroup" ? Stall::Regroup
+                                                                                                : Stall::Frontier;
     if (g["consult_patience"])
       s.gebea.consult_patience = rd.integer32(g["consult_patience"], "gebea.consult_patience", 0, 1000000);
   }

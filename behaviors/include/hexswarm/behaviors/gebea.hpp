@@ -10,7 +10,8 @@
 // - stall ("stall_fallbacks"): a robot with no expansion while it believes unexplored cells remain goes
 //   to its nearest believed-unexplored free cell, without the connectivity condition, as frontier would.
 //   The paper is silent; waiting instead would stall the team for good once every robot is far from the
-//   remaining cells (a corner of the map left behind).
+//   remaining cells (a corner of the map left behind). With gebea.stall: regroup, a robot that hears
+//   nobody at all first walks back to the cell where it last heard a robot ("regroups").
 // - consult deadlock: a neighbour raises the alarm only when r's departure would cut it off from some
 //   robot other than r (r is the only router between parts of the network, an articulation point). The
 //   departing robot itself is not "the network" a neighbour needs, so a pair that only has each other
@@ -40,17 +41,24 @@ class Gebea final : public Strategy {
 
   // r's view of whether c is an expansion (exposed for tests of the paper's definition).
   bool is_expansion(const Belief& belief, RobotId self, CellId c) const;
+  // r's nearest expansion by path length from `from` (ties: lowest id), or kNoCell.
+  CellId nearest_expansion(const Belief& belief, RobotId self, CellId from);
 
  private:
+  CellId regroup_cell(const Belief& belief, RobotId self, CellId from) const;
+
   const HexMap* map_ = nullptr;
   int range_ = 1;
   GebeaConfig config_;
   std::unique_ptr<PathFinder> paths_;
   std::vector<int> waited_;  // per robot: consecutive ticks waiting on an alarm
+  std::vector<std::uint32_t> mark_;  // per cell: == stamp_ when it is an expansion in the current search
+  std::uint32_t stamp_ = 0;
   std::int64_t stall_fallbacks_ = 0;
   std::int64_t consult_waits_ = 0;
   std::int64_t consult_overrides_ = 0;
   std::int64_t idle_waits_ = 0;
+  std::int64_t regroups_ = 0;
 };
 
 }  // namespace hexswarm

@@ -47,6 +47,12 @@ class Belief {
 
   // Listed robots believed to stand on c.
   int robots_at(CellId c) const;
+  int listed_count() const { return listed_count_; }
+  // Calls f(cell) for every cell on which the belief places at least one listed robot (unordered).
+  template <class F>
+  void for_each_robot_cell(F&& f) const {
+    for (const auto& kv : robots_at_) f(kv.first);
+  }
   // Listed robots other than `self` believed to stand on c.
   int others_at(CellId c, RobotId self) const { return robots_at(c) - (stands_on(self, c) ? 1 : 0); }
   // The listed robot other than `self` whose claim on c takes precedence over any claim of self's:
@@ -67,6 +73,7 @@ class Belief {
 
   int cells_;
   int explored_count_ = 0;
+  int listed_count_ = 0;
   std::vector<std::uint64_t> explored_;
   std::vector<TableEntry> table_;
   // Derived from the listed entries of table_, kept so that "is a robot near this cell" is a lookup.

@@ -90,6 +90,8 @@ class PathFinder {
   // Shortest path from start to goal over passable cells, start excluded and goal included; empty when
   // start == goal or goal is unreachable (check reachable()).
   std::vector<CellId> path(CellId start, CellId goal);
+  // The same, reusing the last search from `start` when it reached `goal` (as nearest() just did).
+  std::vector<CellId> path_after_search(CellId start, CellId goal);
   bool reachable(CellId start, CellId goal);
   // Path lengths from the nearest of `sources` to every cell (-1 where unreachable).
   std::vector<int> distances_from(const std::vector<CellId>& sources) const;
@@ -102,6 +104,7 @@ class PathFinder {
   std::vector<std::uint32_t> stamp_;
   std::vector<CellId> parent_;
   std::uint32_t current_ = 0;
+  CellId origin_ = kNoCell;  // where the last search started
   std::vector<CellId> layer_;
   std::vector<CellId> next_;
 };
@@ -109,6 +112,7 @@ class PathFinder {
 template <class Accept>
 CellId PathFinder::nearest(CellId start, Accept&& accept, int max_distance) {
   begin();
+  origin_ = start;
   visit(start, kNoCell);
   layer_.assign(1, start);
   std::array<CellId, 6> nb{};

@@ -27,8 +27,14 @@ struct CommConfig {
   Share share = Share::Network;
 };
 
+// What a GEBEA robot does when it has no expansion (the paper is silent): Frontier, go to the nearest
+// cell it believes unexplored and free; Regroup, when it hears nobody, first walk to where it last heard
+// a robot (as the paper's reconnection rule walks to a failed robot's cell), and go frontier otherwise.
+enum class Stall { Frontier, Regroup };
+
 struct GebeaConfig {
   Consult consult = Consult::Alarm;
+  Stall stall = Stall::Frontier;
   // Ticks a robot keeps waiting on a standing alarm before it leaves anyway; 0 waits for as long as the
   // alarm stands.
   int consult_patience = 0;
