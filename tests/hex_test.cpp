@@ -1,7 +1,107 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "hexswarm/sim/hex.hpp"
 
 namespace hexswarm {
-TEST(Hex, Placeholder) { EXPECT_EQ(hex_distance(Offset{0, 0}, Offset{1, 0}), 1); }
+namespace {
+
+TEST(Hex, OffsetToAxialHandChecked) {
+  EXPECT_EQ(to_axial({0, 0}), (Axial{0, 0}));
+  EXPECT_EQ(to_axial({1, 1}), (Axial{1, 1}));
+  EXPECT_EQ(to_axial({0, 2}), (Axial{-1, 2}));
+  EXPECT_EQ(to_axial({3, 3}), (Axial{2, 3}));
+  for (int r = 0; r < 7; ++r)
+    for (int c = 0; c < 7; ++c) EXPECT_EQ(to_offset(to_axial({c, r})), (Offset{c, r}));
 }
+
+TEST(Hex, DistanceHandChecked) {
+  EXPECT_EQ(hex_distance(Offset{0, 0}, Offset{3, 0}), 3);
+  EXPECT_EQ(hex_distance(Offset{0, 0}, Offset{0, 1}), 1);  // odd row shifted right: (0,1) touches (0,0)
+  EXPECT_EQ(hex_distance(Offset{1, 0}, Offset{0, 1}), 1);
+  EXPECT_EQ(hex_distance(Offset{0, 0}, Offset{0, 2}), 2);
+  EXPECT_EQ(hex_distance(Offset{0, 0}, Offset{5, 5}), 8);
+  EXPECT_EQ(hex_distance(Offset{2, 2}, Offset{2, 2}), 0);
+}
+
+std::vector<Offset> neighbour_offsets(const HexMap& m, Offset o) {
+  std::array<CellId, 6> nb{};
+  const int k = m.neighbours(m.id(o), nb);
+  std::vector<Offset> out;
+  for (int i = 0; i < k; ++i) out.push_back(m.offset(nb[i]));
+  return out;
+}
+
+TEST(Hex, NeighboursOfEvenAndOddRows) {
+  HexMap m(6, 6);
+  // Even row: the row above and below reach one column to the west.
+  const std::vector<Offset> even{{3, 2}, {2, 1}, {1, 1}, {1, 2}, {1, 3}, {2, 3}};
+  // Odd row: they reach one column to the east.
+  const std::vector<Offset> odd{{3, 1}, {3, 0}, {2, 0}, {1, 1}, {2, 2}, {3, 2}};
+  EXPECT_EQ(neighbour_offsets(m, {2, 2}), even);
+  EXPECT_EQ(neighbour_offsets(m, {2, 1}), odd);
+  EXPECT_EQ(neighbour_offsets(m, {0, 0}).size(), 2U);  // corner: (1,0) and (0,1)
+  for (const Offset& o : even) EXPECT_EQ(hex_distance(o, Offset{2, 2}), 1);
+}
+
+TEST(Hex, RingsAndDisks) {
+  for (int r = 0; r <= 4; ++r) {
+    const auto cells = ring({0, 0}, r);
+    EXPECT_EQ(cells.size(), r == 0 ? 1U : 6U * r);
+    for (const Axial& a : cells) EXPECT_EQ(hex_distance(a, Axial{0, 0}), r);
+  }
+  HexMap m(30, 30);
+  const CellId center = m.id({15, 15});
+  for (int radius = 0; radius <= 5; ++radius) {
+    int count = 0;
+    m.for_each_within(center, radius, [&](CellId c) {
+      ++count;
+      EXPECT_LE(m.distance(center, c), radius);
+    });
+    EXPECT_EQ(count, 1 + 3 * radius * (radius + 1));
+  }
+  int corner = 0;
+  m.for_each_within(0, 1, [&](CellId) { ++corner; });
+  EXPECT_EQ(corner, 3);  // clipped by the map edge
+}
+
+TEST(Hex, ShortestPathGoesRoundBlockedCells) {
+  HexMap m(7, 7);
+  for (int row = 0; row < 6; ++row) m.set_blocked(m.id({3, row}), true);  // a wall with a gap at row 6
+  EXPECT_EQ(m.passable_count(), 49 - 6);
+  PathFinder pf(m);
+  const auto path = pf.path(m.id({0, 0}), m.id({6, 0}));
+  ASSERT_FALSE(path.empty());
+  EXPECT_EQ(path.back(), m.id({6, 0}));
+  CellId prev = m.id({0, 0});
+  for (CellId c : path) {
+    EXPECT_TRUE(m.passable(c));
+    EXPECT_EQ(m.distance(prev, c), 1);
+    prev = c;
+  }
+  EXPECT_GT(path.size(), 6U);  // longer than the straight 6 steps
+  const auto dist = pf.distances_from({m.id({0, 0})});
+  EXPECT_EQ(dist[m.id({6, 0})], static_cast<int>(path.size()));
+  m.set_blocked(m.id({3, 6}), true);  // close the gap
+  EXPECT_FALSE(pf.reachable(m.id({0, 0}), m.id({6, 0})));
+  EXPECT_TRUE(pf.path(m.id({0, 0}), m.id({6, 0})).empty());
+}
+
+TEST(Hex, NearestBreaksTiesByLowestCellId) {
+  HexMap m(9, 9);
+  PathFinder pf(m);
+  const CellId start = m.id({4, 4});
+  // Accept every cell at distance 2: the lowest id among them wins.
+  const CellId found = pf.nearest(start, [&](CellId c, int d) { return d == 2 && c != start; });
+  CellId lowest = kNoCell;
+  m.for_each_within(start, 2, [&](CellId c) {
+    if (m.distance(start, c) == 2 && (lowest == kNoCell || c < lowest)) lowest = c;
+  });
+  EXPECT_EQ(found, lowest);
+  EXPECT_EQ(pf.nearest(start, [](CellId, int) { return false; }), kNoCell);
+  EXPECT_EQ(pf.nearest(start, [&](CellId c, int) { return c == m.id({0, 0}); }, 2), kNoCell);  // too far
+}
+
+}  // namespace
+}  // namespace hexswarm

@@ -115,14 +115,14 @@ struct Body {
 
 class GridRun final : public Sensors {
  public:
-  GridRun(const Scenario& sc, Strategy& strategy)
+  GridRun(const Scenario& sc, Strategy& strategy, const RunOptions& options)
       : sc_(sc), strategy_(strategy), map_(build_map(sc)), times_(explore_times(sc, map_)),
         starts_(start_cells(sc, map_)), topology_(map_) {
     check_reachable(sc, map_, starts_);
     comm_ = sc.comm;
     if (strategy.needs_global_knowledge()) comm_.share = Share::Global;
     const int n = static_cast<int>(starts_.size());
-    knowledge_ = make_knowledge(comm_, map_.cell_count(), n, sc.seed);
+    knowledge_ = make_knowledge(comm_, map_.cell_count(), n, sc.seed, options.knowledge);
     bodies_.resize(static_cast<std::size_t>(n));
     selves_.resize(static_cast<std::size_t>(n));
     for (RobotId r = 0; r < n; ++r) {
@@ -295,6 +295,8 @@ class GridRun final : public Sensors {
 
 }  // namespace
 
-RunResult run_grid(const Scenario& scenario, Strategy& strategy) { return GridRun(scenario, strategy).run(); }
+RunResult run_grid(const Scenario& scenario, Strategy& strategy, const RunOptions& options) {
+  return GridRun(scenario, strategy, options).run();
+}
 
 }  // namespace hexswarm

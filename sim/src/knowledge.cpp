@@ -52,7 +52,8 @@ class SharedKnowledge final : public Knowledge {
     for (std::size_t s = 0; s < stores_.size(); ++s) {
       // Its users were all heard just now; only a store listing more robots than use it can hold stale ones.
       if (users_[s] > 0 && stores_[s]->listed_count() > users_[s])
-        delistings_ += static_cast<std::uint64_t>(stores_[s]->delist_unheard_since(cutoff));
+        delistings_ += static_cast<std::uint64_t>(stores_[s]->delist_unheard_since(cutoff)) *
+                       static_cast<std::uint64_t>(users_[s]);  // each robot holding the belief de-lists
     }
   }
 
@@ -251,8 +252,10 @@ class GossipKnowledge final : public Knowledge {
 
 }  // namespace
 
-std::unique_ptr<Knowledge> make_knowledge(const CommConfig& comm, int cells, int robots, std::uint64_t seed) {
-  if (comm.share == Share::Global || (comm.hop_latency == 0 && comm.loss == 0.0))
+std::unique_ptr<Knowledge> make_knowledge(const CommConfig& comm, int cells, int robots, std::uint64_t seed,
+                                          KnowledgeModel model) {
+  if (comm.share == Share::Global ||
+      (model == KnowledgeModel::Automatic && comm.hop_latency == 0 && comm.loss == 0.0))
     return std::make_unique<SharedKnowledge>(comm, cells, robots);
   return std::make_unique<GossipKnowledge>(comm, cells, robots, seed);
 }

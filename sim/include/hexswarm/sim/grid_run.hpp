@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "hexswarm/sim/knowledge.hpp"
 #include "hexswarm/sim/scenario.hpp"
 #include "hexswarm/sim/strategy.hpp"
 
@@ -50,6 +51,10 @@ Tick lower_bound(const HexMap& map, const std::vector<int>& times, const std::ve
 // Throws ScenarioError when no run of the scenario could finish (passable cells no start reaches).
 void check_runnable(const Scenario& s);
 
-RunResult run_grid(const Scenario& scenario, Strategy& strategy);
+struct RunOptions {
+  KnowledgeModel knowledge = KnowledgeModel::Automatic;
+};
+
+RunResult run_grid(const Scenario& scenario, Strategy& strategy, const RunOptions& options = {});
 
 }  // namespace hexswarm

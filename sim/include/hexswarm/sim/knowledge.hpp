@@ -36,7 +36,7 @@ class Knowledge {
 
   // Radio broadcasts so far, relays included (one broadcast reaches every robot in range).
   std::uint64_t messages() const { return messages_; }
-  // Robots de-listed from some belief because they went unheard for comm.hello_timeout ticks.
+  // De-listings: (robot that gave up, robot given up on) events, after comm.hello_timeout ticks unheard.
   std::uint64_t delistings() const { return delistings_; }
   // Distinct Belief objects currently held: a measure of the memory the model needs.
   virtual int belief_objects() const = 0;
@@ -46,6 +46,11 @@ class Knowledge {
   std::uint64_t delistings_ = 0;
 };
 
-std::unique_ptr<Knowledge> make_knowledge(const CommConfig& comm, int cells, int robots, std::uint64_t seed);
+// Automatic picks SharedKnowledge whenever it holds the same beliefs as gossip would (zero latency and
+// loss, or global sharing); Gossip forces per-robot beliefs, which tests use to check that claim.
+enum class KnowledgeModel { Automatic, Gossip };
+
+std::unique_ptr<Knowledge> make_knowledge(const CommConfig& comm, int cells, int robots, std::uint64_t seed,
+                                          KnowledgeModel model = KnowledgeModel::Automatic);
 
 }  // namespace hexswarm

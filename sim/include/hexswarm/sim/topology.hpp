@@ -32,7 +32,8 @@ class Topology {
 
   // True when removing r splits the rest of its network: some robot would lose every route to another.
   bool only_router(RobotId r) const { return articulation_[r] != 0; }
-  // True when, with r moved to `cell` and everyone else staying, r's whole network is still one network.
+  // True when, with r moved to `cell` and everyone else staying, no robot other than r loses every route
+  // to the rest of r's network (r itself may end up alone: that cuts off nobody else).
   bool connected_if_moved(RobotId r, CellId cell, int range) const;
 
   // Robots standing on c (transmitting ones), in increasing id order.

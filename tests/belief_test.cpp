@@ -1,0 +1,77 @@
+#include <gtest/gtest.h>
+
+#include "hexswarm/robots/belief.hpp"
+
+namespace hexswarm {
+namespace {
+
+TableEntry at(CellId cell, CellId target, Tick heard, std::uint32_t seq = 0) {
+  return TableEntry{cell, target, heard, seq, Activity::Idle, true};
+}
+
+TEST(Belief, LearnKeepsTheNewestEntry) {
+  Belief b(100, 3);
+  EXPECT_TRUE(b.learn(1, at(5, kNoCell, 3)));
+  EXPECT_FALSE(b.learn(1, at(6, kNoCell, 2)));  // older: ignored
+  EXPECT_EQ(b.entry(1).cell, 5);
+  EXPECT_TRUE(b.learn(1, at(7, kNoCell, 3, 1)));  // same tick, later change
+  EXPECT_EQ(b.entry(1).cell, 7);
+  EXPECT_EQ(b.robots_at(7), 1);
+  EXPECT_EQ(b.robots_at(5), 0);
+  TableEntry gone = b.entry(1);
+  gone.listed = false;
+  EXPECT_TRUE(b.learn(1, gone));  // a de-listing wins a tie
+  EXPECT_EQ(b.robots_at(7), 0);
+  EXPECT_EQ(b.listed_count(), 0);
+}
+
+TEST(Belief, ClaimPrecedence) {
+  Belief b(100, 4);
+  b.learn(2, at(10, 20, 0));  // heading to 20
+  b.learn(3, at(11, 20, 0));  // heading to 20 as well
+  EXPECT_EQ(b.rival_claimant(20, 3), 2);         // lower id first
+  EXPECT_FALSE(b.claimed_by_other(20, 2));       // 2's claim stands against 3's
+  EXPECT_TRUE(b.claimed_by_other(20, 0));        // a robot without a claim sees it taken
+  b.learn(3, at(20, 20, 1));                      // 3 now stands on 20
+  EXPECT_TRUE(b.claimed_by_other(20, 2));        // standing on the cell beats a lower id
+  EXPECT_FALSE(b.claimed_by_other(20, 3));
+  EXPECT_EQ(b.others_at(20, 3), 0);
+  EXPECT_EQ(b.others_at(20, 2), 1);
+}
+
+TEST(Belief, MergeIsAUnion) {
+  Belief a(130, 3), b(130, 3);
+  a.mark_explored(1);
+  a.mark_explored(128);
+  b.mark_explored(1);
+  b.mark_explored(64);
+  a.learn(0, at(1, kNoCell, 5));
+  b.learn(0, at(2, kNoCell, 7));
+  b.learn(2, at(9, 9, 1));
+  EXPECT_TRUE(a.merge(b));
+  EXPECT_EQ(a.explored_count(), 3);
+  EXPECT_TRUE(a.explored(64) && a.explored(128) && a.explored(1));
+  EXPECT_EQ(a.entry(0).cell, 2);
+  EXPECT_TRUE(a.claimed_by_other(9, 0));
+  EXPECT_FALSE(a.merge(b));  // nothing new the second time
+  Belief c(130, 3);
+  c.learn(0, at(4, kNoCell, 9));
+  a.merge(c, 0);  // robot 0's own entry is not taken from others
+  EXPECT_EQ(a.entry(0).cell, 2);
+}
+
+TEST(Belief, DelistingReleasesClaims) {
+  Belief b(50, 3);
+  b.learn(0, at(1, kNoCell, 10));
+  b.learn(1, at(2, 30, 4));
+  b.learn(2, at(3, 31, 9));
+  EXPECT_EQ(b.delist_unheard_since(6), 1);  // robot 1, last heard at 4
+  EXPECT_FALSE(b.claimed_by_other(30, 0));
+  EXPECT_TRUE(b.claimed_by_other(31, 0));
+  EXPECT_EQ(b.robots_at(2), 0);
+  EXPECT_EQ(b.delist_unheard_since(11, 2), 1);  // robot 0 goes; 2 is kept as asked
+  EXPECT_TRUE(b.entry(2).listed);
+}
+
+}  // namespace
+}  // namespace hexswarm
