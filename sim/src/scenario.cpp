@@ -234,6 +234,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   if (!root["robots"]) rd.fail(root, "robots", "missing required key 'robots'");
   const YAML::Node robots = root["robots"];
   YAML::Node start;
+  bool has_start = false;
   if (robots.IsSequence()) {
     for (const auto& g : robots) {
       rd.check_keys(g, "robots", "robots[]");
@@ -251,10 +252,12 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
     group.type = robots["type"] ? robots["type"].as<std::string>() : "robot";
     group.count = rd.integer32(robots["count"], "robots.count", 1, 1000000);
     s.groups.push_back(group);
-    start = robots["start"];
+    // reset, not operator=: yaml-cpp's = would write into the tree; and reset refuses a missing key.
+    has_start = static_cast<bool>(robots["start"]);
+    if (has_start) start.reset(robots["start"]);
   }
   const HexMap m = build_map(s);
-  if (start && start.IsSequence()) {
+  if (has_start && start.IsSequence()) {
     s.start = StartMode::Cells;
     for (const auto& c : start) {
       const Offset o = rd.cell(c, "robots.start", s.width, s.height);
@@ -264,7 +267,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
     if (static_cast<int>(s.start_cells.size()) != s.robot_count())
       rd.fail(start, "robots.start", "lists " + std::to_string(s.start_cells.size()) + " cells for " +
                                          std::to_string(s.robot_count()) + " robots");
-  } else if (start) {
+  } else if (has_start) {
     const std::string w = rd.word(start, "robots.start", {"line", "corner", "center"});
     s.start = w == "line" ? StartMode::Line : w == "center" ? StartMode::Center : StartMode::Corner;
   }
