@@ -30,6 +30,9 @@ CellId ParallelAlignment::slot(int member, int step) const {
 bool ParallelAlignment::step_done(const Belief& belief, int step) const {
   for (int m = 0; m < lane_height_; ++m) {
     const CellId c = slot(m, step);
+    // Only members the robot still hears hold the line up: one de-listed (unheard for
+    // comm.hello_timeout ticks) is no longer waited for, or a line broken by a wall would wait forever.
+    if (!belief.entry(m).listed) continue;
     if (c != kNoCell && map_->passable(c) && !belief.explored(c)) return false;
   }
   return true;

@@ -158,11 +158,14 @@ class GossipKnowledge final : public Knowledge {
       for (auto& [to, packet] : it->second) receive(to, packet);
       it = in_flight_.erase(it);
     }
-    // Robots that just came into range exchange their whole beliefs.
+    // Robots that just came into range exchange their whole beliefs, and so does every robot with its
+    // neighbours once per hello_timeout ticks (staggered by id): that repairs what lost hops dropped,
+    // which would otherwise stay unknown for good (a cell explored, unheard of, explored again).
     const int n = topology.robot_count();
     for (RobotId r = 0; r < n; ++r) {
+      const bool resync = (t + r) % comm_.hello_timeout == 0;
       for (const RobotId* o = topology.neighbours_begin(r); o != topology.neighbours_end(r); ++o) {
-        if (linked_before(r, *o)) continue;
+        if (linked_before(r, *o) && !resync) continue;
         send(r, *o, Packet{{}, {}, std::make_shared<const Belief>(beliefs_[r])});
       }
     }

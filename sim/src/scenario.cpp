@@ -79,7 +79,7 @@ class Reader {
     double v = 0;
     if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) fail(n, key, "expected a number");
     if (!(v >= lo && v < hi_exclusive))
-      fail(n, key, "must be at least " + std::to_string(lo) + " and below " + std::to_string(hi_exclusive));
+      fail(n, key, "must be at least " + shortest(lo) + " and below " + shortest(hi_exclusive) + ", got " + shortest(v));
     return v;
   }
 
@@ -96,6 +96,12 @@ class Reader {
   Offset cell(const YAML::Node& n, const std::string& key, int width, int height) const {
     if (!n.IsSequence() || n.size() != 2) fail(n, key, "expected a cell as [col, row]");
     return {integer32(n[0], key, 0, width - 1), integer32(n[1], key, 0, height - 1)};
+  }
+
+  static std::string shortest(double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
   }
 
   static std::string join(const std::vector<std::string>& v) {

@@ -9,7 +9,9 @@
 // south and sweeps west: boustrophedon lanes n rows wide. Robots whose row falls below the map in the
 // last, narrower lane stay idle. A member whose cell in a column is blocked has nothing to explore
 // there and walks round to its next cell. "Every member's cell is explored" is read from the robot's
-// own belief, so the lockstep is only as good as what the network carries.
+// own belief, so the lockstep is only as good as what the network carries; a member the robot no longer
+// hears (de-listed after comm.hello_timeout ticks) is not waited for, so a line broken by rubble goes on
+// as separate pieces rather than waiting forever, and joins up again when its pieces meet.
 //
 // Expected completion with the line starting at the west edge: close to
 // lanes x (width x (E[max of n explore times] + 1) - 1) + (lanes - 1) x n  (see expected_lockstep_time).

@@ -8,7 +8,8 @@
 //   one belief per network, not per robot, which is what lets thousands of robots run on a large map.
 // - GossipKnowledge (hop_latency > 0 or loss > 0): every robot holds its own belief; every broadcast
 //   (hello, claim, explored cell) is relayed hop by hop, hop_latency ticks per hop, each hop lost with
-//   probability loss; two robots that come into range exchange their whole beliefs. Memory grows as
+//   probability loss; two robots that come into range exchange their whole beliefs, and neighbours
+//   resynchronise whole beliefs once per hello_timeout ticks, which repairs lost hops. Memory grows as
 //   robots x cells, so this model is for small teams.
 //
 // With zero latency and loss both give the same beliefs; a test holds them to that.

@@ -1,0 +1,100 @@
+#include <gtest/gtest.h>
+
+#include "helpers.hpp"
+
+namespace hexswarm {
+namespace {
+
+std::string error_of(const std::string& yaml, const std::vector<Override>& overrides = {}) {
+  try {
+    testing::scenario_from(yaml, overrides);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kGood = "map: {width: 8, height: 6}\nrobots: {count: 3}\n";
+
+TEST(Scenario, ReadsTheContractKeys) {
+  const Scenario s = testing::shipped("paper_fig4.yaml");
+  EXPECT_EQ(s.name, "paper-fig4");
+  EXPECT_EQ(s.width, 20);
+  EXPECT_EQ(s.robot_count(), 10);
+  EXPECT_EQ(s.start, StartMode::Line);
+  EXPECT_EQ(s.explore_max, 30);
+  EXPECT_EQ(s.comm.range, 1);
+  EXPECT_EQ(s.comm.share, Share::Network);
+  EXPECT_EQ(s.strategy, "gebea");
+}
+
+TEST(Scenario, UnknownKeyNamesLineColumnAndSuggests) {
+  const std::string e = error_of("map: {width: 8, height: 6}\nrobots:\n  count: 3\n  strat: line\n");
+  EXPECT_EQ(e, "test.yaml:4:3: error: robots.strat: unknown key 'strat'; did you mean 'start'?");
+  EXPECT_EQ(error_of(std::string(kGood) + "comm: {rnage: 2}\n"),
+            "test.yaml:3:8: error: comm.rnage: unknown key 'rnage'; did you mean 'range'?");
+}
+
+TEST(Scenario, BadValuesAreNamed) {
+  EXPECT_EQ(error_of("map: {width: -3, height: 6}\nrobots: {count: 3}\n"),
+            "test.yaml:1:14: error: map.width: must be between 1 and 4096, got -3");
+  EXPECT_EQ(error_of("map: {width: ten, height: 6}\nrobots: {count: 3}\n"),
+            "test.yaml:1:14: error: map.width: expected an integer");
+  EXPECT_EQ(error_of(std::string(kGood) + "strategy: gebae\n"),
+            "test.yaml:3:11: error: strategy: unknown value 'gebae'; did you mean 'gebea'?");
+  EXPECT_EQ(error_of(std::string(kGood) + "comm: {loss: 1.5}\n"),
+            "test.yaml:3:14: error: comm.loss: must be at least 0 and below 1, got 1.5");
+  EXPECT_NE(error_of("map: {width: 8, height: 6, explore_time: [5, 2]}\nrobots: {count: 3}\n").find("map.explore_time"),
+            std::string::npos);
+  EXPECT_NE(error_of("map: {width: 2, height: 2}\nrobots: {count: 5}\n").find("do not fit"), std::string::npos);
+  EXPECT_NE(error_of("map: {width: 8, height: 6}\nrobots: {count: 2, start: [[0, 0]]}\n").find("lists 1 cells for 2"),
+            std::string::npos);
+  EXPECT_NE(error_of("map: {width: 8, height: 6, blocked: [[9, 1]]}\nrobots: {count: 2}\n").find("map.blocked"),
+            std::string::npos);
+  EXPECT_NE(error_of("robots: {count: 2}\n").find("missing required key 'map'"), std::string::npos);
+}
+
+TEST(Scenario, SyntaxErrorHasLineAndColumn) {
+  const std::string e = error_of("map: {width: 8, height: 6\nrobots: {count: 3}\n");
+  EXPECT_EQ(e.rfind("test.yaml:", 0), 0U) << e;
+  EXPECT_NE(e.find(": error: "), std::string::npos);
+}
+
+TEST(Scenario, KeysOfLaterWorkAreRefusedNotIgnored) {
+  EXPECT_NE(error_of(std::string(kGood) + "failures: [{robot: 1, at: 5}]\n").find("not implemented yet"),
+            std::string::npos);
+}
+
+TEST(Scenario, OverridesApplyAndAreNamedInErrors) {
+  const Scenario s = testing::scenario_from(kGood, {parse_override("robots.count=5"), parse_override("comm.share=global"),
+                                                    parse_override("map.explore_time=[2, 4]")});
+  EXPECT_EQ(s.robot_count(), 5);
+  EXPECT_EQ(s.comm.share, Share::Global);
+  EXPECT_EQ(s.explore_min, 2);
+  EXPECT_EQ(error_of(kGood, {parse_override("map.widht=4")}),
+            "--set map.widht: error: unknown key 'widht'; did you mean 'width'?");
+  EXPECT_EQ(error_of(kGood, {parse_override("map.width=0")}), "--set map.width: error: must be between 1 and 4096, got 0");
+  EXPECT_THROW(parse_override("novalue"), ScenarioError);
+}
+
+TEST(Scenario, UnreachableCellsAreRejected) {
+  // Cell (0,0) walled in by its two neighbours.
+  const Scenario s =
+      testing::scenario_from("map: {width: 6, height: 6, blocked: [[1, 0], [0, 1]]}\nrobots: {count: 2, start: center}\n");
+  EXPECT_THROW(check_runnable(s), ScenarioError);
+}
+
+TEST(Scenario, StartModes) {
+  const Scenario line = testing::scenario_from("map: {width: 5, height: 3}\nrobots: {count: 4, start: line}\n");
+  const HexMap m = build_map(line);
+  EXPECT_EQ(start_cells(line, m), (std::vector<CellId>{0, 5, 10, 1}));  // down the west edge, then the next column
+  const Scenario corner = testing::scenario_from("map: {width: 5, height: 3}\nrobots: {count: 3}\n");
+  const auto c = start_cells(corner, m);
+  EXPECT_EQ(c.front(), 0);
+  for (CellId x : c) EXPECT_LE(m.distance(0, x), 1);
+  const Scenario center = testing::scenario_from("map: {width: 5, height: 3}\nrobots: {count: 1, start: center}\n");
+  EXPECT_EQ(start_cells(center, m), (std::vector<CellId>{m.id({2, 1})}));
+}
+
+}  // namespace
+}  // namespace hexswarm
