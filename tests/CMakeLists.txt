@@ -1,6 +1,6 @@
 find_package(GTest REQUIRED)
 add_executable(hexswarm_tests
-  hex_test.cpp belief_test.cpp topology_test.cpp knowledge_test.cpp gebea_test.cpp parallel_alignment_test.cpp scenario_test.cpp)
+  hex_test.cpp belief_test.cpp topology_test.cpp knowledge_test.cpp gebea_test.cpp parallel_alignment_test.cpp scenario_test.cpp cli_test.cpp end_to_end_test.cpp)
 target_link_libraries(hexswarm_tests PRIVATE hexswarm::sim hexswarm::behaviors GTest::gtest_main hexswarm_warnings)
 target_compile_definitions(hexswarm_tests PRIVATE HEXSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            HEXSWARM_BINARY="$<TARGET_FILE:hexswarm>")

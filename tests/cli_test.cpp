@@ -1,0 +1,124 @@
+// End-to-end: the hexswarm binary as a user runs it.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kBinary = HEXSWARM_BINARY;
+const std::string kScenarios = std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/";
+
+struct Outcome {
+  int code;
+  std::string err;
+};
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::path(::testing::TempDir()) / ("hexswarm_cli_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+Outcome sh(const std::string& args) {
+  const fs::path err = scratch("stderr.txt");
+  const int status = std::system((kBinary + " " + args + " >/dev/null 2>" + err.string()).c_str());
+  std::ifstream in(err);
+  std::stringstream text;
+  text << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Cli, RunWritesSummaryAndCoverage) {
+  const fs::path out = scratch("run");
+  ASSERT_EQ(sh("run " + kScenarios + "paper_fig4.yaml --out " + out.string()).code, 0);
+  const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
+  for (const char* key : {"scenario", "strategy", "level", "seed", "completed", "completion_time", "cells_total",
+                          "cells_explored", "lower_bound", "connected_fraction", "largest_network_share",
+                          "overlap_cells", "messages"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_TRUE(j["completed"].get<bool>());
+  EXPECT_EQ(j["cells_explored"], j["cells_total"]);
+  EXPECT_GE(j["completion_time"].get<int>(), j["lower_bound"].get<int>());
+  const std::string csv = slurp(out / "coverage.csv");
+  EXPECT_EQ(csv.rfind("time,explored_fraction", 0), 0U);
+  EXPECT_NE(csv.find(std::to_string(j["completion_time"].get<int>()) + ",1.000000"), std::string::npos);
+}
+
+TEST(Cli, SameSeedSameBytes) {
+  const fs::path a = scratch("det_a"), b = scratch("det_b");
+  for (const fs::path& out : {a, b})
+    ASSERT_EQ(sh("run " + kScenarios + "lossy_radio.yaml --seed 4 --out " + out.string()).code, 0);
+  EXPECT_EQ(slurp(a / "summary.json"), slurp(b / "summary.json"));
+  EXPECT_EQ(slurp(a / "coverage.csv"), slurp(b / "coverage.csv"));
+  // compare on two threads and on one: the same bytes.
+  ASSERT_EQ(sh("compare " + kScenarios + "paper_fig4.yaml --runs 6 --threads 2 --out " + a.string()).code, 0);
+  ASSERT_EQ(sh("compare " + kScenarios + "paper_fig4.yaml --runs 6 --threads 1 --out " + b.string()).code, 0);
+  EXPECT_EQ(slurp(a / "compare.json"), slurp(b / "compare.json"));
+  const fs::path c = scratch("det_c");
+  ASSERT_EQ(sh("run " + kScenarios + "lossy_radio.yaml --seed 5 --out " + c.string()).code, 0);
+  EXPECT_NE(slurp(a / "summary.json"), slurp(c / "summary.json"));  // and another seed differs
+}
+
+TEST(Cli, CompareReportsPairedStatistics) {
+  const fs::path out = scratch("compare");
+  ASSERT_EQ(sh("compare " + kScenarios + "paper_fig4.yaml --strategies gebea,parallel_alignment --runs 5 --out " +
+               out.string()).code, 0);
+  const auto j = nlohmann::json::parse(slurp(out / "compare.json"));
+  for (const char* s : {"gebea", "parallel_alignment"}) {
+    const auto& e = j["strategies"][s];
+    EXPECT_EQ(e["runs"], 5);
+    EXPECT_GT(e["completion_time"]["ci95"].get<double>(), 0.0);
+    EXPECT_EQ(e["runs_below_lower_bound"], 0);
+  }
+  EXPECT_TRUE(j["strategies"]["parallel_alignment"].contains("note"));  // labelled a reconstruction
+  const double r = j["ratios"]["gebea/parallel_alignment"]["mean"].get<double>();
+  EXPECT_GT(r, 0.0);
+  EXPECT_LT(r, 2.0);
+  EXPECT_TRUE(fs::exists(out / "coverage_mean.csv"));
+}
+
+TEST(Cli, BadScenarioExitsTwoAndWritesNothing) {
+  const fs::path dir = scratch("bad");
+  fs::create_directories(dir);
+  const fs::path file = dir / "bad.yaml";
+  std::ofstream(file) << "map: {width: 10, height: 10}\nrobots: {count: 3, strat: line}\n";
+  const fs::path out = dir / "out";
+  const Outcome o = sh("run " + file.string() + " --out " + out.string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find(file.string() + ":2:20: error: robots.strat: unknown key 'strat'; did you mean 'start'?"),
+            std::string::npos)
+      << o.err;
+  EXPECT_FALSE(fs::exists(out));
+  const Outcome set = sh("compare " + kScenarios + "paper_fig4.yaml --set comm.rang=2 --out " + out.string());
+  EXPECT_EQ(set.code, 2);
+  EXPECT_NE(set.err.find("--set comm.rang: error: unknown key 'rang'; did you mean 'range'?"), std::string::npos)
+      << set.err;
+  EXPECT_EQ(sh("run " + dir.string() + "/missing.yaml").code, 2);
+  EXPECT_EQ(sh("compare " + kScenarios + "paper_fig4.yaml --strategies gebea,frontiers").code, 2);
+  EXPECT_EQ(sh("run " + kScenarios + "paper_fig4.yaml --level motion").code, 2);
+  EXPECT_EQ(sh("run").code, 2);
+  EXPECT_EQ(sh("fly").code, 2);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, HelpForEveryVerb) {
+  EXPECT_EQ(sh("--help").code, 0);
+  EXPECT_EQ(sh("run --help").code, 0);
+  EXPECT_EQ(sh("compare --help").code, 0);
+}
+
+}  // namespace

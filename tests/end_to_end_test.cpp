@@ -1,0 +1,66 @@
+// Whole runs of every shipped scenario: every cell explored with every consult setting and strategy,
+// nobody below the lower bound, and the invariants the executor enforces (one explorer per cell, paths
+// of adjacent passable cells) never broken: a broken one throws and fails the test.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "helpers.hpp"
+
+namespace hexswarm {
+namespace {
+
+std::vector<std::string> shipped_scenarios() {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(HEXSWARM_SOURCE_DIR) + "/scenarios"))
+    if (e.path().extension() == ".yaml") out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(EndToEnd, EveryShippedScenarioCompletesWithEveryConsult) {
+  const auto files = shipped_scenarios();
+  ASSERT_GE(files.size(), 4U);
+  for (const auto& file : files) {
+    for (const char* consult : {"off", "alarm", "alarm_at_target"}) {
+      for (const auto& strategy : strategy_names()) {
+        const Scenario s = testing::shipped(file, {{"gebea.consult", consult}});
+        check_runnable(s);
+        const RunResult r = testing::run(s, strategy);
+        EXPECT_TRUE(r.completed) << file << " " << strategy << " " << consult << ": " << r.status;
+        EXPECT_EQ(r.cells_explored, r.cells_total) << file << " " << strategy;
+        EXPECT_GE(r.completion_time, r.lower_bound) << file << " " << strategy;
+        EXPECT_EQ(r.coverage.back().explored_fraction, 1.0);
+      }
+    }
+  }
+}
+
+TEST(EndToEnd, NoCellLostAcrossSeedsAndRadios) {
+  // A property over seeds, loss and latency: the mission always ends with every cell explored, and the
+  // coverage curve never goes down.
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    for (const char* loss : {"0", "0.3"}) {
+      for (const char* latency : {"0", "2"}) {
+        Scenario s = testing::shipped("corner.yaml", {{"comm.loss", loss}, {"comm.hop_latency", latency}});
+        s.seed = seed;
+        const RunResult r = testing::run(s, "gebea");
+        ASSERT_TRUE(r.completed) << seed << " " << loss << " " << latency;
+        for (std::size_t i = 1; i < r.coverage.size(); ++i)
+          ASSERT_GE(r.coverage[i].explored_fraction, r.coverage[i - 1].explored_fraction);
+      }
+    }
+  }
+}
+
+TEST(EndToEnd, FrontierAndGlobalSharingNeverOverlap) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    Scenario s = testing::shipped("blocked.yaml", {{"comm.share", "global"}});
+    s.seed = seed;
+    EXPECT_EQ(testing::run(s, "frontier").overlap_cells, 0);
+    EXPECT_EQ(testing::run(s, "gebea").overlap_cells, 0);
+  }
+}
+
+}  // namespace
+}  // namespace hexswarm
