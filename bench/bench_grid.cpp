@@ -1,0 +1,42 @@
+// Grid-level benchmarks: one paper run per strategy, and the 30-run, 3-strategy paired compare that
+// `hexswarm compare scenarios/paper_fig4.yaml --runs 30` performs. Larger teams and maps are timed by
+// bench/scale.sh, one process per size, so that peak memory is measured too.
+#include <benchmark/benchmark.h>
+
+#include <thread>
+
+#include "hexswarm/behaviors/strategies.hpp"
+#include "hexswarm/sim/batch.hpp"
+
+namespace hs = hexswarm;
+
+namespace {
+
+hs::Scenario paper() {
+  return hs::load_scenario(std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/paper_fig4.yaml", {}, hs::strategy_names());
+}
+
+void PaperRun(benchmark::State& state, const std::string& strategy) {
+  const hs::Scenario s = paper();
+  for (auto _ : state) {
+    auto st = hs::make_strategy(strategy);
+    benchmark::DoNotOptimize(hs::run_grid(s, *st).completion_time);
+  }
+}
+BENCHMARK_CAPTURE(PaperRun, gebea, std::string("gebea"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(PaperRun, parallel_alignment, std::string("parallel_alignment"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(PaperRun, frontier, std::string("frontier"))->Unit(benchmark::kMillisecond);
+
+void PaperCompare30(benchmark::State& state) {
+  const hs::Scenario s = paper();
+  const unsigned threads = static_cast<unsigned>(state.range(0));
+  for (auto _ : state) {
+    auto runs = hs::run_paired(s, {"gebea", "parallel_alignment", "frontier"}, 30, hs::make_strategy, threads);
+    benchmark::DoNotOptimize(runs.front().front().completion_time);
+  }
+}
+BENCHMARK(PaperCompare30)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

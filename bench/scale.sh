@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Time and peak memory of one gebea run per size, one process each (peak RSS is per process), on the
+# default radio (comm.share network, consult alarm) with the robots deployed as a cluster in a corner.
+# Usage: bench/scale.sh [BUILD_DIR] [SIZES...]   where a size is ROBOTSxWIDTH (square maps), e.g. 1000x300
+# Prints CSV: robots,width,cells,wall_s,peak_rss_mib,completion_time,lower_bound,max_belief_objects
+set -euo pipefail
+build=${1:-build}
+shift || true
+sizes=("$@")
+[ ${#sizes[@]} -gt 0 ] || sizes=(100x100 1000x100 1000x300 1000x600 3000x300 1000x1000 10000x1000)
+bin="$build/hexswarm"
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+echo "robots,width,cells,wall_s,peak_rss_mib,completion_time,lower_bound,max_belief_objects"
+for size in "${sizes[@]}"; do
+  robots=${size%x*}
+  width=${size#*x}
+  /usr/bin/time -f "%e %M" -o "$out/time" "$bin" run "$(dirname "$0")/../scenarios/large.yaml" \
+    --set robots.count="$robots" --set robots.start=corner --set map.width="$width" --set map.height="$width" \
+    --out "$out/run" >/dev/null
+  read -r wall rss <"$out/time"
+  ct=$(grep -o '"completion_time": [0-9]*' "$out/run/summary.json" | grep -o '[0-9]*$')
+  lb=$(grep -o '"lower_bound": [0-9]*' "$out/run/summary.json" | grep -o '[0-9]*$')
+  bo=$(grep -o '"max_belief_objects": [0-9]*' "$out/run/summary.json" | grep -o '[0-9]*$')
+  echo "$robots,$width,$((width * width)),$wall,$((rss / 1024)),$ct,$lb,$bo"
+done
