@@ -12,6 +12,8 @@ void Gebea::reset(const StrategyContext& context) {
   waited_.assign(context.start_cells.size(), 0);
   mark_.assign(static_cast<std::size_t>(context.map.cell_count()), 0);
   stamp_ = 0;
+  candidates_.clear();
+  open_map_ = context.map.passable_count() == context.map.cell_count();
   stall_fallbacks_ = consult_waits_ = consult_overrides_ = idle_waits_ = regroups_ = 0;
 }
 
@@ -29,23 +31,56 @@ CellId Gebea::nearest_expansion(const Belief& b, RobotId self, CellId from) {
   // Expansions are usually a few cells away: search there first, cell by cell.
   const CellId near = paths_->nearest(from, accept, 4 * range_ + 2);
   if (near != kNoCell) return near;
-  // Further out, only cells in range of a believed robot can qualify: mark those that do, then walk to
-  // the nearest marked one. This keeps a robot far from every expansion from testing the whole map.
+  // Further out, only cells in range of a believed robot can qualify: take them from the candidates of
+  // this belief instead of testing every cell on the way, which is what a robot deep inside a large team
+  // would otherwise do at every decision.
+  const std::vector<CellId>& cand = candidates(b);
+  if (open_map_) {
+    CellId best = kNoCell;
+    int best_d = 0;
+    for (CellId c : cand) {
+      const int d = map_->distance(from, c);
+      if (c == from || (best != kNoCell && (d > best_d || (d == best_d && c > best)))) continue;
+      if (!is_expansion(b, self, c)) continue;
+      best = c;
+      best_d = d;
+    }
+    return best;
+  }
+  next_stamp();
+  bool any = false;
+  for (CellId c : cand) {
+    if (c == from || !is_expansion(b, self, c)) continue;
+    mark_[c] = stamp_;
+    any = true;
+  }
+  if (!any) return kNoCell;
+  return paths_->nearest(from, [&](CellId c, int) { return mark_[c] == stamp_; });
+}
+
+void Gebea::next_stamp() {
   if (++stamp_ == 0) {
     std::fill(mark_.begin(), mark_.end(), 0);
     stamp_ = 1;
   }
-  bool any = false;
+}
+
+const std::vector<CellId>& Gebea::candidates(const Belief& b) {
+  if (candidates_.size() > 4096) candidates_.clear();  // entries of beliefs long merged away
+  Candidates& entry = candidates_[b.uid()];
+  if (entry.filled && entry.layout_version == b.layout_version()) return entry.cells;
+  entry.cells.clear();
+  next_stamp();
   b.for_each_robot_cell([&](CellId rc) {
     map_->for_each_within(rc, range_, [&](CellId c) {
-      if (mark_[c] != stamp_ && c != from && is_expansion(b, self, c)) {
-        mark_[c] = stamp_;
-        any = true;
-      }
+      if (mark_[c] == stamp_) return;
+      mark_[c] = stamp_;
+      if (map_->passable(c) && detail::free_to_take(b, kNoRobot, c)) entry.cells.push_back(c);
     });
   });
-  if (!any) return kNoCell;
-  return paths_->nearest(from, [&](CellId c, int) { return mark_[c] == stamp_; });
+  entry.layout_version = b.layout_version();
+  entry.filled = true;
+  return entry.cells;
 }
 
 CellId Gebea::regroup_cell(const Belief& b, RobotId self, CellId from) const {

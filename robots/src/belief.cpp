@@ -13,6 +13,7 @@ bool Belief::mark_explored(CellId c) {
   if (explored_[word(c)] & mask) return false;
   explored_[word(c)] |= mask;
   ++explored_count_;
+  ++layout_version_;
   return true;
 }
 
@@ -48,6 +49,8 @@ bool Belief::learn(RobotId r, const TableEntry& e) {
     table_[r] = e;  // only fresher: the indexes stay as they are (the common case, every hello)
     return true;
   }
+  const bool claim_released = old.listed && old.target != kNoCell && (!e.listed || e.target != old.target);
+  if (e.cell != old.cell || e.listed != old.listed || claim_released) ++layout_version_;
   index(r, -1);
   table_[r] = e;
   index(r, +1);
@@ -62,6 +65,7 @@ int Belief::delist_unheard_since(Tick cutoff, RobotId keep) {
     index(r, -1);
     table_[r].listed = false;
     ++n;
+    ++layout_version_;
   }
   return n;
 }
@@ -102,6 +106,7 @@ bool Belief::merge(const Belief& other, RobotId self) {
     explored_[i] |= added;
     explored_count_ += std::popcount(added);
     changed = true;
+    ++layout_version_;
   }
   for (RobotId r = 0; r < robot_count(); ++r)
     if (r != self) changed |= learn(r, other.table_[r]);

@@ -16,25 +16,26 @@ Tick delist_cutoff(Tick t, int timeout) { return t - timeout + 1; }
 class SharedKnowledge final : public Knowledge {
  public:
   SharedKnowledge(const CommConfig& comm, int cells, int robots)
-      : comm_(comm), cells_(cells), robots_(robots), store_of_(static_cast<std::size_t>(robots), 0) {
-    // Before the first exchange every robot knows only itself: one store each (or one in all, global).
-    const int stores = comm.share == Share::Global ? 1 : robots;
-    for (int i = 0; i < stores; ++i) allocate();
-    for (RobotId r = 0; r < robots; ++r) {
-      store_of_[r] = comm.share == Share::Global ? 0 : r;
-      users_[store_of_[r]] = comm.share == Share::Global ? robots : 1;
+      : comm_(comm), cells_(cells), robots_(robots), blank_(cells, robots),
+        store_of_(static_cast<std::size_t>(robots), kNone) {
+    // Before its first radio round a robot knows nothing (kNone: no store yet, so that a large team does
+    // not start with a map per robot); under global sharing there is one store for all from the start.
+    if (comm.share == Share::Global) {
+      allocate(nullptr);
+      users_[0] = robots;
+      std::fill(store_of_.begin(), store_of_.end(), 0);
     }
   }
 
-  const Belief& view(RobotId r) const override { return *stores_[store_of_[r]]; }
+  const Belief& view(RobotId r) const override { return store_of_[r] == kNone ? blank_ : *stores_[store_of_[r]]; }
 
   void record_explored(RobotId r, CellId c) override {
-    stores_[store_of_[r]]->mark_explored(c);
+    own_store(r).mark_explored(c);
     messages_ += static_cast<std::uint64_t>(broadcast_reach(r));
   }
 
   void record_self(RobotId r, const TableEntry& e) override {
-    stores_[store_of_[r]]->learn(r, e);
+    own_store(r).learn(r, e);
     messages_ += static_cast<std::uint64_t>(broadcast_reach(r));
   }
 
@@ -71,19 +72,32 @@ class SharedKnowledge final : public Knowledge {
     return k < 0 ? 1 : static_cast<int>(topology_->members(k).size());
   }
 
-  int allocate() {
+  static constexpr int kNone = -1;
+
+  Belief& own_store(RobotId r) {
+    if (store_of_[r] == kNone) {
+      store_of_[r] = allocate(nullptr);
+      users_[store_of_[r]] = 1;
+    }
+    return *stores_[store_of_[r]];
+  }
+
+  // A store slot holding a copy of `from`, or an empty belief.
+  int allocate(const Belief* from) {
+    auto belief = from ? std::make_unique<Belief>(*from) : std::make_unique<Belief>(cells_, robots_);
     if (!free_.empty()) {
       const int s = free_.back();
       free_.pop_back();
+      stores_[s] = std::move(belief);
       return s;
     }
-    stores_.push_back(std::make_unique<Belief>(cells_, robots_));
+    stores_.push_back(std::move(belief));
     users_.push_back(0);
     return static_cast<int>(stores_.size()) - 1;
   }
 
   void release(int s) {
-    stores_[s] = std::make_unique<Belief>(cells_, robots_);
+    stores_[s].reset();
     free_.push_back(s);
   }
 
@@ -97,15 +111,20 @@ class SharedKnowledge final : public Knowledge {
       if (it == held_.end()) held_.emplace_back(s, 1);
       else ++it->second;
     }
-    int base = held_.front().first;
-    if (users_[base] != held_.front().second) {
-      // Robots outside this network still use base: they must not see what this network learns next.
-      const int copy = allocate();
-      *stores_[copy] = *stores_[base];
-      users_[base] -= held_.front().second;
-      base = copy;
+    // Robots that never heard anything yet (kNone) bring nothing to the union.
+    held_.erase(std::remove_if(held_.begin(), held_.end(), [](const auto& h) { return h.first == kNone; }),
+                held_.end());
+    int base = kNone;
+    if (held_.empty()) {
+      base = allocate(nullptr);
+    } else if (users_[held_.front().first] != held_.front().second) {
+      // Robots outside this network still use it: they must not see what this network learns next.
+      base = allocate(stores_[held_.front().first].get());
+      users_[held_.front().first] -= held_.front().second;
+    } else {
+      base = held_.front().first;
     }
-    for (std::size_t i = 1; i < held_.size(); ++i) {
+    for (std::size_t i = held_.empty() ? 0 : 1; i < held_.size(); ++i) {
       const auto [s, n] = held_[i];
       stores_[base]->merge(*stores_[s]);
       users_[s] -= n;
@@ -124,6 +143,7 @@ class SharedKnowledge final : public Knowledge {
   CommConfig comm_;
   int cells_;
   int robots_;
+  Belief blank_;
   std::vector<std::unique_ptr<Belief>> stores_;
   std::vector<int> users_;
   std::vector<int> free_;

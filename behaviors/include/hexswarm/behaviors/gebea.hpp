@@ -26,6 +26,7 @@
 //   robot, and a robot in transit over explored cells may hear nobody.
 #include <cstdint>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "hexswarm/sim/strategy.hpp"
@@ -46,6 +47,19 @@ class Gebea final : public Strategy {
 
  private:
   CellId regroup_cell(const Belief& belief, RobotId self, CellId from) const;
+  // Cells free to anyone and in range of some robot the belief lists: everybody's expansions but for the
+  // "other than r" condition. Computed once per belief layout (see Belief::layout_version), shared by
+  // all robots holding that belief; a cell claimed since is re-checked by the caller.
+  const std::vector<CellId>& candidates(const Belief& belief);
+  void next_stamp();
+
+  struct Candidates {
+    std::uint64_t layout_version = 0;
+    bool filled = false;
+    std::vector<CellId> cells;
+  };
+  std::unordered_map<std::uint64_t, Candidates> candidates_;  // by Belief::uid
+  bool open_map_ = true;  // no blocked cells: path length equals hex distance
 
   const HexMap* map_ = nullptr;
   int range_ = 1;

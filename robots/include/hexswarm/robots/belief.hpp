@@ -4,6 +4,7 @@
 // A belief changes only through learn()/mark_explored()/merge(): what the robot sensed or heard.
 // Several robots may share one Belief object when they provably hold the same belief (see
 // sim/knowledge.hpp); the meaning stays per robot.
+#include <atomic>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -60,6 +61,13 @@ class Belief {
   RobotId rival_claimant(CellId c, RobotId self) const;
   bool claimed_by_other(CellId c, RobotId self) const { return rival_claimant(c, self) != kNoRobot; }
 
+  // Identifies this object's contents for caches: `uid` is unique to the object (a copy gets a new one)
+  // and `layout_version` changes whenever explored cells, robot positions or listings change, or a claim
+  // is released. Claims being made do not change it: they only ever take cells away from what a cache
+  // derived from the layout offers, and a user re-checks those cells anyway.
+  std::uint64_t uid() const { return uid_.value; }
+  std::uint64_t layout_version() const { return layout_version_; }
+
   // Union with another belief of the same sizes: explored cells are or-ed, table entries take the newer.
   // `self`'s own entry is left alone: nobody knows better than a robot where it is. Returns true when
   // anything changed.
@@ -71,6 +79,22 @@ class Belief {
   bool stands_on(RobotId r, CellId c) const { return r != kNoRobot && table_[r].listed && table_[r].cell == c; }
   void index(RobotId r, int sign);
 
+  struct Uid {
+    static std::uint64_t next() {
+      static std::atomic<std::uint64_t> counter{0};
+      return ++counter;
+    }
+    std::uint64_t value = next();
+    Uid() = default;
+    Uid(const Uid&) : value(next()) {}
+    Uid& operator=(const Uid&) {
+      value = next();
+      return *this;
+    }
+  };
+
+  Uid uid_;
+  std::uint64_t layout_version_ = 0;
   int cells_;
   int explored_count_ = 0;
   int listed_count_ = 0;
