@@ -21,23 +21,13 @@ void Belief::index(RobotId r, int sign) {
   const TableEntry& e = table_[r];
   if (!e.listed) return;
   listed_count_ += sign;
-  if (e.cell != kNoCell) {
-    int& n = robots_at_[e.cell];
+  auto count = [sign](absl::flat_hash_map<CellId, std::int32_t>& m, CellId c) {
+    std::int32_t& n = m[c];
     n += sign;
-    if (n == 0) robots_at_.erase(e.cell);
-  }
-  if (e.target == kNoCell) return;
-  if (sign > 0) {
-    claims_.emplace(e.target, r);
-    return;
-  }
-  auto [lo, hi] = claims_.equal_range(e.target);
-  for (auto it = lo; it != hi; ++it) {
-    if (it->second == r) {
-      claims_.erase(it);
-      break;
-    }
-  }
+    if (n == 0) m.erase(c);
+  };
+  if (e.cell != kNoCell) count(robots_at_, e.cell);
+  if (e.target != kNoCell) count(claim_count_, e.target);
 }
 
 bool Belief::learn(RobotId r, const TableEntry& e) {
@@ -70,18 +60,31 @@ int Belief::delist_unheard_since(Tick cutoff, RobotId keep) {
   return n;
 }
 
+bool Belief::claimed_by_other(CellId c, RobotId self) const {
+  const auto it = claim_count_.find(c);
+  const int claims = it == claim_count_.end() ? 0 : it->second;
+  const bool self_claims = self != kNoRobot && table_[self].listed && table_[self].target == c;
+  if (!self_claims) return claims > 0;  // any claim stands against a robot that has none on c
+  return claims > 1 && rival_claimant(c, self) != kNoRobot;
+}
+
 int Belief::robots_at(CellId c) const {
   const auto it = robots_at_.find(c);
   return it == robots_at_.end() ? 0 : it->second;
 }
 
 RobotId Belief::rival_claimant(CellId c, RobotId self) const {
+  const auto it = claim_count_.find(c);
+  const int claims = it == claim_count_.end() ? 0 : it->second;
+  const bool self_claims = self != kNoRobot && table_[self].listed && table_[self].target == c;
+  if (claims - (self_claims ? 1 : 0) == 0) return kNoRobot;
+  // Someone else claims c. Finding who (and whether self's claim takes precedence) means reading the
+  // table; only callers that need the id, or a conflict of two claims, get here often enough to matter.
   RobotId best = kNoRobot;
   bool best_on_cell = false;
-  auto [lo, hi] = claims_.equal_range(c);
-  for (auto it = lo; it != hi; ++it) {
-    const RobotId r = it->second;
-    if (r == self) continue;
+  for (RobotId r = 0; r < robot_count(); ++r) {
+    const TableEntry& e = table_[r];
+    if (r == self || !e.listed || e.target != c) continue;
     const bool on_cell = table_[r].cell == c;
     if (best == kNoRobot || (on_cell && !best_on_cell) || (on_cell == best_on_cell && r < best)) {
       best = r;

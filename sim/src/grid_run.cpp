@@ -193,6 +193,7 @@ class GridRun final : public Sensors {
     res.overlap_cells = overlap_cells_;
     res.messages = knowledge_->messages();
     res.delistings = knowledge_->delistings();
+    res.network_splits = knowledge_->splits();
     res.strategy_counters = strategy_.counters();
     return res;
   }

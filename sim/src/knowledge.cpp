@@ -121,6 +121,7 @@ class SharedKnowledge final : public Knowledge {
       // Robots outside this network still use it: they must not see what this network learns next.
       base = allocate(stores_[held_.front().first].get());
       users_[held_.front().first] -= held_.front().second;
+      ++splits_;
     } else {
       base = held_.front().first;
     }

@@ -84,6 +84,7 @@ nlohmann::ordered_json summary_json(const RunResult& r) {
   j["messages"] = r.messages;
   j["delistings"] = r.delistings;
   j["max_belief_objects"] = r.max_belief_objects;
+  j["network_splits"] = r.network_splits;
   j["strategy_counters"] = r.strategy_counters;
   return j;
 }

@@ -4,9 +4,10 @@
 // A belief changes only through learn()/mark_explored()/merge(): what the robot sensed or heard.
 // Several robots may share one Belief object when they provably hold the same belief (see
 // sim/knowledge.hpp); the meaning stays per robot.
+#include <absl/container/flat_hash_map.h>
+
 #include <atomic>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "hexswarm/robots/ids.hpp"
@@ -59,7 +60,7 @@ class Belief {
   // The listed robot other than `self` whose claim on c takes precedence over any claim of self's:
   // one standing on c first, otherwise the lowest id. kNoRobot when no other robot claims c.
   RobotId rival_claimant(CellId c, RobotId self) const;
-  bool claimed_by_other(CellId c, RobotId self) const { return rival_claimant(c, self) != kNoRobot; }
+  bool claimed_by_other(CellId c, RobotId self) const;
 
   // Identifies this object's contents for caches: `uid` is unique to the object (a copy gets a new one)
   // and `layout_version` changes whenever explored cells, robot positions or listings change, or a claim
@@ -101,8 +102,10 @@ class Belief {
   std::vector<std::uint64_t> explored_;
   std::vector<TableEntry> table_;
   // Derived from the listed entries of table_, kept so that "is a robot near this cell" is a lookup.
-  std::unordered_map<CellId, int> robots_at_;
-  std::unordered_multimap<CellId, RobotId> claims_;
+  // Flat (open-addressing) maps: a network that splits copies its belief, and a flat map copies as a
+  // few contiguous blocks where a node-based one allocates once per entry.
+  absl::flat_hash_map<CellId, std::int32_t> robots_at_;
+  absl::flat_hash_map<CellId, std::int32_t> claim_count_;  // who claims is in table_: see rival_claimant
 };
 
 }  // namespace hexswarm

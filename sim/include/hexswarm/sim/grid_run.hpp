@@ -35,6 +35,7 @@ struct RunResult {
   std::uint64_t messages = 0;
   std::uint64_t delistings = 0;
   int max_belief_objects = 0;
+  std::uint64_t network_splits = 0;
   std::map<std::string, std::int64_t> strategy_counters;
   std::vector<CoverageSample> coverage;  // one sample per tick, tick 0 before anything happened
 };

@@ -41,10 +41,13 @@ class Knowledge {
   std::uint64_t delistings() const { return delistings_; }
   // Distinct Belief objects currently held: a measure of the memory the model needs.
   virtual int belief_objects() const = 0;
+  // Times a network split, so that part of it had to start a belief of its own (SharedKnowledge only).
+  std::uint64_t splits() const { return splits_; }
 
  protected:
   std::uint64_t messages_ = 0;
   std::uint64_t delistings_ = 0;
+  std::uint64_t splits_ = 0;
 };
 
 // Automatic picks SharedKnowledge whenever it holds the same beliefs as gossip would (zero latency and
