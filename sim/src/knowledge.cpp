@@ -114,6 +114,13 @@ class SharedKnowledge final : public Knowledge {
     // Robots that never heard anything yet (kNone) bring nothing to the union.
     held_.erase(std::remove_if(held_.begin(), held_.end(), [](const auto& h) { return h.first == kNone; }),
                 held_.end());
+    // The union is built in the store most members already hold, so that a robot rejoining a large
+    // network merges its small news into it rather than the whole network into its copy.
+    if (!held_.empty()) {
+      const auto most = std::max_element(held_.begin(), held_.end(),
+                                         [](const auto& a, const auto& b) { return a.second < b.second; });
+      std::iter_swap(held_.begin(), most);
+    }
     int base = kNone;
     if (held_.empty()) {
       base = allocate(nullptr);
