@@ -2,6 +2,7 @@
 
 #include "helpers.hpp"
 #include "hexswarm/behaviors/gebea.hpp"
+#include "hexswarm/sim/rng.hpp"
 
 namespace hexswarm {
 namespace {
@@ -144,6 +145,67 @@ TEST(Gebea, ConsultTradesSpeedForConnectivity) {
   }
   EXPECT_GT(alarm_conn, off_conn);
   EXPECT_GT(alarm_time, off_time);
+}
+
+}  // namespace
+}  // namespace hexswarm
+
+namespace hexswarm {
+namespace {
+
+// The definition, searched the plain way: breadth first over the whole map, testing every cell.
+CellId reference_nearest_expansion(const Gebea& g, const HexMap& map, const Belief& b, RobotId self, CellId from) {
+  PathFinder pf(map);
+  return pf.nearest(from, [&](CellId c, int) { return c != from && g.is_expansion(b, self, c); });
+}
+
+TEST(Gebea, FastNearestExpansionMatchesTheDefinition) {
+  for (const char* blocked : {"[]", "[[5, 3], [5, 4], [5, 5], [5, 6], [6, 6], [7, 6], [12, 9], [13, 9]]"}) {
+    const Scenario s = testing::scenario_from(std::string("map: {width: 18, height: 14, blocked: ") + blocked +
+                                              "}\nrobots: {count: 12}\n");
+    const HexMap map = build_map(s);
+    std::vector<CellId> passable;
+    for (CellId c = 0; c < map.cell_count(); ++c)
+      if (map.passable(c)) passable.push_back(c);
+    PathFinder pf(map);
+    int far = 0;  // cases beyond the local search, which take the candidates path
+    for (std::uint64_t trial = 0; trial < 200; ++trial) {
+      RandomStream rng(trial, "fast_nearest_test");
+      Gebea g;
+      g.reset({s, map, std::vector<CellId>(12, 0)});
+      Belief b(map.cell_count(), 12);
+      for (int i = 0; i < 220; ++i) b.mark_explored(passable[rng.uniform_int(0, static_cast<std::int64_t>(passable.size()) - 1)]);
+      const int robots = static_cast<int>(rng.uniform_int(2, 12));
+      for (RobotId r = 0; r < robots; ++r) {
+        TableEntry e{passable[rng.uniform_int(0, static_cast<std::int64_t>(passable.size()) - 1)], kNoCell, 0, 0,
+                     Activity::Idle, true};
+        if (rng.chance(0.3)) e.target = passable[rng.uniform_int(0, static_cast<std::int64_t>(passable.size()) - 1)];
+        b.learn(r, e);
+      }
+      for (RobotId self = 0; self < robots; ++self) {
+        const CellId from = b.entry(self).cell;
+        const CellId expected = reference_nearest_expansion(g, map, b, self, from);
+        EXPECT_EQ(g.nearest_expansion(b, self, from), expected)
+            << "trial " << trial << " robot " << self << " blocked " << blocked;
+        if (expected != kNoCell && pf.path(from, expected).size() > 6) ++far;
+      }
+    }
+    EXPECT_GT(far, 20) << blocked;
+  }
+}
+
+TEST(Hex, PathLengthEqualsHexDistanceOnAnOpenMap) {
+  // What lets GEBEA rank far candidates by hex distance when no cell is blocked.
+  for (int w : {1, 2, 5, 9}) {
+    for (int h : {1, 3, 8}) {
+      HexMap m(w, h);
+      PathFinder pf(m);
+      for (CellId a = 0; a < m.cell_count(); ++a) {
+        const auto dist = pf.distances_from({a});
+        for (CellId b = 0; b < m.cell_count(); ++b) ASSERT_EQ(dist[b], m.distance(a, b)) << w << "x" << h;
+      }
+    }
+  }
 }
 
 }  // namespace
