@@ -241,23 +241,17 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   const YAML::Node robots = root["robots"];
   YAML::Node start;
   bool has_start = false;
+  auto read_group = [&](const YAML::Node& g, const std::string& schema_key) {
+    rd.check_keys(g, "robots", schema_key);
+    if (!g["count"]) rd.fail(g, "robots.count", "missing required key");
+    s.groups.push_back({g["type"] ? g["type"].as<std::string>() : "robot",
+                        rd.integer32(g["count"], "robots.count", 1, 1000000)});
+  };
   if (robots.IsSequence()) {
-    for (const auto& g : robots) {
-      rd.check_keys(g, "robots", "robots[]");
-      if (!g["count"]) rd.fail(g, "robots.count", "each robot group needs a count");
-      RobotGroup group;
-      group.type = g["type"] ? g["type"].as<std::string>() : "robot";
-      group.count = rd.integer32(g["count"], "robots.count", 1, 1000000);
-      s.groups.push_back(group);
-    }
+    for (const auto& g : robots) read_group(g, "robots[]");
     if (s.groups.empty()) rd.fail(robots, "robots", "needs at least one robot group");
   } else {
-    rd.check_keys(robots, "robots", "robots");
-    if (!robots["count"]) rd.fail(robots, "robots.count", "missing required key");
-    RobotGroup group;
-    group.type = robots["type"] ? robots["type"].as<std::string>() : "robot";
-    group.count = rd.integer32(robots["count"], "robots.count", 1, 1000000);
-    s.groups.push_back(group);
+    read_group(robots, "robots");
     // reset, not operator=: yaml-cpp's = would write into the tree; and reset refuses a missing key.
     has_start = static_cast<bool>(robots["start"]);
     if (has_start) start.reset(robots["start"]);
