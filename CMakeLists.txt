@@ -18,6 +18,10 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PNG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED stb)
 
 # Warnings are errors on our own targets only (PRIVATE), never on the dependencies' headers.
 # -Wno-restrict: GCC 12 reports impossible overlaps inside std::string concatenation at -O3 (GCC bug
@@ -33,6 +37,7 @@ endif()
 add_subdirectory(robots)
 add_subdirectory(sim)
 add_subdirectory(behaviors)
+add_subdirectory(render)
 add_subdirectory(sim/app)
 
 if(PROJECT_IS_TOP_LEVEL)

@@ -2,13 +2,18 @@
 // strategies). Exit codes: 0 success, 1 a run that did not complete, 2 bad usage or a bad scenario.
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <thread>
 
 #include "hexswarm/behaviors/strategies.hpp"
+#include "hexswarm/render/chart.hpp"
+#include "hexswarm/render/scene.hpp"
 #include "hexswarm/sim/batch.hpp"
 #include "hexswarm/sim/report.hpp"
 
@@ -64,8 +69,40 @@ void print_run(const hs::RunResult& r) {
             << "% of ticks, overlap " << r.overlap_cells << " cells\n";
 }
 
-int cmd_run(const Common& c, const std::string& strategy_name, const std::vector<std::uint64_t>& seed) {
+bool on_path(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');)
+    if (!dir.empty() && access((std::filesystem::path(dir) / program).c_str(), X_OK) == 0) return true;
+  return false;
+}
+
+// Frames go to DIR/.frames.tmp while the run lasts and become DIR/frames only when it has finished.
+int record_frames(const std::string& out, const hs::Scenario& sc, hs::Strategy& strategy, hs::RunResult& result) {
+  namespace fs = std::filesystem;
+  const fs::path tmp = fs::path(out) / ".frames.tmp", final_dir = fs::path(out) / "frames";
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  int written = 0;
+  {
+    hs::render::PngFrameRecorder recorder(tmp.string(), sc.render.width, sc.render.height,
+                                          sc.name + " / " + sc.strategy);
+    hs::RunOptions options;
+    options.frames = &recorder;
+    result = hs::run_grid(sc, strategy, options);
+    written = recorder.finish();
+  }
+  fs::remove_all(final_dir);
+  fs::rename(tmp, final_dir);
+  return written;
+}
+
+int cmd_run(const Common& c, const std::string& strategy_name, const std::vector<std::uint64_t>& seed, bool frames,
+            const std::string& video) {
   require_grid(c.level);
+  if (!video.empty() && !on_path("ffmpeg"))
+    throw hs::ScenarioError("--video: error: ffmpeg is not installed (apt-get install ffmpeg); the frames alone "
+                            "need only --frames");
   hs::Scenario sc = load(c);
   if (!strategy_name.empty()) {
     const auto names = hs::strategy_names();
@@ -78,11 +115,21 @@ int cmd_run(const Common& c, const std::string& strategy_name, const std::vector
   }
   if (!seed.empty()) sc.seed = seed.front();
   auto strategy = hs::make_strategy(sc.strategy);
-  const hs::RunResult r = hs::run_grid(sc, *strategy);
   const std::string out = c.out.empty() ? default_out(c, "") : c.out;
+  hs::RunResult r;
+  int written = 0;
+  if (frames || !video.empty()) written = record_frames(out, sc, *strategy, r);
+  else r = hs::run_grid(sc, *strategy);
   hs::write_outputs(out, {{"summary.json", hs::summary_json(r).dump(2) + "\n"}, {"coverage.csv", hs::coverage_csv(r)}});
   print_run(r);
   std::cout << "wrote " << out << "/summary.json and " << out << "/coverage.csv\n";
+  if (written > 0) std::cout << "wrote " << written << " frames to " << out << "/frames/\n";
+  if (!video.empty()) {
+    const std::string cmd = "ffmpeg -y -loglevel error -framerate 30 -i '" + out + "/frames/frame_%06d.png' " +
+                            "-vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -pix_fmt yuv420p '" + video + "'";
+    if (std::system(cmd.c_str()) != 0) throw std::runtime_error("ffmpeg could not make " + video);
+    std::cout << "wrote " << video << "\n";
+  }
   return r.completed ? 0 : 1;
 }
 
@@ -113,6 +160,8 @@ int cmd_compare(const Common& c, const std::string& strategy_list, const std::st
   const std::string out = c.out.empty() ? default_out(c, "-compare") : c.out;
   hs::write_outputs(out, {{"compare.json", j.dump(2) + "\n"},
                           {"coverage_mean.csv", hs::compare_coverage_csv(strategies, results)}});
+  hs::render::write_coverage_chart(out + "/coverage.png", hs::render::coverage_series(strategies, results),
+                                   sc.name + ": coverage over " + std::to_string(runs) + " paired runs");
   bool all_completed = true;
   for (std::size_t s = 0; s < strategies.size(); ++s) {
     const auto& e = j["strategies"][strategies[s]];
@@ -124,7 +173,7 @@ int cmd_compare(const Common& c, const std::string& strategy_list, const std::st
   }
   for (const auto& [name, r] : j["ratios"].items())
     std::cout << name << ": " << r["mean"].get<double>() << " +- " << r["ci95"].get<double>() << " (paired)\n";
-  std::cout << "wrote " << out << "/compare.json and " << out << "/coverage_mean.csv\n";
+  std::cout << "wrote " << out << "/compare.json, " << out << "/coverage_mean.csv and " << out << "/coverage.png\n";
   return all_completed ? 0 : 1;
 }
 
@@ -138,12 +187,14 @@ int main(int argc, char** argv) {
   std::string run_strategy;
   std::vector<std::uint64_t> run_seed;
   bool frames = false;
+  std::string video;
   CLI::App* run = app.add_subcommand("run", "run one scenario; writes DIR/summary.json and DIR/coverage.csv");
   add_common(run, run_opts);
   run->add_option("--level", run_opts.level, "grid (motion: not implemented yet)");
   run->add_option("--strategy", run_strategy, "strategy, overriding the scenario's");
   run->add_option("--seed", run_seed, "seed, overriding the scenario's")->expected(1);
-  run->add_flag("--frames", frames, "write PNG frames (not implemented yet)");
+  run->add_flag("--frames", frames, "write DIR/frames/frame_NNNNNN.png every render.every ticks");
+  run->add_option("--video", video, "also make an MP4 of the frames (needs ffmpeg)")->type_name("FILE.mp4");
 
   Common cmp_opts;
   std::string strategies = "gebea,parallel_alignment,frontier";
@@ -166,10 +217,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
-    if (*run) {
-      if (frames) throw hs::ScenarioError("--frames: error: PNG frames are not implemented yet");
-      return cmd_run(run_opts, run_strategy, run_seed);
-    }
+    if (*run) return cmd_run(run_opts, run_strategy, run_seed, frames, video);
     return cmd_compare(cmp_opts, strategies, levels, runs, threads);
   } catch (const hs::ScenarioError& e) {
     std::cerr << e.what() << "\n";

@@ -116,7 +116,7 @@ struct Body {
 class GridRun final : public Sensors {
  public:
   GridRun(const Scenario& sc, Strategy& strategy, const RunOptions& options)
-      : sc_(sc), strategy_(strategy), map_(build_map(sc)), times_(explore_times(sc, map_)),
+      : sc_(sc), strategy_(strategy), frames_(options.frames), map_(build_map(sc)), times_(explore_times(sc, map_)),
         starts_(start_cells(sc, map_)), topology_(map_) {
     check_reachable(sc, map_, starts_);
     comm_ = sc.comm;
@@ -185,7 +185,9 @@ class GridRun final : public Sensors {
       res.max_belief_objects = std::max(res.max_belief_objects, knowledge_->belief_objects());
       res.coverage.push_back({t + 1, static_cast<double>(explored_total_) / map_.passable_count(),
                               topology_.component_count(), share});
+      if (frames_ && t % sc_.render.every == 0) emit_frame(t, res.coverage.back());
     }
+    if (frames_) emit_frame(t, res.coverage.back());  // the final state
     res.completion_time = t;
     res.cells_explored = explored_total_;
     res.connected_fraction = t > 0 ? static_cast<double>(connected_ticks) / t : 1.0;
@@ -199,6 +201,27 @@ class GridRun final : public Sensors {
   }
 
  private:
+  // The world as it is after tick t's actions (radio links as they were heard during tick t).
+  void emit_frame(Tick t, const CoverageSample& sample) {
+    Frame f;
+    f.time = t;
+    f.width = map_.width();
+    f.height = map_.height();
+    f.cells.resize(static_cast<std::size_t>(map_.cell_count()));
+    for (CellId c = 0; c < map_.cell_count(); ++c)
+      f.cells[c] = map_.blocked(c)              ? CellState::Blocked
+                   : explorer_on_[c] != kNoRobot ? CellState::Exploring
+                   : times_explored_[c] > 0      ? CellState::Explored
+                                                 : CellState::Unknown;
+    for (const Body& b : bodies_) f.robots.push_back({b.cell, b.activity});
+    for (RobotId r = 0; r < topology_.robot_count(); ++r)
+      for (const RobotId* o = topology_.neighbours_begin(r); o != topology_.neighbours_end(r); ++o)
+        if (*o > r) f.links.emplace_back(r, *o);
+    f.explored_fraction = sample.explored_fraction;
+    f.networks = sample.networks;
+    frames_->frame(f);
+  }
+
   bool in_transit(RobotId r) const { return bodies_[r].activity == Activity::Moving; }
 
   bool needs_decision(RobotId r) const {
@@ -280,6 +303,7 @@ class GridRun final : public Sensors {
 
   const Scenario& sc_;
   Strategy& strategy_;
+  FrameSink* frames_;
   HexMap map_;
   std::vector<int> times_;
   std::vector<CellId> starts_;

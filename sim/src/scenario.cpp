@@ -14,12 +14,13 @@ namespace {
 
 // The keys a scenario may hold, as dotted paths; "robots[]" stands for each item of a robots list.
 const std::map<std::string, std::vector<std::string>> kSchema = {
-    {"", {"name", "seed", "map", "robots", "strategy", "comm", "gebea", "max_ticks", "failures", "tasks"}},
+    {"", {"name", "seed", "map", "robots", "strategy", "comm", "gebea", "render", "max_ticks", "failures", "tasks"}},
     {"map", {"width", "height", "explore_time", "blocked"}},
     {"robots", {"count", "start", "type"}},
     {"robots[]", {"type", "count"}},
     {"comm", {"range", "hop_latency", "loss", "hello_timeout", "share"}},
     {"gebea", {"consult", "consult_patience", "stall"}},
+    {"render", {"every", "size"}},
 };
 
 // Keys the contract reserves for work that has not landed yet: rejected with a clear word, not ignored.
@@ -299,6 +300,15 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
                                                                                                 : Stall::Frontier;
     if (g["consult_patience"])
       s.gebea.consult_patience = rd.integer32(g["consult_patience"], "gebea.consult_patience", 0, 1000000);
+  }
+  if (const YAML::Node r = root["render"]) {
+    rd.check_keys(r, "render", "render");
+    if (r["every"]) s.render.every = rd.integer32(r["every"], "render.every", 1, 1000000000);
+    if (const YAML::Node size = r["size"]) {
+      if (!size.IsSequence() || size.size() != 2) rd.fail(size, "render.size", "expected [width, height] in pixels");
+      s.render.width = rd.integer32(size[0], "render.size", 64, 8192);
+      s.render.height = rd.integer32(size[1], "render.size", 64, 8192);
+    }
   }
   if (root["max_ticks"]) s.max_ticks = rd.integer32(root["max_ticks"], "max_ticks", 1, 2000000000);
   return s;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "hexswarm/sim/frame.hpp"
 #include "hexswarm/sim/knowledge.hpp"
 #include "hexswarm/sim/scenario.hpp"
 #include "hexswarm/sim/strategy.hpp"
@@ -54,6 +55,8 @@ void check_runnable(const Scenario& s);
 
 struct RunOptions {
   KnowledgeModel knowledge = KnowledgeModel::Automatic;
+  // When set, receives a Frame at tick 0, every scenario.render.every ticks, and at the end.
+  FrameSink* frames = nullptr;
 };
 
 RunResult run_grid(const Scenario& scenario, Strategy& strategy, const RunOptions& options = {});

@@ -40,6 +40,12 @@ struct GebeaConfig {
   int consult_patience = 0;
 };
 
+struct RenderConfig {
+  int every = 10;  // ticks between frames
+  int width = 1280;
+  int height = 720;
+};
+
 struct RobotGroup {
   std::string type;
   int count = 0;
@@ -60,6 +66,7 @@ struct Scenario {
   std::string strategy = "gebea";
   CommConfig comm;
   GebeaConfig gebea;
+  RenderConfig render;
   int max_ticks = 0;  // 0: a generous bound derived from the map (see default_max_ticks)
 
   int robot_count() const;

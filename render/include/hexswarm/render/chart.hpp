@@ -1,0 +1,24 @@
+#pragma once
+// The coverage chart of a comparison (the paper's Figure 4 is the model): explored fraction against
+// time per strategy, the mean line over the runs and the band between the fastest and slowest run.
+#include <string>
+#include <vector>
+
+#include "hexswarm/render/canvas.hpp"
+#include "hexswarm/sim/grid_run.hpp"
+
+namespace hexswarm::render {
+
+struct CoverageSeries {
+  std::string name;
+  std::vector<double> mean, low, high;  // per tick
+};
+
+std::vector<CoverageSeries> coverage_series(const std::vector<std::string>& strategies,
+                                            const std::vector<std::vector<RunResult>>& runs);
+Rgb series_colour(std::size_t i);
+void draw_coverage_chart(Canvas& canvas, const std::vector<CoverageSeries>& series, const std::string& title);
+// Draws the chart at 1280 x 720 and writes it as a PNG.
+void write_coverage_chart(const std::string& path, const std::vector<CoverageSeries>& series, const std::string& title);
+
+}  // namespace hexswarm::render

@@ -1,0 +1,52 @@
+#pragma once
+// PNG files from RGBA rows. Encoding is the slow part of producing frames (DESIGN.md: libpng at level 1
+// without filtering about 8 ms at 1280 x 720, stb 17-43 ms), so a sequence is encoded on a worker thread
+// while the next frame is drawn.
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace hexswarm::render {
+
+// Throws std::runtime_error naming the file when it cannot be written.
+void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, int width, int height);
+
+class PngSequence {
+ public:
+  // Writes DIR/frame_NNNNNN.png, NNNNNN counting from 0. At most `queue` frames wait for the encoder.
+  explicit PngSequence(std::string dir, std::size_t queue = 4);
+  ~PngSequence();
+  PngSequence(const PngSequence&) = delete;
+  PngSequence& operator=(const PngSequence&) = delete;
+
+  void push(std::vector<std::uint8_t> rgba, int width, int height);
+  // Waits for every queued frame; rethrows the first encoding failure.
+  void finish();
+  int written() const { return next_; }
+
+ private:
+  struct Job {
+    int index;
+    int width, height;
+    std::vector<std::uint8_t> rgba;
+  };
+  void work();
+
+  std::string dir_;
+  std::size_t capacity_;
+  int next_ = 0;
+  std::mutex lock_;
+  std::condition_variable changed_;
+  std::deque<Job> jobs_;
+  bool closing_ = false;
+  int busy_ = 0;
+  std::exception_ptr failure_;
+  std::thread worker_;
+};
+
+}  // namespace hexswarm::render

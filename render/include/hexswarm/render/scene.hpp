@@ -1,0 +1,55 @@
+#pragma once
+// Drawing the hex map, the robots, their radio links and a text overlay; and the recorder that turns
+// the executor's frames into a PNG sequence.
+#include <memory>
+#include <string>
+
+#include "hexswarm/render/canvas.hpp"
+#include "hexswarm/render/png.hpp"
+#include "hexswarm/sim/frame.hpp"
+
+namespace hexswarm::render {
+
+namespace palette {
+inline constexpr Rgb background{20, 22, 28};
+inline constexpr Rgb unknown{58, 62, 72};
+inline constexpr Rgb exploring{230, 170, 40};
+inline constexpr Rgb explored{60, 140, 90};
+inline constexpr Rgb blocked{110, 80, 50};
+inline constexpr Rgb link{140, 200, 255};
+inline constexpr Rgb text{235, 235, 235};
+Rgb robot(Activity a);
+}  // namespace palette
+
+// Where cell centres land on a canvas: the camera frames the whole map below the overlay band.
+class Layout {
+ public:
+  Layout(int canvas_width, int canvas_height, int map_width, int map_height);
+  Vec2 centre(int col, int row) const;
+  float cell_radius() const { return scale_; }  // pixels from a cell's centre to its corners
+
+ private:
+  float scale_;
+  float x0_;
+  float y0_;
+};
+
+inline constexpr int kOverlayHeight = 44;
+
+void draw_frame(Canvas& canvas, const Frame& frame, const std::string& title);
+
+class PngFrameRecorder final : public FrameSink {
+ public:
+  PngFrameRecorder(const std::string& dir, int width, int height, std::string title);
+  void frame(const Frame& f) override;
+  // Waits for the encoder; returns how many frames were written.
+  int finish();
+
+ private:
+  std::unique_ptr<Canvas> canvas_;
+  PngSequence sequence_;
+  std::string title_;
+  std::vector<std::uint8_t> pixels_;
+};
+
+}  // namespace hexswarm::render

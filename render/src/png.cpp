@@ -1,0 +1,88 @@
+#include "hexswarm/render/png.hpp"
+
+#include <png.h>
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace hexswarm::render {
+
+void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, int width, int height) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw std::runtime_error(path + ": error: cannot write");
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    std::fclose(f);
+    throw std::runtime_error(path + ": error: cannot encode PNG");
+  }
+  png_init_io(png, f);
+  // Fast settings: frames are many and big; their size matters less than the time to write them.
+  png_set_compression_level(png, 1);
+  png_set_filter(png, 0, PNG_FILTER_NONE);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGBA,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < height; ++y)
+    png_write_row(png, const_cast<png_bytep>(rgba.data() + static_cast<std::size_t>(y) * width * 4));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  if (std::fclose(f) != 0) throw std::runtime_error(path + ": error: cannot write");
+}
+
+PngSequence::PngSequence(std::string dir, std::size_t queue)
+    : dir_(std::move(dir)), capacity_(queue), worker_([this] { work(); }) {}
+
+PngSequence::~PngSequence() {
+  {
+    std::lock_guard<std::mutex> g(lock_);
+    closing_ = true;
+  }
+  changed_.notify_all();
+  worker_.join();
+}
+
+void PngSequence::push(std::vector<std::uint8_t> rgba, int width, int height) {
+  std::unique_lock<std::mutex> g(lock_);
+  changed_.wait(g, [this] { return jobs_.size() < capacity_ || failure_; });
+  if (failure_) std::rethrow_exception(failure_);
+  jobs_.push_back({next_++, width, height, std::move(rgba)});
+  changed_.notify_all();
+}
+
+void PngSequence::finish() {
+  std::unique_lock<std::mutex> g(lock_);
+  changed_.wait(g, [this] { return (jobs_.empty() && busy_ == 0) || failure_; });
+  if (failure_) std::rethrow_exception(failure_);
+}
+
+void PngSequence::work() {
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock<std::mutex> g(lock_);
+      changed_.wait(g, [this] { return !jobs_.empty() || closing_; });
+      if (jobs_.empty()) return;
+      job = std::move(jobs_.front());
+      jobs_.pop_front();
+      ++busy_;
+    }
+    changed_.notify_all();
+    char name[32];
+    std::snprintf(name, sizeof name, "/frame_%06d.png", job.index);
+    try {
+      write_png(dir_ + name, job.rgba, job.width, job.height);
+    } catch (...) {
+      std::lock_guard<std::mutex> g(lock_);
+      if (!failure_) failure_ = std::current_exception();
+    }
+    {
+      std::lock_guard<std::mutex> g(lock_);
+      --busy_;
+    }
+    changed_.notify_all();
+  }
+}
+
+}  // namespace hexswarm::render

@@ -1,0 +1,124 @@
+#include "hexswarm/render/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace hexswarm::render {
+namespace {
+
+constexpr float kSqrt3 = 1.7320508f;
+constexpr float kPi = 3.14159265f;
+
+Rgb cell_colour(CellState s) {
+  switch (s) {
+    case CellState::Unknown: return palette::unknown;
+    case CellState::Exploring: return palette::exploring;
+    case CellState::Explored: return palette::explored;
+    case CellState::Blocked: return palette::blocked;
+  }
+  return palette::unknown;
+}
+
+// A filled polygon of `sides` corners around c as a triangle fan; corner 0 at `phase` radians.
+void polygon(std::vector<Vec2>& v, std::vector<Rgb>& cs, Vec2 c, float radius, int sides, float phase, Rgb colour) {
+  const float step = 2 * kPi / static_cast<float>(sides);
+  for (int i = 0; i < sides; ++i) {
+    const float a0 = phase + step * static_cast<float>(i), a1 = a0 + step;
+    v.push_back(c);
+    v.push_back({c.x + radius * std::cos(a0), c.y + radius * std::sin(a0)});
+    v.push_back({c.x + radius * std::cos(a1), c.y + radius * std::sin(a1)});
+    cs.insert(cs.end(), 3, colour);
+  }
+}
+
+}  // namespace
+
+Rgb palette::robot(Activity a) {
+  switch (a) {
+    case Activity::Idle: return {245, 245, 245};
+    case Activity::Exploring: return {255, 110, 40};
+    case Activity::Moving: return {80, 170, 255};
+    case Activity::Waiting: return {230, 60, 160};
+  }
+  return {245, 245, 245};
+}
+
+Layout::Layout(int canvas_width, int canvas_height, int map_width, int map_height) {
+  // A pointy-top hexagon of circumradius 1: centres sqrt(3) apart in a row, rows 1.5 apart, odd rows
+  // shifted by half a cell.
+  const float extent_x = kSqrt3 * (static_cast<float>(map_width) + 0.5f);
+  const float extent_y = 1.5f * static_cast<float>(map_height - 1) + 2.0f;
+  const float margin = 8;
+  const float avail_w = static_cast<float>(canvas_width) - 2 * margin;
+  const float avail_h = static_cast<float>(canvas_height - kOverlayHeight) - 2 * margin;
+  scale_ = std::max(0.01f, std::min(avail_w / extent_x, avail_h / extent_y));
+  x0_ = margin + (avail_w - extent_x * scale_) / 2;
+  y0_ = static_cast<float>(kOverlayHeight) + margin + (avail_h - extent_y * scale_) / 2;
+}
+
+Vec2 Layout::centre(int col, int row) const {
+  const float x = kSqrt3 * (static_cast<float>(col) + 0.5f * static_cast<float>(row & 1)) + kSqrt3 / 2;
+  const float y = 1.5f * static_cast<float>(row) + 1.0f;
+  return {x0_ + x * scale_, y0_ + y * scale_};
+}
+
+void draw_frame(Canvas& canvas, const Frame& f, const std::string& title) {
+  canvas.clear(palette::background);
+  const Layout layout(canvas.width(), canvas.height(), f.width, f.height);
+  const float r = layout.cell_radius();
+  auto centre_of = [&](CellId c) { return layout.centre(c % f.width, c / f.width); };
+
+  std::vector<Vec2> v;
+  std::vector<Rgb> cs;
+  v.reserve(f.cells.size() * 18);
+  cs.reserve(f.cells.size() * 18);
+  for (CellId c = 0; c < static_cast<CellId>(f.cells.size()); ++c)
+    polygon(v, cs, centre_of(c), r * 0.94f, 6, -kPi / 2, cell_colour(f.cells[c]));
+  canvas.triangles(v, cs);
+
+  v.clear();
+  cs.clear();
+  for (const auto& [a, b] : f.links) {
+    v.push_back(centre_of(f.robots[a].cell));
+    v.push_back(centre_of(f.robots[b].cell));
+    cs.insert(cs.end(), 2, palette::link);
+  }
+  canvas.lines(v, cs, std::max(1.0f, r * 0.12f));
+
+  v.clear();
+  cs.clear();
+  for (const RobotMark& m : f.robots) polygon(v, cs, centre_of(m.cell), r * 0.5f, 12, 0, palette::robot(m.activity));
+  canvas.triangles(v, cs);
+
+  char line[256];
+  std::snprintf(line, sizeof line, "%s   t = %d   explored %.1f%%   networks %d   robots %zu", title.c_str(), f.time,
+                f.explored_fraction * 100, f.networks, f.robots.size());
+  canvas.text(10, 6, line, 2.0f, palette::text);
+  float x = 10;
+  for (const auto& [label, colour] : {std::pair{"unknown", palette::unknown}, {"exploring", palette::exploring},
+                                      {"explored", palette::explored}, {"blocked", palette::blocked},
+                                      {"robot: idle", palette::robot(Activity::Idle)},
+                                      {"moving", palette::robot(Activity::Moving)},
+                                      {"exploring", palette::robot(Activity::Exploring)},
+                                      {"waiting", palette::robot(Activity::Waiting)}}) {
+    canvas.text(x, 26, label, 1.5f, colour == palette::unknown ? Rgb{150, 155, 170} : colour);
+    x += 12.0f * static_cast<float>(std::string(label).size()) + 14;
+  }
+}
+
+PngFrameRecorder::PngFrameRecorder(const std::string& dir, int width, int height, std::string title)
+    : canvas_(make_offscreen_canvas(width, height)), sequence_(dir), title_(std::move(title)) {}
+
+void PngFrameRecorder::frame(const Frame& f) {
+  draw_frame(*canvas_, f, title_);
+  canvas_->read(pixels_);
+  sequence_.push(pixels_, canvas_->width(), canvas_->height());
+}
+
+int PngFrameRecorder::finish() {
+  sequence_.finish();
+  return sequence_.written();
+}
+
+}  // namespace hexswarm::render

@@ -1,0 +1,35 @@
+#pragma once
+// What a picture of the world needs, taken from the executor every render.every ticks. The renderer
+// (render/) reads it; nothing in the simulation depends on the renderer.
+#include <utility>
+#include <vector>
+
+#include "hexswarm/robots/belief.hpp"
+
+namespace hexswarm {
+
+enum class CellState : std::uint8_t { Unknown, Exploring, Explored, Blocked };
+
+struct RobotMark {
+  CellId cell;
+  Activity activity;
+};
+
+struct Frame {
+  Tick time = 0;
+  int width = 0;   // map size in cells
+  int height = 0;
+  std::vector<CellState> cells;
+  std::vector<RobotMark> robots;
+  std::vector<std::pair<RobotId, RobotId>> links;  // radio links, each once
+  double explored_fraction = 0;
+  int networks = 0;
+};
+
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  virtual void frame(const Frame& f) = 0;
+};
+
+}  // namespace hexswarm
