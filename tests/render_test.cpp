@@ -1,0 +1,130 @@
+#include <gtest/gtest.h>
+
+#include <stb_image.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "helpers.hpp"
+#include "hexswarm/render/chart.hpp"
+#include "hexswarm/render/scene.hpp"
+
+namespace hexswarm::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+Rgb pixel_at(const std::vector<std::uint8_t>& rgba, int width, Vec2 p) {
+  const std::size_t i = (static_cast<std::size_t>(p.y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(p.x)) * 4;
+  return {rgba[i], rgba[i + 1], rgba[i + 2]};
+}
+
+Frame small_frame() {
+  Frame f;
+  f.width = 5;
+  f.height = 4;
+  f.cells.assign(20, CellState::Unknown);
+  f.cells[2 * 5 + 3] = CellState::Explored;
+  f.cells[3 * 5 + 4] = CellState::Blocked;
+  f.cells[0 * 5 + 4] = CellState::Exploring;
+  f.robots = {{1 * 5 + 1, Activity::Moving}, {0 * 5 + 4, Activity::Exploring}};
+  f.links = {};
+  return f;
+}
+
+TEST(Render, ColoursAtRobotsAndCells) {
+  auto canvas = make_offscreen_canvas(320, 240);
+  draw_frame(*canvas, small_frame(), "test");
+  std::vector<std::uint8_t> rgba;
+  canvas->read(rgba);
+  ASSERT_EQ(rgba.size(), 320U * 240U * 4U);
+  const Layout layout(320, 240, 5, 4);
+  EXPECT_EQ(pixel_at(rgba, 320, layout.centre(1, 1)), palette::robot(Activity::Moving));
+  EXPECT_EQ(pixel_at(rgba, 320, layout.centre(4, 0)), palette::robot(Activity::Exploring));
+  EXPECT_EQ(pixel_at(rgba, 320, layout.centre(3, 2)), palette::explored);
+  EXPECT_EQ(pixel_at(rgba, 320, layout.centre(4, 3)), palette::blocked);
+  EXPECT_EQ(pixel_at(rgba, 320, layout.centre(0, 3)), palette::unknown);
+  // Beside a robot on the exploring cell, the cell's own colour shows.
+  const Vec2 c = layout.centre(4, 0);
+  EXPECT_EQ(pixel_at(rgba, 320, {c.x, c.y + layout.cell_radius() * 0.75f}), palette::exploring);
+  // The camera frames the map: every cell centre is on the canvas, below the overlay.
+  for (int row = 0; row < 4; ++row)
+    for (int col = 0; col < 5; ++col) {
+      const Vec2 p = layout.centre(col, row);
+      EXPECT_GT(p.x, 0);
+      EXPECT_LT(p.x, 320);
+      EXPECT_GT(p.y, kOverlayHeight);
+      EXPECT_LT(p.y, 240);
+    }
+}
+
+TEST(Render, FramesAreValidPngsOfTheRequestedSize) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "hexswarm_frames";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    PngFrameRecorder rec(dir.string(), 200, 150, "t");
+    rec.frame(small_frame());
+    rec.frame(small_frame());
+    EXPECT_EQ(rec.finish(), 2);
+  }
+  for (const char* name : {"frame_000000.png", "frame_000001.png"}) {
+    int w = 0, h = 0, comp = 0;
+    ASSERT_EQ(stbi_info((dir / name).c_str(), &w, &h, &comp), 1) << name;
+    EXPECT_EQ(w, 200);
+    EXPECT_EQ(h, 150);
+  }
+  EXPECT_FALSE(fs::exists(dir / "frame_000002.png"));
+}
+
+TEST(Render, RunWritesFramesOnlyWhenAsked) {
+  const std::string bin = HEXSWARM_BINARY, scenario = std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/paper_fig4.yaml";
+  const fs::path with = fs::path(::testing::TempDir()) / "hexswarm_with_frames";
+  const fs::path without = fs::path(::testing::TempDir()) / "hexswarm_without_frames";
+  fs::remove_all(with);
+  fs::remove_all(without);
+  ASSERT_EQ(std::system((bin + " run " + scenario + " --frames --set render.every=100 --set render.size=[320,200] --out " +
+                         with.string() + " > /dev/null").c_str()), 0);
+  ASSERT_EQ(std::system((bin + " run " + scenario + " --out " + without.string() + " > /dev/null").c_str()), 0);
+  EXPECT_FALSE(fs::exists(without / "frames"));
+  EXPECT_FALSE(fs::exists(with / ".frames.tmp"));
+  int count = 0;
+  for (const auto& e : fs::directory_iterator(with / "frames")) {
+    int w = 0, h = 0, comp = 0;
+    ASSERT_EQ(stbi_info(e.path().c_str(), &w, &h, &comp), 1);
+    EXPECT_EQ(w, 320);
+    EXPECT_EQ(h, 200);
+    ++count;
+  }
+  // Ticks 0, 100, ... before the end, and the final state: the paper run takes over 600 ticks.
+  EXPECT_GE(count, 7);
+}
+
+TEST(Render, CoverageChartShowsEachStrategy) {
+  const Scenario s = testing::shipped("paper_fig4.yaml");
+  std::vector<std::vector<RunResult>> runs(2);
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    Scenario x = s;
+    x.seed = seed;
+    runs[0].push_back(testing::run(x, "gebea"));
+    runs[1].push_back(testing::run(x, "frontier"));
+  }
+  const auto series = coverage_series({"gebea", "frontier"}, runs);
+  ASSERT_EQ(series.size(), 2U);
+  EXPECT_DOUBLE_EQ(series[0].mean.back(), 1.0);
+  EXPECT_LE(series[1].low[300], series[1].mean[300]);
+  EXPECT_LE(series[1].mean[300], series[1].high[300]);
+  auto canvas = make_offscreen_canvas(640, 360);
+  draw_coverage_chart(*canvas, series, "chart");
+  std::vector<std::uint8_t> rgba;
+  canvas->read(rgba);
+  int seen[2] = {0, 0};
+  for (std::size_t i = 0; i + 3 < rgba.size(); i += 4)
+    for (int k = 0; k < 2; ++k)
+      seen[k] += Rgb{rgba[i], rgba[i + 1], rgba[i + 2]} == series_colour(static_cast<std::size_t>(k));
+  EXPECT_GT(seen[0], 200);  // each strategy's line is drawn in its colour
+  EXPECT_GT(seen[1], 200);
+}
+
+}  // namespace
+}  // namespace hexswarm::render
