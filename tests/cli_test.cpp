@@ -115,6 +115,18 @@ TEST(Cli, BadScenarioExitsTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(Cli, VideoWithoutFfmpegSaysSoAndWritesNothing) {
+  const fs::path out = scratch("video");
+  // Run with a PATH that has no ffmpeg on it.
+  const fs::path err = scratch("video_err.txt");
+  const int status = std::system(("PATH=/nonexistent " + kBinary + " run " + kScenarios + "paper_fig4.yaml --video " +
+                                  (out / "x.mp4").string() + " --out " + out.string() + " >/dev/null 2>" + err.string())
+                                     .c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_NE(slurp(err).find("ffmpeg is not installed"), std::string::npos) << slurp(err);
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Cli, HelpForEveryVerb) {
   EXPECT_EQ(sh("--help").code, 0);
   EXPECT_EQ(sh("run --help").code, 0);

@@ -63,7 +63,7 @@ Vec2 Layout::centre(int col, int row) const {
   return {x0_ + x * scale_, y0_ + y * scale_};
 }
 
-void draw_frame(Canvas& canvas, const Frame& f, const std::string& title) {
+void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool cell_ids) {
   canvas.clear(palette::background);
   const Layout layout(canvas.width(), canvas.height(), f.width, f.height);
   const float r = layout.cell_radius();
@@ -91,6 +91,18 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title) {
   for (const RobotMark& m : f.robots) polygon(v, cs, centre_of(m.cell), r * 0.5f, 12, 0, palette::robot(m.activity));
   canvas.triangles(v, cs);
 
+  if (cell_ids) {
+    // stb_easy_font letters are about 6 x 7 units: the longest id fits into 1.2 cell radii (a cell is
+    // 1.73 wide), and every id is drawn at that size.
+    const std::size_t digits = std::to_string(f.cells.size() - 1).size();
+    const float scale = std::max(0.5f, 1.2f * r / (6.0f * static_cast<float>(digits)));
+    for (CellId c = 0; c < static_cast<CellId>(f.cells.size()); ++c) {
+      const std::string id = std::to_string(c);
+      const Vec2 p = centre_of(c);
+      canvas.text(p.x - 3.0f * scale * static_cast<float>(id.size()), p.y - 3.5f * scale, id, scale, palette::text);
+    }
+  }
+
   char line[256];
   std::snprintf(line, sizeof line, "%s   t = %d   explored %.1f%%   networks %d   robots %zu", title.c_str(), f.time,
                 f.explored_fraction * 100, f.networks, f.robots.size());
@@ -107,11 +119,11 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title) {
   }
 }
 
-PngFrameRecorder::PngFrameRecorder(const std::string& dir, int width, int height, std::string title)
-    : canvas_(make_offscreen_canvas(width, height)), sequence_(dir), title_(std::move(title)) {}
+PngFrameRecorder::PngFrameRecorder(const std::string& dir, int width, int height, std::string title, bool cell_ids)
+    : canvas_(make_offscreen_canvas(width, height)), sequence_(dir), title_(std::move(title)), cell_ids_(cell_ids) {}
 
 void PngFrameRecorder::frame(const Frame& f) {
-  draw_frame(*canvas_, f, title_);
+  draw_frame(*canvas_, f, title_, cell_ids_);
   canvas_->read(pixels_);
   sequence_.push(pixels_, canvas_->width(), canvas_->height());
 }

@@ -86,7 +86,7 @@ int record_frames(const std::string& out, const hs::Scenario& sc, hs::Strategy& 
   int written = 0;
   {
     hs::render::PngFrameRecorder recorder(tmp.string(), sc.render.width, sc.render.height,
-                                          sc.name + " / " + sc.strategy);
+                                          sc.name + " / " + sc.strategy, sc.render.cell_ids);
     hs::RunOptions options;
     options.frames = &recorder;
     result = hs::run_grid(sc, strategy, options);

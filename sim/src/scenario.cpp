@@ -20,7 +20,7 @@ const std::map<std::string, std::vector<std::string>> kSchema = {
     {"robots[]", {"type", "count"}},
     {"comm", {"range", "hop_latency", "loss", "hello_timeout", "share"}},
     {"gebea", {"consult", "consult_patience", "stall"}},
-    {"render", {"every", "size"}},
+    {"render", {"every", "size", "cell_ids"}},
 };
 
 // Keys the contract reserves for work that has not landed yet: rejected with a clear word, not ignored.
@@ -303,6 +303,12 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   }
   if (const YAML::Node r = root["render"]) {
     rd.check_keys(r, "render", "render");
+    if (r["cell_ids"]) {
+      bool v = false;
+      if (!r["cell_ids"].IsScalar() || !YAML::convert<bool>::decode(r["cell_ids"], v))
+        rd.fail(r["cell_ids"], "render.cell_ids", "expected true or false");
+      s.render.cell_ids = v;
+    }
     if (r["every"]) s.render.every = rd.integer32(r["every"], "render.every", 1, 1000000000);
     if (const YAML::Node size = r["size"]) {
       if (!size.IsSequence() || size.size() != 2) rd.fail(size, "render.size", "expected [width, height] in pixels");

@@ -36,11 +36,11 @@ class Layout {
 
 inline constexpr int kOverlayHeight = 44;
 
-void draw_frame(Canvas& canvas, const Frame& frame, const std::string& title);
+void draw_frame(Canvas& canvas, const Frame& frame, const std::string& title, bool cell_ids = false);
 
 class PngFrameRecorder final : public FrameSink {
  public:
-  PngFrameRecorder(const std::string& dir, int width, int height, std::string title);
+  PngFrameRecorder(const std::string& dir, int width, int height, std::string title, bool cell_ids = false);
   void frame(const Frame& f) override;
   // Waits for the encoder; returns how many frames were written.
   int finish();
@@ -49,6 +49,7 @@ class PngFrameRecorder final : public FrameSink {
   std::unique_ptr<Canvas> canvas_;
   PngSequence sequence_;
   std::string title_;
+  bool cell_ids_;
   std::vector<std::uint8_t> pixels_;
 };
 

@@ -44,6 +44,7 @@ struct RenderConfig {
   int every = 10;  // ticks between frames
   int width = 1280;
   int height = 720;
+  bool cell_ids = false;  // print each cell's id on it
 };
 
 struct RobotGroup {
