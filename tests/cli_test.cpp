@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "helpers.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -20,11 +22,7 @@ struct Outcome {
   std::string err;
 };
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::path(::testing::TempDir()) / ("hexswarm_cli_" + name);
-  fs::remove_all(p);
-  return p;
-}
+using hexswarm::testing::scratch;
 
 Outcome sh(const std::string& args) {
   const fs::path err = scratch("stderr.txt");

@@ -1,4 +1,8 @@
 #pragma once
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
 #include <string>
 
 #include "hexswarm/behaviors/strategies.hpp"
@@ -13,6 +17,14 @@ inline Scenario scenario_from(const std::string& yaml, const std::vector<Overrid
 
 inline Scenario shipped(const std::string& name, const std::vector<Override>& overrides = {}) {
   return load_scenario(std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/" + name, overrides, strategy_names());
+}
+
+// An empty scratch path of this process's own, so that suites running at once never share files.
+inline std::filesystem::path scratch(const std::string& name) {
+  const auto p = std::filesystem::path(::testing::TempDir()) /
+                 ("hexswarm_" + std::to_string(getpid()) + "_" + name);
+  std::filesystem::remove_all(p);
+  return p;
 }
 
 inline RunResult run(const Scenario& s, const std::string& strategy, const RunOptions& options = {}) {

@@ -59,8 +59,7 @@ TEST(Render, ColoursAtRobotsAndCells) {
 }
 
 TEST(Render, FramesAreValidPngsOfTheRequestedSize) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "hexswarm_frames";
-  fs::remove_all(dir);
+  const fs::path dir = testing::scratch("frames");
   fs::create_directories(dir);
   {
     PngFrameRecorder rec(dir.string(), 200, 150, "t");
@@ -79,10 +78,8 @@ TEST(Render, FramesAreValidPngsOfTheRequestedSize) {
 
 TEST(Render, RunWritesFramesOnlyWhenAsked) {
   const std::string bin = HEXSWARM_BINARY, scenario = std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/paper_fig4.yaml";
-  const fs::path with = fs::path(::testing::TempDir()) / "hexswarm_with_frames";
-  const fs::path without = fs::path(::testing::TempDir()) / "hexswarm_without_frames";
-  fs::remove_all(with);
-  fs::remove_all(without);
+  const fs::path with = testing::scratch("with_frames");
+  const fs::path without = testing::scratch("without_frames");
   ASSERT_EQ(std::system((bin + " run " + scenario + " --frames --set render.every=100 --set render.size=[320,200] --out " +
                          with.string() + " > /dev/null").c_str()), 0);
   ASSERT_EQ(std::system((bin + " run " + scenario + " --out " + without.string() + " > /dev/null").c_str()), 0);
