@@ -86,7 +86,9 @@ TEST(Knowledge, SharedAndGossipAgreeWithoutLatencyOrLoss) {
       Scenario s = testing::shipped("paper_fig4.yaml", {{"gebea.consult", consult}});
       s.seed = seed;
       const RunResult shared = testing::run(s, "gebea");
-      const RunResult gossip = testing::run(s, "gebea", {KnowledgeModel::Gossip});
+      RunOptions gossip_model;
+      gossip_model.knowledge = KnowledgeModel::Gossip;
+      const RunResult gossip = testing::run(s, "gebea", gossip_model);
       EXPECT_EQ(shared.completion_time, gossip.completion_time) << consult << " seed " << seed;
       EXPECT_EQ(shared.overlap_cells, gossip.overlap_cells) << consult << " seed " << seed;
       EXPECT_EQ(shared.connected_fraction, gossip.connected_fraction) << consult << " seed " << seed;

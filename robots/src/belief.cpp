@@ -51,11 +51,25 @@ int Belief::delist_unheard_since(Tick cutoff, RobotId keep) {
   int n = 0;
   for (RobotId r = 0; r < robot_count(); ++r) {
     const TableEntry& e = table_[r];
-    if (!e.listed || e.heard >= cutoff || r == keep) continue;
-    index(r, -1);
-    table_[r].listed = false;
-    ++n;
-    ++layout_version_;
+    if (e.listed && e.heard < cutoff && r != keep) ++n;
+  }
+  if (n == 0) return 0;
+  ++layout_version_;
+  // A part that split off a large network drops thousands of entries at once: then rebuilding the
+  // indexes from the few that stay is cheaper than taking each one out.
+  const bool rebuild = 2 * n > listed_count_;
+  if (rebuild) {
+    robots_at_.clear();
+    claim_count_.clear();
+    listed_count_ = 0;
+  }
+  for (RobotId r = 0; r < robot_count(); ++r) {
+    TableEntry& e = table_[r];
+    if (!e.listed) continue;
+    const bool drop = e.heard < cutoff && r != keep;
+    if (drop && !rebuild) index(r, -1);
+    if (drop) e.listed = false;
+    if (!drop && rebuild) index(r, +1);
   }
   return n;
 }

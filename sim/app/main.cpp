@@ -78,6 +78,18 @@ bool on_path(const std::string& program) {
 }
 
 // Frames go to DIR/.frames.tmp while the run lasts and become DIR/frames only when it has finished.
+// A line on stderr every few seconds while a long run lasts.
+std::function<void(hs::Tick, double)> progress_line() {
+  auto start = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+  auto last = std::make_shared<double>(0.0);
+  return [start, last](hs::Tick t, double explored) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - *start).count();
+    if (s - *last < 5.0) return;
+    *last = s;
+    std::cerr << "run: tick " << t << ", " << explored * 100 << "% explored, " << s << " s\n";
+  };
+}
+
 int record_frames(const std::string& out, const hs::Scenario& sc, hs::Strategy& strategy, hs::RunResult& result) {
   namespace fs = std::filesystem;
   const fs::path tmp = fs::path(out) / ".frames.tmp", final_dir = fs::path(out) / "frames";
@@ -89,6 +101,7 @@ int record_frames(const std::string& out, const hs::Scenario& sc, hs::Strategy& 
                                           sc.name + " / " + sc.strategy, sc.render.cell_ids);
     hs::RunOptions options;
     options.frames = &recorder;
+    options.progress = progress_line();
     result = hs::run_grid(sc, strategy, options);
     written = recorder.finish();
   }
@@ -119,7 +132,7 @@ int cmd_run(const Common& c, const std::string& strategy_name, const std::vector
   hs::RunResult r;
   int written = 0;
   if (frames || !video.empty()) written = record_frames(out, sc, *strategy, r);
-  else r = hs::run_grid(sc, *strategy);
+  else r = hs::run_grid(sc, *strategy, {hs::KnowledgeModel::Automatic, nullptr, progress_line()});
   hs::write_outputs(out, {{"summary.json", hs::summary_json(r).dump(2) + "\n"}, {"coverage.csv", hs::coverage_csv(r)}});
   print_run(r);
   std::cout << "wrote " << out << "/summary.json and " << out << "/coverage.csv\n";

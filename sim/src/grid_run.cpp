@@ -116,7 +116,7 @@ struct Body {
 class GridRun final : public Sensors {
  public:
   GridRun(const Scenario& sc, Strategy& strategy, const RunOptions& options)
-      : sc_(sc), strategy_(strategy), frames_(options.frames), map_(build_map(sc)), times_(explore_times(sc, map_)),
+      : sc_(sc), strategy_(strategy), frames_(options.frames), progress_(options.progress), map_(build_map(sc)), times_(explore_times(sc, map_)),
         starts_(start_cells(sc, map_)), topology_(map_) {
     check_reachable(sc, map_, starts_);
     comm_ = sc.comm;
@@ -186,6 +186,7 @@ class GridRun final : public Sensors {
       res.coverage.push_back({t + 1, static_cast<double>(explored_total_) / map_.passable_count(),
                               topology_.component_count(), share});
       if (frames_ && t % sc_.render.every == 0) emit_frame(t, res.coverage.back());
+      if (progress_) progress_(t + 1, res.coverage.back().explored_fraction);
     }
     if (frames_) emit_frame(t, res.coverage.back());  // the final state
     res.completion_time = t;
@@ -304,6 +305,7 @@ class GridRun final : public Sensors {
   const Scenario& sc_;
   Strategy& strategy_;
   FrameSink* frames_;
+  std::function<void(Tick, double)> progress_;
   HexMap map_;
   std::vector<int> times_;
   std::vector<CellId> starts_;

@@ -1,6 +1,7 @@
 #pragma once
 // The grid-level executor: the paper's own model in integer ticks.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -57,6 +58,8 @@ struct RunOptions {
   KnowledgeModel knowledge = KnowledgeModel::Automatic;
   // When set, receives a Frame at tick 0, every scenario.render.every ticks, and at the end.
   FrameSink* frames = nullptr;
+  // When set, called after every tick with the tick and the explored fraction (for progress lines).
+  std::function<void(Tick, double)> progress;
 };
 
 RunResult run_grid(const Scenario& scenario, Strategy& strategy, const RunOptions& options = {});
