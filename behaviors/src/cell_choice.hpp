@@ -18,6 +18,11 @@ inline bool should_explore_here(const RobotView& v) {
          !v.belief.claimed_by_other(v.cell, v.self);
 }
 
+// The nearest cell (by path length, ties: lowest id) `self` may take, other than `from`; kNoCell if
+// none. The same answer as a breadth-first search over the map, but a robot with nothing near (late in
+// a run, when the few cells left are far away) does not walk the whole map at every decision.
+CellId nearest_free_cell(PathFinder& paths, const HexMap& map, const Belief& b, RobotId self, CellId from);
+
 // Go to `target` along a shortest path (reusing the search that found it, if it was the last one).
 inline Command go_to(PathFinder& paths, CellId from, CellId target) {
   return Command::move(target, paths.path_after_search(from, target));

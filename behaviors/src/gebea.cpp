@@ -110,7 +110,7 @@ Command Gebea::decide(const RobotView& v) {
     }
   }
   if (target == kNoCell) {
-    target = paths_->nearest(v.cell, [&](CellId c, int) { return c != v.cell && detail::free_to_take(b, v.self, c); });
+    target = detail::nearest_free_cell(*paths_, *map_, b, v.self, v.cell);
     if (target == kNoCell) {
       ++idle_waits_;  // every cell it believes unexplored is someone else's: nothing to do for now
       return Command::wait();

@@ -17,6 +17,7 @@ class Frontier final : public Strategy {
   Command decide(const RobotView& view) override;
 
  private:
+  const HexMap* map_ = nullptr;
   std::unique_ptr<PathFinder> paths_;
 };
 

@@ -37,6 +37,19 @@ class Belief {
   // Returns true when the cell was not yet known explored.
   bool mark_explored(CellId c);
   int explored_count() const { return explored_count_; }
+  // Calls f(cell) for every cell not known explored, in increasing id order (a word at a time).
+  template <class F>
+  void for_each_unexplored(F&& f) const {
+    for (std::size_t w = 0; w < explored_.size(); ++w) {
+      std::uint64_t open = ~explored_[w];
+      while (open) {
+        const CellId c = static_cast<CellId>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(open)));
+        if (c >= cells_) return;
+        f(c);
+        open &= open - 1;
+      }
+    }
+  }
 
   const TableEntry& entry(RobotId r) const { return table_[r]; }
   // Takes `e` as r's entry when it is newer (by heard, then seq) than what is held; on a tie a de-listing

@@ -1,0 +1,24 @@
+#include "cell_choice.hpp"
+
+namespace hexswarm::detail {
+
+CellId nearest_free_cell(PathFinder& paths, const HexMap& map, const Belief& b, RobotId self, CellId from) {
+  auto accept = [&](CellId c, int) { return c != from && free_to_take(b, self, c); };
+  constexpr int kLocal = 8;
+  if (const CellId near = paths.nearest(from, accept, kLocal); near != kNoCell) return near;
+  if (map.passable_count() != map.cell_count()) return paths.nearest(from, accept);
+  // An open map: path length is hex distance, so rank the cells the belief holds unexplored directly.
+  CellId best = kNoCell;
+  int best_d = 0;
+  b.for_each_unexplored([&](CellId c) {
+    if (c == from) return;
+    const int d = map.distance(from, c);
+    if (best != kNoCell && (d > best_d || (d == best_d && c > best))) return;
+    if (!free_to_take(b, self, c)) return;
+    best = c;
+    best_d = d;
+  });
+  return best;
+}
+
+}  // namespace hexswarm::detail
