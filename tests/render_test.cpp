@@ -108,9 +108,9 @@ TEST(Render, CoverageChartShowsEachStrategy) {
   }
   const auto series = coverage_series({"gebea", "frontier"}, runs);
   ASSERT_EQ(series.size(), 2U);
-  EXPECT_DOUBLE_EQ(series[0].mean.back(), 1.0);
-  EXPECT_LE(series[1].low[300], series[1].mean[300]);
-  EXPECT_LE(series[1].mean[300], series[1].high[300]);
+  EXPECT_DOUBLE_EQ(series[0].band.mean.back(), 1.0);
+  EXPECT_LE(series[1].band.low[300], series[1].band.mean[300]);
+  EXPECT_LE(series[1].band.mean[300], series[1].band.high[300]);
   auto canvas = make_offscreen_canvas(640, 360);
   draw_coverage_chart(*canvas, series, "chart");
   std::vector<std::uint8_t> rgba;

@@ -11,26 +11,11 @@ namespace hexswarm::render {
 
 std::vector<CoverageSeries> coverage_series(const std::vector<std::string>& strategies,
                                             const std::vector<std::vector<RunResult>>& runs) {
-  std::size_t longest = 0;
-  for (const auto& rs : runs)
-    for (const auto& r : rs) longest = std::max(longest, r.coverage.size());
+  auto bands = coverage_bands(runs);
   std::vector<CoverageSeries> out;
   for (std::size_t s = 0; s < strategies.size(); ++s) {
     const bool reconstructed = strategy_note(strategies[s]).rfind("reconstruction", 0) == 0;
-    CoverageSeries series{strategies[s] + (reconstructed ? " (reconstruction)" : ""), {}, {}, {}};
-    for (std::size_t t = 0; t < longest; ++t) {
-      double sum = 0, lo = 1, hi = 0;
-      for (const auto& r : runs[s]) {
-        const double f = r.coverage[std::min(t, r.coverage.size() - 1)].explored_fraction;
-        sum += f;
-        lo = std::min(lo, f);
-        hi = std::max(hi, f);
-      }
-      series.mean.push_back(runs[s].empty() ? 0 : sum / static_cast<double>(runs[s].size()));
-      series.low.push_back(lo);
-      series.high.push_back(hi);
-    }
-    out.push_back(std::move(series));
+    out.push_back({strategies[s] + (reconstructed ? " (reconstruction)" : ""), std::move(bands[s])});
   }
   return out;
 }
@@ -64,7 +49,7 @@ void draw_coverage_chart(Canvas& canvas, const std::vector<CoverageSeries>& seri
   const float left = 90, right = static_cast<float>(canvas.width()) - 40, top = 80,
               bottom = static_cast<float>(canvas.height()) - 70;
   std::size_t ticks = 1;
-  for (const auto& s : series) ticks = std::max(ticks, s.mean.size());
+  for (const auto& s : series) ticks = std::max(ticks, s.band.mean.size());
   const double t_max = static_cast<double>(ticks - 1 > 0 ? ticks - 1 : 1);
   auto px = [&](double t, double f) {
     return Vec2{left + static_cast<float>(t / t_max) * (right - left), bottom - static_cast<float>(f) * (bottom - top)};
@@ -96,7 +81,7 @@ void draw_coverage_chart(Canvas& canvas, const std::vector<CoverageSeries>& seri
   v.clear();
   cs.clear();
   for (std::size_t i = 0; i < series.size(); ++i) {
-    const auto& s = series[i];
+    const auto& s = series[i].band;
     const Rgb band = lighten(series_colour(i));
     for (std::size_t t = 0; t + 1 < s.mean.size(); ++t) {
       const Vec2 a = px(double(t), s.low[t]), b = px(double(t + 1), s.low[t + 1]);
@@ -113,8 +98,8 @@ void draw_coverage_chart(Canvas& canvas, const std::vector<CoverageSeries>& seri
   segment(px(0, 0), px(t_max, 0), ink);
   segment(px(0, 0), px(0, 1), ink);
   for (std::size_t i = 0; i < series.size(); ++i)
-    for (std::size_t t = 0; t + 1 < series[i].mean.size(); ++t)
-      segment(px(double(t), series[i].mean[t]), px(double(t + 1), series[i].mean[t + 1]), series_colour(i));
+    for (std::size_t t = 0; t + 1 < series[i].band.mean.size(); ++t)
+      segment(px(double(t), series[i].band.mean[t]), px(double(t + 1), series[i].band.mean[t + 1]), series_colour(i));
   canvas.lines(v, cs, 2.5f);
 
   canvas.text(left, 12, title, 2.2f, ink);

@@ -172,7 +172,7 @@ int cmd_compare(const Common& c, const std::string& strategy_list, const std::st
   const auto j = hs::compare_json(sc.name, strategies, results);
   const std::string out = c.out.empty() ? default_out(c, "-compare") : c.out;
   hs::write_outputs(out, {{"compare.json", j.dump(2) + "\n"},
-                          {"coverage_mean.csv", hs::compare_coverage_csv(strategies, results)}});
+                          {"coverage_mean.csv", hs::compare_coverage_csv(strategies, hs::coverage_bands(results))}});
   hs::render::write_coverage_chart(out + "/coverage.png", hs::render::coverage_series(strategies, results),
                                    sc.name + ": coverage over " + std::to_string(runs) + " paired runs");
   bool all_completed = true;

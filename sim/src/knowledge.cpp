@@ -194,7 +194,7 @@ class GossipKnowledge final : public Knowledge {
       const bool resync = (t + r) % comm_.hello_timeout == 0;
       for (const RobotId* o = topology.neighbours_begin(r); o != topology.neighbours_end(r); ++o) {
         if (linked_before(r, *o) && !resync) continue;
-        send(r, *o, Packet{{}, {}, std::make_shared<const Belief>(beliefs_[r])});
+        send(*o, Packet{{}, {}, std::make_shared<const Belief>(beliefs_[r])});
       }
     }
     previous_links_.clear();
@@ -231,8 +231,7 @@ class GossipKnowledge final : public Knowledge {
   }
 
   // A point-to-point message (the whole-belief exchange), one broadcast.
-  void send(RobotId from, RobotId to, const Packet& packet) {
-    (void)from;
+  void send(RobotId to, const Packet& packet) {
     ++messages_;
     deliver(to, packet);
   }

@@ -151,26 +151,36 @@ nlohmann::ordered_json compare_json(const std::string& scenario, const std::vect
   return j;
 }
 
-std::string compare_coverage_csv(const std::vector<std::string>& strategies,
-                                 const std::vector<std::vector<RunResult>>& runs) {
+std::vector<CoverageBand> coverage_bands(const std::vector<std::vector<RunResult>>& runs) {
   std::size_t longest = 0;
   for (const auto& rs : runs)
     for (const auto& r : rs) longest = std::max(longest, r.coverage.size());
-  std::string out = "time";
-  for (const auto& s : strategies) out += "," + s + "_mean," + s + "_min," + s + "_max";
-  out += "\n";
-  for (std::size_t t = 0; t < longest; ++t) {
-    out += std::to_string(t);
-    for (const auto& rs : runs) {
+  std::vector<CoverageBand> bands(runs.size());
+  for (std::size_t s = 0; s < runs.size(); ++s) {
+    for (std::size_t t = 0; t < longest; ++t) {
       double sum = 0, lo = 1, hi = 0;
-      for (const auto& r : rs) {
-        const double f = t < r.coverage.size() ? r.coverage[t].explored_fraction : r.coverage.back().explored_fraction;
+      for (const auto& r : runs[s]) {
+        const double f = r.coverage[std::min(t, r.coverage.size() - 1)].explored_fraction;
         sum += f;
         lo = std::min(lo, f);
         hi = std::max(hi, f);
       }
-      out += "," + fixed(rs.empty() ? 0 : sum / static_cast<double>(rs.size()), 6) + "," + fixed(lo, 6) + "," + fixed(hi, 6);
+      bands[s].mean.push_back(runs[s].empty() ? 0 : sum / static_cast<double>(runs[s].size()));
+      bands[s].low.push_back(lo);
+      bands[s].high.push_back(hi);
     }
+  }
+  return bands;
+}
+
+std::string compare_coverage_csv(const std::vector<std::string>& strategies, const std::vector<CoverageBand>& bands) {
+  std::string out = "time";
+  for (const auto& s : strategies) out += "," + s + "_mean," + s + "_min," + s + "_max";
+  out += "\n";
+  const std::size_t ticks = bands.empty() ? 0 : bands.front().mean.size();
+  for (std::size_t t = 0; t < ticks; ++t) {
+    out += std::to_string(t);
+    for (const auto& b : bands) out += "," + fixed(b.mean[t], 6) + "," + fixed(b.low[t], 6) + "," + fixed(b.high[t], 6);
     out += "\n";
   }
   return out;

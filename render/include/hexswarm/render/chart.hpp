@@ -5,13 +5,13 @@
 #include <vector>
 
 #include "hexswarm/render/canvas.hpp"
-#include "hexswarm/sim/grid_run.hpp"
+#include "hexswarm/sim/report.hpp"
 
 namespace hexswarm::render {
 
 struct CoverageSeries {
   std::string name;
-  std::vector<double> mean, low, high;  // per tick
+  CoverageBand band;
 };
 
 std::vector<CoverageSeries> coverage_series(const std::vector<std::string>& strategies,

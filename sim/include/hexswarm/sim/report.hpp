@@ -26,9 +26,14 @@ std::string coverage_csv(const RunResult& r);
 // runs[s][i] is strategy s on seed base + i: pairs share an index.
 nlohmann::ordered_json compare_json(const std::string& scenario, const std::vector<std::string>& strategies,
                                     const std::vector<std::vector<RunResult>>& runs);
-// The mean coverage curve per strategy, one row per tick up to the longest run (a finished run stays at 1).
-std::string compare_coverage_csv(const std::vector<std::string>& strategies,
-                                 const std::vector<std::vector<RunResult>>& runs);
+// Coverage per tick over a strategy's runs: the mean, and the lowest and highest run. All bands of one
+// comparison run to its longest run's end (a finished run stays at its final coverage).
+struct CoverageBand {
+  std::vector<double> mean, low, high;
+};
+std::vector<CoverageBand> coverage_bands(const std::vector<std::vector<RunResult>>& runs);
+// One row per tick: time, then mean, min and max for each strategy.
+std::string compare_coverage_csv(const std::vector<std::string>& strategies, const std::vector<CoverageBand>& bands);
 
 // Writes every (name, text) into dir, creating dir; each file goes to a temporary name first and is
 // renamed into place, so readers never see a partial file.
