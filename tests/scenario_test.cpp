@@ -52,6 +52,7 @@ TEST(Scenario, BadValuesAreNamed) {
   EXPECT_NE(error_of("map: {width: 8, height: 6, blocked: [[9, 1]]}\nrobots: {count: 2}\n").find("map.blocked"),
             std::string::npos);
   EXPECT_NE(error_of("robots: {count: 2}\n").find("missing required key 'map'"), std::string::npos);
+  EXPECT_EQ(error_of(std::string(kGood) + "name: [1, [2]]\n"), "test.yaml:3:7: error: name: expected a single word or number");
 }
 
 TEST(Scenario, SyntaxErrorHasLineAndColumn) {

@@ -94,6 +94,11 @@ class Reader {
     fail(n, key, msg);
   }
 
+  std::string text(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "expected a single word or number");
+    return n.as<std::string>();
+  }
+
   Offset cell(const YAML::Node& n, const std::string& key, int width, int height) const {
     if (!n.IsSequence() || n.size() != 2) fail(n, key, "expected a cell as [col, row]");
     return {integer32(n[0], key, 0, width - 1), integer32(n[1], key, 0, height - 1)};
@@ -218,7 +223,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
 
   Scenario s;
   s.source = source;
-  s.name = root["name"] ? root["name"].as<std::string>() : source;
+  s.name = root["name"] ? rd.text(root["name"], "name") : source;
   if (root["seed"]) s.seed = static_cast<std::uint64_t>(rd.integer(root["seed"], "seed", 0, 1LL << 62));
 
   if (!root["map"]) rd.fail(root, "map", "missing required key 'map'");
@@ -245,7 +250,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   auto read_group = [&](const YAML::Node& g, const std::string& schema_key) {
     rd.check_keys(g, "robots", schema_key);
     if (!g["count"]) rd.fail(g, "robots.count", "missing required key");
-    s.groups.push_back({g["type"] ? g["type"].as<std::string>() : "robot",
+    s.groups.push_back({g["type"] ? rd.text(g["type"], "robots.type") : "robot",
                         rd.integer32(g["count"], "robots.count", 1, 1000000)});
   };
   if (robots.IsSequence()) {
