@@ -9,13 +9,13 @@ namespace hexswarm::render {
 
 void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, int width, int height) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) throw std::runtime_error(path + ": error: cannot write");
+  if (!f) throw std::runtime_error("cannot write " + path);
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info || setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
     std::fclose(f);
-    throw std::runtime_error(path + ": error: cannot encode PNG");
+    throw std::runtime_error("cannot encode PNG " + path);
   }
   png_init_io(png, f);
   // Fast settings: frames are many and big; their size matters less than the time to write them.
@@ -28,7 +28,7 @@ void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, i
     png_write_row(png, const_cast<png_bytep>(rgba.data() + static_cast<std::size_t>(y) * width * 4));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fclose(f) != 0) throw std::runtime_error(path + ": error: cannot write");
+  if (std::fclose(f) != 0) throw std::runtime_error("cannot write " + path);
 }
 
 PngSequence::PngSequence(std::string dir, std::size_t queue)

@@ -190,17 +190,17 @@ void write_outputs(const std::string& dir, const std::map<std::string, std::stri
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error(dir + ": error: cannot create the output directory: " + ec.message());
+  if (ec) throw std::runtime_error("cannot create the output directory " + dir + ": " + ec.message());
   for (const auto& [name, text] : files) {
     const fs::path final_path = fs::path(dir) / name;
     const fs::path tmp = fs::path(dir) / ("." + name + ".tmp");
     {
       std::ofstream out(tmp, std::ios::binary);
       out << text;
-      if (!out) throw std::runtime_error(tmp.string() + ": error: cannot write");
+      if (!out) throw std::runtime_error("cannot write " + tmp.string());
     }
     fs::rename(tmp, final_path, ec);
-    if (ec) throw std::runtime_error(final_path.string() + ": error: cannot write: " + ec.message());
+    if (ec) throw std::runtime_error("cannot write " + final_path.string() + ": " + ec.message());
   }
 }
 

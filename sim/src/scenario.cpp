@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -36,7 +37,11 @@ class Reader {
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& msg) const {
     std::ostringstream os;
-    if (overridden_.count(key)) {
+    // A key an override wrote, or the first key of a path an override created, is the override's fault.
+    const bool by_override = std::any_of(overridden_.begin(), overridden_.end(), [&](const std::string& o) {
+      return o == key || (!key.empty() && o.rfind(key + ".", 0) == 0);
+    });
+    if (by_override) {
       os << "--set " << key << ": error: " << msg;
     } else {
       os << source_;
@@ -196,6 +201,9 @@ std::string nearest_word(const std::string& word, const std::vector<std::string>
 
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides,
                        const std::vector<std::string>& strategies) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw ScenarioError(path + ": error: " + (std::filesystem::exists(path, ec) ? "not a file" : "no such file"));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path + ": error: cannot open the scenario file");
   std::stringstream text;
