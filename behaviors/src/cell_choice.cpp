@@ -14,17 +14,9 @@ CellId nearest_free_cell(PathFinder& paths, const HexMap& map, const Belief& b, 
   const int reach = std::max(8, static_cast<int>(std::sqrt(unexplored / 3.0)));
   if (const CellId near = paths.nearest(from, accept, reach); near != kNoCell) return near;
   // An open map: path length is hex distance, so rank the cells the belief holds unexplored directly.
-  CellId best = kNoCell;
-  int best_d = 0;
-  b.for_each_unexplored([&](CellId c) {
-    if (c == from) return;
-    const int d = map.distance(from, c);
-    if (best != kNoCell && (d > best_d || (d == best_d && c > best))) return;
-    if (!free_to_take(b, self, c)) return;
-    best = c;
-    best_d = d;
-  });
-  return best;
+  NearestByDistance nearest(map, from);
+  b.for_each_unexplored([&](CellId c) { nearest.offer(c, [&](CellId x) { return free_to_take(b, self, x); }); });
+  return nearest.best();
 }
 
 }  // namespace hexswarm::detail

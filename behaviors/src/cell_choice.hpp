@@ -18,6 +18,30 @@ inline bool should_explore_here(const RobotView& v) {
          !v.belief.claimed_by_other(v.cell, v.self);
 }
 
+// Keeps, of the cells offered, the nearest to `from` by hex distance (ties: lowest id) that passes a
+// test; the test runs only on cells that would win, so offering many cells stays cheap. On a map without
+// blocked cells this is the same as the nearest by path length.
+class NearestByDistance {
+ public:
+  NearestByDistance(const HexMap& map, CellId from) : map_(map), from_(from) {}
+  template <class Ok>
+  void offer(CellId c, Ok&& ok) {
+    if (c == from_) return;
+    const int d = map_.distance(from_, c);
+    if (best_ != kNoCell && (d > best_d_ || (d == best_d_ && c > best_))) return;
+    if (!ok(c)) return;
+    best_ = c;
+    best_d_ = d;
+  }
+  CellId best() const { return best_; }
+
+ private:
+  const HexMap& map_;
+  CellId from_;
+  CellId best_ = kNoCell;
+  int best_d_ = 0;
+};
+
 // The nearest cell (by path length, ties: lowest id) `self` may take, other than `from`; kNoCell if
 // none. The same answer as a breadth-first search over the map, but a robot with nothing near (late in
 // a run, when the few cells left are far away) does not walk the whole map at every decision.

@@ -36,16 +36,9 @@ CellId Gebea::nearest_expansion(const Belief& b, RobotId self, CellId from) {
   // would otherwise do at every decision.
   const std::vector<CellId>& cand = candidates(b);
   if (open_map_) {
-    CellId best = kNoCell;
-    int best_d = 0;
-    for (CellId c : cand) {
-      const int d = map_->distance(from, c);
-      if (c == from || (best != kNoCell && (d > best_d || (d == best_d && c > best)))) continue;
-      if (!is_expansion(b, self, c)) continue;
-      best = c;
-      best_d = d;
-    }
-    return best;
+    detail::NearestByDistance nearest(*map_, from);
+    for (CellId c : cand) nearest.offer(c, [&](CellId x) { return is_expansion(b, self, x); });
+    return nearest.best();
   }
   next_stamp();
   bool any = false;
