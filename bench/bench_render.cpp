@@ -24,8 +24,8 @@ hs::Frame frame_of(int width, int height, int robots) {
 }
 
 void FramesToPng(benchmark::State& state) {
-  const hs::Frame f = frame_of(static_cast<int>(state.range(0)), static_cast<int>(state.range(0)),
-                               static_cast<int>(state.range(1)));
+  const hs::Frame f =
+      frame_of(static_cast<int>(state.range(0)), static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   const auto dir = std::filesystem::temp_directory_path() / "hexswarm_bench_frames";
   std::filesystem::create_directories(dir);
   hs::render::PngFrameRecorder recorder(dir.string(), 1280, 720, "bench");

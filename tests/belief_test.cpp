@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "hexswarm/robots/belief.hpp"
+
+#include <gtest/gtest.h>
 
 namespace hexswarm {
 namespace {
@@ -27,13 +27,13 @@ TEST(Belief, LearnKeepsTheNewestEntry) {
 
 TEST(Belief, ClaimPrecedence) {
   Belief b(100, 4);
-  b.learn(2, at(10, 20, 0));  // heading to 20
-  b.learn(3, at(11, 20, 0));  // heading to 20 as well
-  EXPECT_EQ(b.rival_claimant(20, 3), 2);         // lower id first
-  EXPECT_FALSE(b.claimed_by_other(20, 2));       // 2's claim stands against 3's
-  EXPECT_TRUE(b.claimed_by_other(20, 0));        // a robot without a claim sees it taken
-  b.learn(3, at(20, 20, 1));                      // 3 now stands on 20
-  EXPECT_TRUE(b.claimed_by_other(20, 2));        // standing on the cell beats a lower id
+  b.learn(2, at(10, 20, 0));                // heading to 20
+  b.learn(3, at(11, 20, 0));                // heading to 20 as well
+  EXPECT_EQ(b.rival_claimant(20, 3), 2);    // lower id first
+  EXPECT_FALSE(b.claimed_by_other(20, 2));  // 2's claim stands against 3's
+  EXPECT_TRUE(b.claimed_by_other(20, 0));   // a robot without a claim sees it taken
+  b.learn(3, at(20, 20, 1));                // 3 now stands on 20
+  EXPECT_TRUE(b.claimed_by_other(20, 2));   // standing on the cell beats a lower id
   EXPECT_FALSE(b.claimed_by_other(20, 3));
   EXPECT_EQ(b.others_at(20, 3), 0);
   EXPECT_EQ(b.others_at(20, 2), 1);

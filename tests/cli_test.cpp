@@ -4,9 +4,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "helpers.hpp"
 
@@ -44,9 +43,9 @@ TEST(Cli, RunWritesSummaryAndCoverage) {
   const fs::path out = scratch("run");
   ASSERT_EQ(sh("run " + kScenarios + "paper_fig4.yaml --out " + out.string()).code, 0);
   const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
-  for (const char* key : {"scenario", "strategy", "level", "seed", "completed", "completion_time", "cells_total",
-                          "cells_explored", "lower_bound", "connected_fraction", "largest_network_share",
-                          "overlap_cells", "messages"})
+  for (const char* key :
+       {"scenario", "strategy", "level", "seed", "completed", "completion_time", "cells_total", "cells_explored",
+        "lower_bound", "connected_fraction", "largest_network_share", "overlap_cells", "messages"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_TRUE(j["completed"].get<bool>());
   EXPECT_EQ(j["cells_explored"], j["cells_total"]);
@@ -74,7 +73,9 @@ TEST(Cli, SameSeedSameBytes) {
 TEST(Cli, CompareReportsPairedStatistics) {
   const fs::path out = scratch("compare");
   ASSERT_EQ(sh("compare " + kScenarios + "paper_fig4.yaml --strategies gebea,parallel_alignment --runs 5 --out " +
-               out.string()).code, 0);
+               out.string())
+                .code,
+            0);
   const auto j = nlohmann::json::parse(slurp(out / "compare.json"));
   for (const char* s : {"gebea", "parallel_alignment"}) {
     const auto& e = j["strategies"][s];

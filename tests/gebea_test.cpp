@@ -1,8 +1,9 @@
+#include "hexswarm/behaviors/gebea.hpp"
+
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
 #include "hexswarm/behaviors/frontier.hpp"
-#include "hexswarm/behaviors/gebea.hpp"
 #include "hexswarm/sim/rng.hpp"
 
 namespace hexswarm {
@@ -115,7 +116,8 @@ TEST(Gebea, APairThatOnlyHasEachOtherDoesNotDeadlock) {
   for (const char* consult : {"alarm", "alarm_at_target"}) {
     const Scenario s = testing::scenario_from(std::string("map: {width: 8, height: 8, explore_time: [1, 5]}\n"
                                                           "robots: {count: 2, start: [[0, 0], [1, 0]]}\n"
-                                                          "gebea: {consult: ") + consult + "}\n");
+                                                          "gebea: {consult: ") +
+                                              consult + "}\n");
     const RunResult r = testing::run(s, "gebea");
     EXPECT_TRUE(r.completed) << consult;
     EXPECT_EQ(r.cells_explored, 64) << consult;
@@ -175,11 +177,16 @@ TEST(Gebea, FastNearestExpansionMatchesTheDefinition) {
       Gebea g;
       g.reset({s, map, std::vector<CellId>(12, 0)});
       Belief b(map.cell_count(), 12);
-      for (int i = 0; i < 220; ++i) b.mark_explored(passable[rng.uniform_int(0, static_cast<std::int64_t>(passable.size()) - 1)]);
+      for (int i = 0; i < 220; ++i)
+        b.mark_explored(passable[rng.uniform_int(0, static_cast<std::int64_t>(passable.size()) - 1)]);
       const int robots = static_cast<int>(rng.uniform_int(2, 12));
       for (RobotId r = 0; r < robots; ++r) {
-        TableEntry e{passable[rng.uniform_int(0, static_cast<std::int64_t>(passable.size()) - 1)], kNoCell, 0, 0,
-                     Activity::Idle, true};
+        TableEntry e{passable[rng.uniform_int(0, static_cast<std::int64_t>(passable.size()) - 1)],
+                     kNoCell,
+                     0,
+                     0,
+                     Activity::Idle,
+                     true};
         if (rng.chance(0.3)) e.target = passable[rng.uniform_int(0, static_cast<std::int64_t>(passable.size()) - 1)];
         b.learn(r, e);
       }
@@ -218,8 +225,12 @@ TEST(Frontier, FastNearestFreeCellMatchesAPlainSearch) {
       for (CellId c : passable)
         if (!open[c]) b.mark_explored(c);
       for (RobotId r = 0; r < 6; ++r) {
-        TableEntry e{passable[rng.uniform_int(0, static_cast<std::int64_t>(passable.size()) - 1)], kNoCell, 0, 0,
-                     Activity::Idle, true};
+        TableEntry e{passable[rng.uniform_int(0, static_cast<std::int64_t>(passable.size()) - 1)],
+                     kNoCell,
+                     0,
+                     0,
+                     Activity::Idle,
+                     true};
         if (rng.chance(0.3)) {
           for (CellId c : passable)
             if (open[c] && rng.chance(0.5)) e.target = c;  // a claim on one of the open cells

@@ -21,8 +21,7 @@ inline Scenario shipped(const std::string& name, const std::vector<Override>& ov
 
 // An empty scratch path of this process's own, so that suites running at once never share files.
 inline std::filesystem::path scratch(const std::string& name) {
-  const auto p = std::filesystem::path(::testing::TempDir()) /
-                 ("hexswarm_" + std::to_string(getpid()) + "_" + name);
+  const auto p = std::filesystem::path(::testing::TempDir()) / ("hexswarm_" + std::to_string(getpid()) + "_" + name);
   std::filesystem::remove_all(p);
   return p;
 }

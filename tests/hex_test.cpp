@@ -1,8 +1,8 @@
+#include "hexswarm/sim/hex.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
-#include "hexswarm/sim/hex.hpp"
 
 namespace hexswarm {
 namespace {
@@ -100,7 +100,13 @@ TEST(Hex, NearestBreaksTiesByLowestCellId) {
   });
   EXPECT_EQ(found, lowest);
   EXPECT_EQ(pf.nearest(start, [](CellId, int) { return false; }), kNoCell);
-  EXPECT_EQ(pf.nearest(start, [&](CellId c, int) { return c == m.id({0, 0}); }, 2), kNoCell);  // too far
+  EXPECT_EQ(pf.nearest(
+                start,
+                [&](CellId c, int) {
+                  return c == m.id({0, 0});
+                },
+                2),
+            kNoCell);  // too far
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
+#include "hexswarm/sim/knowledge.hpp"
+
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
-#include "hexswarm/sim/knowledge.hpp"
 
 namespace hexswarm {
 namespace {

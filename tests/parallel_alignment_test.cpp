@@ -1,9 +1,10 @@
+#include "hexswarm/behaviors/parallel_alignment.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 #include "helpers.hpp"
-#include "hexswarm/behaviors/parallel_alignment.hpp"
 
 namespace hexswarm {
 namespace {

@@ -1,5 +1,4 @@
 #include <gtest/gtest.h>
-
 #include <stb_image.h>
 
 #include <cstdlib>
@@ -15,7 +14,8 @@ namespace {
 namespace fs = std::filesystem;
 
 Rgb pixel_at(const std::vector<std::uint8_t>& rgba, int width, Vec2 p) {
-  const std::size_t i = (static_cast<std::size_t>(p.y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(p.x)) * 4;
+  const std::size_t i =
+      (static_cast<std::size_t>(p.y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(p.x)) * 4;
   return {rgba[i], rgba[i + 1], rgba[i + 2]};
 }
 
@@ -80,8 +80,11 @@ TEST(Render, RunWritesFramesOnlyWhenAsked) {
   const std::string bin = HEXSWARM_BINARY, scenario = std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/paper_fig4.yaml";
   const fs::path with = testing::scratch("with_frames");
   const fs::path without = testing::scratch("without_frames");
-  ASSERT_EQ(std::system((bin + " run " + scenario + " --frames --set render.every=100 --set render.size=[320,200] --out " +
-                         with.string() + " > /dev/null").c_str()), 0);
+  ASSERT_EQ(
+      std::system((bin + " run " + scenario + " --frames --set render.every=100 --set render.size=[320,200] --out " +
+                   with.string() + " > /dev/null")
+                      .c_str()),
+      0);
   ASSERT_EQ(std::system((bin + " run " + scenario + " --out " + without.string() + " > /dev/null").c_str()), 0);
   EXPECT_FALSE(fs::exists(without / "frames"));
   EXPECT_FALSE(fs::exists(with / ".frames.tmp"));

@@ -52,7 +52,8 @@ TEST(Scenario, BadValuesAreNamed) {
   EXPECT_NE(error_of("map: {width: 8, height: 6, blocked: [[9, 1]]}\nrobots: {count: 2}\n").find("map.blocked"),
             std::string::npos);
   EXPECT_NE(error_of("robots: {count: 2}\n").find("missing required key 'map'"), std::string::npos);
-  EXPECT_EQ(error_of(std::string(kGood) + "name: [1, [2]]\n"), "test.yaml:3:7: error: name: expected a single word or number");
+  EXPECT_EQ(error_of(std::string(kGood) + "name: [1, [2]]\n"),
+            "test.yaml:3:7: error: name: expected a single word or number");
 }
 
 TEST(Scenario, SyntaxErrorHasLineAndColumn) {
@@ -67,21 +68,23 @@ TEST(Scenario, KeysOfLaterWorkAreRefusedNotIgnored) {
 }
 
 TEST(Scenario, OverridesApplyAndAreNamedInErrors) {
-  const Scenario s = testing::scenario_from(kGood, {parse_override("robots.count=5"), parse_override("comm.share=global"),
-                                                    parse_override("map.explore_time=[2, 4]")});
+  const Scenario s =
+      testing::scenario_from(kGood, {parse_override("robots.count=5"), parse_override("comm.share=global"),
+                                     parse_override("map.explore_time=[2, 4]")});
   EXPECT_EQ(s.robot_count(), 5);
   EXPECT_EQ(s.comm.share, Share::Global);
   EXPECT_EQ(s.explore_min, 2);
   EXPECT_EQ(error_of(kGood, {parse_override("map.widht=4")}),
             "--set map.widht: error: unknown key 'widht'; did you mean 'width'?");
-  EXPECT_EQ(error_of(kGood, {parse_override("map.width=0")}), "--set map.width: error: must be between 1 and 4096, got 0");
+  EXPECT_EQ(error_of(kGood, {parse_override("map.width=0")}),
+            "--set map.width: error: must be between 1 and 4096, got 0");
   EXPECT_THROW(parse_override("novalue"), ScenarioError);
 }
 
 TEST(Scenario, UnreachableCellsAreRejected) {
   // Cell (0,0) walled in by its two neighbours.
-  const Scenario s =
-      testing::scenario_from("map: {width: 6, height: 6, blocked: [[1, 0], [0, 1]]}\nrobots: {count: 2, start: center}\n");
+  const Scenario s = testing::scenario_from(
+      "map: {width: 6, height: 6, blocked: [[1, 0], [0, 1]]}\nrobots: {count: 2, start: center}\n");
   EXPECT_THROW(check_runnable(s), ScenarioError);
 }
 

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "hexswarm/sim/topology.hpp"
+
+#include <gtest/gtest.h>
 
 namespace hexswarm {
 namespace {

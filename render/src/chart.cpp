@@ -118,7 +118,8 @@ void draw_coverage_chart(Canvas& canvas, const std::vector<CoverageSeries>& seri
   }
 }
 
-void write_coverage_chart(const std::string& path, const std::vector<CoverageSeries>& series, const std::string& title) {
+void write_coverage_chart(const std::string& path, const std::vector<CoverageSeries>& series,
+                          const std::string& title) {
   auto canvas = make_offscreen_canvas(1280, 720);
   draw_coverage_chart(*canvas, series, title);
   std::vector<std::uint8_t> rgba;

@@ -2,7 +2,6 @@
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/osmesa.h>
-
 #include <stb/stb_easy_font.h>
 
 #include <cstring>
@@ -17,8 +16,8 @@ class OsMesaCanvas final : public Canvas {
  public:
   OsMesaCanvas(int width, int height)
       : width_(width), height_(height), buffer_(static_cast<std::size_t>(width) * height * 4) {
-    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_PROFILE,
-                              OSMESA_COMPAT_PROFILE, 0};
+    const int attributes[] = {
+        OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
     context_ = OSMesaCreateContextAttribs(attributes, nullptr);
     if (!context_) throw std::runtime_error("cannot create an OSMesa context");
     if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
@@ -56,8 +55,8 @@ class OsMesaCanvas final : public Canvas {
   void text(float x, float y, const std::string& s, float scale, Rgb colour) override {
     // stb_easy_font emits quads of 4 vertices of 16 bytes (x, y, z, colour); about 270 bytes a letter.
     std::vector<char> quads(s.size() * 300 + 300);
-    const int n = stb_easy_font_print(0, 0, const_cast<char*>(s.c_str()), nullptr, quads.data(),
-                                      static_cast<int>(quads.size()));
+    const int n =
+        stb_easy_font_print(0, 0, const_cast<char*>(s.c_str()), nullptr, quads.data(), static_cast<int>(quads.size()));
     std::vector<Vec2> v;
     std::vector<Rgb> cs;
     for (int q = 0; q < n; ++q) {
@@ -80,8 +79,7 @@ class OsMesaCanvas final : public Canvas {
     rgba.resize(buffer_.size());
     // GL rows run bottom-up; ours top-down.
     const std::size_t row = static_cast<std::size_t>(width_) * 4;
-    for (int y = 0; y < height_; ++y)
-      std::memcpy(rgba.data() + row * y, buffer_.data() + row * (height_ - 1 - y), row);
+    for (int y = 0; y < height_; ++y) std::memcpy(rgba.data() + row * y, buffer_.data() + row * (height_ - 1 - y), row);
   }
 
  private:

@@ -12,10 +12,14 @@ constexpr float kPi = 3.14159265f;
 
 Rgb cell_colour(CellState s) {
   switch (s) {
-    case CellState::Unknown: return palette::unknown;
-    case CellState::Exploring: return palette::exploring;
-    case CellState::Explored: return palette::explored;
-    case CellState::Blocked: return palette::blocked;
+    case CellState::Unknown:
+      return palette::unknown;
+    case CellState::Exploring:
+      return palette::exploring;
+    case CellState::Explored:
+      return palette::explored;
+    case CellState::Blocked:
+      return palette::blocked;
   }
   return palette::unknown;
 }
@@ -36,10 +40,14 @@ void polygon(std::vector<Vec2>& v, std::vector<Rgb>& cs, Vec2 c, float radius, i
 
 Rgb palette::robot(Activity a) {
   switch (a) {
-    case Activity::Idle: return {245, 245, 245};
-    case Activity::Exploring: return {255, 110, 40};
-    case Activity::Moving: return {80, 170, 255};
-    case Activity::Waiting: return {230, 60, 160};
+    case Activity::Idle:
+      return {245, 245, 245};
+    case Activity::Exploring:
+      return {255, 110, 40};
+    case Activity::Moving:
+      return {80, 170, 255};
+    case Activity::Waiting:
+      return {230, 60, 160};
   }
   return {245, 245, 245};
 }
@@ -108,8 +116,10 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
                 f.explored_fraction * 100, f.networks, f.robots.size());
   canvas.text(10, 6, line, 2.0f, palette::text);
   float x = 10;
-  for (const auto& [label, colour] : {std::pair{"unknown", palette::unknown}, {"exploring", palette::exploring},
-                                      {"explored", palette::explored}, {"blocked", palette::blocked},
+  for (const auto& [label, colour] : {std::pair{"unknown", palette::unknown},
+                                      {"exploring", palette::exploring},
+                                      {"explored", palette::explored},
+                                      {"blocked", palette::blocked},
                                       {"robot: idle", palette::robot(Activity::Idle)},
                                       {"moving", palette::robot(Activity::Moving)},
                                       {"exploring", palette::robot(Activity::Exploring)},

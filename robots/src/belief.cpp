@@ -5,7 +5,8 @@
 namespace hexswarm {
 
 Belief::Belief(int cells, int robots)
-    : cells_(cells), explored_((static_cast<std::size_t>(cells) + 63) / 64, 0),
+    : cells_(cells),
+      explored_((static_cast<std::size_t>(cells) + 63) / 64, 0),
       table_(static_cast<std::size_t>(robots)) {}
 
 bool Belief::mark_explored(CellId c) {

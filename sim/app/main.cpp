@@ -1,9 +1,8 @@
 // hexswarm: the command line. Verbs: run (one scenario, one seed), compare (paired seeds, several
 // strategies). Exit codes: 0 success, 1 a run that did not complete, 2 bad usage or a bad scenario.
-#include <CLI/CLI.hpp>
-
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -46,7 +45,8 @@ hs::Scenario load(const Common& c) {
 // Levels and outputs that other issues bring are refused plainly rather than faked.
 void require_grid(const std::string& level) {
   if (level != "grid")
-    throw hs::ScenarioError("--level " + level + ": error: only the grid level exists so far (the motion level "
+    throw hs::ScenarioError("--level " + level +
+                            ": error: only the grid level exists so far (the motion level "
                             "is not implemented yet)");
 }
 
@@ -63,8 +63,8 @@ std::vector<std::string> split(const std::string& list) {
 }
 
 void print_run(const hs::RunResult& r) {
-  std::cout << r.strategy << " on " << r.scenario << " (seed " << r.seed << ", comm.share " << r.share << "): "
-            << r.status << " at tick " << r.completion_time << ", lower bound " << r.lower_bound << ", "
+  std::cout << r.strategy << " on " << r.scenario << " (seed " << r.seed << ", comm.share " << r.share
+            << "): " << r.status << " at tick " << r.completion_time << ", lower bound " << r.lower_bound << ", "
             << r.cells_explored << "/" << r.cells_total << " cells, connected " << r.connected_fraction * 100
             << "% of ticks, overlap " << r.overlap_cells << " cells\n";
 }
@@ -114,8 +114,9 @@ int cmd_run(const Common& c, const std::string& strategy_name, const std::vector
             const std::string& video) {
   require_grid(c.level);
   if (!video.empty() && !on_path("ffmpeg"))
-    throw hs::ScenarioError("--video: error: ffmpeg is not installed (apt-get install ffmpeg); the frames alone "
-                            "need only --frames");
+    throw hs::ScenarioError(
+        "--video: error: ffmpeg is not installed (apt-get install ffmpeg); the frames alone "
+        "need only --frames");
   hs::Scenario sc = load(c);
   if (!strategy_name.empty()) {
     const auto names = hs::strategy_names();
@@ -131,8 +132,10 @@ int cmd_run(const Common& c, const std::string& strategy_name, const std::vector
   const std::string out = c.out.empty() ? default_out(c, "") : c.out;
   hs::RunResult r;
   int written = 0;
-  if (frames || !video.empty()) written = record_frames(out, sc, *strategy, r);
-  else r = hs::run_grid(sc, *strategy, {hs::KnowledgeModel::Automatic, nullptr, progress_line()});
+  if (frames || !video.empty())
+    written = record_frames(out, sc, *strategy, r);
+  else
+    r = hs::run_grid(sc, *strategy, {hs::KnowledgeModel::Automatic, nullptr, progress_line()});
   hs::write_outputs(out, {{"summary.json", hs::summary_json(r).dump(2) + "\n"}, {"coverage.csv", hs::coverage_csv(r)}});
   print_run(r);
   std::cout << "wrote " << out << "/summary.json and " << out << "/coverage.csv\n";

@@ -116,8 +116,14 @@ struct Body {
 class GridRun final : public Sensors {
  public:
   GridRun(const Scenario& sc, Strategy& strategy, const RunOptions& options)
-      : sc_(sc), strategy_(strategy), frames_(options.frames), progress_(options.progress), map_(build_map(sc)), times_(explore_times(sc, map_)),
-        starts_(start_cells(sc, map_)), topology_(map_) {
+      : sc_(sc),
+        strategy_(strategy),
+        frames_(options.frames),
+        progress_(options.progress),
+        map_(build_map(sc)),
+        times_(explore_times(sc, map_)),
+        starts_(start_cells(sc, map_)),
+        topology_(map_) {
     check_reachable(sc, map_, starts_);
     comm_ = sc.comm;
     if (strategy.needs_global_knowledge()) comm_.share = Share::Global;
@@ -175,7 +181,8 @@ class GridRun final : public Sensors {
       knowledge_->exchange(t, topology_, selves_);
       // Decide, in robot id order, then act: one thing per robot per tick.
       for (RobotId r = 0; r < n; ++r)
-        if (needs_decision(r)) apply(r, t, strategy_.decide({r, bodies_[r].cell, in_transit(r), knowledge_->view(r), *this}));
+        if (needs_decision(r))
+          apply(r, t, strategy_.decide({r, bodies_[r].cell, in_transit(r), knowledge_->view(r), *this}));
       for (RobotId r = 0; r < n; ++r) act(r, t);
 
       const int largest = topology_.largest_component_size();
@@ -183,8 +190,8 @@ class GridRun final : public Sensors {
       const double share = n > 0 ? static_cast<double>(largest) / n : 0.0;
       share_sum += share;
       res.max_belief_objects = std::max(res.max_belief_objects, knowledge_->belief_objects());
-      res.coverage.push_back({t + 1, static_cast<double>(explored_total_) / map_.passable_count(),
-                              topology_.component_count(), share});
+      res.coverage.push_back(
+          {t + 1, static_cast<double>(explored_total_) / map_.passable_count(), topology_.component_count(), share});
       if (frames_ && t % sc_.render.every == 0) emit_frame(t, res.coverage.back());
       if (progress_) progress_(t + 1, res.coverage.back().explored_fraction);
     }
@@ -210,7 +217,7 @@ class GridRun final : public Sensors {
     f.height = map_.height();
     f.cells.resize(static_cast<std::size_t>(map_.cell_count()));
     for (CellId c = 0; c < map_.cell_count(); ++c)
-      f.cells[c] = map_.blocked(c)              ? CellState::Blocked
+      f.cells[c] = map_.blocked(c)               ? CellState::Blocked
                    : explorer_on_[c] != kNoRobot ? CellState::Exploring
                    : times_explored_[c] > 0      ? CellState::Explored
                                                  : CellState::Unknown;
@@ -263,10 +270,12 @@ class GridRun final : public Sensors {
         b.target = b.cell;
         break;
       case Command::Kind::Move: {
-        if (cmd.path.empty() || cmd.path.back() != cmd.target) reject(r, "got a move whose path does not end at its target");
+        if (cmd.path.empty() || cmd.path.back() != cmd.target)
+          reject(r, "got a move whose path does not end at its target");
         CellId from = b.cell;
         for (CellId c : cmd.path) {
-          if (!map_.passable(c) || map_.distance(from, c) != 1) reject(r, "got a path through a non-adjacent or blocked cell");
+          if (!map_.passable(c) || map_.distance(from, c) != 1)
+            reject(r, "got a path through a non-adjacent or blocked cell");
           from = c;
         }
         b.activity = Activity::Moving;
@@ -287,8 +296,10 @@ class GridRun final : public Sensors {
     Body& b = bodies_[r];
     if (b.activity == Activity::Exploring) {
       if (++b.progress < times_[b.cell]) return;
-      if (++times_explored_[b.cell] == 1) ++explored_total_;
-      else if (times_explored_[b.cell] == 2) ++overlap_cells_;
+      if (++times_explored_[b.cell] == 1)
+        ++explored_total_;
+      else if (times_explored_[b.cell] == 2)
+        ++overlap_cells_;
       explorer_on_[b.cell] = kNoRobot;
       b.activity = Activity::Idle;
       b.target = kNoCell;

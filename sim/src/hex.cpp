@@ -34,7 +34,9 @@ std::vector<Axial> ring(Axial center, int radius) {
 }
 
 HexMap::HexMap(int width, int height)
-    : width_(width), height_(height), passable_count_(width * height),
+    : width_(width),
+      height_(height),
+      passable_count_(width * height),
       blocked_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0) {
   if (width <= 0 || height <= 0) throw std::invalid_argument("map width and height must be positive");
 }
@@ -57,7 +59,8 @@ int HexMap::neighbours(CellId c, std::array<CellId, 6>& out) const {
 }
 
 PathFinder::PathFinder(const HexMap& map)
-    : map_(map), stamp_(static_cast<std::size_t>(map.cell_count()), 0),
+    : map_(map),
+      stamp_(static_cast<std::size_t>(map.cell_count()), 0),
       parent_(static_cast<std::size_t>(map.cell_count()), kNoCell) {}
 
 void PathFinder::begin() {

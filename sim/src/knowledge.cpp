@@ -16,7 +16,10 @@ Tick delist_cutoff(Tick t, int timeout) { return t - timeout + 1; }
 class SharedKnowledge final : public Knowledge {
  public:
   SharedKnowledge(const CommConfig& comm, int cells, int robots)
-      : comm_(comm), cells_(cells), robots_(robots), blank_(cells, robots),
+      : comm_(comm),
+        cells_(cells),
+        robots_(robots),
+        blank_(cells, robots),
         store_of_(static_cast<std::size_t>(robots), kNone) {
     // Before its first radio round a robot knows nothing (kNone: no store yet, so that a large team does
     // not start with a map per robot); under global sharing there is one store for all from the start.
@@ -108,8 +111,10 @@ class SharedKnowledge final : public Knowledge {
     for (RobotId r : members) {
       const int s = store_of_[r];
       auto it = std::find_if(held_.begin(), held_.end(), [s](const auto& h) { return h.first == s; });
-      if (it == held_.end()) held_.emplace_back(s, 1);
-      else ++it->second;
+      if (it == held_.end())
+        held_.emplace_back(s, 1);
+      else
+        ++it->second;
     }
     // Robots that never heard anything yet (kNone) bring nothing to the union.
     held_.erase(std::remove_if(held_.begin(), held_.end(), [](const auto& h) { return h.first == kNone; }),
@@ -284,8 +289,7 @@ class GossipKnowledge final : public Knowledge {
 
 std::unique_ptr<Knowledge> make_knowledge(const CommConfig& comm, int cells, int robots, std::uint64_t seed,
                                           KnowledgeModel model) {
-  if (comm.share == Share::Global ||
-      (model == KnowledgeModel::Automatic && comm.hop_latency == 0 && comm.loss == 0.0))
+  if (comm.share == Share::Global || (model == KnowledgeModel::Automatic && comm.hop_latency == 0 && comm.loss == 0.0))
     return std::make_unique<SharedKnowledge>(comm, cells, robots);
   return std::make_unique<GossipKnowledge>(comm, cells, robots, seed);
 }

@@ -45,8 +45,7 @@ class Reader {
       os << "--set " << key << ": error: " << msg;
     } else {
       os << source_;
-      if (node.IsDefined() && node.Mark().line >= 0)
-        os << ':' << node.Mark().line + 1 << ':' << node.Mark().column + 1;
+      if (node.IsDefined() && node.Mark().line >= 0) os << ':' << node.Mark().line + 1 << ':' << node.Mark().column + 1;
       os << ": error: " << (key.empty() ? "" : key + ": ") << msg;
     }
     throw ScenarioError(os.str());
@@ -72,8 +71,8 @@ class Reader {
     long long v = 0;
     if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) fail(n, key, "expected an integer");
     if (v < lo || v > hi)
-      fail(n, key, "must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " +
-                       std::to_string(v));
+      fail(n, key,
+           "must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " + std::to_string(v));
     return v;
   }
 
@@ -85,7 +84,8 @@ class Reader {
     double v = 0;
     if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) fail(n, key, "expected a number");
     if (!(v >= lo && v < hi_exclusive))
-      fail(n, key, "must be at least " + shortest(lo) + " and below " + shortest(hi_exclusive) + ", got " + shortest(v));
+      fail(n, key,
+           "must be at least " + shortest(lo) + " and below " + shortest(hi_exclusive) + ", got " + shortest(v));
     return v;
   }
 
@@ -163,8 +163,7 @@ int Scenario::robot_count() const {
 
 Override parse_override(const std::string& arg) {
   const auto eq = arg.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw ScenarioError("--set " + arg + ": error: expected key.path=value");
+  if (eq == std::string::npos || eq == 0) throw ScenarioError("--set " + arg + ": error: expected key.path=value");
   Override o{arg.substr(0, eq), arg.substr(eq + 1)};
   if (o.path.front() == '.' || o.path.back() == '.' || o.path.find("..") != std::string::npos)
     throw ScenarioError("--set " + o.path + ": error: malformed key path");
@@ -211,8 +210,8 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   return parse_scenario(text.str(), path, overrides, strategies);
 }
 
-Scenario parse_scenario(const std::string& text, const std::string& source,
-                        const std::vector<Override>& overrides, const std::vector<std::string>& strategies) {
+Scenario parse_scenario(const std::string& text, const std::string& source, const std::vector<Override>& overrides,
+                        const std::vector<std::string>& strategies) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -279,15 +278,17 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
       s.start_cells.push_back(o);
     }
     if (static_cast<int>(s.start_cells.size()) != s.robot_count())
-      rd.fail(start, "robots.start", "lists " + std::to_string(s.start_cells.size()) + " cells for " +
-                                         std::to_string(s.robot_count()) + " robots");
+      rd.fail(start, "robots.start",
+              "lists " + std::to_string(s.start_cells.size()) + " cells for " + std::to_string(s.robot_count()) +
+                  " robots");
   } else if (has_start) {
     const std::string w = rd.word(start, "robots.start", {"line", "corner", "center"});
     s.start = w == "line" ? StartMode::Line : w == "center" ? StartMode::Center : StartMode::Corner;
   }
   if (s.robot_count() > m.passable_count())
-    rd.fail(robots, "robots.count", std::to_string(s.robot_count()) + " robots do not fit on " +
-                                        std::to_string(m.passable_count()) + " passable cells");
+    rd.fail(robots, "robots.count",
+            std::to_string(s.robot_count()) + " robots do not fit on " + std::to_string(m.passable_count()) +
+                " passable cells");
 
   if (root["strategy"]) s.strategy = rd.word(root["strategy"], "strategy", strategies);
 
@@ -299,8 +300,8 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
     if (comm["hello_timeout"])
       s.comm.hello_timeout = rd.integer32(comm["hello_timeout"], "comm.hello_timeout", 1, 1000000);
     if (comm["share"])
-      s.comm.share = rd.word(comm["share"], "comm.share", {"network", "global"}) == "global" ? Share::Global
-                                                                                          : Share::Network;
+      s.comm.share =
+          rd.word(comm["share"], "comm.share", {"network", "global"}) == "global" ? Share::Global : Share::Network;
   }
   if (const YAML::Node g = root["gebea"]) {
     rd.check_keys(g, "gebea", "gebea");
@@ -309,8 +310,8 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
       s.gebea.consult = c == "off" ? Consult::Off : c == "alarm" ? Consult::Alarm : Consult::AlarmAtTarget;
     }
     if (g["stall"])
-      s.gebea.stall = rd.word(g["stall"], "gebea.stall", {"frontier", "regroup"}) == "regroup" ? Stall::Regroup
-                                                                                                : Stall::Frontier;
+      s.gebea.stall =
+          rd.word(g["stall"], "gebea.stall", {"frontier", "regroup"}) == "regroup" ? Stall::Regroup : Stall::Frontier;
     if (g["consult_patience"])
       s.gebea.consult_patience = rd.integer32(g["consult_patience"], "gebea.consult_patience", 0, 1000000);
   }

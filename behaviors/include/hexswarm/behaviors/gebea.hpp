@@ -59,13 +59,13 @@ class Gebea final : public Strategy {
     std::vector<CellId> cells;
   };
   std::unordered_map<std::uint64_t, Candidates> candidates_;  // by Belief::uid
-  bool open_map_ = true;  // no blocked cells: path length equals hex distance
+  bool open_map_ = true;                                      // no blocked cells: path length equals hex distance
 
   const HexMap* map_ = nullptr;
   int range_ = 1;
   GebeaConfig config_;
   std::unique_ptr<PathFinder> paths_;
-  std::vector<int> waited_;  // per robot: consecutive ticks waiting on an alarm
+  std::vector<int> waited_;          // per robot: consecutive ticks waiting on an alarm
   std::vector<std::uint32_t> mark_;  // per cell: == stamp_ when it is an expansion in the current search
   std::uint32_t stamp_ = 0;
   std::int64_t stall_fallbacks_ = 0;

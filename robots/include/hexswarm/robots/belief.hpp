@@ -22,7 +22,7 @@ struct TableEntry {
   Tick heard = -1;          // the tick at which this information was current
   std::uint32_t seq = 0;    // the robot's own change counter: orders several changes within one tick
   Activity activity = Activity::Idle;
-  bool listed = false;      // de-listed entries keep their last state but count for nothing
+  bool listed = false;  // de-listed entries keep their last state but count for nothing
   friend bool operator==(const TableEntry&, const TableEntry&) = default;
 };
 

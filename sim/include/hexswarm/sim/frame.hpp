@@ -17,7 +17,7 @@ struct RobotMark {
 
 struct Frame {
   Tick time = 0;
-  int width = 0;   // map size in cells
+  int width = 0;  // map size in cells
   int height = 0;
   std::vector<CellState> cells;
   std::vector<RobotMark> robots;

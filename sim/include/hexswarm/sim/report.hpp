@@ -3,10 +3,9 @@
 // batch of paired runs. Everything is rendered to text first and written only once all of it exists, so
 // a failure never leaves half an output behind.
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "hexswarm/sim/grid_run.hpp"
 

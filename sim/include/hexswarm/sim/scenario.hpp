@@ -87,8 +87,8 @@ class ScenarioError : public std::runtime_error {
 // `strategies` lists the strategy names the caller can run; `strategy:` must be one of them.
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides,
                        const std::vector<std::string>& strategies);
-Scenario parse_scenario(const std::string& text, const std::string& source,
-                        const std::vector<Override>& overrides, const std::vector<std::string>& strategies);
+Scenario parse_scenario(const std::string& text, const std::string& source, const std::vector<Override>& overrides,
+                        const std::vector<std::string>& strategies);
 Override parse_override(const std::string& arg);
 
 HexMap build_map(const Scenario& s);

@@ -17,8 +17,8 @@ namespace hexswarm {
 struct Command {
   enum class Kind { Explore, Move, Wait };
   Kind kind = Kind::Wait;
-  CellId target = kNoCell;    // Explore: the current cell; Move: the destination; Wait: a claim kept, or none
-  std::vector<CellId> path;   // Move: cells to walk, the current one excluded, the destination last
+  CellId target = kNoCell;   // Explore: the current cell; Move: the destination; Wait: a claim kept, or none
+  std::vector<CellId> path;  // Move: cells to walk, the current one excluded, the destination last
 
   static Command explore(CellId here) { return {Kind::Explore, here, {}}; }
   static Command move(CellId to, std::vector<CellId> path) { return {Kind::Move, to, std::move(path)}; }
