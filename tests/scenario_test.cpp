@@ -63,7 +63,7 @@ TEST(Scenario, SyntaxErrorHasLineAndColumn) {
 }
 
 TEST(Scenario, KeysOfLaterWorkAreRefusedNotIgnored) {
-  EXPECT_NE(error_of(std::string(kGood) + "failures: [{robot: 1, at: 5}]\n").find("not implemented yet"),
+  EXPECT_NE(error_of(std::string(kGood) + "tasks: [{cell: [1, 1], duration: 5}]\n").find("not implemented yet"),
             std::string::npos);
 }
 

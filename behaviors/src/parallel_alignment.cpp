@@ -41,7 +41,13 @@ bool ParallelAlignment::step_done(const Belief& belief, int step) const {
 Command ParallelAlignment::decide(const RobotView& v) {
   int& step = step_[v.self];
   while (step < steps() && step_done(v.belief, step)) ++step;
-  if (step >= steps()) return Command::wait();
+  if (step >= steps()) {
+    // The sweep is over. Cells a failed (or unheard) member left behind are still unexplored: each
+    // robot takes the nearest such cell it knows of, until none is left.
+    if (detail::should_explore_here(v)) return Command::explore(v.cell);
+    const CellId left = detail::nearest_free_cell(*paths_, *map_, v.belief, v.self, v.cell);
+    return left == kNoCell ? Command::wait() : detail::go_to(*paths_, v.cell, left);
+  }
   const CellId mine = slot(v.self, step);
   if (mine == kNoCell || map_->blocked(mine)) return Command::wait();  // spare, or nothing here: wait for the line
   if (mine != v.cell) return detail::go_to(*paths_, v.cell, mine);

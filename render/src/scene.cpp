@@ -96,7 +96,8 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
 
   v.clear();
   cs.clear();
-  for (const RobotMark& m : f.robots) polygon(v, cs, centre_of(m.cell), r * 0.5f, 12, 0, palette::robot(m.activity));
+  for (const RobotMark& m : f.robots)
+    polygon(v, cs, centre_of(m.cell), r * 0.5f, m.failed ? 4 : 12, 0.785f, m.failed ? palette::failed : palette::robot(m.activity));
   canvas.triangles(v, cs);
 
   if (cell_ids) {
@@ -111,9 +112,10 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
     }
   }
 
+  const auto failed = std::count_if(f.robots.begin(), f.robots.end(), [](const RobotMark& m) { return m.failed; });
   char line[256];
-  std::snprintf(line, sizeof line, "%s   t = %d   explored %.1f%%   networks %d   robots %zu", title.c_str(), f.time,
-                f.explored_fraction * 100, f.networks, f.robots.size());
+  std::snprintf(line, sizeof line, "%s   t = %d   explored %.1f%%   networks %d   robots %zu   failed %td",
+                title.c_str(), f.time, f.explored_fraction * 100, f.networks, f.robots.size(), failed);
   canvas.text(10, 6, line, 2.0f, palette::text);
   float x = 10;
   for (const auto& [label, colour] : {std::pair{"unknown", palette::unknown},

@@ -48,7 +48,7 @@ bool Belief::learn(RobotId r, const TableEntry& e) {
   return true;
 }
 
-int Belief::delist_unheard_since(Tick cutoff, RobotId keep) {
+int Belief::delist_unheard_since(Tick cutoff, RobotId keep, std::vector<RobotId>* delisted) {
   int n = 0;
   for (RobotId r = 0; r < robot_count(); ++r) {
     const TableEntry& e = table_[r];
@@ -70,6 +70,7 @@ int Belief::delist_unheard_since(Tick cutoff, RobotId keep) {
     const bool drop = e.heard < cutoff && r != keep;
     if (drop && !rebuild) index(r, -1);
     if (drop) e.listed = false;
+    if (drop && delisted) delisted->push_back(r);
     if (!drop && rebuild) index(r, +1);
   }
   return n;

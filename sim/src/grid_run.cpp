@@ -134,7 +134,9 @@ class GridRun final : public Sensors {
     for (RobotId r = 0; r < n; ++r) {
       bodies_[r].cell = starts_[r];
       selves_[r] = TableEntry{starts_[r], kNoCell, 0, 0, Activity::Idle, true};
+      failure_streams_.emplace_back(sc.seed, "failure", static_cast<std::uint64_t>(r));
     }
+    alive_.assign(static_cast<std::size_t>(n), 1);
     times_explored_.assign(static_cast<std::size_t>(map_.cell_count()), 0);
     explorer_on_.assign(static_cast<std::size_t>(map_.cell_count()), kNoRobot);
     strategy_.reset({sc, map_, starts_});
@@ -174,8 +176,14 @@ class GridRun final : public Sensors {
         res.status = "tick_limit";
         break;
       }
-      // Sense and hear: who is in range, then the radio round.
-      for (RobotId r = 0; r < n; ++r) cells[r] = bodies_[r].cell;
+      fail_robots(t);
+      res.robots_failed = failed_;
+      if (failed_ == n) {
+        res.status = "all_failed";
+        break;
+      }
+      // Sense and hear: who is in range (failed robots transmit nothing), then the radio round.
+      for (RobotId r = 0; r < n; ++r) cells[r] = alive_[r] ? bodies_[r].cell : kNoCell;
       topology_.rebuild(cells, comm_.range);
       for (RobotId r = 0; r < n; ++r) selves_[r].heard = t;
       knowledge_->exchange(t, topology_, selves_);
@@ -187,7 +195,7 @@ class GridRun final : public Sensors {
 
       const int largest = topology_.largest_component_size();
       connected_ticks += topology_.component_count() == 1;
-      const double share = n > 0 ? static_cast<double>(largest) / n : 0.0;
+      const double share = static_cast<double>(largest) / topology_.live_count();  // of the live robots
       share_sum += share;
       res.max_belief_objects = std::max(res.max_belief_objects, knowledge_->belief_objects());
       res.coverage.push_back(
@@ -204,6 +212,8 @@ class GridRun final : public Sensors {
     res.messages = knowledge_->messages();
     res.delistings = knowledge_->delistings();
     res.network_splits = knowledge_->splits();
+    res.false_delistings = knowledge_->false_delistings();
+    res.explorations_interrupted = interrupted_;
     res.strategy_counters = strategy_.counters();
     return res;
   }
@@ -221,7 +231,8 @@ class GridRun final : public Sensors {
                    : explorer_on_[c] != kNoRobot ? CellState::Exploring
                    : times_explored_[c] > 0      ? CellState::Explored
                                                  : CellState::Unknown;
-    for (const Body& b : bodies_) f.robots.push_back({b.cell, b.activity});
+    for (RobotId r = 0; r < static_cast<RobotId>(bodies_.size()); ++r)
+      f.robots.push_back({bodies_[r].cell, bodies_[r].activity, alive_[r] == 0});
     for (RobotId r = 0; r < topology_.robot_count(); ++r)
       for (const RobotId* o = topology_.neighbours_begin(r); o != topology_.neighbours_end(r); ++o)
         if (*o > r) f.links.emplace_back(r, *o);
@@ -232,8 +243,30 @@ class GridRun final : public Sensors {
 
   bool in_transit(RobotId r) const { return bodies_[r].activity == Activity::Moving; }
 
+  // Failures at the start of tick t: scheduled ones, then the random rate from each robot's own stream
+  // (drawn for every live robot every tick, so one robot's failure never shifts another's draws).
+  void fail_robots(Tick t) {
+    for (const ScheduledFailure& f : sc_.failures.scheduled)
+      if (f.at == t && alive_[f.robot]) fail(f.robot);
+    if (sc_.failures.rate <= 0) return;
+    for (RobotId r = 0; r < static_cast<RobotId>(bodies_.size()); ++r)
+      if (alive_[r] && failure_streams_[r].chance(sc_.failures.rate)) fail(r);
+  }
+
+  void fail(RobotId r) {
+    alive_[r] = 0;
+    ++failed_;
+    Body& b = bodies_[r];
+    if (b.activity == Activity::Exploring) {
+      explorer_on_[b.cell] = kNoRobot;  // the work done in the cell is lost with the robot
+      ++interrupted_;
+    }
+    knowledge_->on_failed(r);
+  }
+
   bool needs_decision(RobotId r) const {
     const Body& b = bodies_[r];
+    if (!alive_[r]) return false;
     if (b.activity == Activity::Exploring) return false;
     if (b.activity != Activity::Moving) return true;
     // In transit: decide again only when what it heard makes its target stale.
@@ -294,6 +327,7 @@ class GridRun final : public Sensors {
 
   void act(RobotId r, Tick t) {
     Body& b = bodies_[r];
+    if (!alive_[r]) return;
     if (b.activity == Activity::Exploring) {
       if (++b.progress < times_[b.cell]) return;
       if (++times_explored_[b.cell] == 1)
@@ -329,6 +363,10 @@ class GridRun final : public Sensors {
   std::vector<RobotId> explorer_on_;
   int explored_total_ = 0;
   int overlap_cells_ = 0;
+  std::vector<char> alive_;
+  std::vector<RandomStream> failure_streams_;
+  int failed_ = 0;
+  int interrupted_ = 0;
 };
 
 }  // namespace

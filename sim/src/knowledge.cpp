@@ -47,18 +47,36 @@ class SharedKnowledge final : public Knowledge {
     if (comm_.share == Share::Global) {
       Belief& all = *stores_[0];
       for (RobotId r = 0; r < robots_; ++r)
-        if (selves[r].listed) all.learn(r, selves[r]);
+        if (topology.component(r) >= 0) all.learn(r, selves[r]);
       messages_ += static_cast<std::uint64_t>(topology.live_count());
     } else {
-      for (int k = 0; k < topology.component_count(); ++k) unite(topology.members(k), selves);
+      for (int k = 0; k < topology.component_count(); ++k) unite(k, topology.members(k), selves);
     }
     const Tick cutoff = delist_cutoff(t, comm_.hello_timeout);
     for (std::size_t s = 0; s < stores_.size(); ++s) {
       // Its users were all heard just now; only a store listing more robots than use it can hold stale ones.
-      if (users_[s] > 0 && stores_[s]->listed_count() > users_[s])
-        delistings_ += static_cast<std::uint64_t>(stores_[s]->delist_unheard_since(cutoff)) *
-                       static_cast<std::uint64_t>(users_[s]);  // each robot holding the belief de-lists
+      if (users_[s] == 0 || stores_[s]->listed_count() <= users_[s]) continue;
+      delisted_.clear();
+      const auto n = static_cast<std::uint64_t>(stores_[s]->delist_unheard_since(cutoff, kNoRobot, &delisted_));
+      const auto holders = static_cast<std::uint64_t>(users_[s]);  // each robot holding the belief de-lists
+      delistings_ += n * holders;
+      for (RobotId x : delisted_) {
+        const bool reachable = comm_.share == Share::Global ? topology.component(x) >= 0
+                                                            : topology.component(x) == network_of_[s];
+        if (reachable && topology.component(x) >= 0) false_delistings_ += holders;
+      }
     }
+  }
+
+  void on_failed(RobotId r) override {
+    if (comm_.share == Share::Global) {
+      --users_[0];  // the one store stays, but its count of live holders is what the sweep compares
+      return;
+    }
+    if (store_of_[r] == kNone) return;
+    const int s = store_of_[r];
+    store_of_[r] = kNone;
+    if (--users_[s] == 0) release(s);
   }
 
   int belief_objects() const override {
@@ -96,6 +114,7 @@ class SharedKnowledge final : public Knowledge {
     }
     stores_.push_back(std::move(belief));
     users_.push_back(0);
+    network_of_.push_back(-1);
     return static_cast<int>(stores_.size()) - 1;
   }
 
@@ -106,7 +125,7 @@ class SharedKnowledge final : public Knowledge {
 
   // One network: afterwards all its members share one store holding the union of what they knew, and
   // every member's hello of this tick is in it.
-  void unite(const std::vector<RobotId>& members, const std::vector<TableEntry>& selves) {
+  void unite(int network, const std::vector<RobotId>& members, const std::vector<TableEntry>& selves) {
     held_.clear();  // (store, members of this network using it), in order of first use
     for (RobotId r : members) {
       const int s = store_of_[r];
@@ -144,6 +163,7 @@ class SharedKnowledge final : public Knowledge {
       if (users_[s] == 0) release(s);
     }
     users_[base] = static_cast<int>(members.size());
+    network_of_[base] = network;
     Belief& b = *stores_[base];
     for (RobotId r : members) {
       store_of_[r] = base;
@@ -159,6 +179,7 @@ class SharedKnowledge final : public Knowledge {
   Belief blank_;
   std::vector<std::unique_ptr<Belief>> stores_;
   std::vector<int> users_;
+  std::vector<int> network_of_;  // per store: the network (component index) whose members hold it this tick
   std::vector<int> free_;
   std::vector<int> store_of_;
   std::vector<std::pair<int, int>> held_;
@@ -207,11 +228,17 @@ class GossipKnowledge final : public Knowledge {
       for (const RobotId* o = topology.neighbours_begin(r); o != topology.neighbours_end(r); ++o)
         previous_links_.insert(key(r, *o));
     for (RobotId r = 0; r < n; ++r)
-      if (selves[r].listed) record_self(r, selves[r]);
+      if (topology.component(r) >= 0) record_self(r, selves[r]);
     const Tick cutoff = delist_cutoff(t, comm_.hello_timeout);
-    for (RobotId r = 0; r < n; ++r)
-      delistings_ += static_cast<std::uint64_t>(beliefs_[r].delist_unheard_since(cutoff, r));
+    for (RobotId r = 0; r < n; ++r) {
+      if (topology.component(r) < 0) continue;  // a failed robot holds no belief any longer
+      delisted_.clear();
+      delistings_ += static_cast<std::uint64_t>(beliefs_[r].delist_unheard_since(cutoff, r, &delisted_));
+      for (RobotId x : delisted_) false_delistings_ += topology.component(x) == topology.component(r);
+    }
   }
+
+  void on_failed(RobotId) override {}
 
   int belief_objects() const override { return static_cast<int>(beliefs_.size()); }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -83,6 +84,9 @@ nlohmann::ordered_json summary_json(const RunResult& r) {
   j["overlap_cells"] = r.overlap_cells;
   j["messages"] = r.messages;
   j["delistings"] = r.delistings;
+  j["false_delistings"] = r.false_delistings;
+  j["robots_failed"] = r.robots_failed;
+  j["explorations_interrupted"] = r.explorations_interrupted;
   j["max_belief_objects"] = r.max_belief_objects;
   j["network_splits"] = r.network_splits;
   j["strategy_counters"] = r.strategy_counters;
@@ -114,11 +118,18 @@ nlohmann::ordered_json compare_json(const std::string& scenario, const std::vect
     e["runs"] = rs.size();
     e["completed"] = std::count_if(rs.begin(), rs.end(), [](const RunResult& r) { return r.completed; });
     e["comm_share"] = rs.empty() ? "" : rs.front().share;
-    e["completion_time"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.completion_time); })));
+    // Completion figures are over the runs that completed (with failures, some may end all_failed).
+    std::vector<RunResult> done;
+    std::copy_if(rs.begin(), rs.end(), std::back_inserter(done), [](const RunResult& r) { return r.completed; });
+    e["completion_time"] = stat_json(describe(field(done, [](const RunResult& r) { return double(r.completion_time); })));
     e["lower_bound"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.lower_bound); })));
-    e["completion_over_lower_bound"] = stat_json(describe(field(rs, ratio_to_bound)));
+    e["completion_over_lower_bound"] = stat_json(describe(field(done, ratio_to_bound)));
     e["runs_below_lower_bound"] =
-        std::count_if(rs.begin(), rs.end(), [](const RunResult& r) { return r.completion_time < r.lower_bound; });
+        std::count_if(done.begin(), done.end(), [](const RunResult& r) { return r.completion_time < r.lower_bound; });
+    e["robots_failed"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.robots_failed); })));
+    e["explorations_interrupted"] =
+        stat_json(describe(field(rs, [](const RunResult& r) { return double(r.explorations_interrupted); })));
+    e["false_delistings"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.false_delistings); })));
     e["overlap_cells"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.overlap_cells); })));
     e["connected_fraction"] = stat_json(describe(field(rs, [](const RunResult& r) { return r.connected_fraction; })));
     e["largest_network_share"] =
@@ -131,18 +142,21 @@ nlohmann::ordered_json compare_json(const std::string& scenario, const std::vect
     per[strategies[s]] = e;
   }
   j["strategies"] = per;
-  // Paired ratios: per seed a/b, then their mean and CI; and the ratio of the means beside it.
+  // Paired ratios: per seed a/b over the seeds both completed, then their mean and CI; and the ratio of
+  // the means beside it.
   nlohmann::ordered_json ratios;
   for (std::size_t a = 0; a < strategies.size(); ++a) {
     for (std::size_t b = a + 1; b < strategies.size(); ++b) {
       std::vector<double> per_seed;
       double sa = 0, sb = 0;
       for (std::size_t i = 0; i < runs[a].size(); ++i) {
+        if (!runs[a][i].completed || !runs[b][i].completed) continue;
         per_seed.push_back(double(runs[a][i].completion_time) / std::max<Tick>(1, runs[b][i].completion_time));
         sa += runs[a][i].completion_time;
         sb += runs[b][i].completion_time;
       }
       auto e = stat_json(describe(per_seed));
+      e["pairs"] = per_seed.size();
       e["ratio_of_means"] = sb > 0 ? sa / sb : 0.0;
       ratios[strategies[a] + "/" + strategies[b]] = e;
     }

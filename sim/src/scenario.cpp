@@ -22,11 +22,11 @@ const std::map<std::string, std::vector<std::string>> kSchema = {
     {"comm", {"range", "hop_latency", "loss", "hello_timeout", "share"}},
     {"gebea", {"consult", "consult_patience", "stall"}},
     {"render", {"every", "size", "cell_ids"}},
+    {"failures[]", {"robot", "at", "rate"}},
 };
 
 // Keys the contract reserves for work that has not landed yet: rejected with a clear word, not ignored.
 const std::map<std::string, std::string> kNotYet = {
-    {"failures", "robot failures are not implemented yet (issue 3)"},
     {"tasks", "tasks are not implemented yet (issue 4)"},
 };
 
@@ -328,6 +328,23 @@ Scenario parse_scenario(const std::string& text, const std::string& source, cons
       if (!size.IsSequence() || size.size() != 2) rd.fail(size, "render.size", "expected [width, height] in pixels");
       s.render.width = rd.integer32(size[0], "render.size", 64, 8192);
       s.render.height = rd.integer32(size[1], "render.size", 64, 8192);
+    }
+  }
+  if (const YAML::Node f = root["failures"]) {
+    // A list of {robot, at} (scheduled) and at most one {rate} (random), e.g. [{robot: 3, at: 120}, {rate: 0.001}].
+    if (!f.IsSequence()) rd.fail(f, "failures", "expected a list of {robot: ID, at: TICK} and {rate: P}");
+    bool has_rate = false;
+    for (const auto& item : f) {
+      rd.check_keys(item, "failures", "failures[]");
+      if (item["rate"]) {
+        if (has_rate || item["robot"] || item["at"]) rd.fail(item, "failures.rate", "give one {rate: P} on its own");
+        s.failures.rate = rd.real(item["rate"], "failures.rate", 0.0, 1.0);
+        has_rate = true;
+        continue;
+      }
+      if (!item["robot"] || !item["at"]) rd.fail(item, "failures", "a scheduled failure needs robot and at");
+      s.failures.scheduled.push_back({rd.integer32(item["robot"], "failures.robot", 0, s.robot_count() - 1),
+                                      rd.integer32(item["at"], "failures.at", 0, 2000000000)});
     }
   }
   if (root["max_ticks"]) s.max_ticks = rd.integer32(root["max_ticks"], "max_ticks", 1, 2000000000);

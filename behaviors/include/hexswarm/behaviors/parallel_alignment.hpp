@@ -11,7 +11,9 @@
 // there and walks round to its next cell. "Every member's cell is explored" is read from the robot's
 // own belief, so the lockstep is only as good as what the network carries; a member the robot no longer
 // hears (de-listed after comm.hello_timeout ticks) is not waited for, so a line broken by rubble goes on
-// as separate pieces rather than waiting forever, and joins up again when its pieces meet.
+// as separate pieces rather than waiting forever, and joins up again when its pieces meet. With
+// failures: the line goes on without a member it no longer hears, and when the sweep is over each robot
+// takes the nearest cell it knows unexplored (what failed members left behind) until none is left.
 //
 // Expected completion with the line starting at the west edge: close to
 // lanes x (width x (E[max of n explore times] + 1) - 1) + (lanes - 1) x n  (see expected_lockstep_time).

@@ -57,8 +57,8 @@ class Belief {
   // when it changed.
   bool learn(RobotId r, const TableEntry& e);
   // De-lists every listed robot not heard since `cutoff` (heard < cutoff), other than `keep`, which
-  // releases its claim. Returns how many were de-listed.
-  int delist_unheard_since(Tick cutoff, RobotId keep = kNoRobot);
+  // releases its claim. Returns how many were de-listed, and appends their ids to `delisted` if given.
+  int delist_unheard_since(Tick cutoff, RobotId keep = kNoRobot, std::vector<RobotId>* delisted = nullptr);
 
   // Listed robots believed to stand on c.
   int robots_at(CellId c) const;

@@ -13,6 +13,7 @@ enum class CellState : std::uint8_t { Unknown, Exploring, Explored, Blocked };
 struct RobotMark {
   CellId cell;
   Activity activity;
+  bool failed = false;
 };
 
 struct Frame {

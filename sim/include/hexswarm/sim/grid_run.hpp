@@ -36,6 +36,9 @@ struct RunResult {
   int overlap_cells = 0;
   std::uint64_t messages = 0;
   std::uint64_t delistings = 0;
+  std::uint64_t false_delistings = 0;
+  int robots_failed = 0;
+  int explorations_interrupted = 0;  // cells whose exploration a failure cut short: they are explored again
   int max_belief_objects = 0;
   std::uint64_t network_splits = 0;
   std::map<std::string, std::int64_t> strategy_counters;

@@ -41,6 +41,12 @@ class Knowledge {
   std::uint64_t delistings() const { return delistings_; }
   // Distinct Belief objects currently held: a measure of the memory the model needs.
   virtual int belief_objects() const = 0;
+  // De-listings of a robot that was alive and in the same network as the robot giving up on it (under
+  // global sharing: alive at all): what lost or late hellos cost, not what failures or distance do.
+  std::uint64_t false_delistings() const { return false_delistings_; }
+  // Robot r failed: it transmits no more and holds no belief any longer. Nobody is told; the others find
+  // out by not hearing it.
+  virtual void on_failed(RobotId r) = 0;
   // Times a network split, so that part of it had to start a belief of its own (SharedKnowledge only).
   std::uint64_t splits() const { return splits_; }
 
@@ -48,6 +54,8 @@ class Knowledge {
   std::uint64_t messages_ = 0;
   std::uint64_t delistings_ = 0;
   std::uint64_t splits_ = 0;
+  std::uint64_t false_delistings_ = 0;
+  std::vector<RobotId> delisted_;  // scratch for the de-listing sweeps
 };
 
 // Automatic picks SharedKnowledge whenever it holds the same beliefs as gossip would (zero latency and

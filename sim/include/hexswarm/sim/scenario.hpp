@@ -47,6 +47,17 @@ struct RenderConfig {
   bool cell_ids = false;  // print each cell's id on it
 };
 
+// A robot that stops for good at a tick: it no longer moves, explores or transmits, and nobody is told.
+struct ScheduledFailure {
+  RobotId robot = kNoRobot;
+  Tick at = 0;
+};
+
+struct FailureConfig {
+  std::vector<ScheduledFailure> scheduled;
+  double rate = 0.0;  // chance per live robot per tick, from the robot's own stream "failure"
+};
+
 struct RobotGroup {
   std::string type;
   int count = 0;
@@ -68,6 +79,7 @@ struct Scenario {
   CommConfig comm;
   GebeaConfig gebea;
   RenderConfig render;
+  FailureConfig failures;
   int max_ticks = 0;  // 0: a generous bound derived from the map (see default_max_ticks)
 
   int robot_count() const;

@@ -1,0 +1,96 @@
+// Robots that fail (paper section 4.3): nobody is told, neighbours notice by missing hellos, what the
+// failed robot held is released, and the mission still completes while one robot is alive.
+#include <gtest/gtest.h>
+
+#include "helpers.hpp"
+#include "hexswarm/sim/knowledge.hpp"
+#include "hexswarm/sim/report.hpp"
+
+namespace hexswarm {
+namespace {
+
+void expect_failure_noticed_after_timeout(KnowledgeModel model) {
+  HexMap m(10, 3);
+  CommConfig comm;
+  comm.hello_timeout = 5;
+  auto k = make_knowledge(comm, m.cell_count(), 2, 1, model);
+  Topology topo(m);
+  const CellId claim = m.id({6, 1});
+  std::vector<TableEntry> selves{{m.id({0, 0}), kNoCell, 0, 0, Activity::Idle, true},
+                                 {m.id({1, 0}), claim, 0, 0, Activity::Moving, true}};
+  for (Tick t = 0; t <= 20; ++t) {
+    const bool failed = t >= 10;  // robot 1 fails at tick 10: last heard at tick 9
+    if (t == 10) k->on_failed(1);
+    topo.rebuild({m.id({0, 0}), failed ? kNoCell : m.id({1, 0})}, 1);
+    for (auto& s : selves) s.heard = t;
+    k->exchange(t, topo, selves);
+    const bool listed = k->view(0).entry(1).listed;
+    EXPECT_EQ(listed, t < 14) << "tick " << t;  // 9 + hello_timeout
+    EXPECT_EQ(k->view(0).claimed_by_other(claim, 0), t < 14) << "tick " << t;
+  }
+  EXPECT_EQ(k->false_delistings(), 0U);
+}
+
+TEST(Failures, NoticedOnlyAfterTheTimeoutSharedModel) { expect_failure_noticed_after_timeout(KnowledgeModel::Automatic); }
+TEST(Failures, NoticedOnlyAfterTheTimeoutGossipModel) { expect_failure_noticed_after_timeout(KnowledgeModel::Gossip); }
+
+TEST(Failures, ScheduledFailureWhileExploringIsExploredAgain) {
+  // Robot 0 explores its start cell for 10 ticks and fails after 3: that cell must be explored again.
+  for (const char* strategy : {"gebea", "parallel_alignment", "frontier"}) {
+    const Scenario s = testing::scenario_from(
+        "map: {width: 8, height: 6, explore_time: [10, 10]}\nrobots: {count: 3, start: line}\n"
+        "failures: [{robot: 0, at: 3}]\n");
+    const RunResult r = testing::run(s, strategy);
+    EXPECT_TRUE(r.completed) << strategy;
+    EXPECT_EQ(r.cells_explored, 48) << strategy;
+    EXPECT_EQ(r.robots_failed, 1) << strategy;
+    EXPECT_EQ(r.explorations_interrupted, 1) << strategy;
+  }
+}
+
+TEST(Failures, NoCellLeftUnexploredWhileARobotLives) {
+  for (const char* rate : {"0.0005", "0.002", "0.01"}) {
+    for (const char* strategy : {"gebea", "parallel_alignment"}) {
+      for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+        Scenario s = testing::shipped("paper_fig4.yaml", {{"failures", std::string("[{rate: ") + rate + "}]"}});
+        s.seed = seed;
+        const RunResult r = testing::run(s, strategy);
+        if (r.robots_failed < s.robot_count()) {
+          EXPECT_TRUE(r.completed) << rate << " " << strategy << " " << seed << " " << r.status;
+          EXPECT_EQ(r.cells_explored, r.cells_total);
+        } else {
+          EXPECT_EQ(r.status, "all_failed");
+          EXPECT_FALSE(r.completed);
+        }
+      }
+    }
+  }
+}
+
+TEST(Failures, EveryRobotLostEndsTheRunClearly) {
+  const Scenario s = testing::shipped("paper_fig4.yaml", {{"failures", "[{rate: 0.2}]"}});
+  const RunResult r = testing::run(s, "gebea");
+  EXPECT_EQ(r.status, "all_failed");
+  EXPECT_EQ(r.robots_failed, 10);
+  EXPECT_LT(r.cells_explored, r.cells_total);
+}
+
+TEST(Failures, DeterministicWithFailuresAndLoss) {
+  const Scenario s = testing::shipped("lossy_radio.yaml", {{"failures", "[{rate: 0.001}, ]"}});
+  const auto a = summary_json(testing::run(s, "gebea")).dump();
+  const auto b = summary_json(testing::run(s, "gebea")).dump();
+  EXPECT_EQ(a, b);
+}
+
+TEST(Failures, FalseDelistingsComeFromLossNotFromDistance) {
+  // With a perfect radio a robot is de-listed only when no route to it exists; with lossy hops live
+  // robots in the same network get de-listed too.
+  Scenario perfect = testing::shipped("paper_fig4.yaml");
+  EXPECT_GT(testing::run(perfect, "gebea").delistings, 0U);
+  EXPECT_EQ(testing::run(perfect, "gebea").false_delistings, 0U);
+  Scenario lossy = testing::shipped("paper_fig4.yaml", {{"comm.loss", "0.3"}});
+  EXPECT_GT(testing::run(lossy, "gebea").false_delistings, 0U);
+}
+
+}  // namespace
+}  // namespace hexswarm
