@@ -129,6 +129,7 @@ nlohmann::ordered_json compare_json(const std::string& scenario, const std::vect
     e["robots_failed"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.robots_failed); })));
     e["explorations_interrupted"] =
         stat_json(describe(field(rs, [](const RunResult& r) { return double(r.explorations_interrupted); })));
+    e["delistings"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.delistings); })));
     e["false_delistings"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.false_delistings); })));
     e["overlap_cells"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.overlap_cells); })));
     e["connected_fraction"] = stat_json(describe(field(rs, [](const RunResult& r) { return r.connected_fraction; })));
