@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
+#include "hexswarm/behaviors/gebea.hpp"
 #include "hexswarm/sim/knowledge.hpp"
 #include "hexswarm/sim/report.hpp"
 
@@ -33,6 +34,32 @@ void expect_failure_noticed_after_timeout(KnowledgeModel model) {
 
 TEST(Failures, NoticedOnlyAfterTheTimeoutSharedModel) { expect_failure_noticed_after_timeout(KnowledgeModel::Automatic); }
 TEST(Failures, NoticedOnlyAfterTheTimeoutGossipModel) { expect_failure_noticed_after_timeout(KnowledgeModel::Gossip); }
+
+class QuietSensors final : public Sensors {
+ public:
+  bool cell_taken_by_other(RobotId) const override { return false; }
+  bool departure_alarm(RobotId, CellId) const override { return false; }
+};
+
+TEST(Failures, ReconnectionGoesToTheLastHeardRobotsCell) {
+  // gebea.stall: regroup is the paper's reconnection rule: a robot that hears nobody any more (its
+  // router failed and was de-listed) walks to the cell where it last heard a robot.
+  const Scenario s = testing::scenario_from("map: {width: 12, height: 8}\nrobots: {count: 3}\ngebea: {stall: regroup}\n");
+  const HexMap map = build_map(s);
+  Gebea g;
+  g.reset({s, map, {0, 1, 2}});
+  Belief b(map.cell_count(), 3);
+  const CellId here = map.id({2, 2}), failed_at = map.id({6, 5}), older = map.id({10, 1});
+  b.learn(0, {here, kNoCell, 20, 0, Activity::Idle, true});
+  b.learn(1, {failed_at, kNoCell, 14, 0, Activity::Exploring, false});  // de-listed: heard last at 14
+  b.learn(2, {older, kNoCell, 3, 0, Activity::Idle, false});
+  b.mark_explored(here);
+  QuietSensors sensors;
+  const Command c = g.decide({0, here, false, b, sensors});
+  ASSERT_EQ(c.kind, Command::Kind::Move);
+  EXPECT_EQ(c.target, failed_at);
+  EXPECT_EQ(g.counters().at("regroups"), 1);
+}
 
 TEST(Failures, ScheduledFailureWhileExploringIsExploredAgain) {
   // Robot 0 explores its start cell for 10 ticks and fails after 3: that cell must be explored again.
