@@ -61,6 +61,48 @@ TEST(Failures, ReconnectionGoesToTheLastHeardRobotsCell) {
   EXPECT_EQ(g.counters().at("regroups"), 1);
 }
 
+TEST(Strays, AsteriskRaysGoOutAndBackAlongTheSixDirections) {
+  const Scenario s = testing::scenario_from("map: {width: 15, height: 15}\nrobots: {count: 2}\ngebea: {asterisk_radius: 2}\n");
+  const HexMap map = build_map(s);
+  const CellId origin = map.id({7, 7});
+  Gebea g;
+  g.reset({s, map, {origin, 0}});
+  Belief b(map.cell_count(), 2);  // robot 0 has heard nobody: not even robot 1
+  b.learn(0, {origin, kNoCell, 0, 0, Activity::Idle, true});
+  QuietSensors sensors;
+  CellId at = origin;
+  for (int ray = 0; ray < 6; ++ray) {
+    const Command out = g.decide({0, at, false, b, sensors});
+    ASSERT_EQ(out.kind, Command::Kind::Move);
+    const Axial a = map.axial(origin);
+    EXPECT_EQ(map.axial(out.target), (Axial{a.q + 2 * kDirections[ray].q, a.r + 2 * kDirections[ray].r})) << ray;
+    at = out.target;
+    const Command back = g.decide({0, at, false, b, sensors});
+    EXPECT_EQ(back.target, origin) << ray;
+    at = origin;
+  }
+  // The next round reaches twice as far.
+  EXPECT_EQ(map.distance(origin, g.decide({0, at, false, b, sensors}).target), 4);
+  // Once it hears a robot, the search is over for good.
+  b.learn(1, {map.id({0, 0}), kNoCell, 1, 0, Activity::Idle, true});
+  b.mark_explored(origin);
+  EXPECT_NE(map.distance(origin, g.decide({0, origin, false, b, sensors}).target), 4);
+}
+
+TEST(Strays, AStrayFindsTheGroup) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    Scenario s = testing::shipped("strays.yaml");
+    s.seed = seed;
+    const RunResult r = testing::run(s, "gebea");
+    EXPECT_TRUE(r.completed) << seed;
+    EXPECT_EQ(r.strays, 1) << seed;
+    EXPECT_EQ(r.strays_joined, 1) << seed;
+    EXPECT_GT(r.strategy_counters.at("asterisk_moves"), 0) << seed;
+  }
+  // Without strays nothing is counted.
+  EXPECT_EQ(testing::run(testing::shipped("paper_fig4.yaml"), "gebea").strays, 0);
+}
+
 TEST(Failures, ScheduledFailureWhileExploringIsExploredAgain) {
   // Robot 0 explores its start cell for 10 ticks and fails after 3: that cell must be explored again.
   for (const char* strategy : {"gebea", "parallel_alignment", "frontier"}) {

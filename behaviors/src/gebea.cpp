@@ -10,11 +10,13 @@ void Gebea::reset(const StrategyContext& context) {
   config_ = context.scenario.gebea;
   paths_ = std::make_unique<PathFinder>(context.map);
   waited_.assign(context.start_cells.size(), 0);
+  asterisk_.clear();
+  for (CellId start : context.start_cells) asterisk_.push_back({start, 0, config_.asterisk_radius, true, false});
   mark_.assign(static_cast<std::size_t>(context.map.cell_count()), 0);
   stamp_ = 0;
   candidates_.clear();
   open_map_ = context.map.passable_count() == context.map.cell_count();
-  stall_fallbacks_ = consult_waits_ = consult_overrides_ = idle_waits_ = regroups_ = 0;
+  stall_fallbacks_ = consult_waits_ = consult_overrides_ = idle_waits_ = regroups_ = asterisk_moves_ = 0;
 }
 
 bool Gebea::is_expansion(const Belief& belief, RobotId self, CellId c) const {
@@ -88,7 +90,43 @@ CellId Gebea::regroup_cell(const Belief& b, RobotId self, CellId from) const {
   return b.entry(last).cell;
 }
 
+CellId Gebea::asterisk_target(const Belief& b, RobotId self, CellId from) {
+  Asterisk& a = asterisk_[self];
+  if (a.over) return kNoCell;
+  // Heard anyone, ever? Then it is no stray (one that loses the network later follows the stall rule).
+  if (b.listed_count() - (b.entry(self).listed ? 1 : 0) > 0) a.over = true;
+  for (RobotId r = 0; !a.over && r < b.robot_count(); ++r) a.over = r != self && b.entry(r).heard >= 0;
+  for (int guard = 0; !a.over && guard < 16; ++guard) {
+    // The end of the current ray: `radius` steps from the origin, cut short by the map's edge or rubble.
+    Axial h = map_->axial(a.origin);
+    CellId end = a.origin;
+    for (int i = 0; i < a.radius; ++i) {
+      h = {h.q + kDirections[a.ray].q, h.r + kDirections[a.ray].r};
+      const Offset o = to_offset(h);
+      if (!map_->contains(o) || map_->blocked(map_->id(o))) break;
+      end = map_->id(o);
+    }
+    const CellId target = a.outward ? end : a.origin;
+    if (target != from) return target;
+    if (a.outward) {
+      a.outward = false;
+    } else {
+      a.outward = true;
+      if (++a.ray == 6) {
+        a.ray = 0;
+        a.radius *= 2;
+        a.over = a.radius > 2 * (map_->width() + map_->height());  // rays longer than the map find nothing new
+      }
+    }
+  }
+  return kNoCell;
+}
+
 Command Gebea::decide(const RobotView& v) {
+  if (const CellId ray = asterisk_target(v.belief, v.self, v.cell); ray != kNoCell) {
+    ++asterisk_moves_;
+    return detail::go_to(*paths_, v.cell, ray);
+  }
   if (detail::should_explore_here(v)) {
     waited_[v.self] = 0;
     return Command::explore(v.cell);
@@ -133,7 +171,8 @@ std::map<std::string, std::int64_t> Gebea::counters() const {
           {"consult_waits", consult_waits_},
           {"consult_overrides", consult_overrides_},
           {"idle_waits", idle_waits_},
-          {"regroups", regroups_}};
+          {"regroups", regroups_},
+          {"asterisk_moves", asterisk_moves_}};
 }
 
 }  // namespace hexswarm

@@ -187,6 +187,7 @@ class GridRun final : public Sensors {
       topology_.rebuild(cells, comm_.range);
       for (RobotId r = 0; r < n; ++r) selves_[r].heard = t;
       knowledge_->exchange(t, topology_, selves_);
+      track_strays(t, res);
       // Decide, in robot id order, then act: one thing per robot per tick.
       for (RobotId r = 0; r < n; ++r)
         if (needs_decision(r))
@@ -242,6 +243,31 @@ class GridRun final : public Sensors {
   }
 
   bool in_transit(RobotId r) const { return bodies_[r].activity == Activity::Moving; }
+
+  int largest_component() const {
+    int best = -1;
+    for (int k = 0; k < topology_.component_count(); ++k)
+      if (best < 0 || topology_.members(k).size() > topology_.members(best).size()) best = k;
+    return best;
+  }
+
+  void track_strays(Tick t, RunResult& res) {
+    const int largest = largest_component();
+    if (t == 0) {
+      for (RobotId r = 0; r < static_cast<RobotId>(bodies_.size()); ++r)
+        if (topology_.component(r) != largest) stray_.push_back(r);
+      res.strays = static_cast<int>(stray_.size());
+    }
+    for (auto it = stray_.begin(); it != stray_.end();) {
+      if (topology_.component(*it) != largest || largest < 0) {
+        ++it;
+        continue;
+      }
+      res.stray_join_times.push_back(t);
+      ++res.strays_joined;
+      it = stray_.erase(it);
+    }
+  }
 
   // Failures at the start of tick t: scheduled ones, then the random rate from each robot's own stream
   // (drawn for every live robot every tick, so one robot's failure never shifts another's draws).
@@ -367,6 +393,7 @@ class GridRun final : public Sensors {
   std::vector<RandomStream> failure_streams_;
   int failed_ = 0;
   int interrupted_ = 0;
+  std::vector<RobotId> stray_;  // strays that have not joined yet
 };
 
 }  // namespace

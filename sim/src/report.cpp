@@ -87,6 +87,9 @@ nlohmann::ordered_json summary_json(const RunResult& r) {
   j["false_delistings"] = r.false_delistings;
   j["robots_failed"] = r.robots_failed;
   j["explorations_interrupted"] = r.explorations_interrupted;
+  j["strays"] = r.strays;
+  j["strays_joined"] = r.strays_joined;
+  j["stray_join_times"] = r.stray_join_times;
   j["max_belief_objects"] = r.max_belief_objects;
   j["network_splits"] = r.network_splits;
   j["strategy_counters"] = r.strategy_counters;

@@ -20,7 +20,7 @@ const std::map<std::string, std::vector<std::string>> kSchema = {
     {"robots", {"count", "start", "type"}},
     {"robots[]", {"type", "count"}},
     {"comm", {"range", "hop_latency", "loss", "hello_timeout", "share"}},
-    {"gebea", {"consult", "consult_patience", "stall"}},
+    {"gebea", {"consult", "consult_patience", "stall", "asterisk_radius"}},
     {"render", {"every", "size", "cell_ids"}},
     {"failures[]", {"robot", "at", "rate"}},
 };
@@ -312,6 +312,8 @@ Scenario parse_scenario(const std::string& text, const std::string& source, cons
     if (g["stall"])
       s.gebea.stall =
           rd.word(g["stall"], "gebea.stall", {"frontier", "regroup"}) == "regroup" ? Stall::Regroup : Stall::Frontier;
+    if (g["asterisk_radius"])
+      s.gebea.asterisk_radius = rd.integer32(g["asterisk_radius"], "gebea.asterisk_radius", 1, 100000);
     if (g["consult_patience"])
       s.gebea.consult_patience = rd.integer32(g["consult_patience"], "gebea.consult_patience", 0, 1000000);
   }

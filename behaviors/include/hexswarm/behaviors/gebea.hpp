@@ -21,6 +21,9 @@
 //   claimed by a robot that may not go, deadlocks the team). "consult_waits" counts ticks spent
 //   waiting on an alarm; with consult_patience > 0 a robot leaves after that many ticks of alarm
 //   ("consult_overrides").
+// - strays (section 4.2): a robot that has heard nobody since deployment searches for the group first,
+//   along an asterisk of rays from its start cell (gebea.asterisk_radius, doubling each round), and
+//   takes part in the search for cells only once it has heard someone or the rays outgrew the map.
 // - fragmentation is not prevented beyond the paper's rules, and is measured (connected_fraction,
 //   largest_network_share in the summary): the expansion rule puts an arriving robot next to one other
 //   robot, and a robot in transit over explored cells may hear nobody.
@@ -47,6 +50,9 @@ class Gebea final : public Strategy {
 
  private:
   CellId regroup_cell(const Belief& belief, RobotId self, CellId from) const;
+  // The next cell of r's asterisk search, or kNoCell once r has heard a robot or the search has grown
+  // past the map.
+  CellId asterisk_target(const Belief& belief, RobotId self, CellId from);
   // Cells free to anyone and in range of some robot the belief lists: everybody's expansions but for the
   // "other than r" condition. Computed once per belief layout (see Belief::layout_version), shared by
   // all robots holding that belief; a cell claimed since is re-checked by the caller.
@@ -66,6 +72,14 @@ class Gebea final : public Strategy {
   GebeaConfig config_;
   std::unique_ptr<PathFinder> paths_;
   std::vector<int> waited_;          // per robot: consecutive ticks waiting on an alarm
+  struct Asterisk {
+    CellId origin = kNoCell;
+    int ray = 0;
+    int radius = 0;
+    bool outward = true;
+    bool over = false;  // it heard someone, or the rays outgrew the map
+  };
+  std::vector<Asterisk> asterisk_;
   std::vector<std::uint32_t> mark_;  // per cell: == stamp_ when it is an expansion in the current search
   std::uint32_t stamp_ = 0;
   std::int64_t stall_fallbacks_ = 0;
@@ -73,6 +87,7 @@ class Gebea final : public Strategy {
   std::int64_t consult_overrides_ = 0;
   std::int64_t idle_waits_ = 0;
   std::int64_t regroups_ = 0;
+  std::int64_t asterisk_moves_ = 0;
 };
 
 }  // namespace hexswarm

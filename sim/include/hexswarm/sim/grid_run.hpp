@@ -38,7 +38,12 @@ struct RunResult {
   std::uint64_t delistings = 0;
   std::uint64_t false_delistings = 0;
   int robots_failed = 0;
-  int explorations_interrupted = 0;  // cells whose exploration a failure cut short: they are explored again
+  int explorations_interrupted = 0;
+  // Strays: robots outside the largest network at tick 0. A stray has joined once it is in the largest
+  // network of some tick; join times are ticks from the start.
+  int strays = 0;
+  int strays_joined = 0;
+  std::vector<Tick> stray_join_times;  // cells whose exploration a failure cut short: they are explored again
   int max_belief_objects = 0;
   std::uint64_t network_splits = 0;
   std::map<std::string, std::int64_t> strategy_counters;

@@ -38,6 +38,10 @@ struct GebeaConfig {
   // Ticks a robot keeps waiting on a standing alarm before it leaves anyway; 0 waits for as long as the
   // alarm stands.
   int consult_patience = 0;
+  // A robot that has heard nobody since it was deployed (a stray) runs the asterisk search: rays along
+  // the six hex directions from its start cell, out this many cells and back, doubling after each full
+  // asterisk: the paper's "estimated distance to the main group".
+  int asterisk_radius = 6;
 };
 
 struct RenderConfig {
