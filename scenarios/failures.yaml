@@ -12,5 +12,5 @@ robots:
   start: line
 strategy: gebea
 comm: {range: 1, hop_latency: 0, loss: 0.0, hello_timeout: 5, share: network}
-gebea: {consult: alarm}
+gebea: {consult: alarm, stall: regroup}   # regroup: the paper's reconnection rule
 failures: [{robot: 4, at: 200}, {rate: 0.0005}]

@@ -12,4 +12,4 @@ robots:
   start: [[0, 0], [0, 1], [0, 2], [0, 3], [0, 4], [0, 5], [0, 6], [0, 7], [0, 8], [15, 12]]
 strategy: gebea
 comm: {range: 1, hop_latency: 0, loss: 0.0, hello_timeout: 5, share: network}
-gebea: {consult: alarm, asterisk_radius: 6}
+gebea: {consult: alarm, stall: regroup, asterisk_radius: 6}

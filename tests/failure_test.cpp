@@ -136,6 +136,20 @@ TEST(Failures, NoCellLeftUnexploredWhileARobotLives) {
   }
 }
 
+TEST(Failures, ReconnectionIsTimedFromTheFailure) {
+  // Robot 1 is the only router between robots 0 and 2; it fails at tick 2, cutting them apart until
+  // they meet again.
+  const Scenario s = testing::scenario_from(
+      "map: {width: 6, height: 6, explore_time: [1, 3]}\nrobots: {count: 3, start: [[0, 0], [0, 1], [0, 2]]}\n"
+      "failures: [{robot: 1, at: 2}]\ngebea: {consult: off, stall: regroup}\n");
+  const RunResult r = testing::run(s, "gebea");
+  EXPECT_EQ(r.robots_failed, 1);
+  ASSERT_EQ(r.reconnect_times.size() + static_cast<std::size_t>(r.never_reconnected), 1U);
+  if (!r.reconnect_times.empty()) {
+    EXPECT_GT(r.reconnect_times.front(), 0);
+  }
+}
+
 TEST(Failures, EveryRobotLostEndsTheRunClearly) {
   const Scenario s = testing::shipped("paper_fig4.yaml", {{"failures", "[{rate: 0.2}]"}});
   const RunResult r = testing::run(s, "gebea");

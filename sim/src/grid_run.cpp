@@ -176,6 +176,7 @@ class GridRun final : public Sensors {
         res.status = "tick_limit";
         break;
       }
+      cells_tick_ = t;
       fail_robots(t);
       res.robots_failed = failed_;
       if (failed_ == n) {
@@ -188,6 +189,7 @@ class GridRun final : public Sensors {
       for (RobotId r = 0; r < n; ++r) selves_[r].heard = t;
       knowledge_->exchange(t, topology_, selves_);
       track_strays(t, res);
+      track_reconnections(t, res);
       // Decide, in robot id order, then act: one thing per robot per tick.
       for (RobotId r = 0; r < n; ++r)
         if (needs_decision(r))
@@ -215,6 +217,7 @@ class GridRun final : public Sensors {
     res.network_splits = knowledge_->splits();
     res.false_delistings = knowledge_->false_delistings();
     res.explorations_interrupted = interrupted_;
+    res.never_reconnected = static_cast<int>(cut_off_.size());
     res.strategy_counters = strategy_.counters();
     return res;
   }
@@ -269,6 +272,22 @@ class GridRun final : public Sensors {
     }
   }
 
+  void track_reconnections(Tick t, RunResult& res) {
+    for (auto it = cut_off_.begin(); it != cut_off_.end();) {
+      auto& [since, neighbours] = *it;
+      std::erase_if(neighbours, [&](RobotId n) { return !alive_[n]; });
+      const bool together = std::all_of(neighbours.begin(), neighbours.end(), [&](RobotId n) {
+        return topology_.component(n) == topology_.component(neighbours.front());
+      });
+      if (!together) {
+        ++it;
+        continue;
+      }
+      res.reconnect_times.push_back(t - since);
+      it = cut_off_.erase(it);
+    }
+  }
+
   // Failures at the start of tick t: scheduled ones, then the random rate from each robot's own stream
   // (drawn for every live robot every tick, so one robot's failure never shifts another's draws).
   void fail_robots(Tick t) {
@@ -280,6 +299,9 @@ class GridRun final : public Sensors {
   }
 
   void fail(RobotId r) {
+    // Its neighbours as they were heard last (the topology of the previous tick).
+    if (r < topology_.robot_count())
+      cut_off_.push_back({cells_tick_, std::vector<RobotId>(topology_.neighbours_begin(r), topology_.neighbours_end(r))});
     alive_[r] = 0;
     ++failed_;
     Body& b = bodies_[r];
@@ -394,6 +416,8 @@ class GridRun final : public Sensors {
   int failed_ = 0;
   int interrupted_ = 0;
   std::vector<RobotId> stray_;  // strays that have not joined yet
+  std::vector<std::pair<Tick, std::vector<RobotId>>> cut_off_;  // failures whose neighbours are apart
+  Tick cells_tick_ = 0;                                          // the tick being simulated
 };
 
 }  // namespace

@@ -87,6 +87,11 @@ nlohmann::ordered_json summary_json(const RunResult& r) {
   j["false_delistings"] = r.false_delistings;
   j["robots_failed"] = r.robots_failed;
   j["explorations_interrupted"] = r.explorations_interrupted;
+  std::vector<double> reconnect(r.reconnect_times.begin(), r.reconnect_times.end());
+  j["reconnect_time"] = {{"mean", describe(reconnect).mean},
+                         {"max", reconnect.empty() ? 0.0 : *std::max_element(reconnect.begin(), reconnect.end())},
+                         {"reconnected", reconnect.size()},
+                         {"never", r.never_reconnected}};
   j["strays"] = r.strays;
   j["strays_joined"] = r.strays_joined;
   j["stray_join_times"] = r.stray_join_times;
@@ -132,6 +137,10 @@ nlohmann::ordered_json compare_json(const std::string& scenario, const std::vect
     e["robots_failed"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.robots_failed); })));
     e["explorations_interrupted"] =
         stat_json(describe(field(rs, [](const RunResult& r) { return double(r.explorations_interrupted); })));
+    std::vector<double> reconnects;
+    for (const auto& r : rs) reconnects.insert(reconnects.end(), r.reconnect_times.begin(), r.reconnect_times.end());
+    e["reconnect_time"] = stat_json(describe(reconnects));  // over every failure of every run that healed
+    e["never_reconnected"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.never_reconnected); })));
     e["delistings"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.delistings); })));
     e["false_delistings"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.false_delistings); })));
     e["overlap_cells"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.overlap_cells); })));

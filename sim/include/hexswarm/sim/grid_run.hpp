@@ -39,6 +39,10 @@ struct RunResult {
   std::uint64_t false_delistings = 0;
   int robots_failed = 0;
   int explorations_interrupted = 0;
+  // Per failure: ticks until the failed robot's former radio neighbours that still live are in one
+  // network again (0 when fewer than two remain); failures whose neighbours never met again count apart.
+  std::vector<Tick> reconnect_times;
+  int never_reconnected = 0;
   // Strays: robots outside the largest network at tick 0. A stray has joined once it is in the largest
   // network of some tick; join times are ticks from the start.
   int strays = 0;
