@@ -32,19 +32,16 @@ void expect_failure_noticed_after_timeout(KnowledgeModel model) {
   EXPECT_EQ(k->false_delistings(), 0U);
 }
 
-TEST(Failures, NoticedOnlyAfterTheTimeoutSharedModel) { expect_failure_noticed_after_timeout(KnowledgeModel::Automatic); }
+TEST(Failures, NoticedOnlyAfterTheTimeoutSharedModel) {
+  expect_failure_noticed_after_timeout(KnowledgeModel::Automatic);
+}
 TEST(Failures, NoticedOnlyAfterTheTimeoutGossipModel) { expect_failure_noticed_after_timeout(KnowledgeModel::Gossip); }
-
-class QuietSensors final : public Sensors {
- public:
-  bool cell_taken_by_other(RobotId) const override { return false; }
-  bool departure_alarm(RobotId, CellId) const override { return false; }
-};
 
 TEST(Failures, ReconnectionGoesToTheLastHeardRobotsCell) {
   // gebea.stall: regroup is the paper's reconnection rule: a robot that hears nobody any more (its
   // router failed and was de-listed) walks to the cell where it last heard a robot.
-  const Scenario s = testing::scenario_from("map: {width: 12, height: 8}\nrobots: {count: 3}\ngebea: {stall: regroup}\n");
+  const Scenario s =
+      testing::scenario_from("map: {width: 12, height: 8}\nrobots: {count: 3}\ngebea: {stall: regroup}\n");
   const HexMap map = build_map(s);
   Gebea g;
   g.reset({s, map, {0, 1, 2}});
@@ -54,7 +51,7 @@ TEST(Failures, ReconnectionGoesToTheLastHeardRobotsCell) {
   b.learn(1, {failed_at, kNoCell, 14, 0, Activity::Exploring, false});  // de-listed: heard last at 14
   b.learn(2, {older, kNoCell, 3, 0, Activity::Idle, false});
   b.mark_explored(here);
-  QuietSensors sensors;
+  testing::FakeSensors sensors;
   const Command c = g.decide({0, here, false, b, sensors});
   ASSERT_EQ(c.kind, Command::Kind::Move);
   EXPECT_EQ(c.target, failed_at);
@@ -62,14 +59,15 @@ TEST(Failures, ReconnectionGoesToTheLastHeardRobotsCell) {
 }
 
 TEST(Strays, AsteriskRaysGoOutAndBackAlongTheSixDirections) {
-  const Scenario s = testing::scenario_from("map: {width: 15, height: 15}\nrobots: {count: 2}\ngebea: {asterisk_radius: 2}\n");
+  const Scenario s =
+      testing::scenario_from("map: {width: 15, height: 15}\nrobots: {count: 2}\ngebea: {asterisk_radius: 2}\n");
   const HexMap map = build_map(s);
   const CellId origin = map.id({7, 7});
   Gebea g;
   g.reset({s, map, {origin, 0}});
   Belief b(map.cell_count(), 2);  // robot 0 has heard nobody: not even robot 1
   b.learn(0, {origin, kNoCell, 0, 0, Activity::Idle, true});
-  QuietSensors sensors;
+  testing::FakeSensors sensors;
   CellId at = origin;
   for (int ray = 0; ray < 6; ++ray) {
     const Command out = g.decide({0, at, false, b, sensors});

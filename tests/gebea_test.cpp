@@ -9,13 +9,7 @@
 namespace hexswarm {
 namespace {
 
-class FakeSensors final : public Sensors {
- public:
-  bool alarm = false;
-  bool taken = false;
-  bool cell_taken_by_other(RobotId) const override { return taken; }
-  bool departure_alarm(RobotId, CellId) const override { return alarm; }
-};
+using testing::FakeSensors;
 
 TableEntry at(CellId c, Tick t = 0) { return TableEntry{c, kNoCell, t, 0, Activity::Idle, true}; }
 
@@ -167,9 +161,7 @@ TEST(Gebea, FastNearestExpansionMatchesTheDefinition) {
     const Scenario s = testing::scenario_from(std::string("map: {width: 18, height: 14, blocked: ") + blocked +
                                               "}\nrobots: {count: 12}\n");
     const HexMap map = build_map(s);
-    std::vector<CellId> passable;
-    for (CellId c = 0; c < map.cell_count(); ++c)
-      if (map.passable(c)) passable.push_back(c);
+    const std::vector<CellId> passable = testing::passable_cells(map);
     PathFinder pf(map);
     int far = 0;  // cases beyond the local search, which take the candidates path
     for (std::uint64_t trial = 0; trial < 200; ++trial) {
@@ -207,9 +199,7 @@ TEST(Frontier, FastNearestFreeCellMatchesAPlainSearch) {
     const Scenario s = testing::scenario_from(std::string("map: {width: 30, height: 20, blocked: ") + blocked +
                                               "}\nrobots: {count: 6}\n");
     const HexMap map = build_map(s);
-    std::vector<CellId> passable;
-    for (CellId c = 0; c < map.cell_count(); ++c)
-      if (map.passable(c)) passable.push_back(c);
+    const std::vector<CellId> passable = testing::passable_cells(map);
     PathFinder pf(map);
     FakeSensors sensors;
     int far = 0;

@@ -19,6 +19,22 @@ inline Scenario shipped(const std::string& name, const std::vector<Override>& ov
   return load_scenario(std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/" + name, overrides, strategy_names());
 }
 
+// Sensors a test sets by hand: what a strategy sees besides its belief.
+class FakeSensors final : public Sensors {
+ public:
+  bool alarm = false;
+  bool taken = false;
+  bool cell_taken_by_other(RobotId) const override { return taken; }
+  bool departure_alarm(RobotId, CellId) const override { return alarm; }
+};
+
+inline std::vector<CellId> passable_cells(const HexMap& map) {
+  std::vector<CellId> out;
+  for (CellId c = 0; c < map.cell_count(); ++c)
+    if (map.passable(c)) out.push_back(c);
+  return out;
+}
+
 // An empty scratch path of this process's own, so that suites running at once never share files.
 inline std::filesystem::path scratch(const std::string& name) {
   const auto p = std::filesystem::path(::testing::TempDir()) / ("hexswarm_" + std::to_string(getpid()) + "_" + name);

@@ -69,6 +69,15 @@ void print_run(const hs::RunResult& r) {
             << "% of ticks, overlap " << r.overlap_cells << " cells\n";
 }
 
+// Throws a usage error naming `flag` (and the nearest valid name) when `name` is no strategy.
+void check_strategy(const std::string& flag, const std::string& name) {
+  const auto names = hs::strategy_names();
+  if (std::find(names.begin(), names.end(), name) != names.end()) return;
+  const auto near = hs::nearest_word(name, names);
+  throw hs::ScenarioError(flag + ": error: unknown strategy '" + name + "'" +
+                          (near.empty() ? "" : "; did you mean '" + near + "'?"));
+}
+
 bool on_path(const std::string& program) {
   const char* path = std::getenv("PATH");
   std::stringstream dirs(path ? path : "");
@@ -119,12 +128,7 @@ int cmd_run(const Common& c, const std::string& strategy_name, const std::vector
         "need only --frames");
   hs::Scenario sc = load(c);
   if (!strategy_name.empty()) {
-    const auto names = hs::strategy_names();
-    if (std::find(names.begin(), names.end(), strategy_name) == names.end()) {
-      const auto near = hs::nearest_word(strategy_name, names);
-      throw hs::ScenarioError("--strategy: error: unknown strategy '" + strategy_name + "'" +
-                              (near.empty() ? "" : "; did you mean '" + near + "'?"));
-    }
+    check_strategy("--strategy", strategy_name);
     sc.strategy = strategy_name;
   }
   if (!seed.empty()) sc.seed = seed.front();
@@ -154,14 +158,8 @@ int cmd_compare(const Common& c, const std::string& strategy_list, const std::st
   for (const auto& level : split(levels)) require_grid(level);
   const hs::Scenario sc = load(c);
   const auto strategies = split(strategy_list);
-  const auto names = hs::strategy_names();
   if (strategies.empty()) throw hs::ScenarioError("--strategies: error: name at least one strategy");
-  for (const auto& s : strategies) {
-    if (std::find(names.begin(), names.end(), s) != names.end()) continue;
-    const auto near = hs::nearest_word(s, names);
-    throw hs::ScenarioError("--strategies: error: unknown strategy '" + s + "'" +
-                            (near.empty() ? "" : "; did you mean '" + near + "'?"));
-  }
+  for (const auto& s : strategies) check_strategy("--strategies", s);
   const auto start = std::chrono::steady_clock::now();
   int last_shown = -1;
   auto progress = [&](int done, int total) {

@@ -176,7 +176,6 @@ class GridRun final : public Sensors {
         res.status = "tick_limit";
         break;
       }
-      cells_tick_ = t;
       fail_robots(t);
       res.robots_failed = failed_;
       if (failed_ == n) {
@@ -247,15 +246,8 @@ class GridRun final : public Sensors {
 
   bool in_transit(RobotId r) const { return bodies_[r].activity == Activity::Moving; }
 
-  int largest_component() const {
-    int best = -1;
-    for (int k = 0; k < topology_.component_count(); ++k)
-      if (best < 0 || topology_.members(k).size() > topology_.members(best).size()) best = k;
-    return best;
-  }
-
   void track_strays(Tick t, RunResult& res) {
-    const int largest = largest_component();
+    const int largest = topology_.largest_component();
     if (t == 0) {
       for (RobotId r = 0; r < static_cast<RobotId>(bodies_.size()); ++r)
         if (topology_.component(r) != largest) stray_.push_back(r);
@@ -292,16 +284,16 @@ class GridRun final : public Sensors {
   // (drawn for every live robot every tick, so one robot's failure never shifts another's draws).
   void fail_robots(Tick t) {
     for (const ScheduledFailure& f : sc_.failures.scheduled)
-      if (f.at == t && alive_[f.robot]) fail(f.robot);
+      if (f.at == t && alive_[f.robot]) fail(f.robot, t);
     if (sc_.failures.rate <= 0) return;
     for (RobotId r = 0; r < static_cast<RobotId>(bodies_.size()); ++r)
-      if (alive_[r] && failure_streams_[r].chance(sc_.failures.rate)) fail(r);
+      if (alive_[r] && failure_streams_[r].chance(sc_.failures.rate)) fail(r, t);
   }
 
-  void fail(RobotId r) {
+  void fail(RobotId r, Tick t) {
     // Its neighbours as they were heard last (the topology of the previous tick).
     if (r < topology_.robot_count())
-      cut_off_.push_back({cells_tick_, std::vector<RobotId>(topology_.neighbours_begin(r), topology_.neighbours_end(r))});
+      cut_off_.push_back({t, std::vector<RobotId>(topology_.neighbours_begin(r), topology_.neighbours_end(r))});
     alive_[r] = 0;
     ++failed_;
     Body& b = bodies_[r];
@@ -415,9 +407,8 @@ class GridRun final : public Sensors {
   std::vector<RandomStream> failure_streams_;
   int failed_ = 0;
   int interrupted_ = 0;
-  std::vector<RobotId> stray_;  // strays that have not joined yet
+  std::vector<RobotId> stray_;                                  // strays that have not joined yet
   std::vector<std::pair<Tick, std::vector<RobotId>>> cut_off_;  // failures whose neighbours are apart
-  Tick cells_tick_ = 0;                                          // the tick being simulated
 };
 
 }  // namespace

@@ -86,10 +86,16 @@ bool Topology::connected_if_moved(RobotId r, CellId cell, int range) const {
   return reached == comp.size();
 }
 
+int Topology::largest_component() const {
+  int best = -1;
+  for (int k = 0; k < component_count(); ++k)
+    if (best < 0 || members_[k].size() > members_[best].size()) best = k;
+  return best;
+}
+
 int Topology::largest_component_size() const {
-  std::size_t best = 0;
-  for (const auto& m : members_) best = std::max(best, m.size());
-  return static_cast<int>(best);
+  const int k = largest_component();
+  return k < 0 ? 0 : static_cast<int>(members_[k].size());
 }
 
 void Topology::find_articulation_points() {

@@ -27,6 +27,8 @@ class Topology {
   int component(RobotId r) const { return component_[r]; }
   int component_count() const { return static_cast<int>(members_.size()); }
   const std::vector<RobotId>& members(int component) const { return members_[component]; }
+  // The largest network (the first of equal size), -1 when nobody transmits; and its size.
+  int largest_component() const;
   int largest_component_size() const;
   int live_count() const { return live_; }
 
