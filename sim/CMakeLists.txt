@@ -4,10 +4,11 @@ add_library(hexswarm_sim
   src/topology.cpp
   src/knowledge.cpp
   src/grid_run.cpp
+  src/motion_world.cpp
   src/report.cpp
   src/batch.cpp)
 add_library(hexswarm::sim ALIAS hexswarm_sim)
 target_include_directories(hexswarm_sim PUBLIC include)
 target_link_libraries(hexswarm_sim
-  PUBLIC hexswarm::robots nlohmann_json::nlohmann_json Threads::Threads
+  PUBLIC hexswarm::robots nlohmann_json::nlohmann_json Threads::Threads box2d::box2d
   PRIVATE yaml-cpp hexswarm_warnings)

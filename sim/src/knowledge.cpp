@@ -61,8 +61,8 @@ class SharedKnowledge final : public Knowledge {
       const auto holders = static_cast<std::uint64_t>(users_[s]);  // each robot holding the belief de-lists
       delistings_ += n * holders;
       for (RobotId x : delisted_) {
-        const bool reachable = comm_.share == Share::Global ? topology.component(x) >= 0
-                                                            : topology.component(x) == network_of_[s];
+        const bool reachable =
+            comm_.share == Share::Global ? topology.component(x) >= 0 : topology.component(x) == network_of_[s];
         if (reachable && topology.component(x) >= 0) false_delistings_ += holders;
       }
     }

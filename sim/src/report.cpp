@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -129,7 +129,8 @@ nlohmann::ordered_json compare_json(const std::string& scenario, const std::vect
     // Completion figures are over the runs that completed (with failures, some may end all_failed).
     std::vector<RunResult> done;
     std::copy_if(rs.begin(), rs.end(), std::back_inserter(done), [](const RunResult& r) { return r.completed; });
-    e["completion_time"] = stat_json(describe(field(done, [](const RunResult& r) { return double(r.completion_time); })));
+    e["completion_time"] =
+        stat_json(describe(field(done, [](const RunResult& r) { return double(r.completion_time); })));
     e["lower_bound"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.lower_bound); })));
     e["completion_over_lower_bound"] = stat_json(describe(field(done, ratio_to_bound)));
     e["runs_below_lower_bound"] =
@@ -140,9 +141,11 @@ nlohmann::ordered_json compare_json(const std::string& scenario, const std::vect
     std::vector<double> reconnects;
     for (const auto& r : rs) reconnects.insert(reconnects.end(), r.reconnect_times.begin(), r.reconnect_times.end());
     e["reconnect_time"] = stat_json(describe(reconnects));  // over every failure of every run that healed
-    e["never_reconnected"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.never_reconnected); })));
+    e["never_reconnected"] =
+        stat_json(describe(field(rs, [](const RunResult& r) { return double(r.never_reconnected); })));
     e["delistings"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.delistings); })));
-    e["false_delistings"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.false_delistings); })));
+    e["false_delistings"] =
+        stat_json(describe(field(rs, [](const RunResult& r) { return double(r.false_delistings); })));
     e["overlap_cells"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.overlap_cells); })));
     e["connected_fraction"] = stat_json(describe(field(rs, [](const RunResult& r) { return r.connected_fraction; })));
     e["largest_network_share"] =

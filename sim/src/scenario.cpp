@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -15,7 +16,9 @@ namespace {
 
 // The keys a scenario may hold, as dotted paths; "robots[]" stands for each item of a robots list.
 const std::map<std::string, std::vector<std::string>> kSchema = {
-    {"", {"name", "seed", "map", "robots", "strategy", "comm", "gebea", "render", "max_ticks", "failures", "tasks"}},
+    {"",
+     {"name", "seed", "map", "robots", "strategy", "comm", "gebea", "render", "max_ticks", "failures", "tasks",
+      "motion"}},
     {"map", {"width", "height", "explore_time", "blocked"}},
     {"robots", {"count", "start", "type"}},
     {"robots[]", {"type", "count"}},
@@ -23,6 +26,9 @@ const std::map<std::string, std::vector<std::string>> kSchema = {
     {"gebea", {"consult", "consult_patience", "stall", "asterisk_radius"}},
     {"render", {"every", "size", "cell_ids"}},
     {"failures[]", {"robot", "at", "rate"}},
+    {"motion",
+     {"cell_radius", "robot_radius", "wheel_base", "max_speed", "max_accel", "time_step", "seconds_per_step",
+      "decisions_per_step", "sensor_range", "rays", "sense_every", "safety_margin", "rubble_density", "rubble"}},
 };
 
 // Keys the contract reserves for work that has not landed yet: rejected with a clear word, not ignored.
@@ -153,7 +159,44 @@ void apply_override(YAML::Node& root, const Override& o) {
   node[keys.back()] = value;
 }
 
+void read_motion(const Reader& rd, const YAML::Node& m, Scenario& s) {
+  rd.check_keys(m, "motion", "motion");
+  MotionConfig& c = s.motion;
+  auto metres = [&](const char* key, double& v, double lo, double hi) {
+    if (m[key]) v = rd.real(m[key], std::string("motion.") + key, lo, hi);
+  };
+  metres("cell_radius", c.cell_radius, 0.05, 1000.0);
+  metres("robot_radius", c.robot_radius, 0.001, 1000.0);
+  metres("wheel_base", c.wheel_base, 0.001, 1000.0);
+  metres("max_speed", c.max_speed, 0.001, 1000.0);
+  metres("max_accel", c.max_accel, 0.001, 10000.0);
+  metres("time_step", c.time_step, 0.001, 1.0);
+  metres("seconds_per_step", c.seconds_per_step, 0.0, 1e6);
+  metres("sensor_range", c.sensor_range, 0.01, 1000.0);
+  metres("safety_margin", c.safety_margin, 0.0, 1000.0);
+  metres("rubble_density", c.rubble_density, 0.0, 1.0000001);
+  if (m["decisions_per_step"])
+    c.decisions_per_step = rd.integer32(m["decisions_per_step"], "motion.decisions_per_step", 1, 1000);
+  if (m["rays"]) c.rays = rd.integer32(m["rays"], "motion.rays", 0, 360);
+  if (m["sense_every"]) c.sense_every = rd.integer32(m["sense_every"], "motion.sense_every", 1, 1000);
+  if (const YAML::Node r = m["rubble"]) {
+    if (!r.IsSequence()) rd.fail(r, "motion.rubble", "expected a list of [col, row] cells");
+    for (const auto& cell : r) s.motion.rubble.push_back(rd.cell(cell, "motion.rubble", s.width, s.height));
+  }
+  // A robot must fit beside another one inside a cell, or passing and exploring side by side is impossible.
+  if (c.robot_radius > 0.25 * c.cell_radius)
+    rd.fail(m["robot_radius"] ? m["robot_radius"] : m, "motion.robot_radius",
+            "must be at most a quarter of motion.cell_radius so that two robots fit in one cell");
+  if (c.sensor_range < 2 * c.robot_radius + c.safety_margin)
+    rd.fail(m["sensor_range"] ? m["sensor_range"] : m, "motion.sensor_range",
+            "must reach beyond a neighbouring robot's body (2 robot radii plus the safety margin)");
+}
+
 }  // namespace
+
+double MotionConfig::step_seconds() const {
+  return seconds_per_step > 0 ? seconds_per_step : std::sqrt(3.0) * cell_radius / max_speed;
+}
 
 int Scenario::robot_count() const {
   int n = 0;
@@ -349,6 +392,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source, cons
                                       rd.integer32(item["at"], "failures.at", 0, 2000000000)});
     }
   }
+  if (const YAML::Node motion = root["motion"]) read_motion(rd, motion, s);
   if (root["max_ticks"]) s.max_ticks = rd.integer32(root["max_ticks"], "max_ticks", 1, 2000000000);
   return s;
 }

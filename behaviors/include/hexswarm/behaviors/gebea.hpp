@@ -71,7 +71,7 @@ class Gebea final : public Strategy {
   int range_ = 1;
   GebeaConfig config_;
   std::unique_ptr<PathFinder> paths_;
-  std::vector<int> waited_;          // per robot: consecutive ticks waiting on an alarm
+  std::vector<int> waited_;  // per robot: consecutive ticks waiting on an alarm
   struct Asterisk {
     CellId origin = kNoCell;
     int ray = 0;

@@ -14,7 +14,13 @@ struct RobotMark {
   CellId cell;
   Activity activity;
   bool failed = false;
+  // At the motion level: the body's pose, in cell radii from cell (0, 0)'s centre (y grows with rows).
+  bool placed = false;
+  float x = 0, y = 0, heading = 0;
 };
+
+// A static obstacle's outline (rubble), in the same units as RobotMark's pose.
+using Outline = std::vector<std::pair<float, float>>;
 
 struct Frame {
   Tick time = 0;
@@ -25,6 +31,8 @@ struct Frame {
   std::vector<std::pair<RobotId, RobotId>> links;  // radio links, each once
   double explored_fraction = 0;
   int networks = 0;
+  double seconds = -1;  // at the motion level, the simulated time
+  std::vector<Outline> rubble;
 };
 
 class FrameSink {

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,26 @@ struct CoverageSample {
   double explored_fraction;
   int networks;
   double largest_network_share;
+};
+
+// What the motion level adds to a run's result.
+struct MotionResult {
+  double completion_seconds = 0;
+  double seconds_per_step = 0;  // as used: a whole number of physics steps per decision round
+  double time_step = 0;
+  int decisions_per_step = 0;
+  std::uint64_t robot_robot = 0;  // contacts that began
+  std::uint64_t robot_obstacle = 0;
+  std::uint64_t robot_wall = 0;
+  double min_clearance = 0;  // m, the smallest gap any robot's sensors measured
+  // Per cell-to-cell transit (from leaving one waypoint, or setting off, to reaching the next): steps.
+  std::vector<double> transit_steps;
+  // Robot-steps that driving robots fell short of full speed towards their waypoint, by reason.
+  std::map<std::string, double> lost_steps;
+  double driving_steps = 0;  // robot-steps spent driving
+  // Faults `hexswarm validate` reports: contacts and broken invariants, each with robots, where, when.
+  std::vector<std::string> faults;
+  std::uint64_t fault_count = 0;  // faults_ may be capped; this is not
 };
 
 struct RunResult {
@@ -52,6 +73,8 @@ struct RunResult {
   std::uint64_t network_splits = 0;
   std::map<std::string, std::int64_t> strategy_counters;
   std::vector<CoverageSample> coverage;  // one sample per tick, tick 0 before anything happened
+  int ticks_per_step = 1;                // coverage times are ticks; a grid step is this many
+  std::optional<MotionResult> motion;    // at the motion level
 };
 
 // Per-cell explore times, from the stream that depends only on the seed and the cell id: every strategy

@@ -62,6 +62,28 @@ struct FailureConfig {
   double rate = 0.0;  // chance per live robot per tick, from the robot's own stream "failure"
 };
 
+// The motion level (DESIGN.md): metres, seconds, and the robots' bodies. A grid step (one move, one tick
+// of exploring) lasts seconds_per_step; the decision layer runs decisions_per_step rounds per step.
+struct MotionConfig {
+  double cell_radius = 1.0;    // m, centre to corner
+  double robot_radius = 0.15;  // m
+  double wheel_base = 0.25;    // m between the wheels
+  double max_speed = 0.5;      // m/s, per wheel and forward
+  double max_accel = 1.0;      // m/s^2, per wheel
+  double time_step = 0.05;     // s, the fixed physics step
+  // s; 0: the time to cross one cell (centre to centre) at max_speed.
+  double seconds_per_step = 0;
+  int decisions_per_step = 8;
+  double sensor_range = 1.0;    // m, for rays and for sensing other robots
+  int rays = 8;                 // range-finder rays, spread evenly around the robot
+  int sense_every = 1;          // physics steps between sensor readings
+  double safety_margin = 0.03;  // m the avoidance keeps clear beyond touching
+  double rubble_density = 0.0;  // chance per passable cell of a rubble piece, from the seed
+  std::vector<Offset> rubble;   // cells that get a rubble piece whatever the density
+
+  double step_seconds() const;  // seconds_per_step, resolved
+};
+
 struct RobotGroup {
   std::string type;
   int count = 0;
@@ -84,6 +106,7 @@ struct Scenario {
   GebeaConfig gebea;
   RenderConfig render;
   FailureConfig failures;
+  MotionConfig motion;
   int max_ticks = 0;  // 0: a generous bound derived from the map (see default_max_ticks)
 
   int robot_count() const;

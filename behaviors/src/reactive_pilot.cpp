@@ -1,0 +1,136 @@
+#include "hexswarm/behaviors/reactive_pilot.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace hexswarm {
+namespace {
+
+using Eigen::Vector2d;
+constexpr double kPi = std::numbers::pi;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Steering constants, in units of the robot's own speed and seconds.
+constexpr double kHorizon = 3.0;                // s: collisions further ahead than this cost nothing
+constexpr double kUrgency = 0.6;                // cost of a collision 1 s ahead, against a full-speed deviation of 1
+constexpr double kTurnCost = 0.15;              // cost of a half turn away from the current heading
+constexpr double kLeftCost = 0.03;              // the right-hand preference
+constexpr double kTurnGain = 3.0;               // 1/s: turn rate per radian of heading error
+constexpr double kDriveWhileTurning = kPi / 3;  // beyond this heading error the robot turns on the spot
+// Candidate directions either side of the waypoint's, in degrees (straight ahead and straight back too).
+constexpr std::array<double, 7> kOffsets{15, 30, 45, 60, 90, 120, 150};
+
+double wrap(double a) { return std::remainder(a, 2 * kPi); }
+
+// Smallest t >= 0 at which a disc at p moving at u touches a disc at q moving at v (radii summed in
+// `reach`); 0 when they already overlap, infinity when they never meet.
+double time_to_contact(const Vector2d& p, const Vector2d& u, const Vector2d& q, const Vector2d& v, double reach) {
+  const Vector2d w = q - p, d = u - v;
+  const double c = w.squaredNorm() - reach * reach;
+  if (c <= 0) return 0;
+  const double a = d.squaredNorm(), b = w.dot(d);
+  if (b <= 0 || a <= 0) return kInf;
+  const double disc = b * b - a * c;
+  if (disc < 0) return kInf;
+  return (b - std::sqrt(disc)) / a;
+}
+
+Vector2d unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
+
+}  // namespace
+
+PilotOutput ReactivePilot::steer(const PilotInput& in) const {
+  const double vmax = p_.drive.max_speed, accel = p_.drive.max_accel, dt = p_.time_step;
+  const double own = p_.robot_radius + p_.safety_margin;
+  const Vector2d to = in.waypoint - in.position;
+  const double dist = to.norm();
+  // Preferred velocity: at the waypoint, slowing down to stop on it when it is the last one.
+  double speed = vmax;
+  if (in.stop_at_waypoint) speed = std::min(vmax, std::sqrt(2 * accel * std::max(0.0, dist - 0.01)));
+  const double goal_angle = dist > 1e-9 ? std::atan2(to.y(), to.x()) : in.heading;
+  const Vector2d preferred = speed * unit(goal_angle);
+
+  // Steering: score candidate velocities.
+  Vector2d best = Vector2d::Zero();
+  double best_cost = kInf;
+  auto score = [&](const Vector2d& u, double side) {
+    double ttc = kInf;
+    for (const SensedRobot& o : in.robots)
+      ttc = std::min(ttc, time_to_contact(in.position, u, o.position, o.velocity, own + o.radius));
+    for (const Vector2d& q : in.obstacle_points)
+      ttc = std::min(ttc, time_to_contact(in.position, u, q, Vector2d::Zero(), own));
+    double cost = (u - preferred).norm() / vmax;
+    if (ttc < kHorizon) cost += kUrgency / std::max(ttc, 1e-3);
+    if (u.squaredNorm() > 0) cost += kTurnCost * std::abs(wrap(std::atan2(u.y(), u.x()) - in.heading)) / kPi;
+    if (side > 0) cost += kLeftCost;
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = u;
+    }
+  };
+  score(Vector2d::Zero(), 0);
+  for (const double fraction : {1.0, 0.5}) {
+    const double s = std::max(speed, 0.2 * vmax) * fraction;
+    score(s * unit(goal_angle), 0);
+    for (const double degrees : kOffsets) {
+      score(s * unit(goal_angle - degrees * kPi / 180), -1);  // clockwise: the right-hand side
+      score(s * unit(goal_angle + degrees * kPi / 180), 1);
+    }
+    score(s * unit(goal_angle + kPi), 0);
+  }
+  if (best.squaredNorm() > preferred.squaredNorm()) best = best.normalized() * speed;
+
+  // From the chosen velocity to a twist: turn towards it, drive only while roughly facing it.
+  const double chosen_speed = best.norm();
+  const double error = chosen_speed > 1e-9 ? wrap(std::atan2(best.y(), best.x()) - in.heading) : 0.0;
+  const double max_turn = p_.drive.max_turn_rate();
+  const double w = std::clamp(kTurnGain * error, -max_turn, max_turn);
+  double v = std::abs(error) < kDriveWhileTurning ? chosen_speed * std::cos(error) : 0.0;
+
+  // Governor: the distance it may still cover along its heading (after this step's turn), shared with
+  // other robots half and half, is enough to brake to a stop within.
+  const Vector2d h = unit(in.heading + w * dt);
+  double free = kInf;
+  for (const SensedRobot& o : in.robots) {
+    const Vector2d q = o.position - in.position;
+    const double d = q.norm(), c = d > 0 ? h.dot(q) / d : 1.0;
+    if (c > 0) free = std::min(free, std::max(0.0, d - own - o.radius) / (2 * c));
+  }
+  for (const Vector2d& pt : in.obstacle_points) {
+    const Vector2d q = pt - in.position;
+    const double d = q.norm(), c = d > 0 ? h.dot(q) / d : 1.0;
+    if (c > 0) free = std::min(free, std::max(0.0, d - own) / c);
+  }
+  // v dt + v^2 / (2 a) <= free.
+  const double allowed = free == kInf ? kInf : accel * (-dt + std::sqrt(dt * dt + 2 * free / accel));
+
+  SteerReason reason = SteerReason::Cruise;
+  const double deviation = chosen_speed > 1e-9 ? std::abs(wrap(std::atan2(best.y(), best.x()) - goal_angle)) : kPi;
+  if (allowed < v && allowed < 0.1 * vmax)
+    reason = SteerReason::Queue;
+  else if (allowed < v || deviation > kPi / 36 || chosen_speed < speed * 0.99)
+    reason = chosen_speed < 1e-9 && speed > 1e-9 ? SteerReason::Queue : SteerReason::Avoid;
+  else if (speed < vmax * 0.99)
+    reason = SteerReason::Arrive;
+  else if (std::abs(error) > kPi / 18)
+    reason = SteerReason::Turn;
+  v = std::min(v, allowed);
+  return {Twist(v, w), reason};
+}
+
+PilotOutput StraightPilot::steer(const PilotInput& in) const {
+  const Vector2d to = in.waypoint - in.position;
+  const double dist = to.norm();
+  double speed = p_.drive.max_speed;
+  if (in.stop_at_waypoint) speed = std::min(speed, std::sqrt(2 * p_.drive.max_accel * std::max(0.0, dist - 0.01)));
+  const double error = dist > 1e-9 ? wrap(std::atan2(to.y(), to.x()) - in.heading) : 0.0;
+  const double max_turn = p_.drive.max_turn_rate();
+  const double v = std::abs(error) < kDriveWhileTurning ? speed * std::cos(error) : 0.0;
+  return {Twist(v, std::clamp(kTurnGain * error, -max_turn, max_turn)),
+          std::abs(error) > kPi / 18 ? SteerReason::Turn : SteerReason::Cruise};
+}
+
+}  // namespace hexswarm

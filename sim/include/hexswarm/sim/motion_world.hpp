@@ -1,0 +1,132 @@
+#pragma once
+// The motion level's world (DESIGN.md): Box2D circle bodies driven as differential drives among static
+// obstacles, with the step written as its phases: sense, steer (two-phase, from a frozen snapshot), act,
+// physics, contact events. Robots are referred to by id; nothing outside holds a b2Body.
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "hexswarm/robots/diff_drive.hpp"
+#include "hexswarm/sim/hex.hpp"
+#include "hexswarm/sim/pilot.hpp"
+#include "hexswarm/sim/scenario.hpp"
+
+namespace hexswarm {
+
+// Cell centres in metres: cell (0, 0) at the origin, x east along a row, y growing with the row number.
+class MetricLayout {
+ public:
+  explicit MetricLayout(double cell_radius) : r_(cell_radius) {}
+  Eigen::Vector2d centre(Offset o) const;
+  // The hexagon a point lies in (the nearest centre); may be outside any map.
+  Offset cell_at(const Eigen::Vector2d& p) const;
+  // The six corners of a cell, counter-clockwise from the one pointing to +y.
+  std::array<Eigen::Vector2d, 6> corners(Offset o) const;
+  double cell_radius() const { return r_; }
+
+ private:
+  double r_;
+};
+
+enum class ObstacleKind : std::uint8_t { Wall, Rubble, Blocked };
+
+struct Obstacle {
+  ObstacleKind kind;
+  std::vector<Eigen::Vector2d> corners;  // convex, counter-clockwise, at most 8
+};
+
+// Everything static: a wall hexagon on every cell of the ring just outside the map (so the free space is
+// exactly the union of the map's hexagons), a solid hexagon on every blocked cell, and the rubble.
+// Rubble pieces sit in a cell's corner sectors, clear of the lanes from its centre to its neighbours'
+// centres by a robot's width, so no passable cell is ever made unreachable.
+std::vector<Obstacle> static_obstacles(const Scenario& s, const HexMap& map);
+
+struct ContactCounts {
+  std::uint64_t robot_robot = 0;
+  std::uint64_t robot_obstacle = 0;  // rubble and blocked cells
+  std::uint64_t robot_wall = 0;
+  std::uint64_t total() const { return robot_robot + robot_obstacle + robot_wall; }
+};
+
+// One contact that began during a step: which robots (b is kNoRobot for a static obstacle), where.
+struct ContactEvent {
+  double time;
+  RobotId a;
+  RobotId b;
+  ObstacleKind obstacle;  // when b is kNoRobot
+  Eigen::Vector2d where;
+};
+
+struct Pose {
+  Eigen::Vector2d position;
+  double heading;
+};
+
+class MotionWorld {
+ public:
+  MotionWorld(const MotionConfig& config, const std::vector<Obstacle>& obstacles, const Pilot& pilot);
+  ~MotionWorld();
+  MotionWorld(const MotionWorld&) = delete;
+  MotionWorld& operator=(const MotionWorld&) = delete;
+
+  RobotId add_robot(const Eigen::Vector2d& position, double heading);
+  // Drive towards `waypoint` under the pilot; with `stop`, arrive there at rest.
+  void drive(RobotId r, const Eigen::Vector2d& waypoint, bool stop);
+  // Brake to a stand and hold still (exploring, waiting, idle).
+  void halt(RobotId r);
+  // A failed robot: it stops dead and stays where it is, an obstacle to the others.
+  void freeze(RobotId r);
+
+  void step();
+
+  int robot_count() const { return static_cast<int>(robots_.size()); }
+  Pose pose(RobotId r) const;
+  const Twist& twist(RobotId r) const { return robots_[r].twist; }
+  bool driving(RobotId r) const { return robots_[r].mode == Mode::Driving; }
+  double time() const { return time_; }
+  double time_step() const { return config_.time_step; }
+
+  const ContactCounts& contacts() const { return counts_; }
+  const std::vector<ContactEvent>& contact_events() const { return events_; }  // the first ones, capped
+  // The smallest gap between a robot's body and another body that any robot's sensors measured.
+  double min_clearance() const { return min_clearance_; }
+  // Robot-seconds that driving robots fell short of full speed towards their waypoint, by reason.
+  const std::array<double, kSteerReasons>& lost_seconds() const { return lost_seconds_; }
+  double driving_seconds() const { return driving_seconds_; }
+
+ private:
+  enum class Mode : std::uint8_t { Driving, Halted, Frozen };
+  struct Robot {
+    Mode mode = Mode::Halted;
+    Twist twist = Twist::Zero();
+    Eigen::Vector2d waypoint = Eigen::Vector2d::Zero();
+    bool stop = false;
+    std::vector<SensedRobot> robots;         // as last sensed
+    std::vector<RobotId> robot_ids;          // who they were, to refresh positions every step
+    std::vector<Eigen::Vector2d> obstacles;  // as last sensed
+  };
+  class ContactBuffer;
+
+  void sense(RobotId r);
+  void refresh_neighbours(RobotId r);
+
+  MotionConfig config_;
+  const Pilot& pilot_;
+  DiffDrive drive_;
+  struct Box2D;
+  std::unique_ptr<Box2D> box2d_;
+  std::vector<Robot> robots_;
+  std::vector<Twist> commanded_;
+  std::vector<SteerReason> reasons_;
+  double time_ = 0;
+  std::int64_t steps_ = 0;
+  ContactCounts counts_;
+  std::vector<ContactEvent> events_;
+  double min_clearance_;
+  std::array<double, kSteerReasons> lost_seconds_{};
+  double driving_seconds_ = 0;
+};
+
+}  // namespace hexswarm

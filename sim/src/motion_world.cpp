@@ -1,0 +1,343 @@
+#include "hexswarm/sim/motion_world.hpp"
+
+#include <box2d/b2_distance.h>
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "hexswarm/sim/rng.hpp"
+
+namespace hexswarm {
+namespace {
+
+constexpr double kSqrt3 = std::numbers::sqrt3;
+constexpr double kPi = std::numbers::pi;
+// Fixture tags: a robot's is its id + 1; a static fixture's is kStaticTag + its ObstacleKind.
+constexpr std::uintptr_t kStaticTag = std::uintptr_t{1} << 40;
+constexpr std::size_t kMaxEvents = 100;
+
+b2Vec2 to_b2(const Eigen::Vector2d& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
+Eigen::Vector2d from_b2(const b2Vec2& v) { return {v.x, v.y}; }
+
+// A rubble piece in one of the cell's six corner sectors (each between two centre-to-neighbour lanes,
+// which leave the centre 30 degrees either side of the corner's direction).
+Obstacle rubble_piece(const MetricLayout& layout, Offset cell, const MotionConfig& m, RandomStream& rng) {
+  const double R = m.cell_radius;
+  const double reach = 0.7 * R;  // distance of the piece's centre from the cell centre
+  // Clear of both lanes by a robot's radius and the safety margin, plus 2% of R for the polygon skin.
+  const double size = std::min(0.16 * R, reach * 0.5 - m.robot_radius - m.safety_margin - 0.02 * R);
+  const int sector = static_cast<int>(rng.uniform_int(0, 5));
+  const double towards = kPi / 2 + kPi / 3 * sector;  // corner directions: +y, then every 60 degrees
+  const Eigen::Vector2d c = layout.centre(cell) + reach * Eigen::Vector2d(std::cos(towards), std::sin(towards));
+  const int n = static_cast<int>(rng.uniform_int(3, 6));
+  const double phase = rng.uniform() * 2 * kPi;
+  Obstacle o{ObstacleKind::Rubble, {}};
+  for (int i = 0; i < n; ++i) {
+    const double a = phase + 2 * kPi * i / n;
+    const double radius = size * (0.6 + 0.4 * rng.uniform());
+    o.corners.push_back(c + radius * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  }
+  return o;
+}
+
+Obstacle hexagon(const MetricLayout& layout, Offset cell, ObstacleKind kind) {
+  const auto corners = layout.corners(cell);
+  return {kind, {corners.begin(), corners.end()}};
+}
+
+}  // namespace
+
+Eigen::Vector2d MetricLayout::centre(Offset o) const {
+  return {r_ * kSqrt3 * (o.col + 0.5 * (o.row & 1)), r_ * 1.5 * o.row};
+}
+
+Offset MetricLayout::cell_at(const Eigen::Vector2d& p) const {
+  // Fractional axial coordinates of a pointy-top layout, rounded in cube coordinates.
+  const double q = (kSqrt3 / 3 * p.x() - p.y() / 3) / r_;
+  const double r = (2.0 / 3 * p.y()) / r_;
+  const double s = -q - r;
+  double rq = std::round(q), rr = std::round(r);
+  const double rs = std::round(s);
+  const double dq = std::abs(rq - q), dr = std::abs(rr - r), ds = std::abs(rs - s);
+  if (dq > dr && dq > ds)
+    rq = -rr - rs;
+  else if (dr > ds)
+    rr = -rq - rs;
+  return to_offset({static_cast<int>(rq), static_cast<int>(rr)});
+}
+
+std::array<Eigen::Vector2d, 6> MetricLayout::corners(Offset o) const {
+  std::array<Eigen::Vector2d, 6> out;
+  const Eigen::Vector2d c = centre(o);
+  for (int i = 0; i < 6; ++i) {
+    const double a = kPi / 2 + kPi / 3 * i;
+    out[i] = c + r_ * Eigen::Vector2d(std::cos(a), std::sin(a));
+  }
+  return out;
+}
+
+std::vector<Obstacle> static_obstacles(const Scenario& s, const HexMap& map) {
+  const MetricLayout layout(s.motion.cell_radius);
+  std::vector<Obstacle> out;
+  for (int row = -1; row <= map.height(); ++row)
+    for (int col = -1; col <= map.width(); ++col)
+      if (!map.contains({col, row})) out.push_back(hexagon(layout, {col, row}, ObstacleKind::Wall));
+  for (CellId c = 0; c < map.cell_count(); ++c)
+    if (map.blocked(c)) out.push_back(hexagon(layout, map.offset(c), ObstacleKind::Blocked));
+  std::vector<char> rubble(static_cast<std::size_t>(map.cell_count()), 0);
+  for (const Offset& o : s.motion.rubble) rubble[map.id(o)] = 1;
+  for (CellId c = 0; c < map.cell_count(); ++c) {
+    if (map.blocked(c)) continue;
+    RandomStream rng(s.seed, "rubble", static_cast<std::uint64_t>(c));
+    if (rubble[c] || rng.chance(s.motion.rubble_density))
+      out.push_back(rubble_piece(layout, map.offset(c), s.motion, rng));
+  }
+  return out;
+}
+
+// Contacts are buffered while Box2D steps (nothing may change the world inside its callbacks) and
+// counted after the step.
+class MotionWorld::ContactBuffer final : public b2ContactListener {
+ public:
+  struct Begun {
+    std::uintptr_t a, b;
+    Eigen::Vector2d where;
+  };
+  void BeginContact(b2Contact* contact) override {
+    b2WorldManifold wm;
+    contact->GetWorldManifold(&wm);
+    begun.push_back({contact->GetFixtureA()->GetUserData().pointer, contact->GetFixtureB()->GetUserData().pointer,
+                     from_b2(wm.points[0])});
+  }
+  std::vector<Begun> begun;
+};
+
+struct MotionWorld::Box2D {
+  b2World world{b2Vec2(0, 0)};
+  b2Body* ground = nullptr;
+  std::vector<b2Body*> bodies;
+  ContactBuffer contacts;
+  b2CircleShape point;  // a zero-radius probe for distance queries
+};
+
+MotionWorld::MotionWorld(const MotionConfig& config, const std::vector<Obstacle>& obstacles, const Pilot& pilot)
+    : config_(config),
+      pilot_(pilot),
+      drive_(DriveLimits{config.wheel_base, config.max_speed, config.max_accel}),
+      box2d_(std::make_unique<Box2D>()),
+      min_clearance_(std::numeric_limits<double>::infinity()) {
+  box2d_->world.SetContactListener(&box2d_->contacts);
+  b2BodyDef ground;
+  box2d_->ground = box2d_->world.CreateBody(&ground);
+  for (const Obstacle& o : obstacles) {
+    std::vector<b2Vec2> pts;
+    for (const auto& c : o.corners) pts.push_back(to_b2(c));
+    b2PolygonShape shape;
+    shape.Set(pts.data(), static_cast<int32>(pts.size()));
+    b2FixtureDef fd;
+    fd.shape = &shape;
+    fd.userData.pointer = kStaticTag + static_cast<std::uintptr_t>(o.kind);
+    box2d_->ground->CreateFixture(&fd);
+  }
+  box2d_->point.m_radius = 0;
+}
+
+MotionWorld::~MotionWorld() = default;
+
+RobotId MotionWorld::add_robot(const Eigen::Vector2d& position, double heading) {
+  const auto id = static_cast<RobotId>(robots_.size());
+  b2BodyDef bd;
+  bd.type = b2_dynamicBody;
+  bd.position = to_b2(position);
+  bd.angle = static_cast<float>(heading);
+  b2Body* body = box2d_->world.CreateBody(&bd);
+  b2CircleShape circle;
+  circle.m_radius = static_cast<float>(config_.robot_radius);
+  b2FixtureDef fd;
+  fd.shape = &circle;
+  fd.density = 1;
+  fd.friction = 0;
+  fd.userData.pointer = static_cast<std::uintptr_t>(id) + 1;
+  body->CreateFixture(&fd);
+  box2d_->bodies.push_back(body);
+  robots_.emplace_back();
+  commanded_.push_back(Twist::Zero());
+  reasons_.push_back(SteerReason::Cruise);
+  return id;
+}
+
+void MotionWorld::drive(RobotId r, const Eigen::Vector2d& waypoint, bool stop) {
+  Robot& rb = robots_[r];
+  if (rb.mode == Mode::Frozen) return;
+  if (rb.mode != Mode::Driving) sense(r);  // it starts from fresh readings
+  rb.mode = Mode::Driving;
+  rb.waypoint = waypoint;
+  rb.stop = stop;
+}
+
+void MotionWorld::halt(RobotId r) {
+  if (robots_[r].mode != Mode::Frozen) robots_[r].mode = Mode::Halted;
+}
+
+void MotionWorld::freeze(RobotId r) {
+  robots_[r].mode = Mode::Frozen;
+  robots_[r].twist = Twist::Zero();
+  box2d_->bodies[r]->SetLinearVelocity(b2Vec2(0, 0));
+  box2d_->bodies[r]->SetAngularVelocity(0);
+  box2d_->bodies[r]->SetType(b2_staticBody);
+}
+
+Pose MotionWorld::pose(RobotId r) const {
+  const b2Body* b = box2d_->bodies[r];
+  return {from_b2(b->GetPosition()), b->GetAngle()};
+}
+
+// One AABB query; then, per returned fixture: a robot is sensed by range and bearing, a static fixture
+// gives its nearest point (a distance query) and is tested against every ray (one raycast per ray).
+void MotionWorld::sense(RobotId r) {
+  Robot& rb = robots_[r];
+  const b2Body* self = box2d_->bodies[r];
+  const b2Vec2 p = self->GetPosition();
+  const auto range = static_cast<float>(config_.sensor_range);
+  struct Query final : b2QueryCallback {
+    std::vector<b2Fixture*> found;
+    bool ReportFixture(b2Fixture* f) override {
+      found.push_back(f);
+      return true;
+    }
+  } query;
+  b2AABB box;
+  box.lowerBound = p - b2Vec2(range, range);
+  box.upperBound = p + b2Vec2(range, range);
+  box2d_->world.QueryAABB(&query, box);
+  rb.robots.clear();
+  rb.robot_ids.clear();
+  rb.obstacles.clear();
+  const double own = config_.robot_radius;
+  const double heading = self->GetAngle();
+  std::vector<float> ray_hit(static_cast<std::size_t>(config_.rays), 1.0f);
+  for (b2Fixture* f : query.found) {
+    const std::uintptr_t tag = f->GetUserData().pointer;
+    if (tag < kStaticTag) {
+      const auto other = static_cast<RobotId>(tag - 1);
+      if (other == r) continue;
+      const b2Body* ob = box2d_->bodies[other];
+      const double radius = f->GetShape()->m_radius;
+      const double dist = (from_b2(ob->GetPosition()) - from_b2(p)).norm();
+      if (dist > config_.sensor_range + radius) continue;
+      min_clearance_ = std::min(min_clearance_, dist - own - radius);
+      rb.robot_ids.push_back(other);
+      rb.robots.push_back({from_b2(ob->GetPosition()), from_b2(ob->GetLinearVelocity()), radius});
+      continue;
+    }
+    b2DistanceInput in;
+    in.proxyA.Set(f->GetShape(), 0);
+    box2d_->point.m_p = p;
+    in.proxyB.Set(&box2d_->point, 0);
+    in.transformA.SetIdentity();
+    in.transformB.SetIdentity();
+    in.useRadii = true;
+    b2SimplexCache cache;
+    cache.count = 0;
+    b2DistanceOutput out;
+    b2Distance(&out, &cache, &in);
+    if (out.distance <= range) {
+      min_clearance_ = std::min(min_clearance_, out.distance - own);
+      rb.obstacles.push_back(from_b2(out.pointA));
+    }
+    for (int k = 0; k < config_.rays; ++k) {
+      const double a = heading + 2 * kPi * k / config_.rays;
+      const b2Vec2 dir(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)));
+      b2RayCastInput ray;
+      ray.p1 = p;
+      ray.p2 = p + range * dir;
+      ray.maxFraction = ray_hit[k];
+      b2RayCastOutput hit;
+      if (f->RayCast(&hit, ray, 0)) ray_hit[k] = hit.fraction;
+    }
+  }
+  for (int k = 0; k < config_.rays; ++k) {
+    if (ray_hit[k] >= 1.0f) continue;
+    const double a = heading + 2 * kPi * k / config_.rays;
+    rb.obstacles.push_back(from_b2(p) + ray_hit[k] * config_.sensor_range * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  }
+}
+
+// Between full readings, the robots already in view are tracked (their bearing changes every step);
+// static obstacle points do not move.
+void MotionWorld::refresh_neighbours(RobotId r) {
+  Robot& rb = robots_[r];
+  for (std::size_t i = 0; i < rb.robot_ids.size(); ++i) {
+    const b2Body* ob = box2d_->bodies[rb.robot_ids[i]];
+    rb.robots[i].position = from_b2(ob->GetPosition());
+    rb.robots[i].velocity = from_b2(ob->GetLinearVelocity());
+  }
+}
+
+void MotionWorld::step() {
+  const int n = robot_count();
+  const double dt = config_.time_step;
+  // Sense.
+  const bool full = steps_ % config_.sense_every == 0;
+  for (RobotId r = 0; r < n; ++r) {
+    if (robots_[r].mode != Mode::Driving) continue;
+    if (full)
+      sense(r);
+    else
+      refresh_neighbours(r);
+  }
+  // Steer: every command from the same snapshot, before any is applied.
+  for (RobotId r = 0; r < n; ++r) {
+    Robot& rb = robots_[r];
+    if (rb.mode == Mode::Driving) {
+      const Pose p = pose(r);
+      const PilotOutput out =
+          pilot_.steer({p.position, p.heading, rb.twist, rb.waypoint, rb.stop, rb.robots, rb.obstacles});
+      commanded_[r] = drive_.limit(rb.twist, out.twist, dt);
+      reasons_[r] = out.reason;
+    } else if (rb.mode == Mode::Halted) {
+      commanded_[r] = drive_.limit(rb.twist, Twist::Zero(), dt);
+    }
+  }
+  // Act: the body moves along its heading only (no lateral slip).
+  for (RobotId r = 0; r < n; ++r) {
+    Robot& rb = robots_[r];
+    if (rb.mode == Mode::Frozen) continue;
+    rb.twist = commanded_[r];
+    b2Body* body = box2d_->bodies[r];
+    const double heading = body->GetAngle();
+    const Eigen::Vector2d h(std::cos(heading), std::sin(heading));
+    body->SetLinearVelocity(to_b2(rb.twist.x() * h));
+    body->SetAngularVelocity(static_cast<float>(rb.twist.y()));
+    if (rb.mode != Mode::Driving) continue;
+    const Eigen::Vector2d to = rb.waypoint - from_b2(body->GetPosition());
+    const double towards = to.norm() > 1e-9 ? rb.twist.x() * h.dot(to.normalized()) : config_.max_speed;
+    lost_seconds_[static_cast<int>(reasons_[r])] += std::max(0.0, 1.0 - towards / config_.max_speed) * dt;
+    driving_seconds_ += dt;
+  }
+  // Physics.
+  box2d_->world.Step(static_cast<float>(dt), 8, 3);
+  time_ += dt;
+  ++steps_;
+  // Contact events.
+  for (const auto& c : box2d_->contacts.begun) {
+    const bool a_robot = c.a < kStaticTag, b_robot = c.b < kStaticTag;
+    ContactEvent e{time_, kNoRobot, kNoRobot, ObstacleKind::Rubble, c.where};
+    if (a_robot && b_robot) {
+      ++counts_.robot_robot;
+      e.a = static_cast<RobotId>(c.a - 1);
+      e.b = static_cast<RobotId>(c.b - 1);
+    } else {
+      e.a = static_cast<RobotId>((a_robot ? c.a : c.b) - 1);
+      e.obstacle = static_cast<ObstacleKind>((a_robot ? c.b : c.a) - kStaticTag);
+      ++(e.obstacle == ObstacleKind::Wall ? counts_.robot_wall : counts_.robot_obstacle);
+    }
+    if (events_.size() < kMaxEvents) events_.push_back(e);
+  }
+  box2d_->contacts.begun.clear();
+}
+
+}  // namespace hexswarm
