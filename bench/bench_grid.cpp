@@ -31,7 +31,10 @@ void PaperCompare30(benchmark::State& state) {
   const hs::Scenario s = paper();
   const unsigned threads = static_cast<unsigned>(state.range(0));
   for (auto _ : state) {
-    auto runs = hs::run_paired(s, {"gebea", "parallel_alignment", "frontier"}, 30, hs::make_strategy, threads);
+    auto runs = hs::run_paired(
+        s, {{"gebea"}, {"parallel_alignment"}, {"frontier"}}, 30,
+        [](const hs::Scenario& sc, const hs::Variant& v) { return hs::run_grid(sc, *hs::make_strategy(v.strategy)); },
+        threads);
     benchmark::DoNotOptimize(runs.front().front().completion_time);
   }
 }

@@ -5,6 +5,7 @@ add_library(hexswarm_sim
   src/knowledge.cpp
   src/grid_run.cpp
   src/motion_world.cpp
+  src/motion_run.cpp
   src/report.cpp
   src/batch.cpp)
 add_library(hexswarm::sim ALIAS hexswarm_sim)

@@ -5,6 +5,8 @@
 #include "hexswarm/behaviors/frontier.hpp"
 #include "hexswarm/behaviors/gebea.hpp"
 #include "hexswarm/behaviors/parallel_alignment.hpp"
+#include "hexswarm/behaviors/reactive_pilot.hpp"
+#include "hexswarm/sim/motion_run.hpp"
 
 namespace hexswarm {
 
@@ -15,6 +17,11 @@ std::unique_ptr<Strategy> make_strategy(const std::string& name) {
   if (name == "parallel_alignment") return std::make_unique<ParallelAlignment>();
   if (name == "frontier") return std::make_unique<Frontier>();
   throw std::invalid_argument("unknown strategy '" + name + "'");
+}
+
+std::unique_ptr<Pilot> make_pilot(const MotionConfig& motion) {
+  if (motion.avoidance) return std::make_unique<ReactivePilot>(pilot_params(motion));
+  return std::make_unique<StraightPilot>(pilot_params(motion));
 }
 
 }  // namespace hexswarm

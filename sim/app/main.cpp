@@ -1,5 +1,7 @@
 // hexswarm: the command line. Verbs: run (one scenario, one seed), compare (paired seeds, several
-// strategies). Exit codes: 0 success, 1 a run that did not complete, 2 bad usage or a bad scenario.
+// strategies and levels), validate (the motion level, looking for collisions and broken invariants).
+// Exit codes: 0 success, 1 a run that did not complete or a validation that found a fault, 2 bad usage or
+// a bad scenario.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -14,6 +16,7 @@
 #include "hexswarm/render/chart.hpp"
 #include "hexswarm/render/scene.hpp"
 #include "hexswarm/sim/batch.hpp"
+#include "hexswarm/sim/motion_run.hpp"
 #include "hexswarm/sim/report.hpp"
 
 namespace hs = hexswarm;
@@ -42,12 +45,19 @@ hs::Scenario load(const Common& c) {
   return sc;
 }
 
-// Levels and outputs that other issues bring are refused plainly rather than faked.
-void require_grid(const std::string& level) {
-  if (level != "grid")
-    throw hs::ScenarioError("--level " + level +
-                            ": error: only the grid level exists so far (the motion level "
-                            "is not implemented yet)");
+void check_level(const std::string& flag, const std::string& level) {
+  if (level == "grid" || level == "motion") return;
+  const auto near = hs::nearest_word(level, {"grid", "motion"});
+  throw hs::ScenarioError(flag + ": error: unknown level '" + level + "'" +
+                          (near.empty() ? "; expected grid or motion" : "; did you mean '" + near + "'?"));
+}
+
+// One run of sc at a level; the motion level's behaviour is the one motion.avoidance names.
+hs::RunResult run_at(const std::string& level, const hs::Scenario& sc, hs::Strategy& strategy,
+                     const hs::RunOptions& options = {}) {
+  if (level == "grid") return hs::run_grid(sc, strategy, options);
+  const auto pilot = hs::make_pilot(sc.motion);
+  return hs::run_motion(sc, strategy, *pilot, options);
 }
 
 std::string default_out(const Common& c, const std::string& suffix) {
@@ -67,6 +77,12 @@ void print_run(const hs::RunResult& r) {
             << "): " << r.status << " at tick " << r.completion_time << ", lower bound " << r.lower_bound << ", "
             << r.cells_explored << "/" << r.cells_total << " cells, connected " << r.connected_fraction * 100
             << "% of ticks, overlap " << r.overlap_cells << " cells\n";
+  if (!r.motion) return;
+  const hs::MotionResult& m = *r.motion;
+  std::cout << "motion level: " << m.completion_seconds << " s = " << hs::completion_steps(r) << " steps of "
+            << m.seconds_per_step << " s; contacts robot-robot " << m.robot_robot << ", robot-obstacle "
+            << m.robot_obstacle << ", robot-wall " << m.robot_wall << "; min clearance " << m.min_clearance
+            << " m\n";
 }
 
 // Throws a usage error naming `flag` (and the nearest valid name) when `name` is no strategy.
@@ -99,7 +115,8 @@ std::function<void(hs::Tick, double)> progress_line() {
   };
 }
 
-int record_frames(const std::string& out, const hs::Scenario& sc, hs::Strategy& strategy, hs::RunResult& result) {
+int record_frames(const std::string& out, const std::string& level, const hs::Scenario& sc, hs::Strategy& strategy,
+                  hs::RunResult& result) {
   namespace fs = std::filesystem;
   const fs::path tmp = fs::path(out) / ".frames.tmp", final_dir = fs::path(out) / "frames";
   fs::remove_all(tmp);
@@ -111,7 +128,7 @@ int record_frames(const std::string& out, const hs::Scenario& sc, hs::Strategy& 
     hs::RunOptions options;
     options.frames = &recorder;
     options.progress = progress_line();
-    result = hs::run_grid(sc, strategy, options);
+    result = run_at(level, sc, strategy, options);
     written = recorder.finish();
   }
   fs::remove_all(final_dir);
@@ -121,7 +138,7 @@ int record_frames(const std::string& out, const hs::Scenario& sc, hs::Strategy& 
 
 int cmd_run(const Common& c, const std::string& strategy_name, const std::vector<std::uint64_t>& seed, bool frames,
             const std::string& video) {
-  require_grid(c.level);
+  check_level("--level", c.level);
   if (!video.empty() && !on_path("ffmpeg"))
     throw hs::ScenarioError(
         "--video: error: ffmpeg is not installed (apt-get install ffmpeg); the frames alone "
@@ -137,9 +154,9 @@ int cmd_run(const Common& c, const std::string& strategy_name, const std::vector
   hs::RunResult r;
   int written = 0;
   if (frames || !video.empty())
-    written = record_frames(out, sc, *strategy, r);
+    written = record_frames(out, c.level, sc, *strategy, r);
   else
-    r = hs::run_grid(sc, *strategy, {hs::KnowledgeModel::Automatic, nullptr, progress_line()});
+    r = run_at(c.level, sc, *strategy, {hs::KnowledgeModel::Automatic, nullptr, progress_line()});
   hs::write_outputs(out, {{"summary.json", hs::summary_json(r).dump(2) + "\n"}, {"coverage.csv", hs::coverage_csv(r)}});
   print_run(r);
   std::cout << "wrote " << out << "/summary.json and " << out << "/coverage.csv\n";
@@ -155,11 +172,20 @@ int cmd_run(const Common& c, const std::string& strategy_name, const std::vector
 
 int cmd_compare(const Common& c, const std::string& strategy_list, const std::string& levels, int runs,
                 unsigned threads) {
-  for (const auto& level : split(levels)) require_grid(level);
+  const auto level_names = split(levels);
+  if (level_names.empty()) throw hs::ScenarioError("--levels: error: name at least one level");
+  for (const auto& level : level_names) check_level("--levels", level);
   const hs::Scenario sc = load(c);
-  const auto strategies = split(strategy_list);
-  if (strategies.empty()) throw hs::ScenarioError("--strategies: error: name at least one strategy");
-  for (const auto& s : strategies) check_strategy("--strategies", s);
+  const auto strategy_names = split(strategy_list);
+  if (strategy_names.empty()) throw hs::ScenarioError("--strategies: error: name at least one strategy");
+  for (const auto& s : strategy_names) check_strategy("--strategies", s);
+  std::vector<hs::Variant> variants;
+  std::vector<std::string> strategies;  // the variants' labels
+  for (const auto& s : strategy_names)
+    for (const auto& level : level_names) {
+      variants.push_back({s, level});
+      strategies.push_back(variants.back().label());
+    }
   const auto start = std::chrono::steady_clock::now();
   int last_shown = -1;
   auto progress = [&](int done, int total) {
@@ -169,7 +195,11 @@ int cmd_compare(const Common& c, const std::string& strategy_list, const std::st
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cerr << "compare: " << done << "/" << total << " runs, " << s << " s\n";
   };
-  const auto results = hs::run_paired(sc, strategies, runs, hs::make_strategy, threads, progress);
+  auto run_variant = [](const hs::Scenario& s, const hs::Variant& v) {
+    auto strategy = hs::make_strategy(v.strategy);
+    return run_at(v.level, s, *strategy);
+  };
+  const auto results = hs::run_paired(sc, variants, runs, run_variant, threads, progress);
   const auto j = hs::compare_json(sc.name, strategies, results);
   const std::string out = c.out.empty() ? default_out(c, "-compare") : c.out;
   hs::write_outputs(out, {{"compare.json", j.dump(2) + "\n"},
@@ -180,7 +210,7 @@ int cmd_compare(const Common& c, const std::string& strategy_list, const std::st
   for (std::size_t s = 0; s < strategies.size(); ++s) {
     const auto& e = j["strategies"][strategies[s]];
     std::cout << strategies[s] << ": completion " << e["completion_time"]["mean"].get<double>() << " +- "
-              << e["completion_time"]["ci95"].get<double>() << " ticks over " << runs << " runs, /lower bound "
+              << e["completion_time"]["ci95"].get<double>() << " steps over " << runs << " runs, /lower bound "
               << e["completion_over_lower_bound"]["mean"].get<double>() << ", connected "
               << e["connected_fraction"]["mean"].get<double>() * 100 << "%\n";
     all_completed = all_completed && e["completed"].get<int>() == runs;
@@ -189,6 +219,25 @@ int cmd_compare(const Common& c, const std::string& strategy_list, const std::st
     std::cout << name << ": " << r["mean"].get<double>() << " +- " << r["ci95"].get<double>() << " (paired)\n";
   std::cout << "wrote " << out << "/compare.json, " << out << "/coverage_mean.csv and " << out << "/coverage.png\n";
   return all_completed ? 0 : 1;
+}
+
+int cmd_validate(const Common& c, const std::string& strategy_name) {
+  hs::Scenario sc = load(c);
+  if (!strategy_name.empty()) {
+    check_strategy("--strategy", strategy_name);
+    sc.strategy = strategy_name;
+  }
+  auto strategy = hs::make_strategy(sc.strategy);
+  const hs::RunResult r = run_at("motion", sc, *strategy, {hs::KnowledgeModel::Automatic, nullptr, progress_line()});
+  print_run(r);
+  const hs::MotionResult& m = *r.motion;
+  for (const auto& f : m.faults) std::cout << c.file << ": fault: " << f << "\n";
+  if (m.fault_count > m.faults.size())
+    std::cout << "... and " << m.fault_count - m.faults.size() << " more faults\n";
+  if (!r.completed) std::cout << c.file << ": fault: the run ended " << r.status << " before every cell was explored\n";
+  const bool ok = m.fault_count == 0 && r.completed;
+  std::cout << (ok ? "valid: " : "INVALID: ") << m.fault_count << " faults (contacts and broken invariants)\n";
+  return ok ? 0 : 1;
 }
 
 }  // namespace
@@ -204,7 +253,7 @@ int main(int argc, char** argv) {
   std::string video;
   CLI::App* run = app.add_subcommand("run", "run one scenario; writes DIR/summary.json and DIR/coverage.csv");
   add_common(run, run_opts);
-  run->add_option("--level", run_opts.level, "grid (motion: not implemented yet)");
+  run->add_option("--level", run_opts.level, "grid (the paper's model) or motion (Box2D bodies)")->capture_default_str();
   run->add_option("--strategy", run_strategy, "strategy, overriding the scenario's");
   run->add_option("--seed", run_seed, "seed, overriding the scenario's")->expected(1);
   run->add_flag("--frames", frames, "write DIR/frames/frame_NNNNNN.png every render.every ticks");
@@ -218,11 +267,19 @@ int main(int argc, char** argv) {
   CLI::App* cmp = app.add_subcommand("compare", "paired seeds across strategies; writes DIR/compare.json");
   add_common(cmp, cmp_opts);
   cmp->add_option("--strategies", strategies, "comma-separated strategies")->capture_default_str();
-  cmp->add_option("--levels", levels, "grid (motion: not implemented yet)")->capture_default_str();
+  cmp->add_option("--levels", levels, "comma-separated levels: grid, motion")->capture_default_str();
   cmp->add_option("--runs", runs, "paired runs per strategy: seeds seed .. seed+runs-1")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   cmp->add_option("--threads", threads, "worker threads")->check(CLI::Range(1, 256))->capture_default_str();
+
+  Common val_opts;
+  std::string val_strategy;
+  CLI::App* val = app.add_subcommand(
+      "validate", "run the motion level; exit 1 on any contact or broken invariant (which robots, where, when)");
+  val->add_option("FILE", val_opts.file, "scenario file (YAML)")->required();
+  val->add_option("--set", val_opts.sets, "override a scenario key (repeatable)")->type_name("KEY.PATH=VALUE");
+  val->add_option("--strategy", val_strategy, "strategy, overriding the scenario's");
 
   try {
     app.parse(argc, argv);
@@ -232,6 +289,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) return cmd_run(run_opts, run_strategy, run_seed, frames, video);
+    if (*val) return cmd_validate(val_opts, val_strategy);
     return cmd_compare(cmp_opts, strategies, levels, runs, threads);
   } catch (const hs::ScenarioError& e) {
     std::cerr << e.what() << "\n";

@@ -7,11 +7,11 @@
 
 namespace hexswarm {
 
-std::vector<std::vector<RunResult>> run_paired(const Scenario& base, const std::vector<std::string>& strategies,
-                                               int runs, const StrategyFactory& make, unsigned threads,
+std::vector<std::vector<RunResult>> run_paired(const Scenario& base, const std::vector<Variant>& variants, int runs,
+                                               const VariantRunner& run, unsigned threads,
                                                const std::function<void(int, int)>& progress) {
-  std::vector<std::vector<RunResult>> out(strategies.size(), std::vector<RunResult>(static_cast<std::size_t>(runs)));
-  const int total = static_cast<int>(strategies.size()) * runs;
+  std::vector<std::vector<RunResult>> out(variants.size(), std::vector<RunResult>(static_cast<std::size_t>(runs)));
+  const int total = static_cast<int>(variants.size()) * runs;
   std::atomic<int> next{0};
   std::mutex lock;
   int done = 0;
@@ -23,9 +23,8 @@ std::vector<std::vector<RunResult>> run_paired(const Scenario& base, const std::
       try {
         Scenario sc = base;
         sc.seed = base.seed + static_cast<std::uint64_t>(i);
-        sc.strategy = strategies[s];
-        auto strategy = make(strategies[s]);
-        out[s][static_cast<std::size_t>(i)] = run_grid(sc, *strategy);
+        sc.strategy = variants[s].strategy;
+        out[s][static_cast<std::size_t>(i)] = run(sc, variants[s]);
       } catch (...) {
         std::lock_guard<std::mutex> g(lock);
         if (!failure) failure = std::current_exception();

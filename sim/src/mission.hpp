@@ -329,7 +329,8 @@ class Mission final : public Sensors {
       b.cell = locomotion_.cell(r);
       if (locomotion_.arrived(r)) b.activity = Activity::Idle;  // it decides next tick
     } else {
-      return;
+      if (locomotion_.cell(r) == b.cell) return;
+      b.cell = locomotion_.cell(r);  // a body braking to a stop may roll on (motion level)
     }
     update_self(r, t);
   }

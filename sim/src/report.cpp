@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iterator>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -30,14 +31,57 @@ std::vector<double> field(const std::vector<RunResult>& runs, double (*get)(cons
   return v;
 }
 
-double ratio_to_bound(const RunResult& r) {
-  return r.lower_bound > 0 ? static_cast<double>(r.completion_time) / r.lower_bound : 0.0;
+double ratio_to_bound(const RunResult& r) { return r.lower_bound > 0 ? completion_steps(r) / r.lower_bound : 0.0; }
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double at = std::floor(p * static_cast<double>(v.size()));
+  return v[static_cast<std::size_t>(std::min(static_cast<double>(v.size() - 1), at))];
+}
+
+nlohmann::ordered_json motion_json(const MotionResult& m) {
+  nlohmann::ordered_json j;
+  j["seconds_per_step"] = m.seconds_per_step;
+  j["time_step"] = m.time_step;
+  j["decisions_per_step"] = m.decisions_per_step;
+  j["transit_steps"] = {{"moves", m.transit_steps.size()},
+                        {"mean", describe(m.transit_steps).mean},
+                        {"p95", percentile(m.transit_steps, 0.95)}};
+  j["driving_steps"] = m.driving_steps;
+  j["lost_steps"] = m.lost_steps;
+  return j;
 }
 
 std::string fixed(double v, int digits) {
   std::ostringstream os;
   os << std::fixed << std::setprecision(digits) << v;
   return os.str();
+}
+
+// Over a motion-level variant's runs: collisions, clearance, transit times and where time was lost.
+void add_motion_stats(const std::vector<RunResult>& rs, nlohmann::ordered_json& e) {
+  std::uint64_t rr = 0, ro = 0, rw = 0;
+  double clearance = std::numeric_limits<double>::infinity();
+  std::vector<double> transits;
+  std::map<std::string, std::vector<double>> lost;
+  std::vector<double> seconds;
+  for (const RunResult& r : rs) {
+    const MotionResult& m = *r.motion;
+    rr += m.robot_robot;
+    ro += m.robot_obstacle;
+    rw += m.robot_wall;
+    clearance = std::min(clearance, m.min_clearance);
+    transits.insert(transits.end(), m.transit_steps.begin(), m.transit_steps.end());
+    for (const auto& [k, v] : m.lost_steps) lost[k].push_back(v);
+    seconds.push_back(m.completion_seconds);
+  }
+  e["completion_seconds"] = stat_json(describe(seconds));
+  e["collisions"] = {{"robot_robot", rr}, {"robot_obstacle", ro}, {"robot_wall", rw}};
+  e["min_clearance"] = clearance;
+  e["transit_steps"] = {{"moves", transits.size()}, {"mean", describe(transits).mean}, {"p95", percentile(transits, 0.95)}};
+  for (const auto& [k, v] : lost) e["lost_steps"][k] = stat_json(describe(v));
+  e["seconds_per_step"] = rs.front().motion->seconds_per_step;
 }
 
 }  // namespace
@@ -69,12 +113,13 @@ nlohmann::ordered_json summary_json(const RunResult& r) {
   j["scenario"] = r.scenario;
   j["strategy"] = r.strategy;
   if (const auto note = strategy_note(r.strategy); !note.empty()) j["strategy_note"] = note;
-  j["level"] = "grid";
+  j["level"] = r.motion ? "motion" : "grid";
   j["seed"] = r.seed;
   j["comm_share"] = r.share;
   j["completed"] = r.completed;
   j["status"] = r.status;
   j["completion_time"] = r.completion_time;
+  if (r.motion) j["completion_seconds"] = r.motion->completion_seconds;
   j["cells_total"] = r.cells_total;
   j["cells_explored"] = r.cells_explored;
   j["lower_bound"] = r.lower_bound;
@@ -98,14 +143,31 @@ nlohmann::ordered_json summary_json(const RunResult& r) {
   j["max_belief_objects"] = r.max_belief_objects;
   j["network_splits"] = r.network_splits;
   j["strategy_counters"] = r.strategy_counters;
+  if (r.motion) {
+    const MotionResult& m = *r.motion;
+    j["collisions"] = {{"robot_robot", m.robot_robot}, {"robot_obstacle", m.robot_obstacle}, {"robot_wall", m.robot_wall}};
+    j["min_clearance"] = m.min_clearance;
+    j["faults"] = m.fault_count;
+    j["motion"] = motion_json(m);
+  }
   return j;
 }
 
+double completion_steps(const RunResult& r) {
+  return r.motion ? r.motion->completion_seconds / r.motion->seconds_per_step : r.completion_time;
+}
+
 std::string coverage_csv(const RunResult& r) {
-  std::string out = "time,explored_fraction,networks,largest_network_share\n";
-  for (const auto& s : r.coverage)
-    out += std::to_string(s.time) + "," + fixed(s.explored_fraction, 6) + "," + std::to_string(s.networks) + "," +
-           fixed(s.largest_network_share, 6) + "\n";
+  // time is in grid steps; at the motion level a step holds several ticks, and seconds are given too.
+  std::string out = "time,explored_fraction,networks,largest_network_share";
+  out += r.motion ? ",seconds\n" : "\n";
+  for (const auto& s : r.coverage) {
+    out += r.motion ? fixed(static_cast<double>(s.time) / r.ticks_per_step, 3) : std::to_string(s.time);
+    out += "," + fixed(s.explored_fraction, 6) + "," + std::to_string(s.networks) + "," +
+           fixed(s.largest_network_share, 6);
+    if (r.motion) out += "," + fixed(s.time * r.motion->seconds_per_step / r.ticks_per_step, 3);
+    out += "\n";
+  }
   return out;
 }
 
@@ -113,7 +175,6 @@ nlohmann::ordered_json compare_json(const std::string& scenario, const std::vect
                                     const std::vector<std::vector<RunResult>>& runs) {
   nlohmann::ordered_json j;
   j["scenario"] = scenario;
-  j["level"] = "grid";
   j["runs"] = runs.empty() ? 0 : runs.front().size();
   j["seeds"] = runs.empty() || runs.front().empty()
                    ? nlohmann::ordered_json::array()
@@ -125,16 +186,17 @@ nlohmann::ordered_json compare_json(const std::string& scenario, const std::vect
     if (const auto note = strategy_note(strategies[s]); !note.empty()) e["note"] = note;
     e["runs"] = rs.size();
     e["completed"] = std::count_if(rs.begin(), rs.end(), [](const RunResult& r) { return r.completed; });
+    e["level"] = rs.empty() || !rs.front().motion ? "grid" : "motion";
     e["comm_share"] = rs.empty() ? "" : rs.front().share;
     // Completion figures are over the runs that completed (with failures, some may end all_failed).
     std::vector<RunResult> done;
     std::copy_if(rs.begin(), rs.end(), std::back_inserter(done), [](const RunResult& r) { return r.completed; });
-    e["completion_time"] =
-        stat_json(describe(field(done, [](const RunResult& r) { return double(r.completion_time); })));
+    // In grid steps; at the motion level completion_seconds / seconds_per_step, the timing the grid model assumes.
+    e["completion_time"] = stat_json(describe(field(done, completion_steps)));
     e["lower_bound"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.lower_bound); })));
     e["completion_over_lower_bound"] = stat_json(describe(field(done, ratio_to_bound)));
     e["runs_below_lower_bound"] =
-        std::count_if(done.begin(), done.end(), [](const RunResult& r) { return r.completion_time < r.lower_bound; });
+        std::count_if(done.begin(), done.end(), [](const RunResult& r) { return completion_steps(r) < r.lower_bound; });
     e["robots_failed"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.robots_failed); })));
     e["explorations_interrupted"] =
         stat_json(describe(field(rs, [](const RunResult& r) { return double(r.explorations_interrupted); })));
@@ -155,6 +217,7 @@ nlohmann::ordered_json compare_json(const std::string& scenario, const std::vect
     for (const auto& r : rs)
       for (const auto& [k, v] : r.strategy_counters) counters[k].push_back(double(v));
     for (const auto& [k, v] : counters) e["strategy_counters"][k] = stat_json(describe(v));
+    if (!rs.empty() && rs.front().motion) add_motion_stats(rs, e);
     per[strategies[s]] = e;
   }
   j["strategies"] = per;
@@ -167,9 +230,9 @@ nlohmann::ordered_json compare_json(const std::string& scenario, const std::vect
       double sa = 0, sb = 0;
       for (std::size_t i = 0; i < runs[a].size(); ++i) {
         if (!runs[a][i].completed || !runs[b][i].completed) continue;
-        per_seed.push_back(double(runs[a][i].completion_time) / std::max<Tick>(1, runs[b][i].completion_time));
-        sa += runs[a][i].completion_time;
-        sb += runs[b][i].completion_time;
+        per_seed.push_back(completion_steps(runs[a][i]) / std::max(1.0, completion_steps(runs[b][i])));
+        sa += completion_steps(runs[a][i]);
+        sb += completion_steps(runs[b][i]);
       }
       auto e = stat_json(describe(per_seed));
       e["pairs"] = per_seed.size();
@@ -182,15 +245,18 @@ nlohmann::ordered_json compare_json(const std::string& scenario, const std::vect
 }
 
 std::vector<CoverageBand> coverage_bands(const std::vector<std::vector<RunResult>>& runs) {
+  // Sampled once per grid step, so that levels with several ticks per step line up.
   std::size_t longest = 0;
   for (const auto& rs : runs)
-    for (const auto& r : rs) longest = std::max(longest, r.coverage.size());
+    for (const auto& r : rs)
+      longest = std::max(longest, (r.coverage.size() - 1) / static_cast<std::size_t>(r.ticks_per_step) + 1);
   std::vector<CoverageBand> bands(runs.size());
   for (std::size_t s = 0; s < runs.size(); ++s) {
     for (std::size_t t = 0; t < longest; ++t) {
       double sum = 0, lo = 1, hi = 0;
       for (const auto& r : runs[s]) {
-        const double f = r.coverage[std::min(t, r.coverage.size() - 1)].explored_fraction;
+        const auto at = std::min(t * static_cast<std::size_t>(r.ticks_per_step), r.coverage.size() - 1);
+        const double f = r.coverage[at].explored_fraction;
         sum += f;
         lo = std::min(lo, f);
         hi = std::max(hi, f);

@@ -28,7 +28,8 @@ const std::map<std::string, std::vector<std::string>> kSchema = {
     {"failures[]", {"robot", "at", "rate"}},
     {"motion",
      {"cell_radius", "robot_radius", "wheel_base", "max_speed", "max_accel", "time_step", "seconds_per_step",
-      "decisions_per_step", "sensor_range", "rays", "sense_every", "safety_margin", "rubble_density", "rubble"}},
+      "decisions_per_step", "sensor_range", "rays", "sense_every", "safety_margin", "avoidance", "rubble_density",
+      "rubble"}},
 };
 
 // Keys the contract reserves for work that has not landed yet: rejected with a clear word, not ignored.
@@ -179,6 +180,7 @@ void read_motion(const Reader& rd, const YAML::Node& m, Scenario& s) {
     c.decisions_per_step = rd.integer32(m["decisions_per_step"], "motion.decisions_per_step", 1, 1000);
   if (m["rays"]) c.rays = rd.integer32(m["rays"], "motion.rays", 0, 360);
   if (m["sense_every"]) c.sense_every = rd.integer32(m["sense_every"], "motion.sense_every", 1, 1000);
+  if (m["avoidance"]) c.avoidance = rd.word(m["avoidance"], "motion.avoidance", {"reactive", "none"}) == "reactive";
   if (const YAML::Node r = m["rubble"]) {
     if (!r.IsSequence()) rd.fail(r, "motion.rubble", "expected a list of [col, row] cells");
     for (const auto& cell : r) s.motion.rubble.push_back(rd.cell(cell, "motion.rubble", s.width, s.height));

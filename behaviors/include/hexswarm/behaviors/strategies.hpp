@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "hexswarm/sim/pilot.hpp"
+#include "hexswarm/sim/scenario.hpp"
 #include "hexswarm/sim/strategy.hpp"
 
 namespace hexswarm {
@@ -11,5 +13,7 @@ namespace hexswarm {
 std::vector<std::string> strategy_names();
 // Throws std::invalid_argument for a name not in strategy_names().
 std::unique_ptr<Strategy> make_strategy(const std::string& name);
+// The motion behaviour motion.avoidance names: ReactivePilot, or StraightPilot for "none".
+std::unique_ptr<Pilot> make_pilot(const MotionConfig& motion);
 
 }  // namespace hexswarm

@@ -10,11 +10,20 @@
 
 namespace hexswarm {
 
-using StrategyFactory = std::function<std::unique_ptr<Strategy>(const std::string&)>;
+// One column of a comparison: a strategy at a level ("grid" or "motion").
+struct Variant {
+  std::string strategy;
+  std::string level = "grid";
+  // How it is named in compare.json: the strategy alone at the grid level, "strategy@motion" otherwise.
+  std::string label() const { return level == "grid" ? strategy : strategy + "@" + level; }
+};
 
-// runs[s][i]: strategies[s] on base.seed + i. `progress(done, total)` is called from one thread at a time.
-std::vector<std::vector<RunResult>> run_paired(const Scenario& base, const std::vector<std::string>& strategies,
-                                               int runs, const StrategyFactory& make, unsigned threads,
+// Runs one variant on one scenario (whose seed and strategy are already set).
+using VariantRunner = std::function<RunResult(const Scenario&, const Variant&)>;
+
+// runs[v][i]: variants[v] on base.seed + i. `progress(done, total)` is called from one thread at a time.
+std::vector<std::vector<RunResult>> run_paired(const Scenario& base, const std::vector<Variant>& variants, int runs,
+                                               const VariantRunner& run, unsigned threads,
                                                const std::function<void(int, int)>& progress = {});
 
 }  // namespace hexswarm

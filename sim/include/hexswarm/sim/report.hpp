@@ -20,9 +20,12 @@ struct Stat {
 Stat describe(const std::vector<double>& values);
 
 nlohmann::ordered_json summary_json(const RunResult& r);
+// Completion in grid steps: completion_time at the grid level, completion_seconds / seconds_per_step at the
+// motion level (what the grid model's one step per move predicts it to be).
+double completion_steps(const RunResult& r);
 std::string coverage_csv(const RunResult& r);
 
-// runs[s][i] is strategy s on seed base + i: pairs share an index.
+// runs[s][i] is variant s (named strategies[s]) on seed base + i: pairs share an index.
 nlohmann::ordered_json compare_json(const std::string& scenario, const std::vector<std::string>& strategies,
                                     const std::vector<std::vector<RunResult>>& runs);
 // Coverage per tick over a strategy's runs: the mean, and the lowest and highest run. All bands of one

@@ -1,0 +1,239 @@
+#include "hexswarm/sim/motion_run.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "hexswarm/sim/motion_world.hpp"
+#include "mission.hpp"
+
+namespace hexswarm {
+
+PilotParams pilot_params(const MotionConfig& m) {
+  return {DriveLimits{m.wheel_base, m.max_speed, m.max_accel}, m.robot_radius, m.safety_margin, m.time_step};
+}
+
+namespace {
+
+// A waypoint on the way counts as passed within this share of the cell radius of its centre, so a robot
+// may go round another one standing on it; the last one is reached within kArriveTolerance, at rest.
+constexpr double kPassTolerance = 0.5;
+constexpr double kArriveTolerance = 0.4;
+constexpr double kAtRest = 0.05;  // m/s
+constexpr std::size_t kMaxFaults = 100;
+
+class MotionLocomotion final : public Locomotion {
+ public:
+  MotionLocomotion(const Scenario& sc, const HexMap& map, const std::vector<CellId>& starts, const Pilot& pilot)
+      : sc_(sc),
+        map_(map),
+        layout_(sc.motion.cell_radius),
+        obstacles_(static_obstacles(sc, map)),
+        world_(sc.motion, obstacles_, pilot),
+        k_(sc.motion.decisions_per_step),
+        physics_per_tick_(static_cast<int>(std::max(1L, std::lround(sc.motion.step_seconds() / (k_ * sc.motion.time_step))))),
+        step_seconds_(physics_per_tick_ * k_ * sc.motion.time_step),
+        robots_(starts.size()) {
+    for (std::size_t r = 0; r < starts.size(); ++r) {
+      world_.add_robot(layout_.centre(map.offset(starts[r])), 0.0);
+      robots_[r].cell = starts[r];
+    }
+  }
+
+  int ticks_per_step() const override { return k_; }
+
+  void start(RobotId r, std::vector<CellId> path) override {
+    Robot& rb = robots_[r];
+    rb.path = std::move(path);
+    rb.next = 0;
+    rb.explore = kNoCell;
+    rb.leg_start = world_.time();
+    steer_to_next(r);
+  }
+
+  void hold(RobotId r, CellId explore) override {
+    Robot& rb = robots_[r];
+    rb.path.clear();
+    rb.next = 0;
+    rb.explore = explore;
+    // An explorer keeps station at its cell's centre: it may have been told to explore while still
+    // rolling (re-deciding in transit), and it must not leave the cell.
+    if (explore != kNoCell)
+      world_.drive(r, layout_.centre(map_.offset(explore)), true);
+    else
+      world_.halt(r);
+  }
+
+  void freeze(RobotId r) override {
+    robots_[r].path.clear();
+    robots_[r].explore = kNoCell;
+    robots_[r].failed = true;
+    world_.freeze(r);
+  }
+
+  void advance(Tick t) override {
+    for (int s = 0; s < physics_per_tick_; ++s) {
+      world_.step();
+      for (RobotId r = 0; r < world_.robot_count(); ++r)
+        if (world_.driving(r)) follow(r);
+    }
+    check_invariants(t);
+  }
+
+  CellId cell(RobotId r) const override { return robots_[r].cell; }
+  bool arrived(RobotId r) const override { return robots_[r].path.empty(); }
+
+  Tick frame_interval(int every) const override {
+    return static_cast<Tick>(std::max(1L, std::lround(every / tick_seconds())));
+  }
+  void place(RobotId r, RobotMark& m) const override {
+    const Pose p = world_.pose(r);
+    m.placed = true;
+    m.x = static_cast<float>(p.position.x() / layout_.cell_radius());
+    m.y = static_cast<float>(p.position.y() / layout_.cell_radius());
+    m.heading = static_cast<float>(p.heading);
+  }
+  void decorate(Tick t, Frame& f) const override {
+    f.seconds = (t + 1) * tick_seconds();
+    for (const Obstacle& o : obstacles_) {
+      if (o.kind != ObstacleKind::Rubble) continue;
+      Outline line;
+      for (const auto& c : o.corners)
+        line.emplace_back(static_cast<float>(c.x() / layout_.cell_radius()),
+                          static_cast<float>(c.y() / layout_.cell_radius()));
+      f.rubble.push_back(std::move(line));
+    }
+  }
+
+  void finish(Tick t, RunResult& res) override {
+    MotionResult m;
+    m.completion_seconds = t * tick_seconds();
+    m.seconds_per_step = step_seconds_;
+    m.time_step = sc_.motion.time_step;
+    m.decisions_per_step = k_;
+    const ContactCounts& c = world_.contacts();
+    m.robot_robot = c.robot_robot;
+    m.robot_obstacle = c.robot_obstacle;
+    m.robot_wall = c.robot_wall;
+    m.min_clearance = std::isfinite(world_.min_clearance()) ? world_.min_clearance() : 0.0;
+    m.transit_steps = transits_;
+    static const char* kNames[kSteerReasons] = {"cruise", "turn", "avoid", "queue", "arrive"};
+    for (int i = 0; i < kSteerReasons; ++i) m.lost_steps[kNames[i]] = world_.lost_seconds()[i] / step_seconds_;
+    m.driving_steps = world_.driving_seconds() / step_seconds_;
+    for (const ContactEvent& e : world_.contact_events()) {
+      std::ostringstream os;
+      os.precision(3);
+      os << std::fixed << "t=" << e.time << " s: robot " << e.a << " touched ";
+      if (e.b != kNoRobot)
+        os << "robot " << e.b;
+      else
+        os << (e.obstacle == ObstacleKind::Wall ? "the wall" : e.obstacle == ObstacleKind::Blocked ? "a blocked cell" : "rubble");
+      os << " at (" << e.where.x() << ", " << e.where.y() << ") m";
+      m.faults.push_back(os.str());
+    }
+    m.faults.insert(m.faults.end(), invariant_faults_.begin(), invariant_faults_.end());
+    if (m.faults.size() > kMaxFaults) m.faults.resize(kMaxFaults);
+    m.fault_count = c.total() + invariant_fault_count_;
+    res.motion = std::move(m);
+  }
+
+ private:
+  struct Robot {
+    CellId cell = kNoCell;
+    std::vector<CellId> path;
+    std::size_t next = 0;
+    CellId explore = kNoCell;
+    double leg_start = 0;
+    bool failed = false;
+  };
+
+  double tick_seconds() const { return physics_per_tick_ * sc_.motion.time_step; }
+  Eigen::Vector2d centre(CellId c) const { return layout_.centre(map_.offset(c)); }
+
+  void steer_to_next(RobotId r) {
+    const Robot& rb = robots_[r];
+    world_.drive(r, centre(rb.path[rb.next]), rb.next + 1 == rb.path.size());
+  }
+
+  // After a physics step: which cell the body is in, and whether it reached its waypoint.
+  void follow(RobotId r) {
+    Robot& rb = robots_[r];
+    const Pose p = world_.pose(r);
+    const Offset o = layout_.cell_at(p.position);
+    if (map_.contains(o)) rb.cell = map_.id(o);
+    if (rb.path.empty()) {  // keeping station while exploring
+      if ((p.position - centre(rb.explore)).norm() < kArriveTolerance * layout_.cell_radius() &&
+          std::abs(world_.twist(r).x()) < kAtRest)
+        world_.halt(r);
+      return;
+    }
+    // Pushed on into the next cell of the path already: that one is the waypoint now.
+    if (rb.next + 1 < rb.path.size() && rb.cell == rb.path[rb.next + 1]) ++rb.next;
+    const bool last = rb.next + 1 == rb.path.size();
+    const double d = (p.position - centre(rb.path[rb.next])).norm();
+    if (!last) {
+      if (d >= kPassTolerance * layout_.cell_radius()) return;
+      record_leg(r);
+      ++rb.next;
+      steer_to_next(r);
+      return;
+    }
+    if (d >= kArriveTolerance * layout_.cell_radius() || std::abs(world_.twist(r).x()) >= kAtRest) return;
+    record_leg(r);
+    rb.path.clear();
+    world_.halt(r);
+  }
+
+  void record_leg(RobotId r) {
+    transits_.push_back((world_.time() - robots_[r].leg_start) / step_seconds_);
+    robots_[r].leg_start = world_.time();
+  }
+
+  void check_invariants(Tick t) {
+    for (RobotId r = 0; r < world_.robot_count(); ++r) {
+      const Robot& rb = robots_[r];
+      if (rb.failed) continue;
+      const Pose p = world_.pose(r);
+      const Offset o = layout_.cell_at(p.position);
+      std::string fault;
+      if (!map_.contains(o))
+        fault = "is outside the map";
+      else if (map_.blocked(map_.id(o)))
+        fault = "is inside blocked cell (" + std::to_string(o.col) + ", " + std::to_string(o.row) + ")";
+      else if (rb.explore != kNoCell && map_.id(o) != rb.explore)
+        fault = "left the cell it is exploring";
+      if (fault.empty()) continue;
+      ++invariant_fault_count_;
+      if (invariant_faults_.size() >= kMaxFaults) continue;
+      std::ostringstream os;
+      os.precision(3);
+      os << std::fixed << "t=" << (t + 1) * tick_seconds() << " s: robot " << r << " " << fault << " at ("
+         << p.position.x() << ", " << p.position.y() << ") m";
+      invariant_faults_.push_back(os.str());
+    }
+  }
+
+  const Scenario& sc_;
+  const HexMap& map_;
+  MetricLayout layout_;
+  std::vector<Obstacle> obstacles_;
+  MotionWorld world_;
+  int k_;
+  int physics_per_tick_;
+  double step_seconds_;
+  std::vector<Robot> robots_;
+  std::vector<double> transits_;
+  std::vector<std::string> invariant_faults_;
+  std::uint64_t invariant_fault_count_ = 0;
+};
+
+}  // namespace
+
+RunResult run_motion(const Scenario& scenario, Strategy& strategy, const Pilot& pilot, const RunOptions& options) {
+  check_runnable(scenario);
+  const HexMap map = build_map(scenario);
+  const std::vector<CellId> starts = start_cells(scenario, map);
+  MotionLocomotion locomotion(scenario, map, starts, pilot);
+  return Mission(scenario, map, starts, strategy, locomotion, options).run();
+}
+
+}  // namespace hexswarm
