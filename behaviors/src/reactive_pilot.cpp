@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 namespace hexswarm {
 namespace {
@@ -16,8 +17,13 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Steering constants, in units of the robot's own speed and seconds.
 constexpr double kHorizon = 3.0;                // s: collisions further ahead than this cost nothing
 constexpr double kUrgency = 0.6;                // cost of a collision 1 s ahead, against a full-speed deviation of 1
+constexpr double kDeviationCost = 0.5;          // weight of the deviation from the preferred velocity
 constexpr double kTurnCost = 0.15;              // cost of a half turn away from the current heading
 constexpr double kLeftCost = 0.03;              // the right-hand preference
+constexpr double kSlideRange = 0.3;             // m: bodies closer than this offer a sliding direction
+constexpr double kSlideOutward = 0.1;           // rad a sliding direction leans away from the body
+constexpr double kWaitAtStandingCost = 1.0;     // see the zero-velocity candidate
+constexpr double kAtRest = 0.05;                // m/s
 constexpr double kTurnGain = 3.0;               // 1/s: turn rate per radian of heading error
 constexpr double kDriveWhileTurning = kPi / 3;  // beyond this heading error the robot turns on the spot
 // Candidate directions either side of the waypoint's, in degrees (straight ahead and straight back too).
@@ -26,12 +32,13 @@ constexpr std::array<double, 7> kOffsets{15, 30, 45, 60, 90, 120, 150};
 double wrap(double a) { return std::remainder(a, 2 * kPi); }
 
 // Smallest t >= 0 at which a disc at p moving at u touches a disc at q moving at v (radii summed in
-// `reach`); 0 when they already overlap, infinity when they never meet.
+// `reach`); infinity when they never meet. Discs that already overlap (within the safety margin) meet
+// now if they close in, and never if they draw apart: moving out of the margin must stay possible.
 double time_to_contact(const Vector2d& p, const Vector2d& u, const Vector2d& q, const Vector2d& v, double reach) {
   const Vector2d w = q - p, d = u - v;
   const double c = w.squaredNorm() - reach * reach;
-  if (c <= 0) return 0;
   const double a = d.squaredNorm(), b = w.dot(d);
+  if (c <= 0) return b > 0 ? 0 : kInf;
   if (b <= 0 || a <= 0) return kInf;
   const double disc = b * b - a * c;
   if (disc < 0) return kInf;
@@ -56,22 +63,43 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
   // Steering: score candidate velocities.
   Vector2d best = Vector2d::Zero();
   double best_cost = kInf;
-  auto score = [&](const Vector2d& u, double side) {
+  auto score = [&](const Vector2d& u, double side, double extra = 0.0) {
     double ttc = kInf;
     for (const SensedRobot& o : in.robots)
       ttc = std::min(ttc, time_to_contact(in.position, u, o.position, o.velocity, own + o.radius));
     for (const Vector2d& q : in.obstacle_points)
       ttc = std::min(ttc, time_to_contact(in.position, u, q, Vector2d::Zero(), own));
-    double cost = (u - preferred).norm() / vmax;
+    // Progress towards the waypoint forgone, and the deviation from the preferred velocity: waiting
+    // costs as much as a detour, so a robot goes round a robot that stands in its way.
+    double cost = (speed - u.dot(unit(goal_angle))) / vmax + kDeviationCost * (u - preferred).norm() / vmax;
     if (ttc < kHorizon) cost += kUrgency / std::max(ttc, 1e-3);
     if (u.squaredNorm() > 0) cost += kTurnCost * std::abs(wrap(std::atan2(u.y(), u.x()) - in.heading)) / kPi;
     if (side > 0) cost += kLeftCost;
+    cost += extra;
     if (cost < best_cost) {
       best_cost = cost;
       best = u;
     }
   };
-  score(Vector2d::Zero(), 0);
+  // The closest body (a robot, or an obstacle point) within kSlideRange of touching.
+  std::optional<Vector2d> nearest;
+  bool nearest_stands = false;  // an obstacle, or a robot at rest
+  double nearest_gap = kSlideRange;
+  for (const SensedRobot& o : in.robots)
+    if (const double g = (o.position - in.position).norm() - own - o.radius; g < nearest_gap) {
+      nearest_gap = g;
+      nearest = o.position;
+      nearest_stands = o.velocity.norm() < kAtRest;
+    }
+  for (const Vector2d& q : in.obstacle_points)
+    if (const double g = (q - in.position).norm() - own; g < nearest_gap) {
+      nearest_gap = g;
+      nearest = q;
+      nearest_stands = true;
+    }
+  // Queueing behind a robot that moves gets somewhere; waiting at one that stands (it may be exploring for
+  // a long while, or have nothing left to do) never does: then going round is worth some backing off.
+  score(Vector2d::Zero(), 0, nearest_stands ? kWaitAtStandingCost : 0.0);
   for (const double fraction : {1.0, 0.5}) {
     const double s = std::max(speed, 0.2 * vmax) * fraction;
     score(s * unit(goal_angle), 0);
@@ -80,6 +108,14 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
       score(s * unit(goal_angle + degrees * kPi / 180), 1);
     }
     score(s * unit(goal_angle + kPi), 0);
+    // Sliding along whatever is closest: a robot pressed against a body that stands between it and its
+    // waypoint has no other way round when every fixed direction closes in on that body.
+    if (nearest) {
+      const Vector2d q = *nearest - in.position;
+      const double bearing = std::atan2(q.y(), q.x());
+      score(s * unit(bearing - kPi / 2 - kSlideOutward), -1);
+      score(s * unit(bearing + kPi / 2 + kSlideOutward), 1);
+    }
   }
   if (best.squaredNorm() > preferred.squaredNorm()) best = best.normalized() * speed;
 
@@ -90,22 +126,10 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
   const double w = std::clamp(kTurnGain * error, -max_turn, max_turn);
   double v = std::abs(error) < kDriveWhileTurning ? chosen_speed * std::cos(error) : 0.0;
 
-  // Governor: the distance it may still cover along its heading (after this step's turn), shared with
-  // other robots half and half, is enough to brake to a stop within.
-  const Vector2d h = unit(in.heading + w * dt);
-  double free = kInf;
-  for (const SensedRobot& o : in.robots) {
-    const Vector2d q = o.position - in.position;
-    const double d = q.norm(), c = d > 0 ? h.dot(q) / d : 1.0;
-    if (c > 0) free = std::min(free, std::max(0.0, d - own - o.radius) / (2 * c));
-  }
-  for (const Vector2d& pt : in.obstacle_points) {
-    const Vector2d q = pt - in.position;
-    const double d = q.norm(), c = d > 0 ? h.dot(q) / d : 1.0;
-    if (c > 0) free = std::min(free, std::max(0.0, d - own) / c);
-  }
-  // v dt + v^2 / (2 a) <= free.
-  const double allowed = free == kInf ? kInf : accel * (-dt + std::sqrt(dt * dt + 2 * free / accel));
+  // Governor: the distance it may still cover along its heading, shared with other robots half and half,
+  // is enough to brake to a stop within: v dt + v^2 / (2 a) <= free.
+  const double allowed = std::min(allowed_speed(in, in.heading), allowed_speed(in, in.heading + w * dt));
+  const DiffDrive drive(p_.drive);
 
   SteerReason reason = SteerReason::Cruise;
   const double deviation = chosen_speed > 1e-9 ? std::abs(wrap(std::atan2(best.y(), best.x()) - goal_angle)) : kPi;
@@ -118,7 +142,33 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
   else if (std::abs(error) > kPi / 18)
     reason = SteerReason::Turn;
   v = std::min(v, allowed);
-  return {Twist(v, w), reason};
+  // Braking comes first. The wheels' acceleration limits couple v and w: a wheel that must speed up for a
+  // new turn rate slows the braking down. When the turn asked for would keep the robot faster than
+  // allowed, keep the current turn rate (both wheels then brake alike), or stop turning.
+  Twist out(v, w);
+  for (const double turn : {w, in.twist.y(), 0.0}) {
+    out = Twist(v, turn);
+    if (drive.limit(in.twist, out, dt).x() <= std::max(v, allowed)) break;
+  }
+  return {out, reason};
+}
+
+double ReactivePilot::allowed_speed(const PilotInput& in, double heading) const {
+  const double accel = p_.drive.max_accel, dt = p_.time_step;
+  const double own = p_.robot_radius + p_.safety_margin;
+  const Vector2d h = unit(heading);
+  double free = kInf;
+  for (const SensedRobot& o : in.robots) {
+    const Vector2d q = o.position - in.position;
+    const double d = q.norm(), c = d > 0 ? h.dot(q) / d : 1.0;
+    if (c > 0) free = std::min(free, std::max(0.0, d - own - o.radius) / (2 * c));
+  }
+  for (const Vector2d& pt : in.obstacle_points) {
+    const Vector2d q = pt - in.position;
+    const double d = q.norm(), c = d > 0 ? h.dot(q) / d : 1.0;
+    if (c > 0) free = std::min(free, std::max(0.0, d - own) / c);
+  }
+  return free == kInf ? kInf : accel * (-dt + std::sqrt(dt * dt + 2 * free / accel));
 }
 
 PilotOutput StraightPilot::steer(const PilotInput& in) const {

@@ -81,8 +81,7 @@ void print_run(const hs::RunResult& r) {
   const hs::MotionResult& m = *r.motion;
   std::cout << "motion level: " << m.completion_seconds << " s = " << hs::completion_steps(r) << " steps of "
             << m.seconds_per_step << " s; contacts robot-robot " << m.robot_robot << ", robot-obstacle "
-            << m.robot_obstacle << ", robot-wall " << m.robot_wall << "; min clearance " << m.min_clearance
-            << " m\n";
+            << m.robot_obstacle << ", robot-wall " << m.robot_wall << "; min clearance " << m.min_clearance << " m\n";
 }
 
 // Throws a usage error naming `flag` (and the nearest valid name) when `name` is no strategy.
@@ -232,8 +231,7 @@ int cmd_validate(const Common& c, const std::string& strategy_name) {
   print_run(r);
   const hs::MotionResult& m = *r.motion;
   for (const auto& f : m.faults) std::cout << c.file << ": fault: " << f << "\n";
-  if (m.fault_count > m.faults.size())
-    std::cout << "... and " << m.fault_count - m.faults.size() << " more faults\n";
+  if (m.fault_count > m.faults.size()) std::cout << "... and " << m.fault_count - m.faults.size() << " more faults\n";
   if (!r.completed) std::cout << c.file << ": fault: the run ended " << r.status << " before every cell was explored\n";
   const bool ok = m.fault_count == 0 && r.completed;
   std::cout << (ok ? "valid: " : "INVALID: ") << m.fault_count << " faults (contacts and broken invariants)\n";
@@ -253,7 +251,8 @@ int main(int argc, char** argv) {
   std::string video;
   CLI::App* run = app.add_subcommand("run", "run one scenario; writes DIR/summary.json and DIR/coverage.csv");
   add_common(run, run_opts);
-  run->add_option("--level", run_opts.level, "grid (the paper's model) or motion (Box2D bodies)")->capture_default_str();
+  run->add_option("--level", run_opts.level, "grid (the paper's model) or motion (Box2D bodies)")
+      ->capture_default_str();
   run->add_option("--strategy", run_strategy, "strategy, overriding the scenario's");
   run->add_option("--seed", run_seed, "seed, overriding the scenario's")->expected(1);
   run->add_flag("--frames", frames, "write DIR/frames/frame_NNNNNN.png every render.every ticks");

@@ -30,7 +30,8 @@ class MotionLocomotion final : public Locomotion {
         obstacles_(static_obstacles(sc, map)),
         world_(sc.motion, obstacles_, pilot),
         k_(sc.motion.decisions_per_step),
-        physics_per_tick_(static_cast<int>(std::max(1L, std::lround(sc.motion.step_seconds() / (k_ * sc.motion.time_step))))),
+        physics_per_tick_(
+            static_cast<int>(std::max(1L, std::lround(sc.motion.step_seconds() / (k_ * sc.motion.time_step))))),
         step_seconds_(physics_per_tick_ * k_ * sc.motion.time_step),
         robots_(starts.size()) {
     for (std::size_t r = 0; r < starts.size(); ++r) {
@@ -55,10 +56,11 @@ class MotionLocomotion final : public Locomotion {
     rb.path.clear();
     rb.next = 0;
     rb.explore = explore;
-    // An explorer keeps station at its cell's centre: it may have been told to explore while still
-    // rolling (re-deciding in transit), and it must not leave the cell.
-    if (explore != kNoCell)
-      world_.drive(r, layout_.centre(map_.offset(explore)), true);
+    // An explorer must not leave its cell. Near the centre, braking cannot carry it out (it arrives at
+    // rest, or rolls at most v^2 / 2a); further out, it was told to explore while still on its way
+    // (re-deciding in transit), and it drives towards the centre first.
+    if (explore != kNoCell && !near_centre(r, explore))
+      world_.drive(r, centre(explore), true);
     else
       world_.halt(r);
   }
@@ -126,7 +128,9 @@ class MotionLocomotion final : public Locomotion {
       if (e.b != kNoRobot)
         os << "robot " << e.b;
       else
-        os << (e.obstacle == ObstacleKind::Wall ? "the wall" : e.obstacle == ObstacleKind::Blocked ? "a blocked cell" : "rubble");
+        os << (e.obstacle == ObstacleKind::Wall      ? "the wall"
+               : e.obstacle == ObstacleKind::Blocked ? "a blocked cell"
+                                                     : "rubble");
       os << " at (" << e.where.x() << ", " << e.where.y() << ") m";
       m.faults.push_back(os.str());
     }
@@ -149,6 +153,10 @@ class MotionLocomotion final : public Locomotion {
   double tick_seconds() const { return physics_per_tick_ * sc_.motion.time_step; }
   Eigen::Vector2d centre(CellId c) const { return layout_.centre(map_.offset(c)); }
 
+  bool near_centre(RobotId r, CellId c) const {
+    return (world_.pose(r).position - centre(c)).norm() < kArriveTolerance * layout_.cell_radius();
+  }
+
   void steer_to_next(RobotId r) {
     const Robot& rb = robots_[r];
     world_.drive(r, centre(rb.path[rb.next]), rb.next + 1 == rb.path.size());
@@ -160,10 +168,8 @@ class MotionLocomotion final : public Locomotion {
     const Pose p = world_.pose(r);
     const Offset o = layout_.cell_at(p.position);
     if (map_.contains(o)) rb.cell = map_.id(o);
-    if (rb.path.empty()) {  // keeping station while exploring
-      if ((p.position - centre(rb.explore)).norm() < kArriveTolerance * layout_.cell_radius() &&
-          std::abs(world_.twist(r).x()) < kAtRest)
-        world_.halt(r);
+    if (rb.path.empty()) {  // an explorer on its way to the centre of its cell
+      if (near_centre(r, rb.explore)) world_.halt(r);
       return;
     }
     // Pushed on into the next cell of the path already: that one is the waypoint now.

@@ -79,7 +79,8 @@ void add_motion_stats(const std::vector<RunResult>& rs, nlohmann::ordered_json& 
   e["completion_seconds"] = stat_json(describe(seconds));
   e["collisions"] = {{"robot_robot", rr}, {"robot_obstacle", ro}, {"robot_wall", rw}};
   e["min_clearance"] = clearance;
-  e["transit_steps"] = {{"moves", transits.size()}, {"mean", describe(transits).mean}, {"p95", percentile(transits, 0.95)}};
+  e["transit_steps"] = {
+      {"moves", transits.size()}, {"mean", describe(transits).mean}, {"p95", percentile(transits, 0.95)}};
   for (const auto& [k, v] : lost) e["lost_steps"][k] = stat_json(describe(v));
   e["seconds_per_step"] = rs.front().motion->seconds_per_step;
 }
@@ -145,7 +146,8 @@ nlohmann::ordered_json summary_json(const RunResult& r) {
   j["strategy_counters"] = r.strategy_counters;
   if (r.motion) {
     const MotionResult& m = *r.motion;
-    j["collisions"] = {{"robot_robot", m.robot_robot}, {"robot_obstacle", m.robot_obstacle}, {"robot_wall", m.robot_wall}};
+    j["collisions"] = {
+        {"robot_robot", m.robot_robot}, {"robot_obstacle", m.robot_obstacle}, {"robot_wall", m.robot_wall}};
     j["min_clearance"] = m.min_clearance;
     j["faults"] = m.fault_count;
     j["motion"] = motion_json(m);

@@ -78,7 +78,7 @@ struct MotionConfig {
   int rays = 8;                 // range-finder rays, spread evenly around the robot
   int sense_every = 1;          // physics steps between sensor readings
   double safety_margin = 0.03;  // m the avoidance keeps clear beyond touching
-  bool avoidance = true;         // false: robots drive straight at their waypoints (motion.avoidance: none)
+  bool avoidance = true;        // false: robots drive straight at their waypoints (motion.avoidance: none)
   double rubble_density = 0.0;  // chance per passable cell of a rubble piece, from the seed
   std::vector<Offset> rubble;   // cells that get a rubble piece whatever the density
 
