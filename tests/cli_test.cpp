@@ -108,7 +108,9 @@ TEST(Cli, BadScenarioExitsTwoAndWritesNothing) {
       << set.err;
   EXPECT_EQ(sh("run " + dir.string() + "/missing.yaml").code, 2);
   EXPECT_EQ(sh("compare " + kScenarios + "paper_fig4.yaml --strategies gebea,frontiers").code, 2);
-  EXPECT_EQ(sh("run " + kScenarios + "paper_fig4.yaml --level motion").code, 2);
+  const Outcome level = sh("run " + kScenarios + "paper_fig4.yaml --level motoin");
+  EXPECT_EQ(level.code, 2);
+  EXPECT_NE(level.err.find("did you mean 'motion'?"), std::string::npos) << level.err;
   EXPECT_EQ(sh("run").code, 2);
   EXPECT_EQ(sh("fly").code, 2);
   EXPECT_FALSE(fs::exists(out));

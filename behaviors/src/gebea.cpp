@@ -8,6 +8,7 @@ void Gebea::reset(const StrategyContext& context) {
   map_ = &context.map;
   range_ = context.scenario.comm.range;
   config_ = context.scenario.gebea;
+  config_.consult_patience *= context.ticks_per_step;  // the patience is in grid steps
   paths_ = std::make_unique<PathFinder>(context.map);
   waited_.assign(context.start_cells.size(), 0);
   asterisk_.clear();

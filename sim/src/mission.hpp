@@ -3,6 +3,7 @@
 // by tick. How a robot gets from cell to cell is the Locomotion's business: one cell per tick at the
 // grid level, Box2D bodies at the motion level. Private to sim/.
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -76,7 +77,7 @@ class Mission final : public Sensors {
     alive_.assign(static_cast<std::size_t>(n), 1);
     times_explored_.assign(static_cast<std::size_t>(map_.cell_count()), 0);
     explorer_on_.assign(static_cast<std::size_t>(map_.cell_count()), kNoRobot);
-    strategy_.reset({sc, map_, starts_});
+    strategy_.reset({sc, map_, starts_, k_});
   }
 
   bool cell_taken_by_other(RobotId self) const override {
@@ -228,10 +229,10 @@ class Mission final : public Sensors {
   // (drawn for every live robot every tick, so one robot's failure never shifts another's draws).
   void fail_robots(Tick t) {
     for (const ScheduledFailure& f : sc_.failures.scheduled)
-      if (f.at == t && alive_[f.robot]) fail(f.robot, t);
+      if (f.at * k_ == t && alive_[f.robot]) fail(f.robot, t);
     if (sc_.failures.rate <= 0) return;
     for (RobotId r = 0; r < static_cast<RobotId>(bodies_.size()); ++r)
-      if (alive_[r] && failure_streams_[r].chance(sc_.failures.rate)) fail(r, t);
+      if (alive_[r] && failure_streams_[r].chance(failure_chance_)) fail(r, t);
   }
 
   void fail(RobotId r, Tick t) {
@@ -356,6 +357,8 @@ class Mission final : public Sensors {
   std::vector<char> alive_;
   std::vector<RandomStream> failure_streams_;
   int failed_ = 0;
+  // failures.rate is a chance per grid step; per tick, it is the chance that compounds to it over k ticks.
+  const double failure_chance_ = k_ == 1 ? sc_.failures.rate : 1 - std::pow(1 - sc_.failures.rate, 1.0 / k_);
   int interrupted_ = 0;
   std::vector<RobotId> stray_;                                  // strays that have not joined yet
   std::vector<std::pair<Tick, std::vector<RobotId>>> cut_off_;  // failures whose neighbours are apart

@@ -50,6 +50,9 @@ struct StrategyContext {
   const Scenario& scenario;
   const HexMap& map;
   std::vector<CellId> start_cells;
+  // Decisions per grid step: 1 at the grid level, motion.decisions_per_step at the motion level. A
+  // strategy that counts decisions to measure time (a patience) scales by it.
+  int ticks_per_step = 1;
 };
 
 class Strategy {
