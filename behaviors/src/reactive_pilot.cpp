@@ -18,7 +18,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kHorizon = 3.0;                // s: collisions further ahead than this cost nothing
 constexpr double kUrgency = 0.6;                // cost of a collision 1 s ahead, against a full-speed deviation of 1
 constexpr double kDeviationCost = 0.5;          // weight of the deviation from the preferred velocity
-constexpr double kTurnCost = 0.15;              // cost of a half turn away from the current heading
+constexpr double kTurnCost = 0.3;               // cost of a half turn away from the current heading
 constexpr double kLeftCost = 0.03;              // the right-hand preference
 constexpr double kSlideRange = 0.3;             // m: bodies closer than this offer a sliding direction
 constexpr double kSlideOutward = 0.1;           // rad a sliding direction leans away from the body
@@ -122,6 +122,7 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
   // From the chosen velocity to a twist: turn towards it, drive only while roughly facing it.
   const double chosen_speed = best.norm();
   const double error = chosen_speed > 1e-9 ? wrap(std::atan2(best.y(), best.x()) - in.heading) : 0.0;
+
   const double max_turn = p_.drive.max_turn_rate();
   const double w = std::clamp(kTurnGain * error, -max_turn, max_turn);
   double v = std::abs(error) < kDriveWhileTurning ? chosen_speed * std::cos(error) : 0.0;
@@ -141,14 +142,21 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
     reason = SteerReason::Arrive;
   else if (std::abs(error) > kPi / 18)
     reason = SteerReason::Turn;
-  v = std::min(v, allowed);
   // Braking comes first. The wheels' acceleration limits couple v and w: a wheel that must speed up for a
-  // new turn rate slows the braking down. When the turn asked for would keep the robot faster than
-  // allowed, keep the current turn rate (both wheels then brake alike), or stop turning.
-  Twist out(v, w);
+  // new turn rate slows the braking down. When the turn asked for would keep the robot faster than its
+  // limit, it keeps the current turn rate (both wheels then brake alike), or stops turning; failing all,
+  // it takes whichever brakes hardest.
+  Twist out(0, 0);
+  double slowest = kInf;
   for (const double turn : {w, in.twist.y(), 0.0}) {
-    out = Twist(v, turn);
-    if (drive.limit(in.twist, out, dt).x() <= std::max(v, allowed)) break;
+    const double limit = std::min(allowed_speed(in, in.heading), allowed_speed(in, in.heading + turn * dt));
+    const Twist ask(std::min(v, limit), turn);
+    const double reached = drive.limit(in.twist, ask, dt).x();
+    if (reached <= limit + 1e-9) return {ask, reason};
+    if (reached < slowest) {
+      slowest = reached;
+      out = ask;
+    }
   }
   return {out, reason};
 }
@@ -161,7 +169,8 @@ double ReactivePilot::allowed_speed(const PilotInput& in, double heading) const 
   for (const SensedRobot& o : in.robots) {
     const Vector2d q = o.position - in.position;
     const double d = q.norm(), c = d > 0 ? h.dot(q) / d : 1.0;
-    if (c > 0) free = std::min(free, std::max(0.0, d - own - o.radius) / (2 * c));
+    // A robot that stands keeps still: the whole gap is this one's. One that drives keeps half.
+    if (c > 0) free = std::min(free, std::max(0.0, d - own - o.radius) / (o.standing ? c : 2 * c));
   }
   for (const Vector2d& pt : in.obstacle_points) {
     const Vector2d q = pt - in.position;

@@ -232,8 +232,11 @@ int cmd_validate(const Common& c, const std::string& strategy_name) {
   const hs::MotionResult& m = *r.motion;
   for (const auto& f : m.faults) std::cout << c.file << ": fault: " << f << "\n";
   if (m.fault_count > m.faults.size()) std::cout << "... and " << m.fault_count - m.faults.size() << " more faults\n";
-  if (!r.completed) std::cout << c.file << ": fault: the run ended " << r.status << " before every cell was explored\n";
-  const bool ok = m.fault_count == 0 && r.completed;
+  // A run that ran out of time is a fault of the motion (robots stranded) or of the strategy; one whose
+  // robots all failed is what the scenario's failure rate did, and says nothing about the motion.
+  const bool timed_out = !r.completed && r.status != "all_failed";
+  if (timed_out) std::cout << c.file << ": fault: the run ended " << r.status << " before every cell was explored\n";
+  const bool ok = m.fault_count == 0 && !timed_out;
   std::cout << (ok ? "valid: " : "INVALID: ") << m.fault_count << " faults (contacts and broken invariants)\n";
   return ok ? 0 : 1;
 }

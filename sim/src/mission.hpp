@@ -29,6 +29,9 @@ class Locomotion {
   virtual void advance(Tick t) = 0;
   virtual CellId cell(RobotId r) const = 0;
   virtual bool arrived(RobotId r) const = 0;
+  // An explorer's clock runs only once it has settled in its cell (a body told to explore while still
+  // rolling first comes to rest at the cell's centre).
+  virtual bool settled(RobotId) const { return true; }
   // Frames: where a robot is drawn, and whatever else the level shows.
   // Ticks between frames for render.every (ticks at the grid level, seconds at the motion level).
   virtual Tick frame_interval(int every) const { return every; }
@@ -316,7 +319,7 @@ class Mission final : public Sensors {
     Body& b = bodies_[r];
     if (!alive_[r]) return;
     if (b.activity == Activity::Exploring) {
-      if (++b.progress < times_[b.cell] * k_) return;
+      if (!locomotion_.settled(r) || ++b.progress < times_[b.cell] * k_) return;
       if (++times_explored_[b.cell] == 1)
         ++explored_total_;
       else if (times_explored_[b.cell] == 2)

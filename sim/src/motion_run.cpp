@@ -28,7 +28,7 @@ class MotionLocomotion final : public Locomotion {
         map_(map),
         layout_(sc.motion.cell_radius),
         obstacles_(static_obstacles(sc, map)),
-        world_(sc.motion, obstacles_, pilot),
+        world_(sc.motion, obstacles_, pilot, sc.seed),
         k_(sc.motion.decisions_per_step),
         physics_per_tick_(
             static_cast<int>(std::max(1L, std::lround(sc.motion.step_seconds() / (k_ * sc.motion.time_step))))),
@@ -60,7 +60,7 @@ class MotionLocomotion final : public Locomotion {
     // rest, or rolls at most v^2 / 2a); further out, it was told to explore while still on its way
     // (re-deciding in transit), and it drives towards the centre first.
     if (explore != kNoCell && !near_centre(r, explore))
-      world_.drive(r, centre(explore), true);
+      world_.drive(r, centre(explore), true, false);
     else
       world_.halt(r);
   }
@@ -83,6 +83,7 @@ class MotionLocomotion final : public Locomotion {
 
   CellId cell(RobotId r) const override { return robots_[r].cell; }
   bool arrived(RobotId r) const override { return robots_[r].path.empty(); }
+  bool settled(RobotId r) const override { return !world_.driving(r); }
 
   Tick frame_interval(int every) const override {
     return static_cast<Tick>(std::max(1L, std::lround(every / tick_seconds())));
@@ -107,6 +108,20 @@ class MotionLocomotion final : public Locomotion {
   }
 
   void finish(Tick t, RunResult& res) override {
+    // A run that ran out of time with robots still on their way: where each one is stuck.
+    std::vector<std::string> stranded;
+    for (RobotId r = 0; r < world_.robot_count(); ++r) {
+      if (!world_.driving(r)) continue;
+      const Pose p = world_.pose(r);
+      const Eigen::Vector2d goal =
+          robots_[r].path.empty() ? centre(robots_[r].explore) : centre(robots_[r].path[robots_[r].next]);
+      std::ostringstream os;
+      os.precision(3);
+      os << std::fixed << "t=" << t * tick_seconds() << " s: robot " << r << " never reached its waypoint (" << goal.x()
+         << ", " << goal.y() << ") m; it stands at (" << p.position.x() << ", " << p.position.y() << ") m, heading "
+         << p.heading;
+      stranded.push_back(os.str());
+    }
     MotionResult m;
     m.completion_seconds = t * tick_seconds();
     m.seconds_per_step = step_seconds_;
@@ -121,6 +136,7 @@ class MotionLocomotion final : public Locomotion {
     static const char* kNames[kSteerReasons] = {"cruise", "turn", "avoid", "queue", "arrive"};
     for (int i = 0; i < kSteerReasons; ++i) m.lost_steps[kNames[i]] = world_.lost_seconds()[i] / step_seconds_;
     m.driving_steps = world_.driving_seconds() / step_seconds_;
+    m.escapes = world_.escapes();
     for (const ContactEvent& e : world_.contact_events()) {
       std::ostringstream os;
       os.precision(3);
@@ -135,8 +151,9 @@ class MotionLocomotion final : public Locomotion {
       m.faults.push_back(os.str());
     }
     m.faults.insert(m.faults.end(), invariant_faults_.begin(), invariant_faults_.end());
+    if (!res.completed) m.faults.insert(m.faults.end(), stranded.begin(), stranded.end());
     if (m.faults.size() > kMaxFaults) m.faults.resize(kMaxFaults);
-    m.fault_count = c.total() + invariant_fault_count_;
+    m.fault_count = c.total() + invariant_fault_count_ + (res.completed ? 0 : stranded.size());
     res.motion = std::move(m);
   }
 
@@ -205,7 +222,7 @@ class MotionLocomotion final : public Locomotion {
         fault = "is outside the map";
       else if (map_.blocked(map_.id(o)))
         fault = "is inside blocked cell (" + std::to_string(o.col) + ", " + std::to_string(o.row) + ")";
-      else if (rb.explore != kNoCell && map_.id(o) != rb.explore)
+      else if (rb.explore != kNoCell && settled(r) && map_.id(o) != rb.explore)
         fault = "left the cell it is exploring";
       if (fault.empty()) continue;
       ++invariant_fault_count_;

@@ -26,9 +26,9 @@ Eigen::Vector2d from_b2(const b2Vec2& v) { return {v.x, v.y}; }
 // which leave the centre 30 degrees either side of the corner's direction).
 Obstacle rubble_piece(const MetricLayout& layout, Offset cell, const MotionConfig& m, RandomStream& rng) {
   const double R = m.cell_radius;
-  const double reach = 0.7 * R;  // distance of the piece's centre from the cell centre
+  const double reach = 0.72 * R;  // distance of the piece's centre from the cell centre
   // Clear of both lanes by a robot's radius and the safety margin, plus 2% of R for the polygon skin.
-  const double size = std::min(0.16 * R, reach * 0.5 - m.robot_radius - m.safety_margin - 0.02 * R);
+  const double size = std::min(0.12 * R, reach * 0.5 - m.robot_radius - m.safety_margin - 0.02 * R);
   const int sector = static_cast<int>(rng.uniform_int(0, 5));
   const double towards = kPi / 2 + kPi / 3 * sector;  // corner directions: +y, then every 60 degrees
   const Eigen::Vector2d c = layout.centre(cell) + reach * Eigen::Vector2d(std::cos(towards), std::sin(towards));
@@ -123,12 +123,14 @@ struct MotionWorld::Box2D {
   b2CircleShape point;  // a zero-radius probe for distance queries
 };
 
-MotionWorld::MotionWorld(const MotionConfig& config, const std::vector<Obstacle>& obstacles, const Pilot& pilot)
+MotionWorld::MotionWorld(const MotionConfig& config, const std::vector<Obstacle>& obstacles, const Pilot& pilot,
+                         std::uint64_t seed)
     : config_(config),
       pilot_(pilot),
       drive_(DriveLimits{config.wheel_base, config.max_speed, config.max_accel}),
       box2d_(std::make_unique<Box2D>()),
-      min_clearance_(std::numeric_limits<double>::infinity()) {
+      min_clearance_(std::numeric_limits<double>::infinity()),
+      seed_(seed) {
   box2d_->world.SetContactListener(&box2d_->contacts);
   b2BodyDef ground;
   box2d_->ground = box2d_->world.CreateBody(&ground);
@@ -166,16 +168,47 @@ RobotId MotionWorld::add_robot(const Eigen::Vector2d& position, double heading) 
   robots_.emplace_back();
   commanded_.push_back(Twist::Zero());
   reasons_.push_back(SteerReason::Cruise);
+  escape_streams_.emplace_back(seed_, "escape", static_cast<std::uint64_t>(id));
   return id;
 }
 
-void MotionWorld::drive(RobotId r, const Eigen::Vector2d& waypoint, bool stop) {
+void MotionWorld::drive(RobotId r, const Eigen::Vector2d& waypoint, bool stop, bool may_escape) {
   Robot& rb = robots_[r];
   if (rb.mode == Mode::Frozen) return;
   if (rb.mode != Mode::Driving) sense(r);  // it starts from fresh readings
+  if (rb.mode != Mode::Driving || rb.waypoint != waypoint) {
+    rb.closest = std::numeric_limits<double>::infinity();
+    rb.since = time_;
+    rb.escape_until = -1;
+  }
   rb.mode = Mode::Driving;
   rb.waypoint = waypoint;
   rb.stop = stop;
+  rb.may_escape = may_escape;
+}
+
+Eigen::Vector2d MotionWorld::goal(RobotId r, const Eigen::Vector2d& position, bool& stop) {
+  Robot& rb = robots_[r];
+  stop = rb.stop;
+  if (time_ < rb.escape_until) {
+    stop = false;
+    return rb.escape_to;
+  }
+  const double d = (rb.waypoint - position).norm();
+  if (d < rb.closest - kProgress) {
+    rb.closest = d;
+    rb.since = time_;
+  } else if (rb.may_escape && time_ - rb.since > kStuckSeconds) {
+    const double a = escape_streams_[r].uniform() * 2 * kPi;
+    rb.escape_to = position + kEscapeDistance * Eigen::Vector2d(std::cos(a), std::sin(a));
+    rb.escape_until = time_ + kEscapeSeconds;
+    rb.closest = std::numeric_limits<double>::infinity();
+    rb.since = rb.escape_until;
+    ++escapes_;
+    stop = false;
+    return rb.escape_to;
+  }
+  return rb.waypoint;
 }
 
 void MotionWorld::halt(RobotId r) {
@@ -230,7 +263,8 @@ void MotionWorld::sense(RobotId r) {
       if (dist > config_.sensor_range + radius) continue;
       min_clearance_ = std::min(min_clearance_, dist - own - radius);
       rb.robot_ids.push_back(other);
-      rb.robots.push_back({from_b2(ob->GetPosition()), from_b2(ob->GetLinearVelocity()), radius});
+      rb.robots.push_back(
+          {from_b2(ob->GetPosition()), from_b2(ob->GetLinearVelocity()), radius, robots_[other].mode != Mode::Driving});
       continue;
     }
     b2DistanceInput in;
@@ -274,6 +308,7 @@ void MotionWorld::refresh_neighbours(RobotId r) {
     const b2Body* ob = box2d_->bodies[rb.robot_ids[i]];
     rb.robots[i].position = from_b2(ob->GetPosition());
     rb.robots[i].velocity = from_b2(ob->GetLinearVelocity());
+    rb.robots[i].standing = robots_[rb.robot_ids[i]].mode != Mode::Driving;
   }
 }
 
@@ -294,8 +329,9 @@ void MotionWorld::step() {
     Robot& rb = robots_[r];
     if (rb.mode == Mode::Driving) {
       const Pose p = pose(r);
-      const PilotOutput out =
-          pilot_.steer({p.position, p.heading, rb.twist, rb.waypoint, rb.stop, rb.robots, rb.obstacles});
+      bool stop = false;
+      const Eigen::Vector2d to = goal(r, p.position, stop);
+      const PilotOutput out = pilot_.steer({p.position, p.heading, rb.twist, to, stop, rb.robots, rb.obstacles});
       commanded_[r] = drive_.limit(rb.twist, out.twist, dt);
       reasons_[r] = out.reason;
     } else if (rb.mode == Mode::Halted) {

@@ -49,6 +49,7 @@ nlohmann::ordered_json motion_json(const MotionResult& m) {
                         {"mean", describe(m.transit_steps).mean},
                         {"p95", percentile(m.transit_steps, 0.95)}};
   j["driving_steps"] = m.driving_steps;
+  j["escapes"] = m.escapes;
   j["lost_steps"] = m.lost_steps;
   return j;
 }

@@ -35,7 +35,8 @@ struct MotionResult {
   std::vector<double> transit_steps;
   // Robot-steps that driving robots fell short of full speed towards their waypoint, by reason.
   std::map<std::string, double> lost_steps;
-  double driving_steps = 0;  // robot-steps spent driving
+  double driving_steps = 0;   // robot-steps spent driving
+  std::uint64_t escapes = 0;  // detours out of a local minimum (MotionWorld::kStuckSeconds)
   // Faults `hexswarm validate` reports: contacts and broken invariants, each with robots, where, when.
   std::vector<std::string> faults;
   std::uint64_t fault_count = 0;  // faults_ may be capped; this is not

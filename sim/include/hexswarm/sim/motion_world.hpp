@@ -11,6 +11,7 @@
 #include "hexswarm/robots/diff_drive.hpp"
 #include "hexswarm/sim/hex.hpp"
 #include "hexswarm/sim/pilot.hpp"
+#include "hexswarm/sim/rng.hpp"
 #include "hexswarm/sim/scenario.hpp"
 
 namespace hexswarm {
@@ -66,14 +67,17 @@ struct Pose {
 
 class MotionWorld {
  public:
-  MotionWorld(const MotionConfig& config, const std::vector<Obstacle>& obstacles, const Pilot& pilot);
+  // `seed` feeds the robots' "escape" streams (see step()).
+  MotionWorld(const MotionConfig& config, const std::vector<Obstacle>& obstacles, const Pilot& pilot,
+              std::uint64_t seed);
   ~MotionWorld();
   MotionWorld(const MotionWorld&) = delete;
   MotionWorld& operator=(const MotionWorld&) = delete;
 
   RobotId add_robot(const Eigen::Vector2d& position, double heading);
-  // Drive towards `waypoint` under the pilot; with `stop`, arrive there at rest.
-  void drive(RobotId r, const Eigen::Vector2d& waypoint, bool stop);
+  // Drive towards `waypoint` under the pilot; with `stop`, arrive there at rest. Without `may_escape` it
+  // never takes an escape detour (an explorer keeping station must stay in its cell).
+  void drive(RobotId r, const Eigen::Vector2d& waypoint, bool stop, bool may_escape = true);
   // Brake to a stand and hold still (exploring, waiting, idle).
   void halt(RobotId r);
   // A failed robot: it stops dead and stays where it is, an obstacle to the others.
@@ -95,6 +99,17 @@ class MotionWorld {
   // Robot-seconds that driving robots fell short of full speed towards their waypoint, by reason.
   const std::array<double, kSteerReasons>& lost_seconds() const { return lost_seconds_; }
   double driving_seconds() const { return driving_seconds_; }
+  // Detours taken by robots that made no progress towards their waypoint for kStuckSeconds.
+  std::uint64_t escapes() const { return escapes_; }
+
+  // A reactive pilot can be caught in a local minimum (squeezed between rubble and a robot that stands,
+  // say) and dither there for ever. A driving robot that has not come kProgress closer to its waypoint
+  // for kStuckSeconds drives for kEscapeSeconds towards a point kEscapeDistance away in a direction drawn
+  // from its own "escape" stream, still under the pilot's avoidance, then resumes.
+  static constexpr double kStuckSeconds = 10;
+  static constexpr double kProgress = 0.05;  // m
+  static constexpr double kEscapeSeconds = 3;
+  static constexpr double kEscapeDistance = 1.0;  // m
 
  private:
   enum class Mode : std::uint8_t { Driving, Halted, Frozen };
@@ -106,11 +121,18 @@ class MotionWorld {
     std::vector<SensedRobot> robots;         // as last sensed
     std::vector<RobotId> robot_ids;          // who they were, to refresh positions every step
     std::vector<Eigen::Vector2d> obstacles;  // as last sensed
+    double closest = 0;                      // the nearest it has come to the waypoint since `since`
+    double since = 0;
+    double escape_until = -1;
+    bool may_escape = true;
+    Eigen::Vector2d escape_to = Eigen::Vector2d::Zero();
   };
   class ContactBuffer;
 
   void sense(RobotId r);
   void refresh_neighbours(RobotId r);
+  // Where the pilot steers r this step: its waypoint, or an escape point (see kStuckSeconds).
+  Eigen::Vector2d goal(RobotId r, const Eigen::Vector2d& position, bool& stop);
 
   MotionConfig config_;
   const Pilot& pilot_;
@@ -127,6 +149,9 @@ class MotionWorld {
   double min_clearance_;
   std::array<double, kSteerReasons> lost_seconds_{};
   double driving_seconds_ = 0;
+  std::uint64_t seed_;
+  std::vector<RandomStream> escape_streams_;
+  std::uint64_t escapes_ = 0;
 };
 
 }  // namespace hexswarm

@@ -15,6 +15,9 @@ struct SensedRobot {
   Eigen::Vector2d position;
   Eigen::Vector2d velocity;
   double radius;
+  // It holds still on purpose (exploring, waiting, failed), as its hellos say; a robot that merely
+  // stopped for a moment may drive off again at any time.
+  bool standing;
 };
 
 struct PilotInput {
