@@ -19,24 +19,22 @@ const std::string kScenarios = std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/";
 struct Outcome {
   int code;
   std::string err;
+  std::string out;
 };
 
 using hexswarm::testing::scratch;
-
-Outcome sh(const std::string& args) {
-  const fs::path err = scratch("stderr.txt");
-  const int status = std::system((kBinary + " " + args + " >/dev/null 2>" + err.string()).c_str());
-  std::ifstream in(err);
-  std::stringstream text;
-  text << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
-}
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+Outcome sh(const std::string& args) {
+  const fs::path err = scratch("stderr.txt"), out = scratch("stdout.txt");
+  const int status = std::system((kBinary + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err), slurp(out)};
 }
 
 TEST(Cli, RunWritesSummaryAndCoverage) {
@@ -116,6 +114,35 @@ TEST(Cli, BadScenarioExitsTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(Cli, ValidatePassesCleanMotionAndNamesTheRobotsOfADeliberateCollision) {
+  const Outcome clean = sh("validate " + kScenarios + "paper_fig4.yaml");
+  EXPECT_EQ(clean.code, 0) << clean.out;
+  EXPECT_NE(clean.out.find("valid: 0 faults"), std::string::npos) << clean.out;
+  // Without avoidance, robots drive through each other.
+  const Outcome crash = sh("validate " + kScenarios + "paper_fig4.yaml --set motion.avoidance=none");
+  EXPECT_EQ(crash.code, 1);
+  EXPECT_NE(crash.out.find("paper_fig4.yaml: fault: t="), std::string::npos) << crash.out;
+  EXPECT_NE(crash.out.find(" touched robot "), std::string::npos) << crash.out;
+  EXPECT_NE(crash.out.find("INVALID"), std::string::npos) << crash.out;
+}
+
+TEST(Cli, CompareAcrossLevelsReportsMotionOverGrid) {
+  const fs::path out = scratch("levels");
+  const Outcome o =
+      sh("compare " + kScenarios + "paper_fig4.yaml --strategies parallel_alignment --levels grid,motion " +
+         "--runs 3 --out " + out.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto j = nlohmann::json::parse(slurp(out / "compare.json"));
+  const auto& motion = j["strategies"]["parallel_alignment@motion"];
+  EXPECT_EQ(motion["level"], "motion");
+  EXPECT_EQ(motion["collisions"]["robot_robot"], 0);
+  EXPECT_GT(motion["transit_steps"]["mean"].get<double>(), 1.0);
+  // Grid over motion, paired: the motion level is slower, by a few percent for parallel alignment.
+  const double ratio = j["ratios"]["parallel_alignment/parallel_alignment@motion"]["mean"].get<double>();
+  EXPECT_LT(ratio, 1.0);
+  EXPECT_GT(ratio, 0.95);
+}
+
 TEST(Cli, VideoWithoutFfmpegSaysSoAndWritesNothing) {
   const fs::path out = scratch("video");
   // Run with a PATH that has no ffmpeg on it.
@@ -132,6 +159,9 @@ TEST(Cli, HelpForEveryVerb) {
   EXPECT_EQ(sh("--help").code, 0);
   EXPECT_EQ(sh("run --help").code, 0);
   EXPECT_EQ(sh("compare --help").code, 0);
+  const Outcome validate = sh("validate --help");
+  EXPECT_EQ(validate.code, 0);
+  EXPECT_NE(validate.out.find("exit 1 on any contact"), std::string::npos) << validate.out;
 }
 
 }  // namespace

@@ -1,0 +1,252 @@
+// The motion level: kinematics, the Box2D world and its reactive pilot, and whole motion-level runs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <numbers>
+
+#include "helpers.hpp"
+#include "hexswarm/behaviors/reactive_pilot.hpp"
+#include "hexswarm/robots/diff_drive.hpp"
+#include "hexswarm/sim/motion_run.hpp"
+#include "hexswarm/sim/motion_world.hpp"
+#include "hexswarm/sim/report.hpp"
+
+namespace hexswarm {
+namespace {
+
+using Eigen::Vector2d;
+using testing::scenario_from;
+using testing::shipped;
+
+constexpr double kPi = std::numbers::pi;
+
+TEST(DiffDrive, WheelSpeedsAndTwistConvertBothWays) {
+  const DiffDrive d(DriveLimits{0.25, 0.5, 1.0});
+  const WheelSpeeds w = d.to_wheels(Twist(0.3, 1.0));
+  EXPECT_NEAR(w.x(), 0.175, 1e-12);  // left = v - w b / 2
+  EXPECT_NEAR(w.y(), 0.425, 1e-12);
+  const Twist back = d.to_twist(w);
+  EXPECT_NEAR(back.x(), 0.3, 1e-12);
+  EXPECT_NEAR(back.y(), 1.0, 1e-12);
+}
+
+TEST(DiffDrive, LimitsBoundWheelAccelerationAndKeepTheCurvature) {
+  const DiffDrive d(DriveLimits{0.25, 0.5, 1.0});
+  // From rest, one 0.05 s step at 1 m/s^2 reaches 0.05 m/s.
+  EXPECT_NEAR(d.limit(Twist(0, 0), Twist(1.0, 0), 0.05).x(), 0.05, 1e-12);
+  // Asking for more than the wheels can do scales both wheels: the curvature w / v stays 4 / 1.
+  const Twist wanted(1.0, 4.0);
+  Twist t(0, 0);
+  for (int i = 0; i < 100; ++i) t = d.limit(t, wanted, 0.05);
+  EXPECT_NEAR(t.y() / t.x(), 4.0, 1e-9);
+  EXPECT_NEAR(d.to_wheels(t).cwiseAbs().maxCoeff(), 0.5, 1e-9);
+}
+
+TEST(MetricLayout, EveryCentreLiesInItsOwnCellAndEdgesSeparateNeighbours) {
+  const MetricLayout layout(1.0);
+  const HexMap map(7, 6);
+  std::array<CellId, 6> nb{};
+  for (CellId c = 0; c < map.cell_count(); ++c) {
+    const Offset o = map.offset(c);
+    EXPECT_EQ(layout.cell_at(layout.centre(o)), o);
+    const int k = map.neighbours(c, nb);
+    for (int i = 0; i < k; ++i) {
+      // The edge midpoint lies sqrt(3)/2 of the way out: just inside is this cell, just outside the neighbour.
+      const Vector2d towards = layout.centre(map.offset(nb[i])) - layout.centre(o);
+      EXPECT_EQ(layout.cell_at(layout.centre(o) + towards * 0.45), o);
+      EXPECT_EQ(layout.cell_at(layout.centre(o) + towards * 0.55), map.offset(nb[i]));
+    }
+  }
+}
+
+struct World {
+  MotionConfig config;
+  ReactivePilot pilot{pilot_params(MotionConfig{})};
+  std::unique_ptr<MotionWorld> world;
+  explicit World(const std::vector<Obstacle>& obstacles = {}, const Pilot* use = nullptr)
+      : world(std::make_unique<MotionWorld>(config, obstacles, use ? *use : pilot, 1)) {}
+  // Steps until every robot is within `tolerance` of its goal and at rest, or `seconds` have passed.
+  bool run_until_all_at(const std::vector<Vector2d>& goals, double seconds, double tolerance = 0.1) {
+    while (world->time() < seconds) {
+      world->step();
+      bool all = true;
+      for (RobotId r = 0; r < world->robot_count(); ++r)
+        all = all && (world->pose(r).position - goals[r]).norm() < tolerance && std::abs(world->twist(r).x()) < 0.05;
+      if (all) return true;
+    }
+    return false;
+  }
+};
+
+TEST(MotionWorld, ARobotReachesAWaypointAndStopsThere) {
+  World w;
+  w.world->add_robot({0, 0}, 0);
+  w.world->drive(0, {3, 0}, true);
+  ASSERT_TRUE(w.run_until_all_at({{3, 0}}, 20, 0.05));
+  // 3 m at 0.5 m/s is 6 s; speeding up and braking at 1 m/s^2 add about 0.5 s.
+  EXPECT_GT(w.world->time(), 6.0);
+  EXPECT_LT(w.world->time(), 7.5);
+  EXPECT_EQ(w.world->contacts().total(), 0u);
+}
+
+TEST(MotionWorld, ARobotGoesRoundAnObstacleWithoutTouchingIt) {
+  const Obstacle block{ObstacleKind::Rubble, {{1.3, -0.25}, {1.7, -0.25}, {1.7, 0.25}, {1.3, 0.25}}};
+  World w({block});
+  w.world->add_robot({0, 0}, 0);
+  w.world->drive(0, {3, 0}, true);
+  ASSERT_TRUE(w.run_until_all_at({{3, 0}}, 30));
+  EXPECT_EQ(w.world->contacts().total(), 0u);
+  EXPECT_GT(w.world->min_clearance(), 0.0);
+}
+
+TEST(MotionWorld, TwoRobotsMeetingHeadOnPassWithoutTouching) {
+  World w;
+  w.world->add_robot({0, 0}, 0);
+  w.world->add_robot({4, 0}, kPi);
+  w.world->drive(0, {4, 0}, true);
+  w.world->drive(1, {0, 0}, true);
+  ASSERT_TRUE(w.run_until_all_at({{4, 0}, {0, 0}}, 40));
+  EXPECT_EQ(w.world->contacts().total(), 0u);
+  EXPECT_GT(w.world->min_clearance(), 0.0);
+}
+
+TEST(MotionWorld, SixRobotsSwappingPlacesAcrossACircleNeverTouch) {
+  World w;
+  std::vector<Vector2d> goals;
+  for (int i = 0; i < 6; ++i) {
+    const double a = kPi / 3 * i;
+    w.world->add_robot(1.5 * Vector2d(std::cos(a), std::sin(a)), a + kPi);
+    goals.push_back(-1.5 * Vector2d(std::cos(a), std::sin(a)));
+  }
+  for (RobotId r = 0; r < 6; ++r) w.world->drive(r, goals[r], true);
+  ASSERT_TRUE(w.run_until_all_at(goals, 120));
+  EXPECT_EQ(w.world->contacts().total(), 0u);
+}
+
+TEST(MotionWorld, WithoutAvoidanceTheContactIsCountedAndNamed) {
+  const StraightPilot straight(pilot_params(MotionConfig{}));
+  World w({}, &straight);
+  w.world->add_robot({0, 0}, 0);
+  w.world->add_robot({4, 0}, kPi);
+  w.world->drive(0, {4, 0}, true);
+  w.world->drive(1, {0, 0}, true);
+  w.run_until_all_at({{4, 0}, {0, 0}}, 10);
+  EXPECT_GE(w.world->contacts().robot_robot, 1u);
+  ASSERT_FALSE(w.world->contact_events().empty());
+  const ContactEvent& e = w.world->contact_events().front();
+  EXPECT_EQ(std::min(e.a, e.b), 0);
+  EXPECT_EQ(std::max(e.a, e.b), 1);
+  EXPECT_NEAR(e.where.x(), 2.0, 0.1);  // they meet half way
+}
+
+TEST(MotionWorld, RubbleStaysInsideItsCellAndClearOfTheLanesBetweenCentres) {
+  const Scenario s = scenario_from("map: {width: 8, height: 8}\nrobots: {count: 2}\nmotion: {rubble_density: 1.0}\n");
+  const HexMap map = build_map(s);
+  const MetricLayout layout(s.motion.cell_radius);
+  int pieces = 0;
+  std::array<CellId, 6> nb{};
+  for (const Obstacle& o : static_obstacles(s, map)) {
+    if (o.kind != ObstacleKind::Rubble) continue;
+    ++pieces;
+    const Offset cell = layout.cell_at(o.corners.front());
+    for (const Vector2d& p : o.corners) EXPECT_EQ(layout.cell_at(p), cell);
+    const Vector2d c = layout.centre(cell);
+    const int k = map.neighbours(map.id(cell), nb);
+    for (int i = 0; i < k; ++i) {
+      const Vector2d lane = layout.centre(map.offset(nb[i])) - c;
+      for (const Vector2d& p : o.corners) {
+        const double along = std::clamp((p - c).dot(lane) / lane.squaredNorm(), 0.0, 1.0);
+        EXPECT_GE((p - (c + along * lane)).norm(), s.motion.robot_radius + s.motion.safety_margin);
+      }
+    }
+  }
+  EXPECT_EQ(pieces, 64);
+}
+
+RunResult run_motion_of(const Scenario& s, const std::string& strategy, const RunOptions& options = {}) {
+  auto st = make_strategy(strategy);
+  auto pilot = make_pilot(s.motion);
+  return run_motion(s, *st, *pilot, options);
+}
+
+TEST(MotionLevel, ShippedScenariosRunToCompletionWithoutAContact) {
+  for (const char* name : {"paper_fig4.yaml", "blocked.yaml", "corner.yaml", "lossy_radio.yaml", "strays.yaml",
+                           "failures.yaml", "motion_demo.yaml", "dense.yaml", "large.yaml"}) {
+    const Scenario s = shipped(name);
+    const RunResult r = run_motion_of(s, s.strategy);
+    ASSERT_TRUE(r.motion.has_value());
+    EXPECT_TRUE(r.completed) << name << ": " << r.status;
+    EXPECT_EQ(r.motion->fault_count, 0u) << name << ": " << (r.motion->faults.empty() ? "" : r.motion->faults.front());
+    EXPECT_GT(r.motion->min_clearance, 0.0) << name;
+    EXPECT_EQ(r.cells_explored, r.cells_total) << name;
+  }
+}
+
+// Poses of every robot at every frame, folded into one number.
+class PoseHash final : public FrameSink {
+ public:
+  void frame(const Frame& f) override {
+    for (const RobotMark& m : f.robots)
+      for (const float v : {m.x, m.y, m.heading}) {
+        std::uint32_t bits = 0;
+        std::memcpy(&bits, &v, sizeof bits);
+        hash = (hash ^ bits) * 0x100000001b3ULL;
+      }
+  }
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+};
+
+TEST(MotionLevel, TheSameSeedGivesTheSameTrajectories) {
+  Scenario s = shipped("motion_demo.yaml");
+  s.render.every = 1;
+  auto trajectory = [&](std::uint64_t seed) {
+    s.seed = seed;
+    PoseHash h;
+    RunOptions o;
+    o.frames = &h;
+    const RunResult r = run_motion_of(s, "gebea", o);
+    return std::pair{h.hash, summary_json(r).dump()};
+  };
+  const auto a = trajectory(1), b = trajectory(1), c = trajectory(2);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a.first, c.first);
+}
+
+TEST(MotionLevel, SeesTheGridLevelsMapAndBoundAndTimesItsMoves) {
+  const Scenario s = shipped("paper_fig4.yaml");
+  const RunResult grid = testing::run(s, "parallel_alignment");
+  const RunResult motion = run_motion_of(s, "parallel_alignment");
+  EXPECT_EQ(motion.lower_bound, grid.lower_bound);
+  EXPECT_EQ(motion.cells_total, grid.cells_total);
+  // Parallel alignment makes the same moves at both levels: 10 robots, 2 lanes of 19 moves east and one
+  // shift of 10 rows south between them.
+  ASSERT_TRUE(motion.motion.has_value());
+  EXPECT_EQ(motion.motion->transit_steps.size(), 10u * (2 * 19 + 10));
+  const Stat transit = describe(motion.motion->transit_steps);
+  EXPECT_GT(transit.mean, 1.0);  // a move costs more than the grid's one step: turning, speeding up, braking
+  EXPECT_LT(transit.mean, 1.5);
+  // The grid level's time plus what the moves cost beyond one step each, within the decision rounding.
+  EXPECT_GT(completion_steps(motion), grid.completion_time);
+  EXPECT_LT(completion_steps(motion), grid.completion_time * 1.05);
+}
+
+TEST(MotionLevel, BadMotionKeysAreRejectedByName) {
+  try {
+    scenario_from("map: {width: 4, height: 4}\nrobots: {count: 2}\nmotion: {robot_radius: 0.4}\n");
+    FAIL() << "accepted a robot wider than half a cell";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("test.yaml:3:24: error: motion.robot_radius: must be at most a quarter"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    scenario_from("map: {width: 4, height: 4}\nrobots: {count: 2}\nmotion: {avoidence: none}\n");
+    FAIL() << "accepted an unknown key";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'avoidance'?"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hexswarm
