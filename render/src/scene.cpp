@@ -71,11 +71,15 @@ Vec2 Layout::centre(int col, int row) const {
   return {x0_ + x * scale_, y0_ + y * scale_};
 }
 
+Vec2 Layout::point(float x, float y) const { return {x0_ + (x + kSqrt3 / 2) * scale_, y0_ + (y + 1.0f) * scale_}; }
+
 void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool cell_ids) {
   canvas.clear(palette::background);
   const Layout layout(canvas.width(), canvas.height(), f.width, f.height);
   const float r = layout.cell_radius();
   auto centre_of = [&](CellId c) { return layout.centre(c % f.width, c / f.width); };
+  // Where a robot is drawn: its body's pose at the motion level, its cell's centre at the grid level.
+  auto robot_at = [&](const RobotMark& m) { return m.placed ? layout.point(m.x, m.y) : centre_of(m.cell); };
 
   std::vector<Vec2> v;
   std::vector<Rgb> cs;
@@ -83,22 +87,40 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
   cs.reserve(f.cells.size() * 18);
   for (CellId c = 0; c < static_cast<CellId>(f.cells.size()); ++c)
     polygon(v, cs, centre_of(c), r * 0.94f, 6, -kPi / 2, cell_colour(f.cells[c]));
+  for (const Outline& o : f.rubble)
+    for (std::size_t i = 1; i + 1 < o.size(); ++i) {
+      for (const std::size_t k : {std::size_t{0}, i, i + 1}) v.push_back(layout.point(o[k].first, o[k].second));
+      cs.insert(cs.end(), 3, palette::rubble);
+    }
   canvas.triangles(v, cs);
 
   v.clear();
   cs.clear();
   for (const auto& [a, b] : f.links) {
-    v.push_back(centre_of(f.robots[a].cell));
-    v.push_back(centre_of(f.robots[b].cell));
+    v.push_back(robot_at(f.robots[a]));
+    v.push_back(robot_at(f.robots[b]));
     cs.insert(cs.end(), 2, palette::link);
   }
   canvas.lines(v, cs, std::max(1.0f, r * 0.12f));
 
   v.clear();
   cs.clear();
+  const float body = f.robot_radius > 0 ? r * f.robot_radius : r * 0.5f;
   for (const RobotMark& m : f.robots)
-    polygon(v, cs, centre_of(m.cell), r * 0.5f, m.failed ? 4 : 12, 0.785f, m.failed ? palette::failed : palette::robot(m.activity));
+    polygon(v, cs, robot_at(m), body, m.failed ? 4 : 12, 0.785f,
+            m.failed ? palette::failed : palette::robot(m.activity));
   canvas.triangles(v, cs);
+  // Headings, at the motion level: a dark line from the body's centre to its front.
+  v.clear();
+  cs.clear();
+  for (const RobotMark& m : f.robots) {
+    if (!m.placed || m.failed) continue;
+    const Vec2 c = robot_at(m);
+    v.push_back(c);
+    v.push_back({c.x + body * std::cos(m.heading), c.y + body * std::sin(m.heading)});
+    cs.insert(cs.end(), 2, palette::background);
+  }
+  if (!v.empty()) canvas.lines(v, cs, std::max(1.0f, body * 0.25f));
 
   if (cell_ids) {
     // stb_easy_font letters are about 6 x 7 units: the longest id fits into 1.2 cell radii (a cell is
@@ -113,9 +135,14 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
   }
 
   const auto failed = std::count_if(f.robots.begin(), f.robots.end(), [](const RobotMark& m) { return m.failed; });
-  char line[256];
-  std::snprintf(line, sizeof line, "%s   t = %d   explored %.1f%%   networks %d   robots %zu   failed %td",
-                title.c_str(), f.time, f.explored_fraction * 100, f.networks, f.robots.size(), failed);
+  char when[64];
+  if (f.seconds >= 0)
+    std::snprintf(when, sizeof when, "t = %.1f s (step %d)", f.seconds, f.time);
+  else
+    std::snprintf(when, sizeof when, "t = %d", f.time);
+  char line[320];
+  std::snprintf(line, sizeof line, "%s   %s   explored %.1f%%   networks %d   robots %zu   failed %td", title.c_str(),
+                when, f.explored_fraction * 100, f.networks, f.robots.size(), failed);
   canvas.text(10, 6, line, 2.0f, palette::text);
   float x = 10;
   for (const auto& [label, colour] : {std::pair{"unknown", palette::unknown},

@@ -97,6 +97,7 @@ class MotionLocomotion final : public Locomotion {
   }
   void decorate(Tick t, Frame& f) const override {
     f.seconds = (t + 1) * tick_seconds();
+    f.robot_radius = static_cast<float>(sc_.motion.robot_radius / layout_.cell_radius());
     for (const Obstacle& o : obstacles_) {
       if (o.kind != ObstacleKind::Rubble) continue;
       Outline line;

@@ -16,6 +16,7 @@ inline constexpr Rgb unknown{58, 62, 72};
 inline constexpr Rgb exploring{230, 170, 40};
 inline constexpr Rgb explored{60, 140, 90};
 inline constexpr Rgb blocked{110, 80, 50};
+inline constexpr Rgb rubble{150, 120, 90};
 inline constexpr Rgb link{140, 200, 255};
 inline constexpr Rgb text{235, 235, 235};
 inline constexpr Rgb failed{20, 20, 20};  // a black square where a robot failed
@@ -27,6 +28,8 @@ class Layout {
  public:
   Layout(int canvas_width, int canvas_height, int map_width, int map_height);
   Vec2 centre(int col, int row) const;
+  // A point given in cell radii from cell (0, 0)'s centre (the motion level's poses).
+  Vec2 point(float x, float y) const;
   float cell_radius() const { return scale_; }  // pixels from a cell's centre to its corners
 
  private:

@@ -32,6 +32,7 @@ struct Frame {
   double explored_fraction = 0;
   int networks = 0;
   double seconds = -1;  // at the motion level, the simulated time
+  float robot_radius = 0;  // at the motion level, in cell radii
   std::vector<Outline> rubble;
 };
 
