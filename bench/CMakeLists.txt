@@ -5,3 +5,6 @@ target_compile_definitions(hexswarm_bench PRIVATE HEXSWARM_SOURCE_DIR="${PROJECT
 
 add_executable(hexswarm_bench_render bench_render.cpp)
 target_link_libraries(hexswarm_bench_render PRIVATE hexswarm::render benchmark::benchmark hexswarm_warnings)
+
+add_executable(hexswarm_bench_motion bench_motion.cpp)
+target_link_libraries(hexswarm_bench_motion PRIVATE hexswarm::sim hexswarm::behaviors hexswarm_warnings)

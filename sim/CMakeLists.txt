@@ -12,4 +12,5 @@ add_library(hexswarm::sim ALIAS hexswarm_sim)
 target_include_directories(hexswarm_sim PUBLIC include)
 target_link_libraries(hexswarm_sim
   PUBLIC hexswarm::robots nlohmann_json::nlohmann_json Threads::Threads box2d::box2d
+  PRIVATE OpenMP::OpenMP_CXX
   PRIVATE yaml-cpp hexswarm_warnings)

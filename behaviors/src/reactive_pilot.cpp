@@ -1,5 +1,6 @@
 #include "hexswarm/behaviors/reactive_pilot.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -26,8 +27,14 @@ constexpr double kWaitAtStandingCost = 1.0;     // see the zero-velocity candida
 constexpr double kAtRest = 0.05;                // m/s
 constexpr double kTurnGain = 3.0;               // 1/s: turn rate per radian of heading error
 constexpr double kDriveWhileTurning = kPi / 3;  // beyond this heading error the robot turns on the spot
-// Candidate directions either side of the waypoint's, in degrees (straight ahead and straight back too).
-constexpr std::array<double, 7> kOffsets{15, 30, 45, 60, 90, 120, 150};
+// Candidate directions either side of the waypoint's, at 15, 30, 45, 60, 90, 120 and 150 degrees (and
+// straight ahead and straight back), as rotations, so that a candidate costs no trigonometry.
+const std::array<Eigen::Rotation2Dd, 7> kTurns{Eigen::Rotation2Dd(kPi / 12),   Eigen::Rotation2Dd(kPi / 6),
+                                               Eigen::Rotation2Dd(kPi / 4),    Eigen::Rotation2Dd(kPi / 3),
+                                               Eigen::Rotation2Dd(kPi / 2),    Eigen::Rotation2Dd(2 * kPi / 3),
+                                               Eigen::Rotation2Dd(5 * kPi / 6)};
+// A sliding direction: a quarter turn from the closest body's bearing, leaning away from it.
+const Eigen::Rotation2Dd kSlide(kPi / 2 + kSlideOutward);
 
 double wrap(double a) { return std::remainder(a, 2 * kPi); }
 
@@ -58,7 +65,9 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
   double speed = vmax;
   if (in.stop_at_waypoint) speed = std::min(vmax, std::sqrt(2 * accel * std::max(0.0, dist - 0.01)));
   const double goal_angle = dist > 1e-9 ? std::atan2(to.y(), to.x()) : in.heading;
-  const Vector2d preferred = speed * unit(goal_angle);
+  const Vector2d goal_dir = unit(goal_angle);
+  const Vector2d heading_dir = unit(in.heading);
+  const Vector2d preferred = speed * goal_dir;
 
   // Steering: score candidate velocities.
   Vector2d best = Vector2d::Zero();
@@ -71,9 +80,10 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
       ttc = std::min(ttc, time_to_contact(in.position, u, q, Vector2d::Zero(), own));
     // Progress towards the waypoint forgone, and the deviation from the preferred velocity: waiting
     // costs as much as a detour, so a robot goes round a robot that stands in its way.
-    double cost = (speed - u.dot(unit(goal_angle))) / vmax + kDeviationCost * (u - preferred).norm() / vmax;
+    double cost = (speed - u.dot(goal_dir)) / vmax + kDeviationCost * (u - preferred).norm() / vmax;
     if (ttc < kHorizon) cost += kUrgency / std::max(ttc, 1e-3);
-    if (u.squaredNorm() > 0) cost += kTurnCost * std::abs(wrap(std::atan2(u.y(), u.x()) - in.heading)) / kPi;
+    // Turning away from the heading: (1 - cos) / 2 grows from 0 straight ahead to 1 straight behind.
+    if (const double n = u.norm(); n > 0) cost += kTurnCost * (1 - u.dot(heading_dir) / n) / 2;
     if (side > 0) cost += kLeftCost;
     cost += extra;
     if (cost < best_cost) {
@@ -99,22 +109,25 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
     }
   // Queueing behind a robot that moves gets somewhere; waiting at one that stands (it may be exploring for
   // a long while, or have nothing left to do) never does: then going round is worth some backing off.
-  score(Vector2d::Zero(), 0, nearest_stands ? kWaitAtStandingCost : 0.0);
-  for (const double fraction : {1.0, 0.5}) {
-    const double s = std::max(speed, 0.2 * vmax) * fraction;
-    score(s * unit(goal_angle), 0);
-    for (const double degrees : kOffsets) {
-      score(s * unit(goal_angle - degrees * kPi / 180), -1);  // clockwise: the right-hand side
-      score(s * unit(goal_angle + degrees * kPi / 180), 1);
-    }
-    score(s * unit(goal_angle + kPi), 0);
-    // Sliding along whatever is closest: a robot pressed against a body that stands between it and its
-    // waypoint has no other way round when every fixed direction closes in on that body.
-    if (nearest) {
-      const Vector2d q = *nearest - in.position;
-      const double bearing = std::atan2(q.y(), q.x());
-      score(s * unit(bearing - kPi / 2 - kSlideOutward), -1);
-      score(s * unit(bearing + kPi / 2 + kSlideOutward), 1);
+  if (in.robots.empty() && in.obstacle_points.empty()) {
+    best = preferred;  // nothing in sensor range: straight on
+  } else {
+    score(Vector2d::Zero(), 0, nearest_stands ? kWaitAtStandingCost : 0.0);
+    for (const double fraction : {1.0, 0.5}) {
+      const double s = std::max(speed, 0.2 * vmax) * fraction;
+      score(s * goal_dir, 0);
+      for (const Eigen::Rotation2Dd& turn : kTurns) {
+        score(s * (turn.inverse() * goal_dir), -1);  // clockwise: the right-hand side
+        score(s * (turn * goal_dir), 1);
+      }
+      score(-s * goal_dir, 0);
+      // Sliding along whatever is closest: a robot pressed against a body that stands between it and its
+      // waypoint has no other way round when every fixed direction closes in on that body.
+      if (nearest) {
+        const Vector2d bearing = (*nearest - in.position).normalized();
+        score(s * (kSlide.inverse() * bearing), -1);
+        score(s * (kSlide * bearing), 1);
+      }
     }
   }
   if (best.squaredNorm() > preferred.squaredNorm()) best = best.normalized() * speed;

@@ -45,6 +45,9 @@ hs::Scenario load(const Common& c) {
   return sc;
 }
 
+// One run uses every core for the motion level's sensing and steering; compare runs one run per core.
+int all_cores() { return static_cast<int>(std::max(1U, std::thread::hardware_concurrency())); }
+
 void check_level(const std::string& flag, const std::string& level) {
   if (level == "grid" || level == "motion") return;
   const auto near = hs::nearest_word(level, {"grid", "motion"});
@@ -127,6 +130,7 @@ int record_frames(const std::string& out, const std::string& level, const hs::Sc
     hs::RunOptions options;
     options.frames = &recorder;
     options.progress = progress_line();
+    options.threads = all_cores();
     result = run_at(level, sc, strategy, options);
     written = recorder.finish();
   }
@@ -155,7 +159,7 @@ int cmd_run(const Common& c, const std::string& strategy_name, const std::vector
   if (frames || !video.empty())
     written = record_frames(out, c.level, sc, *strategy, r);
   else
-    r = run_at(c.level, sc, *strategy, {hs::KnowledgeModel::Automatic, nullptr, progress_line()});
+    r = run_at(c.level, sc, *strategy, {hs::KnowledgeModel::Automatic, nullptr, progress_line(), all_cores()});
   hs::write_outputs(out, {{"summary.json", hs::summary_json(r).dump(2) + "\n"}, {"coverage.csv", hs::coverage_csv(r)}});
   print_run(r);
   std::cout << "wrote " << out << "/summary.json and " << out << "/coverage.csv\n";
@@ -227,7 +231,8 @@ int cmd_validate(const Common& c, const std::string& strategy_name) {
     sc.strategy = strategy_name;
   }
   auto strategy = hs::make_strategy(sc.strategy);
-  const hs::RunResult r = run_at("motion", sc, *strategy, {hs::KnowledgeModel::Automatic, nullptr, progress_line()});
+  const hs::RunResult r =
+      run_at("motion", sc, *strategy, {hs::KnowledgeModel::Automatic, nullptr, progress_line(), all_cores()});
   print_run(r);
   const hs::MotionResult& m = *r.motion;
   for (const auto& f : m.faults) std::cout << c.file << ": fault: " << f << "\n";

@@ -23,7 +23,8 @@ constexpr std::size_t kMaxFaults = 100;
 
 class MotionLocomotion final : public Locomotion {
  public:
-  MotionLocomotion(const Scenario& sc, const HexMap& map, const std::vector<CellId>& starts, const Pilot& pilot)
+  MotionLocomotion(const Scenario& sc, const HexMap& map, const std::vector<CellId>& starts, const Pilot& pilot,
+                   int threads)
       : sc_(sc),
         map_(map),
         layout_(sc.motion.cell_radius),
@@ -34,6 +35,7 @@ class MotionLocomotion final : public Locomotion {
             static_cast<int>(std::max(1L, std::lround(sc.motion.step_seconds() / (k_ * sc.motion.time_step))))),
         step_seconds_(physics_per_tick_ * k_ * sc.motion.time_step),
         robots_(starts.size()) {
+    world_.set_threads(threads);
     for (std::size_t r = 0; r < starts.size(); ++r) {
       world_.add_robot(layout_.centre(map.offset(starts[r])), 0.0);
       robots_[r].cell = starts[r];
@@ -256,7 +258,7 @@ RunResult run_motion(const Scenario& scenario, Strategy& strategy, const Pilot& 
   check_runnable(scenario);
   const HexMap map = build_map(scenario);
   const std::vector<CellId> starts = start_cells(scenario, map);
-  MotionLocomotion locomotion(scenario, map, starts, pilot);
+  MotionLocomotion locomotion(scenario, map, starts, pilot, options.threads);
   return Mission(scenario, map, starts, strategy, locomotion, options).run();
 }
 

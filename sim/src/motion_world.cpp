@@ -120,7 +120,6 @@ struct MotionWorld::Box2D {
   b2Body* ground = nullptr;
   std::vector<b2Body*> bodies;
   ContactBuffer contacts;
-  b2CircleShape point;  // a zero-radius probe for distance queries
 };
 
 MotionWorld::MotionWorld(const MotionConfig& config, const std::vector<Obstacle>& obstacles, const Pilot& pilot,
@@ -129,7 +128,6 @@ MotionWorld::MotionWorld(const MotionConfig& config, const std::vector<Obstacle>
       pilot_(pilot),
       drive_(DriveLimits{config.wheel_base, config.max_speed, config.max_accel}),
       box2d_(std::make_unique<Box2D>()),
-      min_clearance_(std::numeric_limits<double>::infinity()),
       seed_(seed) {
   box2d_->world.SetContactListener(&box2d_->contacts);
   b2BodyDef ground;
@@ -144,7 +142,6 @@ MotionWorld::MotionWorld(const MotionConfig& config, const std::vector<Obstacle>
     fd.userData.pointer = kStaticTag + static_cast<std::uintptr_t>(o.kind);
     box2d_->ground->CreateFixture(&fd);
   }
-  box2d_->point.m_radius = 0;
 }
 
 MotionWorld::~MotionWorld() = default;
@@ -204,7 +201,7 @@ Eigen::Vector2d MotionWorld::goal(RobotId r, const Eigen::Vector2d& position, bo
     rb.escape_until = time_ + kEscapeSeconds;
     rb.closest = std::numeric_limits<double>::infinity();
     rb.since = rb.escape_until;
-    ++escapes_;
+    ++rb.escapes;
     stop = false;
     return rb.escape_to;
   }
@@ -251,7 +248,17 @@ void MotionWorld::sense(RobotId r) {
   rb.obstacles.clear();
   const double own = config_.robot_radius;
   const double heading = self->GetAngle();
-  std::vector<float> ray_hit(static_cast<std::size_t>(config_.rays), 1.0f);
+  // Per ray, the nearest hit so far as a fraction of the range (rays <= 360, from the scenario's bounds).
+  std::array<float, 360> ray_hit;
+  std::array<Eigen::Vector2d, 360> ray_dir;
+  for (int k = 0; k < config_.rays; ++k) {
+    const double a = heading + 2 * kPi * k / config_.rays;
+    ray_dir[k] = {std::cos(a), std::sin(a)};
+    ray_hit[k] = 1.0f;
+  }
+  b2CircleShape probe;  // a point, for distance queries
+  probe.m_radius = 0;
+  probe.m_p = p;
   for (b2Fixture* f : query.found) {
     const std::uintptr_t tag = f->GetUserData().pointer;
     if (tag < kStaticTag) {
@@ -261,7 +268,7 @@ void MotionWorld::sense(RobotId r) {
       const double radius = f->GetShape()->m_radius;
       const double dist = (from_b2(ob->GetPosition()) - from_b2(p)).norm();
       if (dist > config_.sensor_range + radius) continue;
-      min_clearance_ = std::min(min_clearance_, dist - own - radius);
+      rb.min_clearance = std::min(rb.min_clearance, dist - own - radius);
       rb.robot_ids.push_back(other);
       rb.robots.push_back(
           {from_b2(ob->GetPosition()), from_b2(ob->GetLinearVelocity()), radius, robots_[other].mode != Mode::Driving});
@@ -269,8 +276,7 @@ void MotionWorld::sense(RobotId r) {
     }
     b2DistanceInput in;
     in.proxyA.Set(f->GetShape(), 0);
-    box2d_->point.m_p = p;
-    in.proxyB.Set(&box2d_->point, 0);
+    in.proxyB.Set(&probe, 0);
     in.transformA.SetIdentity();
     in.transformB.SetIdentity();
     in.useRadii = true;
@@ -279,25 +285,20 @@ void MotionWorld::sense(RobotId r) {
     b2DistanceOutput out;
     b2Distance(&out, &cache, &in);
     if (out.distance <= range) {
-      min_clearance_ = std::min(min_clearance_, out.distance - own);
+      rb.min_clearance = std::min(rb.min_clearance, static_cast<double>(out.distance) - own);
       rb.obstacles.push_back(from_b2(out.pointA));
     }
     for (int k = 0; k < config_.rays; ++k) {
-      const double a = heading + 2 * kPi * k / config_.rays;
-      const b2Vec2 dir(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)));
       b2RayCastInput ray;
       ray.p1 = p;
-      ray.p2 = p + range * dir;
+      ray.p2 = p + range * to_b2(ray_dir[k]);
       ray.maxFraction = ray_hit[k];
       b2RayCastOutput hit;
       if (f->RayCast(&hit, ray, 0)) ray_hit[k] = hit.fraction;
     }
   }
-  for (int k = 0; k < config_.rays; ++k) {
-    if (ray_hit[k] >= 1.0f) continue;
-    const double a = heading + 2 * kPi * k / config_.rays;
-    rb.obstacles.push_back(from_b2(p) + ray_hit[k] * config_.sensor_range * Eigen::Vector2d(std::cos(a), std::sin(a)));
-  }
+  for (int k = 0; k < config_.rays; ++k)
+    if (ray_hit[k] < 1.0f) rb.obstacles.push_back(from_b2(p) + ray_hit[k] * config_.sensor_range * ray_dir[k]);
 }
 
 // Between full readings, the robots already in view are tracked (their bearing changes every step);
@@ -312,22 +313,32 @@ void MotionWorld::refresh_neighbours(RobotId r) {
   }
 }
 
+double MotionWorld::min_clearance() const {
+  double m = std::numeric_limits<double>::infinity();
+  for (const Robot& rb : robots_) m = std::min(m, rb.min_clearance);
+  return m;
+}
+
+std::uint64_t MotionWorld::escapes() const {
+  std::uint64_t e = 0;
+  for (const Robot& rb : robots_) e += rb.escapes;
+  return e;
+}
+
 void MotionWorld::step() {
   const int n = robot_count();
   const double dt = config_.time_step;
-  // Sense.
+  // Sense and steer: every robot from the same snapshot of the world, every command before any is
+  // applied. Each iteration writes only its own robot's state, so threads cannot change the results.
   const bool full = steps_ % config_.sense_every == 0;
-  for (RobotId r = 0; r < n; ++r) {
-    if (robots_[r].mode != Mode::Driving) continue;
-    if (full)
-      sense(r);
-    else
-      refresh_neighbours(r);
-  }
-  // Steer: every command from the same snapshot, before any is applied.
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
   for (RobotId r = 0; r < n; ++r) {
     Robot& rb = robots_[r];
     if (rb.mode == Mode::Driving) {
+      if (full)
+        sense(r);
+      else
+        refresh_neighbours(r);
       const Pose p = pose(r);
       bool stop = false;
       const Eigen::Vector2d to = goal(r, p.position, stop);

@@ -96,6 +96,8 @@ struct RunOptions {
   FrameSink* frames = nullptr;
   // When set, called after every tick with the tick and the explored fraction (for progress lines).
   std::function<void(Tick, double)> progress;
+  // Motion level: threads for sensing and steering (results do not depend on it).
+  int threads = 1;
 };
 
 RunResult run_grid(const Scenario& scenario, Strategy& strategy, const RunOptions& options = {});

@@ -4,7 +4,9 @@
 // physics, contact events. Robots are referred to by id; nothing outside holds a b2Body.
 #include <Eigen/Core>
 #include <array>
+#include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -95,12 +97,15 @@ class MotionWorld {
   const ContactCounts& contacts() const { return counts_; }
   const std::vector<ContactEvent>& contact_events() const { return events_; }  // the first ones, capped
   // The smallest gap between a robot's body and another body that any robot's sensors measured.
-  double min_clearance() const { return min_clearance_; }
+  double min_clearance() const;
   // Robot-seconds that driving robots fell short of full speed towards their waypoint, by reason.
   const std::array<double, kSteerReasons>& lost_seconds() const { return lost_seconds_; }
   double driving_seconds() const { return driving_seconds_; }
   // Detours taken by robots that made no progress towards their waypoint for kStuckSeconds.
-  std::uint64_t escapes() const { return escapes_; }
+  std::uint64_t escapes() const;
+  // Sensing and steering, each robot from the same snapshot, may run on several threads; results do
+  // not depend on how many.
+  void set_threads(int threads) { threads_ = std::max(1, threads); }
 
   // A reactive pilot can be caught in a local minimum (squeezed between rubble and a robot that stands,
   // say) and dither there for ever. A driving robot that has not come kProgress closer to its waypoint
@@ -125,6 +130,8 @@ class MotionWorld {
     double since = 0;
     double escape_until = -1;
     bool may_escape = true;
+    std::uint64_t escapes = 0;
+    double min_clearance = std::numeric_limits<double>::infinity();  // as its own sensors measured
     Eigen::Vector2d escape_to = Eigen::Vector2d::Zero();
   };
   class ContactBuffer;
@@ -146,12 +153,12 @@ class MotionWorld {
   std::int64_t steps_ = 0;
   ContactCounts counts_;
   std::vector<ContactEvent> events_;
-  double min_clearance_;
+
   std::array<double, kSteerReasons> lost_seconds_{};
   double driving_seconds_ = 0;
   std::uint64_t seed_;
   std::vector<RandomStream> escape_streams_;
-  std::uint64_t escapes_ = 0;
+  int threads_ = 1;
 };
 
 }  // namespace hexswarm

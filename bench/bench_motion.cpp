@@ -1,0 +1,70 @@
+// Motion-level real-time factor: N robots under the reactive pilot, each driving to a new random nearby
+// cell centre whenever it reaches one, on a map with four cells per robot and rubble in a third of them,
+// for a fixed stretch of simulated time. Reports simulated seconds per wall second, contacts, and the
+// setup (time step, sensing every k steps, rays).
+// Usage: hexswarm_bench_motion [ROBOTS [SIM_SECONDS [SENSE_EVERY [THREADS]]]]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "hexswarm/behaviors/reactive_pilot.hpp"
+#include "hexswarm/sim/motion_run.hpp"
+#include "hexswarm/sim/motion_world.hpp"
+#include "hexswarm/sim/rng.hpp"
+
+namespace hs = hexswarm;
+
+int main(int argc, char** argv) {
+  const int robots = argc > 1 ? std::atoi(argv[1]) : 1000;
+  const double seconds = argc > 2 ? std::atof(argv[2]) : 60;
+  const int sense_every = argc > 3 ? std::atoi(argv[3]) : 1;
+  const int threads = argc > 4 ? std::atoi(argv[4]) : 1;
+  hs::Scenario s;
+  s.width = s.height = static_cast<int>(std::ceil(std::sqrt(4.0 * robots)));
+  s.groups = {{"robot", robots}};
+  s.motion.rubble_density = 0.3;
+  s.motion.sense_every = sense_every;
+  const hs::HexMap map = hs::build_map(s);
+  const hs::MetricLayout layout(s.motion.cell_radius);
+  const hs::ReactivePilot pilot(hs::pilot_params(s.motion));
+  hs::MotionWorld world(s.motion, hs::static_obstacles(s, map), pilot, s.seed);
+  world.set_threads(threads);
+  hs::RandomStream rng(s.seed, "bench");
+  std::vector<Eigen::Vector2d> goals;
+  auto new_goal = [&](hs::RobotId r, hs::Offset from) {
+    const hs::Offset to{std::clamp(from.col + static_cast<int>(rng.uniform_int(-2, 2)), 0, s.width - 1),
+                        std::clamp(from.row + static_cast<int>(rng.uniform_int(-2, 2)), 0, s.height - 1)};
+    goals[r] = layout.centre(to);
+    world.drive(r, goals[r], true);
+  };
+  // Every other cell of every other row: robots start spread out, a cell apart.
+  for (hs::RobotId r = 0; r < robots; ++r) {
+    const int per_row = (s.width + 1) / 2;
+    const hs::Offset start{2 * (r % per_row), 2 * (r / per_row) % s.height};
+    world.add_robot(layout.centre(start), 0);
+    goals.emplace_back();
+    new_goal(r, start);
+  }
+  long arrivals = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (world.time() < seconds) {
+    world.step();
+    for (hs::RobotId r = 0; r < robots; ++r) {
+      const hs::Pose p = world.pose(r);
+      if ((p.position - goals[r]).norm() < 0.4 && std::abs(world.twist(r).x()) < 0.05) {
+        ++arrivals;
+        new_goal(r, layout.cell_at(p.position));
+      }
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf(
+      "robots,map,time_step_s,sense_every,rays,threads,sim_s,wall_s,real_time_factor,arrivals,contacts,"
+      "min_clearance_m\n");
+  std::printf("%d,%dx%d,%.3f,%d,%d,%d,%.1f,%.2f,%.1f,%ld,%llu,%.4f\n", robots, s.width, s.height, s.motion.time_step,
+              sense_every, s.motion.rays, threads, world.time(), wall, world.time() / wall, arrivals,
+              static_cast<unsigned long long>(world.contacts().total()), world.min_clearance());
+  return 0;
+}
