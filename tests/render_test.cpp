@@ -32,6 +32,28 @@ Frame small_frame() {
   return f;
 }
 
+TEST(Render, MotionFramesDrawBodiesAtTheirPosesAndRubble) {
+  Frame f = small_frame();
+  f.seconds = 12.5;
+  f.robot_radius = 0.3f;
+  // Robot 0 halfway between the centres of cells (1, 1) and (2, 1), in cell radii from cell (0, 0).
+  const float sqrt3 = 1.7320508f;
+  f.robots[0].placed = true;
+  f.robots[0].x = sqrt3 * 2.0f;  // row 1 is odd: (1, 1) at 1.5 sqrt(3), (2, 1) at 2.5 sqrt(3)
+  f.robots[0].y = 1.5f;
+  f.rubble = {{{0.3f, 4.2f}, {0.7f, 4.2f}, {0.5f, 4.6f}}};  // a triangle in cell (0, 3)
+  auto canvas = make_offscreen_canvas(640, 480);
+  draw_frame(*canvas, f, "test");
+  std::vector<std::uint8_t> rgba;
+  canvas->read(rgba);
+  const Layout layout(640, 480, 5, 4);
+  const Vec2 body = layout.point(sqrt3 * 2.0f, 1.5f);
+  // Beside the heading mark (which points along +x), on the body.
+  EXPECT_EQ(pixel_at(rgba, 640, {body.x, body.y + layout.cell_radius() * 0.2f}), palette::robot(Activity::Moving));
+  EXPECT_EQ(pixel_at(rgba, 640, layout.centre(1, 1)), palette::unknown);  // no longer drawn at its cell
+  EXPECT_EQ(pixel_at(rgba, 640, layout.point(0.5f, 4.33f)), palette::rubble);
+}
+
 TEST(Render, ColoursAtRobotsAndCells) {
   auto canvas = make_offscreen_canvas(320, 240);
   draw_frame(*canvas, small_frame(), "test");
