@@ -54,16 +54,21 @@ double time_to_contact(const Vector2d& p, const Vector2d& u, const Vector2d& q, 
 
 Vector2d unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
 
+// Full speed, or, towards the last waypoint, the speed from which braking stops the robot on it.
+double preferred_speed(const PilotInput& in, double dist, const DriveLimits& drive) {
+  if (!in.stop_at_waypoint) return drive.max_speed;
+  return std::min(drive.max_speed, std::sqrt(2 * drive.max_accel * std::max(0.0, dist - 0.01)));
+}
+
 }  // namespace
 
 PilotOutput ReactivePilot::steer(const PilotInput& in) const {
-  const double vmax = p_.drive.max_speed, accel = p_.drive.max_accel, dt = p_.time_step;
+  const double vmax = p_.drive.max_speed, dt = p_.time_step;
   const double own = p_.robot_radius + p_.safety_margin;
   const Vector2d to = in.waypoint - in.position;
   const double dist = to.norm();
   // Preferred velocity: at the waypoint, slowing down to stop on it when it is the last one.
-  double speed = vmax;
-  if (in.stop_at_waypoint) speed = std::min(vmax, std::sqrt(2 * accel * std::max(0.0, dist - 0.01)));
+  const double speed = preferred_speed(in, dist, p_.drive);
   const double goal_angle = dist > 1e-9 ? std::atan2(to.y(), to.x()) : in.heading;
   const Vector2d goal_dir = unit(goal_angle);
   const Vector2d heading_dir = unit(in.heading);
@@ -196,8 +201,7 @@ double ReactivePilot::allowed_speed(const PilotInput& in, double heading) const 
 PilotOutput StraightPilot::steer(const PilotInput& in) const {
   const Vector2d to = in.waypoint - in.position;
   const double dist = to.norm();
-  double speed = p_.drive.max_speed;
-  if (in.stop_at_waypoint) speed = std::min(speed, std::sqrt(2 * p_.drive.max_accel * std::max(0.0, dist - 0.01)));
+  const double speed = preferred_speed(in, dist, p_.drive);
   const double error = dist > 1e-9 ? wrap(std::atan2(to.y(), to.x()) - in.heading) : 0.0;
   const double max_turn = p_.drive.max_turn_rate();
   const double v = std::abs(error) < kDriveWhileTurning ? speed * std::cos(error) : 0.0;
