@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <vector>
 
 namespace hexswarm {
 namespace {
@@ -38,13 +39,20 @@ const Eigen::Rotation2Dd kSlide(kPi / 2 + kSlideOutward);
 
 double wrap(double a) { return std::remainder(a, 2 * kPi); }
 
-// Smallest t >= 0 at which a disc at p moving at u touches a disc at q moving at v (radii summed in
-// `reach`); infinity when they never meet. Discs that already overlap (within the safety margin) meet
-// now if they close in, and never if they draw apart: moving out of the margin must stay possible.
-double time_to_contact(const Vector2d& p, const Vector2d& u, const Vector2d& q, const Vector2d& v, double reach) {
-  const Vector2d w = q - p, d = u - v;
-  const double c = w.squaredNorm() - reach * reach;
-  const double a = d.squaredNorm(), b = w.dot(d);
+// Something sensed, as the candidates see it: where it is from the robot (w), its velocity, and
+// |w|^2 - reach^2 with the radii summed in reach.
+struct Sensed {
+  Vector2d w;
+  Vector2d v;
+  double c;
+};
+
+// Smallest t >= 0 at which the robot moving at u touches `o`; infinity when they never meet. Discs that
+// already overlap (within the safety margin) meet now if they close in, and never if they draw apart:
+// moving out of the margin must stay possible.
+double time_to_contact(const Vector2d& u, const Sensed& o) {
+  const Vector2d d = u - o.v;
+  const double a = d.squaredNorm(), b = o.w.dot(d), c = o.c;
   if (c <= 0) return b > 0 ? 0 : kInf;
   if (b <= 0 || a <= 0) return kInf;
   const double disc = b * b - a * c;
@@ -77,20 +85,33 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
   // Steering: score candidate velocities.
   Vector2d best = Vector2d::Zero();
   double best_cost = kInf;
+  thread_local std::vector<Sensed> sensed;
+  sensed.clear();
+  for (const SensedRobot& o : in.robots) {
+    const Vector2d w = o.position - in.position;
+    sensed.push_back({w, o.velocity, w.squaredNorm() - (own + o.radius) * (own + o.radius)});
+  }
+  for (const Vector2d& q : in.obstacle_points) {
+    const Vector2d w = q - in.position;
+    sensed.push_back({w, Vector2d::Zero(), w.squaredNorm() - own * own});
+  }
   auto score = [&](const Vector2d& u, double side, double extra = 0.0) {
-    double ttc = kInf;
-    for (const SensedRobot& o : in.robots)
-      ttc = std::min(ttc, time_to_contact(in.position, u, o.position, o.velocity, own + o.radius));
-    for (const Vector2d& q : in.obstacle_points)
-      ttc = std::min(ttc, time_to_contact(in.position, u, q, Vector2d::Zero(), own));
     // Progress towards the waypoint forgone, and the deviation from the preferred velocity: waiting
     // costs as much as a detour, so a robot goes round a robot that stands in its way.
     double cost = (speed - u.dot(goal_dir)) / vmax + kDeviationCost * (u - preferred).norm() / vmax;
-    if (ttc < kHorizon) cost += kUrgency / std::max(ttc, 1e-3);
     // Turning away from the heading: (1 - cos) / 2 grows from 0 straight ahead to 1 straight behind.
     if (const double n = u.norm(); n > 0) cost += kTurnCost * (1 - u.dot(heading_dir) / n) / 2;
     if (side > 0) cost += kLeftCost;
     cost += extra;
+    // The urgency of the soonest contact only adds: a candidate that is no better than the best one is
+    // dropped as soon as that shows, without looking at everything it would meet.
+    const double base = cost;
+    double ttc = kInf;
+    for (const Sensed& o : sensed) {
+      if (cost >= best_cost) return;
+      ttc = std::min(ttc, time_to_contact(u, o));
+      if (ttc < kHorizon) cost = base + kUrgency / std::max(ttc, 1e-3);
+    }
     if (cost < best_cost) {
       best_cost = cost;
       best = u;
