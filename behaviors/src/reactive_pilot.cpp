@@ -62,6 +62,25 @@ double time_to_contact(const Vector2d& u, const Sensed& o) {
 
 Vector2d unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
 
+// A gap ahead of the robot, for the governor: the direction to the body (zero when they coincide), and
+// the share of the gap that is the robot's.
+struct Gap {
+  Vector2d dir;
+  double share;
+};
+
+// The governor's speed limit for driving along `heading`: the robot can still brake to a stop within
+// its share of every gap ahead, v dt + v^2 / (2 a) <= free.
+double allowed_speed(const std::vector<Gap>& gaps, double heading, double accel, double dt) {
+  const Vector2d h = unit(heading);
+  double free = kInf;
+  for (const Gap& g : gaps) {
+    const double c = g.dir.isZero() ? 1.0 : h.dot(g.dir);
+    if (c > 0) free = std::min(free, g.share / c);
+  }
+  return free == kInf ? kInf : accel * (-dt + std::sqrt(dt * dt + 2 * free / accel));
+}
+
 // Full speed, or, towards the last waypoint, the speed from which braking stops the robot on it.
 double preferred_speed(const PilotInput& in, double dist, const DriveLimits& drive) {
   if (!in.stop_at_waypoint) return drive.max_speed;
@@ -167,8 +186,23 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
   double v = std::abs(error) < kDriveWhileTurning ? chosen_speed * std::cos(error) : 0.0;
 
   // Governor: the distance it may still cover along its heading, shared with other robots half and half,
-  // is enough to brake to a stop within: v dt + v^2 / (2 a) <= free.
-  const double allowed = std::min(allowed_speed(in, in.heading), allowed_speed(in, in.heading + w * dt));
+  // is enough to brake to a stop within. A robot that stands keeps still: the whole gap is this one's.
+  thread_local std::vector<Gap> gaps;
+  gaps.clear();
+  for (const SensedRobot& o : in.robots) {
+    const Vector2d q = o.position - in.position;
+    const double d = q.norm();
+    gaps.push_back(
+        {d > 0 ? Vector2d(q / d) : Vector2d::Zero(), std::max(0.0, d - own - o.radius) / (o.standing ? 1 : 2)});
+  }
+  for (const Vector2d& pt : in.obstacle_points) {
+    const Vector2d q = pt - in.position;
+    const double d = q.norm();
+    gaps.push_back({d > 0 ? Vector2d(q / d) : Vector2d::Zero(), std::max(0.0, d - own)});
+  }
+  const double accel = p_.drive.max_accel;
+  const double now_allowed = allowed_speed(gaps, in.heading, accel, dt);
+  const double allowed = std::min(now_allowed, allowed_speed(gaps, in.heading + w * dt, accel, dt));
   const DiffDrive drive(p_.drive);
 
   SteerReason reason = SteerReason::Cruise;
@@ -188,7 +222,7 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
   Twist out(0, 0);
   double slowest = kInf;
   for (const double turn : {w, in.twist.y(), 0.0}) {
-    const double limit = std::min(allowed_speed(in, in.heading), allowed_speed(in, in.heading + turn * dt));
+    const double limit = std::min(now_allowed, allowed_speed(gaps, in.heading + turn * dt, accel, dt));
     const Twist ask(std::min(v, limit), turn);
     const double reached = drive.limit(in.twist, ask, dt).x();
     if (reached <= limit + 1e-9) return {ask, reason};
@@ -198,25 +232,6 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
     }
   }
   return {out, reason};
-}
-
-double ReactivePilot::allowed_speed(const PilotInput& in, double heading) const {
-  const double accel = p_.drive.max_accel, dt = p_.time_step;
-  const double own = p_.robot_radius + p_.safety_margin;
-  const Vector2d h = unit(heading);
-  double free = kInf;
-  for (const SensedRobot& o : in.robots) {
-    const Vector2d q = o.position - in.position;
-    const double d = q.norm(), c = d > 0 ? h.dot(q) / d : 1.0;
-    // A robot that stands keeps still: the whole gap is this one's. One that drives keeps half.
-    if (c > 0) free = std::min(free, std::max(0.0, d - own - o.radius) / (o.standing ? c : 2 * c));
-  }
-  for (const Vector2d& pt : in.obstacle_points) {
-    const Vector2d q = pt - in.position;
-    const double d = q.norm(), c = d > 0 ? h.dot(q) / d : 1.0;
-    if (c > 0) free = std::min(free, std::max(0.0, d - own) / c);
-  }
-  return free == kInf ? kInf : accel * (-dt + std::sqrt(dt * dt + 2 * free / accel));
 }
 
 PilotOutput StraightPilot::steer(const PilotInput& in) const {

@@ -1,5 +1,6 @@
 #include "hexswarm/sim/motion_world.hpp"
 
+#include <Eigen/Geometry>
 #include <box2d/b2_distance.h>
 #include <box2d/box2d.h>
 
@@ -251,10 +252,13 @@ void MotionWorld::sense(RobotId r) {
   // Per ray, the nearest hit so far as a fraction of the range (rays <= 360, from the scenario's bounds).
   std::array<float, 360> ray_hit;
   std::array<Eigen::Vector2d, 360> ray_dir;
+  // Ray k points at heading + k * 2 pi / rays: the first by trigonometry, the others by rotating it.
+  const Eigen::Rotation2Dd between(2 * kPi / std::max(1, config_.rays));
+  Eigen::Vector2d dir(std::cos(heading), std::sin(heading));
   for (int k = 0; k < config_.rays; ++k) {
-    const double a = heading + 2 * kPi * k / config_.rays;
-    ray_dir[k] = {std::cos(a), std::sin(a)};
+    ray_dir[k] = dir;
     ray_hit[k] = 1.0f;
+    dir = between * dir;
   }
   b2CircleShape probe;  // a point, for distance queries
   probe.m_radius = 0;

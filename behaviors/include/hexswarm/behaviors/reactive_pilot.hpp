@@ -20,9 +20,6 @@ class ReactivePilot final : public Pilot {
   PilotOutput steer(const PilotInput& in) const override;
 
  private:
-  // The governor's speed limit for driving along `heading`.
-  double allowed_speed(const PilotInput& in, double heading) const;
-
   PilotParams p_;
 };
 
