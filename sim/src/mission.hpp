@@ -32,8 +32,8 @@ class Locomotion {
   // An explorer's clock runs only once it has settled in its cell (a body told to explore while still
   // rolling first comes to rest at the cell's centre).
   virtual bool settled(RobotId) const { return true; }
-  // Frames: where a robot is drawn, and whatever else the level shows.
-  // Ticks between frames for render.every (ticks at the grid level, seconds at the motion level).
+  // Frames: ticks between them for render.every (ticks at the grid level, seconds at the motion level),
+  // where a robot is drawn, and whatever else the level shows.
   virtual Tick frame_interval(int every) const { return every; }
   virtual void place(RobotId, RobotMark&) const {}
   virtual void decorate(Tick, Frame&) const {}
@@ -206,7 +206,7 @@ class Mission final : public Sensors {
         ++it;
         continue;
       }
-      res.stray_join_times.push_back(t);
+      res.stray_join_times.push_back(t / k_);  // in grid steps
       ++res.strays_joined;
       it = stray_.erase(it);
     }
@@ -223,7 +223,7 @@ class Mission final : public Sensors {
         ++it;
         continue;
       }
-      res.reconnect_times.push_back(t - since);
+      res.reconnect_times.push_back((t - since) / k_);  // in grid steps
       it = cut_off_.erase(it);
     }
   }
