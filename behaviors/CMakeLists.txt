@@ -4,7 +4,8 @@ add_library(hexswarm_behaviors
   src/parallel_alignment.cpp
   src/strategies.cpp
   src/cell_choice.cpp
-  src/reactive_pilot.cpp)
+  src/reactive_pilot.cpp
+  src/oracle_allocation.cpp)
 add_library(hexswarm::behaviors ALIAS hexswarm_behaviors)
 target_include_directories(hexswarm_behaviors PUBLIC include)
 target_link_libraries(hexswarm_behaviors PUBLIC hexswarm::sim PRIVATE hexswarm_warnings)

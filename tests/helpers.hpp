@@ -42,8 +42,11 @@ inline std::filesystem::path scratch(const std::string& name) {
   return p;
 }
 
-inline RunResult run(const Scenario& s, const std::string& strategy, const RunOptions& options = {}) {
+// A grid run; the scenario's tasks, if any, get the allocator the command line would give them.
+inline RunResult run(const Scenario& s, const std::string& strategy, RunOptions options = {}) {
   auto st = make_strategy(strategy);
+  const auto allocator = make_allocator(s);
+  if (!options.allocator) options.allocator = allocator.get();
   return run_grid(s, *st, options);
 }
 

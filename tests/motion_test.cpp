@@ -164,15 +164,17 @@ TEST(MotionWorld, RubbleStaysInsideItsCellAndClearOfTheLanesBetweenCentres) {
   EXPECT_EQ(pieces, 64);
 }
 
-RunResult run_motion_of(const Scenario& s, const std::string& strategy, const RunOptions& options = {}) {
+RunResult run_motion_of(const Scenario& s, const std::string& strategy, RunOptions options = {}) {
   auto st = make_strategy(strategy);
   auto pilot = make_pilot(s.motion);
+  const auto allocator = make_allocator(s);
+  options.allocator = allocator.get();
   return run_motion(s, *st, *pilot, options);
 }
 
 TEST(MotionLevel, ShippedScenariosRunToCompletionWithoutAContact) {
   for (const char* name : {"paper_fig4.yaml", "blocked.yaml", "corner.yaml", "lossy_radio.yaml", "strays.yaml",
-                           "failures.yaml", "motion_demo.yaml", "dense.yaml", "large.yaml"}) {
+                           "failures.yaml", "motion_demo.yaml", "dense.yaml", "earthquake.yaml", "large.yaml"}) {
     const Scenario s = shipped(name);
     const RunResult r = run_motion_of(s, s.strategy);
     ASSERT_TRUE(r.motion.has_value());

@@ -62,8 +62,21 @@ TEST(Scenario, SyntaxErrorHasLineAndColumn) {
   EXPECT_NE(e.find(": error: "), std::string::npos);
 }
 
-TEST(Scenario, KeysOfLaterWorkAreRefusedNotIgnored) {
-  EXPECT_NE(error_of(std::string(kGood) + "tasks: [{cell: [1, 1], duration: 5}]\n").find("not implemented yet"),
+TEST(Scenario, TasksAreReadAndBadOnesNamed) {
+  const Scenario s = testing::scenario_from(std::string(kGood) +
+                                            "tasks: [{cell: [3, 2], needs: {digger: 2, medic: 1}, duration: 5}]\n");
+  ASSERT_EQ(s.tasks.size(), 1U);
+  EXPECT_EQ(s.tasks[0].cell, (Offset{3, 2}));
+  EXPECT_EQ(s.tasks[0].size(), 3);
+  EXPECT_EQ(s.tasks[0].duration, 5);
+  EXPECT_NE(error_of(std::string(kGood) + "tasks: [{cell: [1, 1], duration: 5}]\n").find("a task needs cell and needs"),
+            std::string::npos);
+  EXPECT_NE(error_of(std::string(kGood) + "tasks: [{cell: [1, 1], needs: {digger: 2}, durations: 5}]\n")
+                .find("did you mean 'duration'?"),
+            std::string::npos);
+  // A corner cell's site holds the cell and its 2 or 3 neighbours: 7 robots cannot work there.
+  EXPECT_NE(error_of(std::string(kGood) + "tasks: [{cell: [0, 0], needs: {digger: 7}}]\n")
+                .find("tasks.needs: needs 7 robots, but the site of this cell"),
             std::string::npos);
 }
 

@@ -4,6 +4,7 @@
 
 #include "hexswarm/behaviors/frontier.hpp"
 #include "hexswarm/behaviors/gebea.hpp"
+#include "hexswarm/behaviors/oracle_allocation.hpp"
 #include "hexswarm/behaviors/parallel_alignment.hpp"
 #include "hexswarm/behaviors/reactive_pilot.hpp"
 #include "hexswarm/sim/motion_run.hpp"
@@ -17,6 +18,11 @@ std::unique_ptr<Strategy> make_strategy(const std::string& name) {
   if (name == "parallel_alignment") return std::make_unique<ParallelAlignment>();
   if (name == "frontier") return std::make_unique<Frontier>();
   throw std::invalid_argument("unknown strategy '" + name + "'");
+}
+
+std::unique_ptr<TaskAllocator> make_allocator(const Scenario& s) {
+  if (s.tasks.empty() && s.random_tasks.count == 0) return nullptr;
+  return std::make_unique<OracleAllocation>();
 }
 
 std::unique_ptr<Pilot> make_pilot(const MotionConfig& motion) {

@@ -56,8 +56,12 @@ void check_level(const std::string& flag, const std::string& level) {
 }
 
 // One run of sc at a level; the motion level's behaviour is the one motion.avoidance names.
+// One run of sc at a level; the motion level's behaviour is the one motion.avoidance names, and the
+// scenario's tasks get their allocator.
 hs::RunResult run_at(const std::string& level, const hs::Scenario& sc, hs::Strategy& strategy,
-                     const hs::RunOptions& options = {}) {
+                     hs::RunOptions options = {}) {
+  const auto allocator = hs::make_allocator(sc);
+  options.allocator = allocator.get();
   if (level == "grid") return hs::run_grid(sc, strategy, options);
   const auto pilot = hs::make_pilot(sc.motion);
   return hs::run_motion(sc, strategy, *pilot, options);

@@ -12,6 +12,7 @@
 #include "hexswarm/sim/knowledge.hpp"
 #include "hexswarm/sim/rng.hpp"
 #include "hexswarm/sim/topology.hpp"
+#include "task_board.hpp"
 
 namespace hexswarm {
 
@@ -61,7 +62,8 @@ class Mission final : public Sensors {
         times_(explore_times(sc, map_)),
         starts_(starts),
         topology_(map_),
-        k_(locomotion.ticks_per_step()) {
+        k_(locomotion.ticks_per_step()),
+        tasks_(sc, map, options.allocator, k_) {
     comm_ = sc.comm;
     if (strategy.needs_global_knowledge()) comm_.share = Share::Global;
     const int n = static_cast<int>(starts_.size());
@@ -109,9 +111,10 @@ class Mission final : public Sensors {
     res.coverage.push_back({0, 0.0, 0, 0.0});
     Tick t = 0;
     for (;; ++t) {
-      if (explored_total_ == map_.passable_count()) {
-        res.completed = true;
-        res.status = "completed";
+      if (explored_total_ == map_.passable_count() && tasks_.finished()) {
+        // A task that can never be solved (a needed type absent or lost) leaves the mission incomplete.
+        res.completed = !tasks_.any_unsolvable();
+        res.status = res.completed ? "completed" : "unsolvable_tasks";
         break;
       }
       if (t >= max_ticks) {
@@ -131,12 +134,19 @@ class Mission final : public Sensors {
       knowledge_->exchange(t, topology_, selves_);
       track_strays(t, res);
       track_reconnections(t, res);
-      // Decide, in robot id order, then act: one thing per robot per tick.
-      for (RobotId r = 0; r < n; ++r)
-        if (needs_decision(r))
+      // Hire for tasks, decide in robot id order (a hired robot follows its task, the others the
+      // strategy), then act: one thing per robot per tick; then crews on site work.
+      tasks_.plan(cells, alive_);
+      for (RobotId r = 0; r < n; ++r) {
+        if (tasks_.hired(r)) {
+          if (needs_task_command(r)) apply(r, t, tasks_.command(r, bodies_[r].cell));
+        } else if (needs_decision(r)) {
           apply(r, t, strategy_.decide({r, bodies_[r].cell, in_transit(r), knowledge_->view(r), *this}));
+        }
+      }
       locomotion_.advance(t);
       for (RobotId r = 0; r < n; ++r) act(r, t);
+      if (!tasks_.empty()) work_on_tasks(t);
 
       const int largest = topology_.largest_component_size();
       connected_ticks += topology_.component_count() == 1;
@@ -162,6 +172,7 @@ class Mission final : public Sensors {
     res.explorations_interrupted = interrupted_;
     res.never_reconnected = static_cast<int>(cut_off_.size());
     res.strategy_counters = strategy_.counters();
+    tasks_.report(res);
     locomotion_.finish(t, res);
     return res;
   }
@@ -245,12 +256,38 @@ class Mission final : public Sensors {
     alive_[r] = 0;
     ++failed_;
     locomotion_.freeze(r);
+    tasks_.failed(r);
     Body& b = bodies_[r];
     if (b.activity == Activity::Exploring) {
       explorer_on_[b.cell] = kNoRobot;  // the work done in the cell is lost with the robot
       ++interrupted_;
     }
     knowledge_->on_failed(r);
+  }
+
+  // A hired robot is told its task's command unless it is exploring (it finishes the cell first) or
+  // already on its way to its slot.
+  bool needs_task_command(RobotId r) const {
+    const Body& b = bodies_[r];
+    if (!alive_[r] || b.activity == Activity::Exploring) return false;
+    if (b.activity == Activity::Moving && b.target == tasks_.slot(r)) return false;
+    return !(b.activity == Activity::Waiting && b.target == tasks_.slot(r) && b.cell == b.target);
+  }
+
+  void work_on_tasks(Tick t) {
+    const int n = static_cast<int>(bodies_.size());
+    std::vector<CellId> cells(static_cast<std::size_t>(n));
+    std::vector<char> waiting(static_cast<std::size_t>(n));
+    for (RobotId r = 0; r < n; ++r) {
+      cells[r] = alive_[r] ? bodies_[r].cell : kNoCell;
+      waiting[r] = bodies_[r].activity == Activity::Waiting;
+    }
+    tasks_.count_periods(cells, alive_);
+    for (RobotId r : tasks_.work(t, cells, waiting)) {
+      bodies_[r].activity = Activity::Idle;  // free again: it decides next tick
+      bodies_[r].target = kNoCell;
+      update_self(r, t);
+    }
   }
 
   bool needs_decision(RobotId r) const {
@@ -329,6 +366,7 @@ class Mission final : public Sensors {
       b.target = kNoCell;
       locomotion_.hold(r, kNoCell);
       knowledge_->record_explored(r, b.cell);
+      tasks_.explored(r, b.cell, t);
     } else if (b.activity == Activity::Moving) {
       b.cell = locomotion_.cell(r);
       if (locomotion_.arrived(r)) b.activity = Activity::Idle;  // it decides next tick
@@ -350,6 +388,7 @@ class Mission final : public Sensors {
   CommConfig comm_;
   Topology topology_;
   const int k_;  // ticks per grid step
+  TaskBoard tasks_;
   std::unique_ptr<Knowledge> knowledge_;
   std::vector<Body> bodies_;
   std::vector<TableEntry> selves_;

@@ -1,9 +1,9 @@
 #include "hexswarm/sim/motion_world.hpp"
 
-#include <Eigen/Geometry>
 #include <box2d/b2_distance.h>
 #include <box2d/box2d.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -60,6 +60,40 @@ std::string fixed(double v, int digits) {
   return os.str();
 }
 
+std::vector<double> task_latencies(const RunResult& r) {
+  std::vector<double> out;
+  if (r.tasks)
+    for (const TaskOutcome& t : r.tasks->tasks)
+      if (t.solved_at >= 0) out.push_back(static_cast<double>(t.solved_at - t.found_at));
+  return out;
+}
+
+int tasks_solved(const RunResult& r) { return static_cast<int>(task_latencies(r).size()); }
+
+// tasks_total, tasks_solved, task_latency (steps from a task's discovery to its solution) and each task.
+void add_tasks(const RunResult& r, nlohmann::ordered_json& j) {
+  const TaskResult& t = *r.tasks;
+  const std::vector<double> latency = task_latencies(r);
+  j["task_allocation"] = t.allocator;
+  j["tasks_total"] = t.tasks.size();
+  j["tasks_solved"] = latency.size();
+  j["tasks_unsolvable"] =
+      std::count_if(t.tasks.begin(), t.tasks.end(), [](const TaskOutcome& o) { return o.unsolvable; });
+  j["task_latency"] = {{"mean", describe(latency).mean},
+                       {"max", latency.empty() ? 0.0 : *std::max_element(latency.begin(), latency.end())}};
+  j["period_share"] = t.period_share;
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const TaskOutcome& o : t.tasks)
+    list.push_back({{"cell", {o.cell.col, o.cell.row}},
+                    {"robots", o.robots},
+                    {"duration", o.duration},
+                    {"found_at", o.found_at},
+                    {"finder", o.finder},
+                    {"solved_at", o.solved_at},
+                    {"unsolvable", o.unsolvable}});
+  j["tasks"] = list;
+}
+
 // Over a motion-level variant's runs: collisions, clearance, transit times and where time was lost.
 void add_motion_stats(const std::vector<RunResult>& rs, nlohmann::ordered_json& e) {
   std::uint64_t rr = 0, ro = 0, rw = 0;
@@ -145,6 +179,7 @@ nlohmann::ordered_json summary_json(const RunResult& r) {
   j["max_belief_objects"] = r.max_belief_objects;
   j["network_splits"] = r.network_splits;
   j["strategy_counters"] = r.strategy_counters;
+  if (r.tasks) add_tasks(r, j);
   if (r.motion) {
     const MotionResult& m = *r.motion;
     j["collisions"] = {
@@ -221,6 +256,15 @@ nlohmann::ordered_json compare_json(const std::string& scenario, const std::vect
       for (const auto& [k, v] : r.strategy_counters) counters[k].push_back(double(v));
     for (const auto& [k, v] : counters) e["strategy_counters"][k] = stat_json(describe(v));
     if (!rs.empty() && rs.front().motion) add_motion_stats(rs, e);
+    if (!rs.empty() && rs.front().tasks) {
+      e["tasks_solved"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(tasks_solved(r)); })));
+      std::vector<double> latency;
+      for (const auto& r : rs) {
+        const auto l = task_latencies(r);
+        latency.insert(latency.end(), l.begin(), l.end());
+      }
+      e["task_latency"] = stat_json(describe(latency));  // over every task solved in every run
+    }
     per[strategies[s]] = e;
   }
   j["strategies"] = per;

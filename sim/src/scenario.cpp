@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -18,7 +19,7 @@ namespace {
 const std::map<std::string, std::vector<std::string>> kSchema = {
     {"",
      {"name", "seed", "map", "robots", "strategy", "comm", "gebea", "render", "max_ticks", "failures", "tasks",
-      "motion"}},
+      "motion", "random_tasks"}},
     {"map", {"width", "height", "explore_time", "blocked"}},
     {"robots", {"count", "start", "type"}},
     {"robots[]", {"type", "count"}},
@@ -26,15 +27,12 @@ const std::map<std::string, std::vector<std::string>> kSchema = {
     {"gebea", {"consult", "consult_patience", "stall", "asterisk_radius"}},
     {"render", {"every", "size", "cell_ids"}},
     {"failures[]", {"robot", "at", "rate"}},
+    {"tasks[]", {"cell", "needs", "duration"}},
+    {"random_tasks", {"count", "needs", "duration"}},
     {"motion",
      {"cell_radius", "robot_radius", "wheel_base", "max_speed", "max_accel", "time_step", "seconds_per_step",
       "decisions_per_step", "sensor_range", "rays", "sense_every", "safety_margin", "avoidance", "rubble_density",
       "rubble"}},
-};
-
-// Keys the contract reserves for work that has not landed yet: rejected with a clear word, not ignored.
-const std::map<std::string, std::string> kNotYet = {
-    {"tasks", "tasks are not implemented yet (issue 4)"},
 };
 
 class Reader {
@@ -46,7 +44,7 @@ class Reader {
     std::ostringstream os;
     // A key an override wrote, or the first key of a path an override created, is the override's fault.
     const bool by_override = std::any_of(overridden_.begin(), overridden_.end(), [&](const std::string& o) {
-      return o == key || (!key.empty() && o.rfind(key + ".", 0) == 0);
+      return o == key || (!key.empty() && o.rfind(key + ".", 0) == 0) || key.rfind(o + ".", 0) == 0;
     });
     if (by_override) {
       os << "--set " << key << ": error: " << msg;
@@ -70,7 +68,6 @@ class Reader {
         if (!near.empty()) msg += "; did you mean '" + near + "'?";
         fail(kv.first, full, msg);
       }
-      if (path.empty() && kNotYet.count(key)) fail(kv.first, full, kNotYet.at(key));
     }
   }
 
@@ -160,6 +157,65 @@ void apply_override(YAML::Node& root, const Override& o) {
   node[keys.back()] = value;
 }
 
+// A site is the task's cell and its six neighbours: at most 7 robots can work on a task.
+constexpr int kSiteCells = 7;
+
+std::vector<std::pair<std::string, int>> read_needs(const Reader& rd, const YAML::Node& n, const std::string& key) {
+  if (!n || !n.IsMap() || n.size() == 0) rd.fail(n, key, "expected a mapping of robot type to count, e.g. {digger: 2}");
+  std::vector<std::pair<std::string, int>> out;
+  int total = 0;
+  for (const auto& kv : n) {
+    out.emplace_back(kv.first.as<std::string>(), rd.integer32(kv.second, key, 1, kSiteCells));
+    total += out.back().second;
+  }
+  if (total > kSiteCells)
+    rd.fail(n, key,
+            "needs " + std::to_string(total) + " robots, but a site (the cell and its neighbours) holds at most " +
+                std::to_string(kSiteCells));
+  return out;
+}
+
+void read_tasks(const Reader& rd, const YAML::Node& root, Scenario& s, const HexMap& m) {
+  if (const YAML::Node t = root["tasks"]) {
+    if (!t.IsSequence())
+      rd.fail(t, "tasks", "expected a list of {cell: [col, row], needs: {type: count}, duration: N}");
+    for (const auto& item : t) {
+      rd.check_keys(item, "tasks", "tasks[]");
+      if (!item["cell"] || !item["needs"]) rd.fail(item, "tasks", "a task needs cell and needs");
+      TaskSpec task;
+      task.cell = rd.cell(item["cell"], "tasks.cell", s.width, s.height);
+      if (m.blocked(m.id(task.cell))) rd.fail(item["cell"], "tasks.cell", "the task's cell is blocked");
+      task.needs = read_needs(rd, item["needs"], "tasks.needs");
+      std::array<CellId, 6> nb{};
+      const int k = m.neighbours(m.id(task.cell), nb);
+      const int site =
+          1 + static_cast<int>(std::count_if(nb.begin(), nb.begin() + k, [&](CellId c) { return m.passable(c); }));
+      if (task.size() > site)
+        rd.fail(item["needs"], "tasks.needs",
+                "needs " + std::to_string(task.size()) + " robots, but the site of this cell (the cell and its " +
+                    "passable neighbours) holds " + std::to_string(site));
+      if (item["duration"]) task.duration = rd.integer32(item["duration"], "tasks.duration", 1, 1000000);
+      for (const TaskSpec& other : s.tasks)
+        if (other.cell == task.cell) rd.fail(item["cell"], "tasks.cell", "two tasks in one cell");
+      s.tasks.push_back(std::move(task));
+    }
+  }
+  if (const YAML::Node r = root["random_tasks"]) {
+    rd.check_keys(r, "random_tasks", "random_tasks");
+    RandomTasks& g = s.random_tasks;
+    if (!r["count"] || !r["needs"]) rd.fail(r, "random_tasks", "needs count and needs");
+    g.count = rd.integer32(r["count"], "random_tasks.count", 0, m.passable_count());
+    g.needs = read_needs(rd, r["needs"], "random_tasks.needs");
+    if (const YAML::Node d = r["duration"]) {
+      if (!d.IsSequence() || d.size() != 2) rd.fail(d, "random_tasks.duration", "expected [min, max]");
+      g.duration_min = rd.integer32(d[0], "random_tasks.duration", 1, 1000000);
+      g.duration_max = rd.integer32(d[1], "random_tasks.duration", g.duration_min, 1000000);
+    }
+    if (g.count + static_cast<int>(s.tasks.size()) > m.passable_count())
+      rd.fail(r["count"], "random_tasks.count", "more tasks than passable cells");
+  }
+}
+
 void read_motion(const Reader& rd, const YAML::Node& m, Scenario& s) {
   rd.check_keys(m, "motion", "motion");
   MotionConfig& c = s.motion;
@@ -198,6 +254,20 @@ void read_motion(const Reader& rd, const YAML::Node& m, Scenario& s) {
 
 double MotionConfig::step_seconds() const {
   return seconds_per_step > 0 ? seconds_per_step : std::sqrt(3.0) * cell_radius / max_speed;
+}
+
+int TaskSpec::size() const {
+  int n = 0;
+  for (const auto& [type, count] : needs) n += count;
+  return n;
+}
+
+std::string Scenario::robot_type(RobotId r) const {
+  for (const RobotGroup& g : groups) {
+    if (r < g.count) return g.type;
+    r -= g.count;
+  }
+  return {};
 }
 
 int Scenario::robot_count() const {
@@ -395,6 +465,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source, cons
     }
   }
   if (const YAML::Node motion = root["motion"]) read_motion(rd, motion, s);
+  read_tasks(rd, root, s, m);
   if (root["max_ticks"]) s.max_ticks = rd.integer32(root["max_ticks"], "max_ticks", 1, 2000000000);
   return s;
 }

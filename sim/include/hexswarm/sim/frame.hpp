@@ -31,7 +31,7 @@ struct Frame {
   std::vector<std::pair<RobotId, RobotId>> links;  // radio links, each once
   double explored_fraction = 0;
   int networks = 0;
-  double seconds = -1;  // at the motion level, the simulated time
+  double seconds = -1;     // at the motion level, the simulated time
   float robot_radius = 0;  // at the motion level, in cell radii
   std::vector<Outline> rubble;
 };

@@ -11,6 +11,7 @@
 #include "hexswarm/sim/knowledge.hpp"
 #include "hexswarm/sim/scenario.hpp"
 #include "hexswarm/sim/strategy.hpp"
+#include "hexswarm/sim/tasks.hpp"
 
 namespace hexswarm {
 
@@ -40,6 +41,23 @@ struct MotionResult {
   // Faults `hexswarm validate` reports: contacts and broken invariants, each with robots, where, when.
   std::vector<std::string> faults;
   std::uint64_t fault_count = 0;  // faults_ may be capped; this is not
+};
+
+// One task's outcome; times in grid steps (-1: never).
+struct TaskOutcome {
+  Offset cell;
+  int robots = 0;  // how many the task needs
+  int duration = 0;
+  Tick found_at = -1;
+  Tick solved_at = -1;
+  bool unsolvable = false;
+  RobotId finder = kNoRobot;
+};
+
+struct TaskResult {
+  std::string allocator;
+  std::vector<TaskOutcome> tasks;
+  std::map<std::string, double> period_share;  // share of live robot-ticks in each period
 };
 
 struct RunResult {
@@ -76,6 +94,7 @@ struct RunResult {
   std::vector<CoverageSample> coverage;  // one sample per tick, tick 0 before anything happened
   int ticks_per_step = 1;                // coverage times are ticks; a grid step is this many
   std::optional<MotionResult> motion;    // at the motion level
+  std::optional<TaskResult> tasks;       // when the scenario has tasks
 };
 
 // Per-cell explore times, from the stream that depends only on the seed and the cell id: every strategy
@@ -98,6 +117,8 @@ struct RunOptions {
   std::function<void(Tick, double)> progress;
   // Motion level: threads for sensing and steering (results do not depend on it).
   int threads = 1;
+  // Who hires robots for tasks; required when the scenario has tasks.
+  TaskAllocator* allocator = nullptr;
 };
 
 RunResult run_grid(const Scenario& scenario, Strategy& strategy, const RunOptions& options = {});

@@ -3,8 +3,8 @@
 // obstacles, with the step written as its phases: sense, steer (two-phase, from a frozen snapshot), act,
 // physics, contact events. Robots are referred to by id; nothing outside holds a b2Body.
 #include <Eigen/Core>
-#include <array>
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>

@@ -90,6 +90,24 @@ struct RobotGroup {
   int count = 0;
 };
 
+// A task (paper 4.4): found only by exploring its cell; solved when robots of the needed types stand on
+// its site (the cell and its neighbours, one robot per cell) together for `duration` steps.
+struct TaskSpec {
+  Offset cell;
+  std::vector<std::pair<std::string, int>> needs;  // type, count; in the order the scenario lists them
+  int duration = 1;
+  int size() const;
+};
+
+// Tasks drawn from the seed (stream "tasks"): `count` distinct passable cells, each task with `needs`
+// and a duration uniform in [duration_min, duration_max].
+struct RandomTasks {
+  int count = 0;
+  std::vector<std::pair<std::string, int>> needs;
+  int duration_min = 1;
+  int duration_max = 1;
+};
+
 struct Scenario {
   std::string source;  // the file it came from
   std::string name;
@@ -108,9 +126,13 @@ struct Scenario {
   RenderConfig render;
   FailureConfig failures;
   MotionConfig motion;
+  std::vector<TaskSpec> tasks;
+  RandomTasks random_tasks;
   int max_ticks = 0;  // 0: a generous bound derived from the map (see default_max_ticks)
 
   int robot_count() const;
+  // Robot r's type: groups are numbered in the order they are listed.
+  std::string robot_type(RobotId r) const;
 };
 
 // A --set override: "key.path=value", the value parsed as YAML.

@@ -1,0 +1,24 @@
+#pragma once
+// The reference allocation (issue 4): global communication and perfect knowledge. Every tick, for each
+// open task (earliest found first) whose whole crew can be hired from the free robots now, it hires the
+// nearest free robots of the needed types (path length to the task's cell, ties to the lowest id) and
+// gives each a free cell of the site. Robots that fail are replaced the same way. No messages, no hiring delay: what
+// the paper's sub-task period roaming over the ad hoc network is to be measured against.
+#include <map>
+#include <vector>
+
+#include "hexswarm/sim/tasks.hpp"
+
+namespace hexswarm {
+
+class OracleAllocation final : public TaskAllocator {
+ public:
+  std::string name() const override { return "oracle"; }
+  std::vector<Hire> plan(const TaskView& view) override;
+
+ private:
+  const std::vector<int>& distances(const HexMap& map, CellId cell);
+  std::map<CellId, std::vector<int>> distances_;  // path lengths to each task's cell, computed once
+};
+
+}  // namespace hexswarm
