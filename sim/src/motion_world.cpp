@@ -131,6 +131,9 @@ MotionWorld::MotionWorld(const MotionConfig& config, const std::vector<Obstacle>
       box2d_(std::make_unique<Box2D>()),
       seed_(seed) {
   box2d_->world.SetContactListener(&box2d_->contacts);
+  // No continuous collision: a robot moves a few centimetres per step, far less than its radius, so it
+  // cannot tunnel through anything, and time-of-impact sub-stepping would cost every step.
+  box2d_->world.SetContinuousPhysics(false);
   b2BodyDef ground;
   box2d_->ground = box2d_->world.CreateBody(&ground);
   for (const Obstacle& o : obstacles) {

@@ -1,0 +1,103 @@
+// Tasks (paper 4.4) under the oracle allocation: discovery by exploring, crews on site, completion,
+// unsolvable tasks, replacement after a failure.
+#include <gtest/gtest.h>
+
+#include "helpers.hpp"
+#include "hexswarm/behaviors/oracle_allocation.hpp"
+#include "hexswarm/sim/report.hpp"
+
+namespace hexswarm {
+namespace {
+
+using testing::scenario_from;
+
+// Three robots in a row on a 6 x 4 map; one digger task at (4, 1).
+const char* kTeam =
+    "seed: 3\n"
+    "map: {width: 6, height: 4, explore_time: [2, 6]}\n"
+    "robots: [{type: digger, count: 2}, {type: scout, count: 1}]\n"
+    "strategy: gebea\n";
+
+TEST(Tasks, AreFoundByExploringTheirCellAndSolvedByTheirCrewOnSite) {
+  const Scenario s = scenario_from(std::string(kTeam) + "tasks: [{cell: [4, 1], needs: {digger: 2}, duration: 7}]\n");
+  const RunResult r = testing::run(s, "gebea");
+  ASSERT_TRUE(r.tasks.has_value());
+  ASSERT_EQ(r.tasks->tasks.size(), 1U);
+  const TaskOutcome& t = r.tasks->tasks[0];
+  EXPECT_TRUE(r.completed) << r.status;
+  // Nobody can have explored (4, 1) before walking there from the corner and spending its explore time.
+  const HexMap map = build_map(s);
+  const auto times = explore_times(s, map);
+  const CellId cell = map.id({4, 1});
+  const auto dist = PathFinder(map).distances_from(start_cells(s, map));
+  EXPECT_GE(t.found_at, dist[cell] + times[cell] - 1);
+  // The crew must walk there and work its 7 steps together.
+  EXPECT_GE(t.solved_at - t.found_at, 7);
+  EXPECT_GE(r.completion_time, t.solved_at);
+  EXPECT_EQ(r.tasks->allocator, "oracle");
+  const auto j = summary_json(r);
+  EXPECT_EQ(j["tasks_total"], 1);
+  EXPECT_EQ(j["tasks_solved"], 1);
+  EXPECT_EQ(j["task_latency"]["max"].get<double>(), t.solved_at - t.found_at);
+}
+
+TEST(Tasks, ATaskNoRobotCanSolveIsReportedAndTheRunStillEnds) {
+  const Scenario s = scenario_from(std::string(kTeam) + "tasks: [{cell: [2, 2], needs: {medic: 1}, duration: 3}]\n");
+  const RunResult r = testing::run(s, "gebea");
+  EXPECT_FALSE(r.completed);
+  EXPECT_EQ(r.status, "unsolvable_tasks");
+  EXPECT_EQ(r.cells_explored, r.cells_total);
+  ASSERT_TRUE(r.tasks.has_value());
+  EXPECT_TRUE(r.tasks->tasks[0].unsolvable);
+  EXPECT_EQ(summary_json(r)["tasks_unsolvable"], 1);
+}
+
+TEST(Tasks, ACrewMemberThatFailsIsReplaced) {
+  const std::string task = "tasks: [{cell: [4, 1], needs: {digger: 1}, duration: 30}]\n";
+  const RunResult calm = testing::run(scenario_from(std::string(kTeam) + task), "gebea");
+  const TaskOutcome& before = calm.tasks->tasks[0];
+  ASSERT_GE(before.solved_at, 0);
+  // Fail every digger but one in turn halfway through the work: whichever was hired, the other takes over.
+  for (RobotId digger : {0, 1}) {
+    const Tick at = (before.found_at + before.solved_at) / 2;
+    const Scenario s = scenario_from(std::string(kTeam) + task + "failures: [{robot: " + std::to_string(digger) +
+                                     ", at: " + std::to_string(at) + "}]\n");
+    const RunResult r = testing::run(s, "gebea");
+    EXPECT_TRUE(r.completed) << "digger " << digger << " failed: " << r.status;
+    EXPECT_GE(r.tasks->tasks[0].solved_at, 0);
+  }
+}
+
+TEST(Tasks, TheOracleHiresTheNearestFreeRobotsOfTheNeededTypes) {
+  const HexMap map(8, 1);
+  std::vector<Task> tasks = {Task{}};
+  tasks[0].cell = 7;
+  tasks[0].site = {7, 6};
+  tasks[0].needs = {{"digger", 1}, {"medic", 1}};
+  tasks[0].found_at = 0;
+  const std::vector<CellId> cells = {0, 5, 6, 2};  // robot 2 is nearest, but a scout; robot 1 is hired
+  const std::vector<char> alive = {1, 1, 1, 1};
+  const std::vector<std::string> types = {"digger", "digger", "scout", "medic"};
+  std::vector<int> task_of = {-1, -1, -1, -1};
+  OracleAllocation oracle;
+  const auto hires = oracle.plan({map, tasks, cells, alive, types, task_of});
+  ASSERT_EQ(hires.size(), 2U);
+  EXPECT_EQ(hires[0].robot, 1);
+  EXPECT_EQ(hires[1].robot, 3);
+  EXPECT_NE(hires[0].slot, hires[1].slot);
+  // Without a medic the crew cannot be whole, and nobody is hired: no crew waits for a member that
+  // is not there while holding robots another task needs.
+  const std::vector<std::string> no_medic = {"digger", "digger", "scout", "scout"};
+  EXPECT_TRUE(oracle.plan({map, tasks, cells, alive, no_medic, task_of}).empty());
+}
+
+TEST(Tasks, EarthquakeSolvesEveryTaskTheSameWayTwice) {
+  const Scenario s = testing::shipped("earthquake.yaml");
+  const RunResult a = testing::run(s, "gebea"), b = testing::run(s, "gebea");
+  EXPECT_TRUE(a.completed) << a.status;
+  EXPECT_EQ(summary_json(a)["tasks_solved"], 12);
+  EXPECT_EQ(summary_json(a).dump(), summary_json(b).dump());
+}
+
+}  // namespace
+}  // namespace hexswarm
