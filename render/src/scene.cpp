@@ -38,6 +38,20 @@ void polygon(std::vector<Vec2>& v, std::vector<Rgb>& cs, Vec2 c, float radius, i
 
 }  // namespace
 
+Rgb palette::task(TaskState s) {
+  switch (s) {
+    case TaskState::Hidden:
+      return {120, 120, 130};  // not found yet: a faint ring
+    case TaskState::Found:
+      return {235, 50, 50};
+    case TaskState::Solved:
+      return {60, 120, 255};
+    case TaskState::Unsolvable:
+      return {0, 0, 0};
+  }
+  return {235, 50, 50};
+}
+
 Rgb palette::robot(Activity a) {
   switch (a) {
     case Activity::Idle:
@@ -93,6 +107,26 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
       cs.insert(cs.end(), 3, palette::rubble);
     }
   canvas.triangles(v, cs);
+
+  // Tasks: a ring inside the cell, coloured by state, with the crew on site out of the crew needed.
+  v.clear();
+  cs.clear();
+  for (const TaskMark& m : f.tasks) {
+    const Vec2 c = centre_of(m.cell);
+    for (int i = 0; i < 12; ++i) {
+      const float a0 = 2 * kPi * static_cast<float>(i) / 12, a1 = 2 * kPi * static_cast<float>(i + 1) / 12;
+      v.push_back({c.x + 0.75f * r * std::cos(a0), c.y + 0.75f * r * std::sin(a0)});
+      v.push_back({c.x + 0.75f * r * std::cos(a1), c.y + 0.75f * r * std::sin(a1)});
+      cs.insert(cs.end(), 2, palette::task(m.state));
+    }
+  }
+  if (!v.empty()) canvas.lines(v, cs, std::max(1.5f, r * 0.15f));
+  for (const TaskMark& m : f.tasks) {
+    if (m.state != TaskState::Found) continue;
+    const Vec2 c = centre_of(m.cell);
+    const std::string crew = std::to_string(m.crew_on_site) + "/" + std::to_string(m.needs);
+    canvas.text(c.x - 0.6f * r, c.y + 0.45f * r, crew, std::max(1.0f, r / 12), palette::text);
+  }
 
   v.clear();
   cs.clear();
@@ -154,6 +188,14 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
                                       {"exploring", palette::robot(Activity::Exploring)},
                                       {"waiting", palette::robot(Activity::Waiting)}}) {
     canvas.text(x, 26, label, 1.5f, colour == palette::unknown ? Rgb{150, 155, 170} : colour);
+    x += 12.0f * static_cast<float>(std::string(label).size()) + 14;
+  }
+  if (f.tasks.empty()) return;
+  for (const auto& [label, state] : {std::pair{"task: hidden", TaskState::Hidden},
+                                     {"found (crew on site/needed)", TaskState::Found},
+                                     {"solved", TaskState::Solved},
+                                     {"unsolvable", TaskState::Unsolvable}}) {
+    canvas.text(x, 26, label, 1.5f, state == TaskState::Unsolvable ? Rgb{150, 155, 170} : palette::task(state));
     x += 12.0f * static_cast<float>(std::string(label).size()) + 14;
   }
 }

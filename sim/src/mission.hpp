@@ -195,6 +195,9 @@ class Mission final : public Sensors {
       locomotion_.place(r, f.robots.back());
     }
     locomotion_.decorate(t, f);
+    std::vector<CellId> cells;
+    for (const Body& b : bodies_) cells.push_back(b.cell);
+    f.tasks = tasks_.marks(cells);
     for (RobotId r = 0; r < topology_.robot_count(); ++r)
       for (const RobotId* o = topology_.neighbours_begin(r); o != topology_.neighbours_end(r); ++o)
         if (*o > r) f.links.emplace_back(r, *o);

@@ -26,6 +26,21 @@ class TaskBoard {
   }
 
   bool empty() const { return tasks_.empty(); }
+
+  // For frames: each task's state, and how much of its crew stands on its slots.
+  std::vector<TaskMark> marks(const std::vector<CellId>& cells) const {
+    std::vector<TaskMark> out;
+    for (const Task& t : tasks_) {
+      const TaskState state = t.unsolvable       ? TaskState::Unsolvable
+                              : t.solved_at >= 0 ? TaskState::Solved
+                              : t.found_at >= 0  ? TaskState::Found
+                                                 : TaskState::Hidden;
+      int on_site = 0;
+      for (std::size_t i = 0; i < t.crew.size(); ++i) on_site += cells[t.crew[i]] == t.slots[i];
+      out.push_back({t.cell, state, on_site, t.size()});
+    }
+    return out;
+  }
   bool hired(RobotId r) const { return robot_task_[r] >= 0; }
   // The site cell a hired robot works on.
   CellId slot(RobotId r) const {

@@ -19,6 +19,15 @@ struct RobotMark {
   float x = 0, y = 0, heading = 0;
 };
 
+enum class TaskState : std::uint8_t { Hidden, Found, Solved, Unsolvable };
+
+struct TaskMark {
+  CellId cell;
+  TaskState state;
+  int crew_on_site = 0;  // hired robots standing on their site cells
+  int needs = 0;
+};
+
 // A static obstacle's outline (rubble), in the same units as RobotMark's pose.
 using Outline = std::vector<std::pair<float, float>>;
 
@@ -34,6 +43,7 @@ struct Frame {
   double seconds = -1;     // at the motion level, the simulated time
   float robot_radius = 0;  // at the motion level, in cell radii
   std::vector<Outline> rubble;
+  std::vector<TaskMark> tasks;
 };
 
 class FrameSink {
