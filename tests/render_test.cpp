@@ -54,6 +54,21 @@ TEST(Render, MotionFramesDrawBodiesAtTheirPosesAndRubble) {
   EXPECT_EQ(pixel_at(rgba, 640, layout.point(0.5f, 4.33f)), palette::rubble);
 }
 
+TEST(Render, TasksAreRingedInTheColourOfTheirState) {
+  Frame f = small_frame();
+  f.tasks = {{2 * 5 + 1, TaskState::Found, 0, 2}, {3 * 5 + 2, TaskState::Solved, 0, 1}};
+  auto canvas = make_offscreen_canvas(640, 480);
+  draw_frame(*canvas, f, "test");
+  std::vector<std::uint8_t> rgba;
+  canvas->read(rgba);
+  const Layout layout(640, 480, 5, 4);
+  const float ring = 0.75f * layout.cell_radius();
+  const Vec2 found = layout.centre(1, 2), solved = layout.centre(2, 3);
+  EXPECT_EQ(pixel_at(rgba, 640, {found.x + ring, found.y}), palette::task(TaskState::Found));
+  EXPECT_EQ(pixel_at(rgba, 640, {solved.x + ring, solved.y}), palette::task(TaskState::Solved));
+  EXPECT_EQ(pixel_at(rgba, 640, {solved.x, solved.y}), palette::unknown);  // inside the ring, the cell
+}
+
 TEST(Render, ColoursAtRobotsAndCells) {
   auto canvas = make_offscreen_canvas(320, 240);
   draw_frame(*canvas, small_frame(), "test");
