@@ -69,6 +69,21 @@ TEST(Render, TasksAreRingedInTheColourOfTheirState) {
   EXPECT_EQ(pixel_at(rgba, 640, {solved.x, solved.y}), palette::unknown);  // inside the ring, the cell
 }
 
+TEST(Render, SeveralRobotTypesGetRingsInTheirTypesColours) {
+  Frame f = small_frame();
+  f.groups = {"scout", "digger"};
+  f.robots[0].group = 1;
+  auto canvas = make_offscreen_canvas(640, 480);
+  draw_frame(*canvas, f, "test");
+  std::vector<std::uint8_t> rgba;
+  canvas->read(rgba);
+  const Layout layout(640, 480, 5, 4);
+  const Vec2 c = layout.centre(1, 1);
+  const float ring = 0.5f * layout.cell_radius() * 1.2f;  // between the body (0.5) and its ring (0.675)
+  EXPECT_EQ(pixel_at(rgba, 640, {c.x, c.y + ring}), palette::group(1));
+  EXPECT_EQ(pixel_at(rgba, 640, c), palette::robot(Activity::Moving));
+}
+
 TEST(Render, ColoursAtRobotsAndCells) {
   auto canvas = make_offscreen_canvas(320, 240);
   draw_frame(*canvas, small_frame(), "test");

@@ -52,6 +52,11 @@ Rgb palette::task(TaskState s) {
   return {235, 50, 50};
 }
 
+Rgb palette::group(int g) {
+  static constexpr Rgb kColours[] = {{255, 215, 0}, {0, 200, 200}, {200, 120, 255}, {255, 140, 0}, {120, 220, 80}};
+  return kColours[static_cast<std::size_t>(g) % std::size(kColours)];
+}
+
 Rgb palette::robot(Activity a) {
   switch (a) {
     case Activity::Idle:
@@ -140,6 +145,10 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
   v.clear();
   cs.clear();
   const float body = f.robot_radius > 0 ? r * f.robot_radius : r * 0.5f;
+  // Several robot types: a ring in the type's colour under each robot's body.
+  if (f.groups.size() > 1)
+    for (const RobotMark& m : f.robots)
+      if (!m.failed) polygon(v, cs, robot_at(m), body * 1.35f, 12, 0.785f, palette::group(m.group));
   for (const RobotMark& m : f.robots)
     polygon(v, cs, robot_at(m), body, m.failed ? 4 : 12, 0.785f,
             m.failed ? palette::failed : palette::robot(m.activity));
@@ -188,15 +197,21 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
                                       {"exploring", palette::robot(Activity::Exploring)},
                                       {"waiting", palette::robot(Activity::Waiting)}}) {
     canvas.text(x, 26, label, 1.5f, colour == palette::unknown ? Rgb{150, 155, 170} : colour);
-    x += 12.0f * static_cast<float>(std::string(label).size()) + 14;
+    x += 9.5f * static_cast<float>(std::string(label).size()) + 14;
   }
+  if (f.groups.size() > 1)
+    for (std::size_t g = 0; g < f.groups.size(); ++g) {
+      const std::string& label = f.groups[g];
+      canvas.text(x, 26, label, 1.5f, palette::group(static_cast<int>(g)));
+      x += 9.5f * static_cast<float>(label.size()) + 14;
+    }
   if (f.tasks.empty()) return;
   for (const auto& [label, state] : {std::pair{"task: hidden", TaskState::Hidden},
-                                     {"found (crew on site/needed)", TaskState::Found},
+                                     {"found", TaskState::Found},
                                      {"solved", TaskState::Solved},
                                      {"unsolvable", TaskState::Unsolvable}}) {
     canvas.text(x, 26, label, 1.5f, state == TaskState::Unsolvable ? Rgb{150, 155, 170} : palette::task(state));
-    x += 12.0f * static_cast<float>(std::string(label).size()) + 14;
+    x += 9.5f * static_cast<float>(std::string(label).size()) + 14;
   }
 }
 

@@ -192,18 +192,26 @@ class Mission final : public Sensors {
                                                  : CellState::Unknown;
     for (RobotId r = 0; r < static_cast<RobotId>(bodies_.size()); ++r) {
       f.robots.push_back({bodies_[r].cell, bodies_[r].activity, alive_[r] == 0});
+      f.robots.back().group = group_of(r);
       locomotion_.place(r, f.robots.back());
     }
     locomotion_.decorate(t, f);
     std::vector<CellId> cells;
     for (const Body& b : bodies_) cells.push_back(b.cell);
     f.tasks = tasks_.marks(cells);
+    for (const RobotGroup& g : sc_.groups) f.groups.push_back(g.type);
     for (RobotId r = 0; r < topology_.robot_count(); ++r)
       for (const RobotId* o = topology_.neighbours_begin(r); o != topology_.neighbours_end(r); ++o)
         if (*o > r) f.links.emplace_back(r, *o);
     f.explored_fraction = sample.explored_fraction;
     f.networks = sample.networks;
     frames_->frame(f);
+  }
+
+  int group_of(RobotId r) const {
+    int g = 0;
+    for (; g + 1 < static_cast<int>(sc_.groups.size()) && r >= sc_.groups[g].count; ++g) r -= sc_.groups[g].count;
+    return g;
   }
 
   bool in_transit(RobotId r) const { return bodies_[r].activity == Activity::Moving; }

@@ -18,6 +18,7 @@ inline constexpr Rgb explored{60, 140, 90};
 inline constexpr Rgb blocked{110, 80, 50};
 inline constexpr Rgb rubble{150, 120, 90};
 Rgb task(TaskState s);
+Rgb group(int g);  // a robot type's colour, drawn as a ring round the robot when there are several
 inline constexpr Rgb link{140, 200, 255};
 inline constexpr Rgb text{235, 235, 235};
 inline constexpr Rgb failed{20, 20, 20};  // a black square where a robot failed

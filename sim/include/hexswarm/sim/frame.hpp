@@ -1,6 +1,7 @@
 #pragma once
 // What a picture of the world needs, taken from the executor every render.every ticks. The renderer
 // (render/) reads it; nothing in the simulation depends on the renderer.
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct RobotMark {
   // At the motion level: the body's pose, in cell radii from cell (0, 0)'s centre (y grows with rows).
   bool placed = false;
   float x = 0, y = 0, heading = 0;
+  int group = 0;  // index into Frame::groups: the robot's type
 };
 
 enum class TaskState : std::uint8_t { Hidden, Found, Solved, Unsolvable };
@@ -44,6 +46,7 @@ struct Frame {
   float robot_radius = 0;  // at the motion level, in cell radii
   std::vector<Outline> rubble;
   std::vector<TaskMark> tasks;
+  std::vector<std::string> groups;  // robot types, in the order the scenario lists its groups
 };
 
 class FrameSink {
