@@ -67,8 +67,6 @@ std::vector<CellId> start_cells(const Scenario& s, const HexMap& map) {
   return out;
 }
 
-namespace {
-
 void check_reachable(const Scenario& s, const HexMap& map, const std::vector<CellId>& starts) {
   const std::vector<int> dist = PathFinder(map).distances_from(starts);
   int unreachable = 0;
@@ -77,8 +75,6 @@ void check_reachable(const Scenario& s, const HexMap& map, const std::vector<Cel
     throw ScenarioError(s.source + ": error: map.blocked: " + std::to_string(unreachable) +
                         " passable cells cannot be reached from any start cell, so no run could finish");
 }
-
-}  // namespace
 
 void check_runnable(const Scenario& s) {
   const HexMap map = build_map(s);

@@ -192,7 +192,7 @@ class Mission final : public Sensors {
                                                  : CellState::Unknown;
     for (RobotId r = 0; r < static_cast<RobotId>(bodies_.size()); ++r) {
       f.robots.push_back({bodies_[r].cell, bodies_[r].activity, alive_[r] == 0});
-      f.robots.back().group = group_of(r);
+      f.robots.back().group = sc_.robot_group(r);
       locomotion_.place(r, f.robots.back());
     }
     locomotion_.decorate(t, f);
@@ -206,12 +206,6 @@ class Mission final : public Sensors {
     f.explored_fraction = sample.explored_fraction;
     f.networks = sample.networks;
     frames_->frame(f);
-  }
-
-  int group_of(RobotId r) const {
-    int g = 0;
-    for (; g + 1 < static_cast<int>(sc_.groups.size()) && r >= sc_.groups[g].count; ++g) r -= sc_.groups[g].count;
-    return g;
   }
 
   bool in_transit(RobotId r) const { return bodies_[r].activity == Activity::Moving; }

@@ -21,6 +21,34 @@ constexpr double kArriveTolerance = 0.4;
 constexpr double kAtRest = 0.05;  // m/s
 constexpr std::size_t kMaxFaults = 100;
 
+// How faults read: "t=12.350 s: robot 3 ..." with places as "(x, y) m", to the millimetre.
+std::ostringstream fault_at(double seconds) {
+  std::ostringstream os;
+  os.precision(3);
+  os << std::fixed << "t=" << seconds << " s: ";
+  return os;
+}
+
+// The obstacles of one kind, in cell radii (the units of frames).
+std::vector<Outline> outlines(const std::vector<Obstacle>& obstacles, ObstacleKind kind, double cell_radius) {
+  std::vector<Outline> out;
+  for (const Obstacle& o : obstacles) {
+    if (o.kind != kind) continue;
+    Outline line;
+    for (const auto& c : o.corners)
+      line.emplace_back(static_cast<float>(c.x() / cell_radius), static_cast<float>(c.y() / cell_radius));
+    out.push_back(std::move(line));
+  }
+  return out;
+}
+
+std::string metres(const Eigen::Vector2d& p) {
+  std::ostringstream os;
+  os.precision(3);
+  os << std::fixed << "(" << p.x() << ", " << p.y() << ") m";
+  return os.str();
+}
+
 class MotionLocomotion final : public Locomotion {
  public:
   MotionLocomotion(const Scenario& sc, const HexMap& map, const std::vector<CellId>& starts, const Pilot& pilot,
@@ -29,6 +57,7 @@ class MotionLocomotion final : public Locomotion {
         map_(map),
         layout_(sc.motion.cell_radius),
         obstacles_(static_obstacles(sc, map)),
+        rubble_outlines_(outlines(obstacles_, ObstacleKind::Rubble, sc.motion.cell_radius)),
         world_(sc.motion, obstacles_, pilot, sc.seed),
         k_(sc.motion.decisions_per_step),
         physics_per_tick_(
@@ -100,14 +129,7 @@ class MotionLocomotion final : public Locomotion {
   void decorate(Tick t, Frame& f) const override {
     f.seconds = (t + 1) * tick_seconds();
     f.robot_radius = static_cast<float>(sc_.motion.robot_radius / layout_.cell_radius());
-    for (const Obstacle& o : obstacles_) {
-      if (o.kind != ObstacleKind::Rubble) continue;
-      Outline line;
-      for (const auto& c : o.corners)
-        line.emplace_back(static_cast<float>(c.x() / layout_.cell_radius()),
-                          static_cast<float>(c.y() / layout_.cell_radius()));
-      f.rubble.push_back(std::move(line));
-    }
+    f.rubble = rubble_outlines_;
   }
 
   void finish(Tick t, RunResult& res) override {
@@ -118,11 +140,9 @@ class MotionLocomotion final : public Locomotion {
       const Pose p = world_.pose(r);
       const Eigen::Vector2d goal =
           robots_[r].path.empty() ? centre(robots_[r].explore) : centre(robots_[r].path[robots_[r].next]);
-      std::ostringstream os;
-      os.precision(3);
-      os << std::fixed << "t=" << t * tick_seconds() << " s: robot " << r << " never reached its waypoint (" << goal.x()
-         << ", " << goal.y() << ") m; it stands at (" << p.position.x() << ", " << p.position.y() << ") m, heading "
-         << p.heading;
+      std::ostringstream os = fault_at(t * tick_seconds());
+      os << "robot " << r << " never reached its waypoint " << metres(goal) << "; it stands at " << metres(p.position)
+         << ", heading " << p.heading;
       stranded.push_back(os.str());
     }
     MotionResult m;
@@ -141,16 +161,15 @@ class MotionLocomotion final : public Locomotion {
     m.driving_steps = world_.driving_seconds() / step_seconds_;
     m.escapes = world_.escapes();
     for (const ContactEvent& e : world_.contact_events()) {
-      std::ostringstream os;
-      os.precision(3);
-      os << std::fixed << "t=" << e.time << " s: robot " << e.a << " touched ";
+      std::ostringstream os = fault_at(e.time);
+      os << "robot " << e.a << " touched ";
       if (e.b != kNoRobot)
         os << "robot " << e.b;
       else
         os << (e.obstacle == ObstacleKind::Wall      ? "the wall"
                : e.obstacle == ObstacleKind::Blocked ? "a blocked cell"
                                                      : "rubble");
-      os << " at (" << e.where.x() << ", " << e.where.y() << ") m";
+      os << " at " << metres(e.where);
       m.faults.push_back(os.str());
     }
     m.faults.insert(m.faults.end(), invariant_faults_.begin(), invariant_faults_.end());
@@ -171,6 +190,7 @@ class MotionLocomotion final : public Locomotion {
   };
 
   double tick_seconds() const { return physics_per_tick_ * sc_.motion.time_step; }
+
   Eigen::Vector2d centre(CellId c) const { return layout_.centre(map_.offset(c)); }
 
   bool near_centre(RobotId r, CellId c) const {
@@ -230,10 +250,8 @@ class MotionLocomotion final : public Locomotion {
       if (fault.empty()) continue;
       ++invariant_fault_count_;
       if (invariant_faults_.size() >= kMaxFaults) continue;
-      std::ostringstream os;
-      os.precision(3);
-      os << std::fixed << "t=" << (t + 1) * tick_seconds() << " s: robot " << r << " " << fault << " at ("
-         << p.position.x() << ", " << p.position.y() << ") m";
+      std::ostringstream os = fault_at((t + 1) * tick_seconds());
+      os << "robot " << r << " " << fault << " at " << metres(p.position);
       invariant_faults_.push_back(os.str());
     }
   }
@@ -242,6 +260,7 @@ class MotionLocomotion final : public Locomotion {
   const HexMap& map_;
   MetricLayout layout_;
   std::vector<Obstacle> obstacles_;
+  std::vector<Outline> rubble_outlines_;  // the rubble as frames draw it: it never moves
   MotionWorld world_;
   int k_;
   int physics_per_tick_;
@@ -255,9 +274,9 @@ class MotionLocomotion final : public Locomotion {
 }  // namespace
 
 RunResult run_motion(const Scenario& scenario, Strategy& strategy, const Pilot& pilot, const RunOptions& options) {
-  check_runnable(scenario);
   const HexMap map = build_map(scenario);
   const std::vector<CellId> starts = start_cells(scenario, map);
+  check_reachable(scenario, map, starts);
   MotionLocomotion locomotion(scenario, map, starts, pilot, options.threads);
   return Mission(scenario, map, starts, strategy, locomotion, options).run();
 }

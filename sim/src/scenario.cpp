@@ -262,12 +262,10 @@ int TaskSpec::size() const {
   return n;
 }
 
-std::string Scenario::robot_type(RobotId r) const {
-  for (const RobotGroup& g : groups) {
-    if (r < g.count) return g.type;
-    r -= g.count;
-  }
-  return {};
+int Scenario::robot_group(RobotId r) const {
+  int g = 0;
+  for (; g + 1 < static_cast<int>(groups.size()) && r >= groups[g].count; ++g) r -= groups[g].count;
+  return g;
 }
 
 int Scenario::robot_count() const {

@@ -2,6 +2,7 @@
 // The world's side of the tasks during a run (private to sim/): discovery, hiring through the
 // allocator, the crews' commands, work on site, and the figures for the summary.
 #include <algorithm>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -61,13 +62,12 @@ class TaskBoard {
   // Once per tick, before decisions: tasks that can no longer be solved, then new hires.
   void plan(const std::vector<CellId>& cells, const std::vector<char>& alive) {
     if (tasks_.empty()) return;
+    std::map<std::string, int> live;
+    for (std::size_t r = 0; r < types_.size(); ++r) live[types_[r]] += alive[r];
     for (Task& task : tasks_) {
       if (!task.open()) continue;
-      for (const auto& [type, count] : task.needs) {
-        int live = 0;
-        for (std::size_t r = 0; r < types_.size(); ++r) live += alive[r] && types_[r] == type;
-        if (live < count) task.unsolvable = true;
-      }
+      for (const auto& [type, count] : task.needs)
+        if (live[type] < count) task.unsolvable = true;
       if (task.unsolvable) release(task);
     }
     for (const Hire& h : allocator_->plan({map_, tasks_, cells, alive, types_, robot_task_})) {

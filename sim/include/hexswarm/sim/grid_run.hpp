@@ -108,6 +108,8 @@ Tick lower_bound(const HexMap& map, const std::vector<int>& times, const std::ve
 
 // Throws ScenarioError when no run of the scenario could finish (passable cells no start reaches).
 void check_runnable(const Scenario& s);
+// The same, for a map and start cells already built.
+void check_reachable(const Scenario& s, const HexMap& map, const std::vector<CellId>& starts);
 
 struct RunOptions {
   KnowledgeModel knowledge = KnowledgeModel::Automatic;

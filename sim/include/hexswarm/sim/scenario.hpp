@@ -131,8 +131,9 @@ struct Scenario {
   int max_ticks = 0;  // 0: a generous bound derived from the map (see default_max_ticks)
 
   int robot_count() const;
-  // Robot r's type: groups are numbered in the order they are listed.
-  std::string robot_type(RobotId r) const;
+  // Robot r's group (ids run through the groups in the order they are listed) and that group's type.
+  int robot_group(RobotId r) const;
+  const std::string& robot_type(RobotId r) const { return groups[robot_group(r)].type; }
 };
 
 // A --set override: "key.path=value", the value parsed as YAML.
