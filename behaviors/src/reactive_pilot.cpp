@@ -6,7 +6,6 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <optional>
 #include <vector>
 
 namespace hexswarm {
@@ -39,12 +38,18 @@ const Eigen::Rotation2Dd kSlide(kPi / 2 + kSlideOutward);
 
 double wrap(double a) { return std::remainder(a, 2 * kPi); }
 
-// Something sensed, as the candidates see it: where it is from the robot (w), its velocity, and
-// |w|^2 - reach^2 with the radii summed in reach.
+// Something sensed (a robot, or an obstacle point), prepared once per step for everything that looks at
+// it: where it is from the robot (w), its velocity, |w|^2 - reach^2 with the radii summed in reach, the
+// gap between the bodies, the direction to it (zero when they coincide) and the share of the gap that
+// is this robot's (the whole gap to what stands still on purpose, half the gap to a driving robot).
 struct Sensed {
   Vector2d w;
   Vector2d v;
   double c;
+  double gap;
+  Vector2d dir;
+  double share;
+  bool at_rest;  // an obstacle, or a robot not moving now
 };
 
 // Smallest t >= 0 at which the robot moving at u touches `o`; infinity when they never meet. Discs that
@@ -62,19 +67,12 @@ double time_to_contact(const Vector2d& u, const Sensed& o) {
 
 Vector2d unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
 
-// A gap ahead of the robot, for the governor: the direction to the body (zero when they coincide), and
-// the share of the gap that is the robot's.
-struct Gap {
-  Vector2d dir;
-  double share;
-};
-
 // The governor's speed limit for driving along `heading`: the robot can still brake to a stop within
 // its share of every gap ahead, v dt + v^2 / (2 a) <= free.
-double allowed_speed(const std::vector<Gap>& gaps, double heading, double accel, double dt) {
+double allowed_speed(const std::vector<Sensed>& gaps, double heading, double accel, double dt) {
   const Vector2d h = unit(heading);
   double free = kInf;
-  for (const Gap& g : gaps) {
+  for (const Sensed& g : gaps) {
     const double c = g.dir.isZero() ? 1.0 : h.dot(g.dir);
     if (c > 0) free = std::min(free, g.share / c);
   }
@@ -108,11 +106,16 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
   sensed.clear();
   for (const SensedRobot& o : in.robots) {
     const Vector2d w = o.position - in.position;
-    sensed.push_back({w, o.velocity, w.squaredNorm() - (own + o.radius) * (own + o.radius)});
+    const double d = w.norm(), gap = d - own - o.radius;
+    sensed.push_back({w, o.velocity, w.squaredNorm() - (own + o.radius) * (own + o.radius), gap,
+                      d > 0 ? Vector2d(w / d) : Vector2d::Zero(), std::max(0.0, gap) / (o.standing ? 1 : 2),
+                      o.velocity.norm() < kAtRest});
   }
   for (const Vector2d& q : in.obstacle_points) {
     const Vector2d w = q - in.position;
-    sensed.push_back({w, Vector2d::Zero(), w.squaredNorm() - own * own});
+    const double d = w.norm(), gap = d - own;
+    sensed.push_back({w, Vector2d::Zero(), w.squaredNorm() - own * own, gap, d > 0 ? Vector2d(w / d) : Vector2d::Zero(),
+                      std::max(0.0, gap), true});
   }
   auto score = [&](const Vector2d& u, double side, double extra = 0.0) {
     // Progress towards the waypoint forgone, and the deviation from the preferred velocity: waiting
@@ -137,27 +140,15 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
     }
   };
   // The closest body (a robot, or an obstacle point) within kSlideRange of touching.
-  std::optional<Vector2d> nearest;
-  bool nearest_stands = false;  // an obstacle, or a robot at rest
-  double nearest_gap = kSlideRange;
-  for (const SensedRobot& o : in.robots)
-    if (const double g = (o.position - in.position).norm() - own - o.radius; g < nearest_gap) {
-      nearest_gap = g;
-      nearest = o.position;
-      nearest_stands = o.velocity.norm() < kAtRest;
-    }
-  for (const Vector2d& q : in.obstacle_points)
-    if (const double g = (q - in.position).norm() - own; g < nearest_gap) {
-      nearest_gap = g;
-      nearest = q;
-      nearest_stands = true;
-    }
-  // Queueing behind a robot that moves gets somewhere; waiting at one that stands (it may be exploring for
-  // a long while, or have nothing left to do) never does: then going round is worth some backing off.
-  if (in.robots.empty() && in.obstacle_points.empty()) {
+  const Sensed* nearest = nullptr;
+  for (const Sensed& o : sensed)
+    if (o.gap < (nearest ? nearest->gap : kSlideRange)) nearest = &o;
+  if (sensed.empty()) {
     best = preferred;  // nothing in sensor range: straight on
   } else {
-    score(Vector2d::Zero(), 0, nearest_stands ? kWaitAtStandingCost : 0.0);
+    // Queueing behind a robot that moves gets somewhere; waiting at one that stands (it may be exploring
+    // for a long while, or have nothing left to do) never does: then going round is worth backing off.
+    score(Vector2d::Zero(), 0, nearest && nearest->at_rest ? kWaitAtStandingCost : 0.0);
     for (const double fraction : {1.0, 0.5}) {
       const double s = std::max(speed, 0.2 * vmax) * fraction;
       score(s * goal_dir, 0);
@@ -169,7 +160,7 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
       // Sliding along whatever is closest: a robot pressed against a body that stands between it and its
       // waypoint has no other way round when every fixed direction closes in on that body.
       if (nearest) {
-        const Vector2d bearing = (*nearest - in.position).normalized();
+        const Vector2d bearing = nearest->w.normalized();
         score(s * (kSlide.inverse() * bearing), -1);
         score(s * (kSlide * bearing), 1);
       }
@@ -185,24 +176,11 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
   const double w = std::clamp(kTurnGain * error, -max_turn, max_turn);
   double v = std::abs(error) < kDriveWhileTurning ? chosen_speed * std::cos(error) : 0.0;
 
-  // Governor: the distance it may still cover along its heading, shared with other robots half and half,
-  // is enough to brake to a stop within. A robot that stands keeps still: the whole gap is this one's.
-  thread_local std::vector<Gap> gaps;
-  gaps.clear();
-  for (const SensedRobot& o : in.robots) {
-    const Vector2d q = o.position - in.position;
-    const double d = q.norm();
-    gaps.push_back(
-        {d > 0 ? Vector2d(q / d) : Vector2d::Zero(), std::max(0.0, d - own - o.radius) / (o.standing ? 1 : 2)});
-  }
-  for (const Vector2d& pt : in.obstacle_points) {
-    const Vector2d q = pt - in.position;
-    const double d = q.norm();
-    gaps.push_back({d > 0 ? Vector2d(q / d) : Vector2d::Zero(), std::max(0.0, d - own)});
-  }
+  // Governor: the distance it may still cover along its heading, within its share of every gap, is
+  // enough to brake to a stop within.
   const double accel = p_.drive.max_accel;
-  const double now_allowed = allowed_speed(gaps, in.heading, accel, dt);
-  const double allowed = std::min(now_allowed, allowed_speed(gaps, in.heading + w * dt, accel, dt));
+  const double now_allowed = allowed_speed(sensed, in.heading, accel, dt);
+  const double allowed = std::min(now_allowed, allowed_speed(sensed, in.heading + w * dt, accel, dt));
   const DiffDrive drive(p_.drive);
 
   SteerReason reason = SteerReason::Cruise;
@@ -222,7 +200,7 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
   Twist out(0, 0);
   double slowest = kInf;
   for (const double turn : {w, in.twist.y(), 0.0}) {
-    const double limit = std::min(now_allowed, allowed_speed(gaps, in.heading + turn * dt, accel, dt));
+    const double limit = std::min(now_allowed, allowed_speed(sensed, in.heading + turn * dt, accel, dt));
     const Twist ask(std::min(v, limit), turn);
     const double reached = drive.limit(in.twist, ask, dt).x();
     if (reached <= limit + 1e-9) return {ask, reason};
