@@ -40,14 +40,17 @@ double percentile(std::vector<double> v, double p) {
   return v[static_cast<std::size_t>(std::min(static_cast<double>(v.size() - 1), at))];
 }
 
+// Cell-to-cell transit times in steps: how many, their mean and 95th percentile.
+nlohmann::ordered_json transit_json(const std::vector<double>& steps) {
+  return {{"moves", steps.size()}, {"mean", describe(steps).mean}, {"p95", percentile(steps, 0.95)}};
+}
+
 nlohmann::ordered_json motion_json(const MotionResult& m) {
   nlohmann::ordered_json j;
   j["seconds_per_step"] = m.seconds_per_step;
   j["time_step"] = m.time_step;
   j["decisions_per_step"] = m.decisions_per_step;
-  j["transit_steps"] = {{"moves", m.transit_steps.size()},
-                        {"mean", describe(m.transit_steps).mean},
-                        {"p95", percentile(m.transit_steps, 0.95)}};
+  j["transit_steps"] = transit_json(m.transit_steps);
   j["driving_steps"] = m.driving_steps;
   j["escapes"] = m.escapes;
   j["lost_steps"] = m.lost_steps;
@@ -114,8 +117,7 @@ void add_motion_stats(const std::vector<RunResult>& rs, nlohmann::ordered_json& 
   e["completion_seconds"] = stat_json(describe(seconds));
   e["collisions"] = {{"robot_robot", rr}, {"robot_obstacle", ro}, {"robot_wall", rw}};
   e["min_clearance"] = clearance;
-  e["transit_steps"] = {
-      {"moves", transits.size()}, {"mean", describe(transits).mean}, {"p95", percentile(transits, 0.95)}};
+  e["transit_steps"] = transit_json(transits);
   for (const auto& [k, v] : lost) e["lost_steps"][k] = stat_json(describe(v));
   e["seconds_per_step"] = rs.front().motion->seconds_per_step;
 }
