@@ -5,7 +5,8 @@ add_library(hexswarm_behaviors
   src/strategies.cpp
   src/cell_choice.cpp
   src/reactive_pilot.cpp
-  src/oracle_allocation.cpp)
+  src/oracle_allocation.cpp
+  src/roaming_allocation.cpp)
 add_library(hexswarm::behaviors ALIAS hexswarm_behaviors)
 target_include_directories(hexswarm_behaviors PUBLIC include)
 target_link_libraries(hexswarm_behaviors PUBLIC hexswarm::sim PRIVATE hexswarm_warnings)

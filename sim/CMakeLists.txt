@@ -8,7 +8,8 @@ add_library(hexswarm_sim
   src/motion_run.cpp
   src/report.cpp
   src/batch.cpp
-  src/tasks.cpp)
+  src/tasks.cpp
+  src/courier.cpp)
 add_library(hexswarm::sim ALIAS hexswarm_sim)
 target_include_directories(hexswarm_sim PUBLIC include)
 target_link_libraries(hexswarm_sim

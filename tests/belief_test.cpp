@@ -6,7 +6,7 @@ namespace hexswarm {
 namespace {
 
 TableEntry at(CellId cell, CellId target, Tick heard, std::uint32_t seq = 0) {
-  return TableEntry{cell, target, heard, seq, Activity::Idle, true};
+  return TableEntry{cell, target, heard, seq, Activity::Idle, Period::Exploring, true};
 }
 
 TEST(Belief, LearnKeepsTheNewestEntry) {

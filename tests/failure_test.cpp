@@ -17,8 +17,8 @@ void expect_failure_noticed_after_timeout(KnowledgeModel model) {
   auto k = make_knowledge(comm, m.cell_count(), 2, 1, model);
   Topology topo(m);
   const CellId claim = m.id({6, 1});
-  std::vector<TableEntry> selves{{m.id({0, 0}), kNoCell, 0, 0, Activity::Idle, true},
-                                 {m.id({1, 0}), claim, 0, 0, Activity::Moving, true}};
+  std::vector<TableEntry> selves{{m.id({0, 0}), kNoCell, 0, 0, Activity::Idle, Period::Exploring, true},
+                                 {m.id({1, 0}), claim, 0, 0, Activity::Moving, Period::Exploring, true}};
   for (Tick t = 0; t <= 20; ++t) {
     const bool failed = t >= 10;  // robot 1 fails at tick 10: last heard at tick 9
     if (t == 10) k->on_failed(1);
@@ -47,9 +47,10 @@ TEST(Failures, ReconnectionGoesToTheLastHeardRobotsCell) {
   g.reset({s, map, {0, 1, 2}});
   Belief b(map.cell_count(), 3);
   const CellId here = map.id({2, 2}), failed_at = map.id({6, 5}), older = map.id({10, 1});
-  b.learn(0, {here, kNoCell, 20, 0, Activity::Idle, true});
-  b.learn(1, {failed_at, kNoCell, 14, 0, Activity::Exploring, false});  // de-listed: heard last at 14
-  b.learn(2, {older, kNoCell, 3, 0, Activity::Idle, false});
+  b.learn(0, {here, kNoCell, 20, 0, Activity::Idle, Period::Exploring, true});
+  b.learn(1,
+          {failed_at, kNoCell, 14, 0, Activity::Exploring, Period::Exploring, false});  // de-listed: heard last at 14
+  b.learn(2, {older, kNoCell, 3, 0, Activity::Idle, Period::Exploring, false});
   b.mark_explored(here);
   testing::FakeSensors sensors;
   const Command c = g.decide({0, here, false, b, sensors});
@@ -66,7 +67,7 @@ TEST(Strays, AsteriskRaysGoOutAndBackAlongTheSixDirections) {
   Gebea g;
   g.reset({s, map, {origin, 0}});
   Belief b(map.cell_count(), 2);  // robot 0 has heard nobody: not even robot 1
-  b.learn(0, {origin, kNoCell, 0, 0, Activity::Idle, true});
+  b.learn(0, {origin, kNoCell, 0, 0, Activity::Idle, Period::Exploring, true});
   testing::FakeSensors sensors;
   CellId at = origin;
   for (int ray = 0; ray < 6; ++ray) {
@@ -82,7 +83,7 @@ TEST(Strays, AsteriskRaysGoOutAndBackAlongTheSixDirections) {
   // The next round reaches twice as far.
   EXPECT_EQ(map.distance(origin, g.decide({0, at, false, b, sensors}).target), 4);
   // Once it hears a robot, the search is over for good.
-  b.learn(1, {map.id({0, 0}), kNoCell, 1, 0, Activity::Idle, true});
+  b.learn(1, {map.id({0, 0}), kNoCell, 1, 0, Activity::Idle, Period::Exploring, true});
   b.mark_explored(origin);
   EXPECT_NE(map.distance(origin, g.decide({0, origin, false, b, sensors}).target), 4);
 }

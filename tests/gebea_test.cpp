@@ -11,7 +11,7 @@ namespace {
 
 using testing::FakeSensors;
 
-TableEntry at(CellId c, Tick t = 0) { return TableEntry{c, kNoCell, t, 0, Activity::Idle, true}; }
+TableEntry at(CellId c, Tick t = 0) { return TableEntry{c, kNoCell, t, 0, Activity::Idle, Period::Exploring, true}; }
 
 struct Fixture {
   Scenario scenario = testing::scenario_from("map: {width: 9, height: 9}\nrobots: {count: 2}\n");
@@ -178,6 +178,7 @@ TEST(Gebea, FastNearestExpansionMatchesTheDefinition) {
                      0,
                      0,
                      Activity::Idle,
+                     Period::Exploring,
                      true};
         if (rng.chance(0.3)) e.target = passable[rng.uniform_int(0, static_cast<std::int64_t>(passable.size()) - 1)];
         b.learn(r, e);
@@ -220,6 +221,7 @@ TEST(Frontier, FastNearestFreeCellMatchesAPlainSearch) {
                      0,
                      0,
                      Activity::Idle,
+                     Period::Exploring,
                      true};
         if (rng.chance(0.3)) {
           for (CellId c : passable)

@@ -7,6 +7,7 @@
 
 #include "hexswarm/behaviors/strategies.hpp"
 #include "hexswarm/sim/grid_run.hpp"
+#include "hexswarm/sim/knowledge.hpp"
 #include "hexswarm/sim/scenario.hpp"
 
 namespace hexswarm::testing {
@@ -49,5 +50,36 @@ inline RunResult run(const Scenario& s, const std::string& strategy, RunOptions 
   if (!options.allocator) options.allocator = allocator.get();
   return run_grid(s, *st, options);
 }
+
+// What an allocator is given, for robots standing still on `cells`: a topology of range 1, beliefs that
+// have heard everyone in range, and a lossless courier.
+class AllocationRig {
+ public:
+  AllocationRig(const HexMap& map, std::vector<CellId> cells, std::vector<std::string> types)
+      : map_(map),
+        cells_(std::move(cells)),
+        types_(std::move(types)),
+        alive_(cells_.size(), 1),
+        topology_(map_),
+        knowledge_(make_knowledge(CommConfig{}, map_.cell_count(), static_cast<int>(cells_.size()), 1)),
+        courier_(CommConfig{}, 1) {
+    topology_.rebuild(cells_, 1);
+    std::vector<TableEntry> selves;
+    for (CellId c : cells_) selves.push_back(TableEntry{c, kNoCell, 0, 0, Activity::Idle, Period::Exploring, true});
+    knowledge_->exchange(0, topology_, selves);
+  }
+  TaskView view(Tick now, const std::vector<Task>& tasks) {
+    return {now, 1, map_, tasks, cells_, alive_, types_, topology_, *knowledge_, courier_, 0, 1};
+  }
+
+ private:
+  const HexMap& map_;
+  std::vector<CellId> cells_;
+  std::vector<std::string> types_;
+  std::vector<char> alive_;
+  Topology topology_;
+  std::unique_ptr<Knowledge> knowledge_;
+  Courier courier_;
+};
 
 }  // namespace hexswarm::testing

@@ -9,7 +9,7 @@ namespace {
 
 std::vector<TableEntry> selves_at(const std::vector<CellId>& cells, Tick t) {
   std::vector<TableEntry> out;
-  for (CellId c : cells) out.push_back(TableEntry{c, kNoCell, t, 0, Activity::Idle, true});
+  for (CellId c : cells) out.push_back(TableEntry{c, kNoCell, t, 0, Activity::Idle, Period::Exploring, true});
   return out;
 }
 

@@ -1,5 +1,5 @@
 // Tasks (paper 4.4) under the oracle allocation: discovery by exploring, crews on site, completion,
-// unsolvable tasks, replacement after a failure.
+// unsolvable tasks, replacement after a failure. The roaming allocation is in roaming_test.cpp.
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
@@ -16,7 +16,8 @@ const char* kTeam =
     "seed: 3\n"
     "map: {width: 6, height: 4, explore_time: [2, 6]}\n"
     "robots: [{type: digger, count: 2}, {type: scout, count: 1}]\n"
-    "strategy: gebea\n";
+    "strategy: gebea\n"
+    "task_allocation: oracle\n";
 
 TEST(Tasks, AreFoundByExploringTheirCellAndSolvedByTheirCrewOnSite) {
   const Scenario s = scenario_from(std::string(kTeam) + "tasks: [{cell: [4, 1], needs: {digger: 2}, duration: 7}]\n");
@@ -76,19 +77,22 @@ TEST(Tasks, TheOracleHiresTheNearestFreeRobotsOfTheNeededTypes) {
   tasks[0].needs = {{"digger", 1}, {"medic", 1}};
   tasks[0].found_at = 0;
   const std::vector<CellId> cells = {0, 5, 6, 2};  // robot 2 is nearest, but a scout; robot 1 is hired
-  const std::vector<char> alive = {1, 1, 1, 1};
-  const std::vector<std::string> types = {"digger", "digger", "scout", "medic"};
-  std::vector<int> task_of = {-1, -1, -1, -1};
+  testing::AllocationRig rig(map, cells, {"digger", "digger", "scout", "medic"});
   OracleAllocation oracle;
-  const auto hires = oracle.plan({map, tasks, cells, alive, types, task_of});
-  ASSERT_EQ(hires.size(), 2U);
-  EXPECT_EQ(hires[0].robot, 1);
-  EXPECT_EQ(hires[1].robot, 3);
-  EXPECT_NE(hires[0].slot, hires[1].slot);
+  std::vector<Assignment> as(4);
+  oracle.plan(rig.view(0, tasks), as);
+  EXPECT_FALSE(as[0].hired());
+  EXPECT_EQ(as[1].task, 0);
+  EXPECT_FALSE(as[2].hired());
+  EXPECT_EQ(as[3].task, 0);
+  EXPECT_NE(as[1].slot, as[3].slot);
+  EXPECT_EQ(as[1].period, Period::Approaching);
   // Without a medic the crew cannot be whole, and nobody is hired: no crew waits for a member that
   // is not there while holding robots another task needs.
-  const std::vector<std::string> no_medic = {"digger", "digger", "scout", "scout"};
-  EXPECT_TRUE(oracle.plan({map, tasks, cells, alive, no_medic, task_of}).empty());
+  testing::AllocationRig no_medic(map, cells, {"digger", "digger", "scout", "scout"});
+  std::vector<Assignment> none(4);
+  oracle.plan(no_medic.view(0, tasks), none);
+  EXPECT_TRUE(std::none_of(none.begin(), none.end(), [](const Assignment& a) { return a.hired(); }));
 }
 
 TEST(Tasks, EarthquakeSolvesEveryTaskTheSameWayTwice) {

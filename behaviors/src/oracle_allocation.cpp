@@ -10,10 +10,11 @@ const std::vector<int>& OracleAllocation::distances(const HexMap& map, CellId ce
   return it->second;
 }
 
-std::vector<Hire> OracleAllocation::plan(const TaskView& v) {
-  std::vector<Hire> out;
-  std::vector<char> busy(v.robot_task.size());
-  for (std::size_t r = 0; r < busy.size(); ++r) busy[r] = v.robot_task[r] >= 0 || !v.alive[r];
+void OracleAllocation::plan(const TaskView& v, std::vector<Assignment>& as) {
+  const auto n = static_cast<RobotId>(as.size());
+  // Robots of tasks that are over, or that failed, are free again.
+  for (RobotId r = 0; r < n; ++r)
+    if (!v.alive[r] || (as[r].hired() && !v.tasks[as[r].task].open())) as[r] = Assignment{};
   // Earliest found first.
   std::vector<int> order;
   for (int i = 0; i < static_cast<int>(v.tasks.size()); ++i)
@@ -25,13 +26,18 @@ std::vector<Hire> OracleAllocation::plan(const TaskView& v) {
     // A crew is hired whole or not at all: robots held by crews that wait for each other's members would
     // deadlock (each task holding some of the diggers another one needs).
     std::vector<RobotId> crew;
+    std::vector<CellId> used;
+    for (RobotId r = 0; r < n; ++r)
+      if (as[r].task == i) used.push_back(as[r].slot);
     bool whole = true;
     for (const auto& [type, count] : task.needs) {
       int have = 0;
-      for (RobotId m : task.crew) have += v.robot_types[m] == type;
       std::vector<RobotId> free;
-      for (RobotId r = 0; r < static_cast<RobotId>(busy.size()); ++r)
-        if (!busy[r] && v.robot_types[r] == type && dist[v.robot_cells[r]] >= 0) free.push_back(r);
+      for (RobotId r = 0; r < n; ++r) {
+        if (v.robot_types[r] != type || !v.alive[r]) continue;
+        if (as[r].task == i) ++have;
+        if (!as[r].hired() && dist[v.robot_cells[r]] >= 0) free.push_back(r);
+      }
       std::stable_sort(free.begin(), free.end(),
                        [&](RobotId a, RobotId b) { return dist[v.robot_cells[a]] < dist[v.robot_cells[b]]; });
       const int missing = count - have;
@@ -39,16 +45,15 @@ std::vector<Hire> OracleAllocation::plan(const TaskView& v) {
       for (int k = 0; k < missing && k < static_cast<int>(free.size()); ++k) crew.push_back(free[k]);
     }
     if (!whole) continue;
-    std::vector<CellId> used = task.slots;
     for (const RobotId r : crew) {
       const auto slot = std::find_if(task.site.begin(), task.site.end(),
                                      [&](CellId c) { return std::find(used.begin(), used.end(), c) == used.end(); });
-      out.push_back({r, i, *slot});  // the site holds the crew: checked when the scenario is loaded
+      as[r] = {Period::Approaching, i, *slot, kNoRobot};  // the site holds the crew: checked at loading
       used.push_back(*slot);
-      busy[r] = 1;
     }
   }
-  return out;
+  for (RobotId r = 0; r < n; ++r)
+    if (as[r].hired()) as[r].period = v.robot_cells[r] == as[r].slot ? Period::Solving : Period::Approaching;
 }
 
 }  // namespace hexswarm

@@ -7,6 +7,7 @@
 #include "hexswarm/behaviors/oracle_allocation.hpp"
 #include "hexswarm/behaviors/parallel_alignment.hpp"
 #include "hexswarm/behaviors/reactive_pilot.hpp"
+#include "hexswarm/behaviors/roaming_allocation.hpp"
 #include "hexswarm/sim/motion_run.hpp"
 
 namespace hexswarm {
@@ -22,7 +23,8 @@ std::unique_ptr<Strategy> make_strategy(const std::string& name) {
 
 std::unique_ptr<TaskAllocator> make_allocator(const Scenario& s) {
   if (s.tasks.empty() && s.random_tasks.count == 0) return nullptr;
-  return std::make_unique<OracleAllocation>();
+  if (s.task_allocation == "oracle") return std::make_unique<OracleAllocation>();
+  return std::make_unique<RoamingAllocation>();
 }
 
 std::unique_ptr<Pilot> make_pilot(const MotionConfig& motion) {

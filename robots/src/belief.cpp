@@ -4,6 +4,22 @@
 
 namespace hexswarm {
 
+const char* period_name(Period p) {
+  switch (p) {
+    case Period::Exploring:
+      return "exploring";
+    case Period::Arriving:
+      return "arriving";
+    case Period::Planning:
+      return "planning";
+    case Period::Approaching:
+      return "approaching";
+    case Period::Solving:
+      return "solving";
+  }
+  return "?";
+}
+
 Belief::Belief(int cells, int robots)
     : cells_(cells),
       explored_((static_cast<std::size_t>(cells) + 63) / 64, 0),

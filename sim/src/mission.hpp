@@ -61,25 +61,21 @@ class Mission final : public Sensors {
         map_(map),
         times_(explore_times(sc, map_)),
         starts_(starts),
+        comm_(comm_used(sc, strategy)),
         topology_(map_),
         k_(locomotion.ticks_per_step()),
-        tasks_(sc, map, options.allocator, k_) {
-    comm_ = sc.comm;
-    if (strategy.needs_global_knowledge()) comm_.share = Share::Global;
+        tasks_(sc, map, options.allocator, k_, in_ticks(comm_, k_)) {
     const int n = static_cast<int>(starts_.size());
-    // The radio's timings are in grid steps; a tick here is 1/k of one.
-    CommConfig in_ticks = comm_;
-    in_ticks.hop_latency *= k_;
-    in_ticks.hello_timeout *= k_;
-    knowledge_ = make_knowledge(in_ticks, map_.cell_count(), n, sc.seed, options.knowledge);
+    knowledge_ = make_knowledge(in_ticks(comm_, k_), map_.cell_count(), n, sc.seed, options.knowledge);
     bodies_.resize(static_cast<std::size_t>(n));
     selves_.resize(static_cast<std::size_t>(n));
     for (RobotId r = 0; r < n; ++r) {
       bodies_[r].cell = starts_[r];
-      selves_[r] = TableEntry{starts_[r], kNoCell, 0, 0, Activity::Idle, true};
+      selves_[r] = TableEntry{starts_[r], kNoCell, 0, 0, Activity::Idle, Period::Exploring, true};
       failure_streams_.emplace_back(sc.seed, "failure", static_cast<std::uint64_t>(r));
     }
     alive_.assign(static_cast<std::size_t>(n), 1);
+    released_.assign(static_cast<std::size_t>(n), 0);
     times_explored_.assign(static_cast<std::size_t>(map_.cell_count()), 0);
     explorer_on_.assign(static_cast<std::size_t>(map_.cell_count()), kNoRobot);
     strategy_.reset({sc, map_, starts_, k_});
@@ -136,11 +132,11 @@ class Mission final : public Sensors {
       track_reconnections(t, res);
       // Hire for tasks, decide in robot id order (a hired robot follows its task, the others the
       // strategy), then act: one thing per robot per tick; then crews on site work.
-      tasks_.plan(cells, alive_);
+      if (!tasks_.empty()) plan_tasks(t, cells);
       for (RobotId r = 0; r < n; ++r) {
-        if (tasks_.hired(r)) {
+        if (tasks_.directed(r)) {
           if (needs_task_command(r)) apply(r, t, tasks_.command(r, bodies_[r].cell));
-        } else if (needs_decision(r)) {
+        } else if (needs_decision(r) || released_[r]) {
           apply(r, t, strategy_.decide({r, bodies_[r].cell, in_transit(r), knowledge_->view(r), *this}));
         }
       }
@@ -178,6 +174,18 @@ class Mission final : public Sensors {
   }
 
  private:
+  static CommConfig comm_used(const Scenario& sc, const Strategy& strategy) {
+    CommConfig c = sc.comm;
+    if (strategy.needs_global_knowledge()) c.share = Share::Global;
+    return c;
+  }
+  // The radio's timings are in grid steps; a tick here is 1/k of one.
+  static CommConfig in_ticks(CommConfig c, int k) {
+    c.hop_latency *= k;
+    c.hello_timeout *= k;
+    return c;
+  }
+
   // The world as it is after tick t's actions (radio links as they were heard during tick t).
   void emit_frame(Tick t, const CoverageSample& sample) {
     Frame f;
@@ -261,7 +269,6 @@ class Mission final : public Sensors {
     alive_[r] = 0;
     ++failed_;
     locomotion_.freeze(r);
-    tasks_.failed(r);
     Body& b = bodies_[r];
     if (b.activity == Activity::Exploring) {
       explorer_on_[b.cell] = kNoRobot;  // the work done in the cell is lost with the robot
@@ -270,13 +277,28 @@ class Mission final : public Sensors {
     knowledge_->on_failed(r);
   }
 
-  // A hired robot is told its task's command unless it is exploring (it finishes the cell first) or
+  // A directed robot is told its command unless it is exploring (it finishes the cell first) or
   // already on its way to its slot.
   bool needs_task_command(RobotId r) const {
     const Body& b = bodies_[r];
     if (!alive_[r] || b.activity == Activity::Exploring) return false;
     if (b.activity == Activity::Moving && b.target == tasks_.slot(r)) return false;
     return !(b.activity == Activity::Waiting && b.target == tasks_.slot(r) && b.cell == b.target);
+  }
+
+  // The allocator's turn; a robot whose period changed says so in its next hello, and one let go by its
+  // task decides at once, wherever it was heading.
+  void plan_tasks(Tick t, const std::vector<CellId>& cells) {
+    const int n = static_cast<int>(bodies_.size());
+    std::vector<char> was_directed(static_cast<std::size_t>(n));
+    for (RobotId r = 0; r < n; ++r) was_directed[r] = tasks_.directed(r);
+    tasks_.plan(t, cells, alive_, topology_, *knowledge_);
+    released_.assign(static_cast<std::size_t>(n), 0);
+    for (RobotId r = 0; r < n; ++r) {
+      if (!alive_[r]) continue;
+      released_[r] = was_directed[r] && !tasks_.directed(r) && bodies_[r].activity != Activity::Exploring;
+      if (selves_[r].period != tasks_.period(r)) update_self(r, t);
+    }
   }
 
   void work_on_tasks(Tick t) {
@@ -287,12 +309,8 @@ class Mission final : public Sensors {
       cells[r] = alive_[r] ? bodies_[r].cell : kNoCell;
       waiting[r] = bodies_[r].activity == Activity::Waiting;
     }
-    tasks_.count_periods(cells, alive_);
-    for (RobotId r : tasks_.work(t, cells, waiting)) {
-      bodies_[r].activity = Activity::Idle;  // free again: it decides next tick
-      bodies_[r].target = kNoCell;
-      update_self(r, t);
-    }
+    tasks_.count_periods(alive_, topology_);
+    tasks_.work(t, cells, waiting);
   }
 
   bool needs_decision(RobotId r) const {
@@ -311,6 +329,7 @@ class Mission final : public Sensors {
     e.cell = b.cell;
     e.target = b.target;
     e.activity = b.activity;
+    e.period = tasks_.period(r);
     if (e == selves_[r]) return;
     e.heard = t;
     ++e.seq;
@@ -402,6 +421,7 @@ class Mission final : public Sensors {
   int explored_total_ = 0;
   int overlap_cells_ = 0;
   std::vector<char> alive_;
+  std::vector<char> released_;  // let go by their task this tick
   std::vector<RandomStream> failure_streams_;
   int failed_ = 0;
   // failures.rate is a chance per grid step; per tick, it is the chance that compounds to it over k ticks.

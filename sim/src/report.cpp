@@ -85,6 +85,13 @@ void add_tasks(const RunResult& r, nlohmann::ordered_json& j) {
   j["task_latency"] = {{"mean", describe(latency).mean},
                        {"max", latency.empty() ? 0.0 : *std::max_element(latency.begin(), latency.end())}};
   j["period_share"] = t.period_share;
+  j["approach_connected_fraction"] = t.approach_connected_fraction;
+  j["task_messages"] = {{"sent", t.messages.sent},
+                        {"delivered", t.messages.delivered},
+                        {"lost", t.messages.lost},
+                        {"unreachable", t.messages.unreachable},
+                        {"hops", t.messages.hops}};
+  j["allocation_counters"] = t.counters;
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const TaskOutcome& o : t.tasks)
     list.push_back({{"cell", {o.cell.col, o.cell.row}},

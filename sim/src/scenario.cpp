@@ -19,7 +19,7 @@ namespace {
 const std::map<std::string, std::vector<std::string>> kSchema = {
     {"",
      {"name", "seed", "map", "robots", "strategy", "comm", "gebea", "render", "max_ticks", "failures", "tasks",
-      "motion", "random_tasks"}},
+      "motion", "random_tasks", "task_allocation"}},
     {"map", {"width", "height", "explore_time", "blocked"}},
     {"robots", {"count", "start", "type"}},
     {"robots[]", {"type", "count"}},
@@ -404,6 +404,8 @@ Scenario parse_scenario(const std::string& text, const std::string& source, cons
                 " passable cells");
 
   if (root["strategy"]) s.strategy = rd.word(root["strategy"], "strategy", strategies);
+  if (root["task_allocation"])
+    s.task_allocation = rd.word(root["task_allocation"], "task_allocation", task_allocation_names());
 
   if (const YAML::Node comm = root["comm"]) {
     rd.check_keys(comm, "comm", "comm");

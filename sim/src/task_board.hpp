@@ -1,9 +1,10 @@
 #pragma once
-// The world's side of the tasks during a run (private to sim/): discovery, hiring through the
-// allocator, the crews' commands, work on site, and the figures for the summary.
+// The world's side of the tasks during a run (private to sim/): discovery, the allocator's assignments
+// (checked), the hired robots' commands, work on site, and the figures for the summary.
 #include <algorithm>
+#include <array>
 #include <map>
-#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -15,41 +16,48 @@ namespace hexswarm {
 
 class TaskBoard {
  public:
-  TaskBoard(const Scenario& sc, const HexMap& map, TaskAllocator* allocator, int ticks_per_step)
-      : map_(map), tasks_(make_tasks(sc, map)), allocator_(allocator), k_(ticks_per_step), paths_(map) {
+  // `comm` as the run uses it, with its timings in ticks.
+  TaskBoard(const Scenario& sc, const HexMap& map, TaskAllocator* allocator, int ticks_per_step, const CommConfig& comm)
+      : map_(map),
+        tasks_(make_tasks(sc, map)),
+        allocator_(allocator),
+        k_(ticks_per_step),
+        hop_latency_(comm.share == Share::Global ? 0 : comm.hop_latency),
+        paths_(map),
+        courier_(comm, sc.seed),
+        seed_(sc.seed) {
     if (!tasks_.empty() && !allocator_)
       throw std::logic_error("the scenario has tasks, but the run was given no task allocator");
     const int n = sc.robot_count();
     for (RobotId r = 0; r < n; ++r) types_.push_back(sc.robot_type(r));
-    robot_task_.assign(static_cast<std::size_t>(n), -1);
+    assignments_.resize(static_cast<std::size_t>(n));
     task_at_.assign(static_cast<std::size_t>(map.cell_count()), -1);
     for (int i = 0; i < static_cast<int>(tasks_.size()); ++i) task_at_[tasks_[i].cell] = i;
   }
 
   bool empty() const { return tasks_.empty(); }
 
-  // For frames: each task's state, and how much of its crew stands on its slots.
+  // For frames: each task's state, and how many robots hired for it stand on its site.
   std::vector<TaskMark> marks(const std::vector<CellId>& cells) const {
     std::vector<TaskMark> out;
-    for (const Task& t : tasks_) {
+    for (int i = 0; i < static_cast<int>(tasks_.size()); ++i) {
+      const Task& t = tasks_[i];
       const TaskState state = t.unsolvable       ? TaskState::Unsolvable
                               : t.solved_at >= 0 ? TaskState::Solved
                               : t.found_at >= 0  ? TaskState::Found
                                                  : TaskState::Hidden;
       int on_site = 0;
-      for (std::size_t i = 0; i < t.crew.size(); ++i) on_site += cells[t.crew[i]] == t.slots[i];
+      for (std::size_t r = 0; r < assignments_.size(); ++r)
+        on_site += assignments_[r].task == i && cells[r] != kNoCell && t.on_site(cells[r]);
       out.push_back({t.cell, state, on_site, t.size()});
     }
     return out;
   }
-  bool hired(RobotId r) const { return robot_task_[r] >= 0; }
-  // The site cell a hired robot works on.
-  CellId slot(RobotId r) const {
-    const Task& task = tasks_[robot_task_[r]];
-    for (std::size_t k = 0; k < task.crew.size(); ++k)
-      if (task.crew[k] == r) return task.slots[k];
-    return kNoCell;
-  }
+  bool hired(RobotId r) const { return assignments_[r].hired(); }
+  // Hired, or sent somewhere by the allocator: either way it follows command(), not the strategy.
+  bool directed(RobotId r) const { return assignments_[r].slot != kNoCell; }
+  CellId slot(RobotId r) const { return assignments_[r].slot; }
+  Period period(RobotId r) const { return assignments_[r].period; }
 
   // Robot r finished exploring `cell` at tick t: a task there is found.
   void explored(RobotId r, CellId cell, Tick t) {
@@ -59,75 +67,71 @@ class TaskBoard {
     tasks_[i].finder = r;
   }
 
-  // Once per tick, before decisions: tasks that can no longer be solved, then new hires.
-  void plan(const std::vector<CellId>& cells, const std::vector<char>& alive) {
+  // Once per tick, before decisions: tasks that can no longer be solved, then the allocator's turn.
+  void plan(Tick t, const std::vector<CellId>& cells, const std::vector<char>& alive, const Topology& topology,
+            const Knowledge& knowledge) {
     if (tasks_.empty()) return;
     std::map<std::string, int> live;
     for (std::size_t r = 0; r < types_.size(); ++r) live[types_[r]] += alive[r];
-    for (Task& task : tasks_) {
-      if (!task.open()) continue;
-      for (const auto& [type, count] : task.needs)
-        if (live[type] < count) task.unsolvable = true;
-      if (task.unsolvable) release(task);
-    }
-    for (const Hire& h : allocator_->plan({map_, tasks_, cells, alive, types_, robot_task_})) {
-      if (robot_task_[h.robot] >= 0 || !tasks_[h.task].open())
-        throw std::logic_error("allocator " + allocator_->name() + " hired a busy robot or for a closed task");
-      tasks_[h.task].crew.push_back(h.robot);
-      tasks_[h.task].slots.push_back(h.slot);
-      robot_task_[h.robot] = h.task;
+    for (Task& task : tasks_)
+      if (task.open())
+        for (const auto& [type, count] : task.needs)
+          if (live[type] < count) task.unsolvable = true;
+    allocator_->plan({t, k_, map_, tasks_, cells, alive, types_, topology, knowledge, courier_, hop_latency_, seed_},
+                     assignments_);
+    for (std::size_t r = 0; r < assignments_.size(); ++r) {
+      const Assignment& a = assignments_[r];
+      if (!a.hired() || !alive[r]) {
+        if (alive[r] && a.slot != kNoCell && !map_.passable(a.slot))
+          throw std::logic_error("allocator " + allocator_->name() + " sent robot " + std::to_string(r) +
+                                 " to a cell it cannot stand on");
+        continue;
+      }
+      if (a.task >= static_cast<int>(tasks_.size()) || !tasks_[a.task].on_site(a.slot))
+        throw std::logic_error("allocator " + allocator_->name() + " hired robot " + std::to_string(r) +
+                               " for a cell off its task's site");
     }
   }
 
-  // What a hired robot does instead of exploring: go to its slot, then wait there while the crew works.
+  // What a directed robot does instead of exploring: go to its slot, then wait there.
   Command command(RobotId r, CellId here) {
     const CellId slot = this->slot(r);
     if (here == slot) return Command::wait(slot);
     return Command::move(slot, paths_.path(here, slot));
   }
 
-  // After the tick's actions: every open task whose full crew stands on its slots works one tick.
-  // Returns the robots released by tasks solved now.
-  std::vector<RobotId> work(Tick t, const std::vector<CellId>& cells, const std::vector<char>& waiting) {
-    std::vector<RobotId> released;
-    for (Task& task : tasks_) {
-      if (!task.open() || static_cast<int>(task.crew.size()) < task.size()) continue;
-      bool on_site = true;
-      for (std::size_t i = 0; i < task.crew.size(); ++i)
-        on_site = on_site && cells[task.crew[i]] == task.slots[i] && waiting[task.crew[i]];
-      if (!on_site || ++task.progress < task.duration * k_) continue;
-      task.solved_at = t + 1;
-      released.insert(released.end(), task.crew.begin(), task.crew.end());
-      release(task);
-    }
-    return released;
-  }
-
-  // Per robot-tick: free (exploring), hired on its way (approaching), on its slot (solving).
-  void count_periods(const std::vector<CellId>& cells, const std::vector<char>& alive) {
-    for (std::size_t r = 0; r < robot_task_.size(); ++r) {
-      if (!alive[r]) continue;
-      if (robot_task_[r] < 0)
-        ++exploring_;
-      else if (cells[r] == slot(static_cast<RobotId>(r)))
-        ++solving_;
-      else
-        ++approaching_;
-    }
-  }
-
-  void failed(RobotId r) {
-    const int i = robot_task_[r];
-    if (i < 0) return;
-    Task& task = tasks_[i];
-    for (std::size_t k = 0; k < task.crew.size(); ++k)
-      if (task.crew[k] == r) {
-        task.crew.erase(task.crew.begin() + static_cast<std::ptrdiff_t>(k));
-        task.slots.erase(task.slots.begin() + static_cast<std::ptrdiff_t>(k));
-        break;
+  // After the tick's actions: every open task works one tick while robots hired for it stand waiting on
+  // distinct cells of its site, as many of every needed type as it needs.
+  void work(Tick t, const std::vector<CellId>& cells, const std::vector<char>& waiting) {
+    for (int i = 0; i < static_cast<int>(tasks_.size()); ++i) {
+      Task& task = tasks_[i];
+      if (!task.open()) continue;
+      std::map<std::string, int> present;
+      std::vector<CellId> taken;
+      for (std::size_t r = 0; r < assignments_.size(); ++r) {
+        const CellId c = cells[r];
+        if (assignments_[r].task != i || c == kNoCell || !waiting[r] || !task.on_site(c)) continue;
+        if (std::find(taken.begin(), taken.end(), c) != taken.end()) continue;
+        taken.push_back(c);
+        ++present[types_[r]];
       }
-    robot_task_[r] = -1;
-    task.progress = 0;  // the crew is short: the work starts again once it is whole
+      const bool whole = std::all_of(task.needs.begin(), task.needs.end(),
+                                     [&](const auto& need) { return present[need.first] >= need.second; });
+      if (whole && ++task.progress >= task.duration * k_) task.solved_at = t + 1;
+    }
+  }
+
+  // Per live robot-tick: its period; and, for robots approaching a live leader, whether they are in the
+  // leader's network (what hiring through the network does to connectivity, measured).
+  void count_periods(const std::vector<char>& alive, const Topology& topology) {
+    for (std::size_t r = 0; r < assignments_.size(); ++r) {
+      if (!alive[r]) continue;
+      const Assignment& a = assignments_[r];
+      ++period_ticks_[static_cast<int>(a.period)];
+      if (a.period != Period::Approaching || a.leader == kNoRobot || !alive[a.leader]) continue;
+      ++approach_ticks_;
+      approach_connected_ += topology.component(static_cast<RobotId>(r)) == topology.component(a.leader);
+    }
   }
 
   // Nothing left to do: every task solved or unsolvable (tasks not found yet are not finished).
@@ -149,29 +153,30 @@ class TaskBoard {
       if (o.solved_at >= 0) o.solved_at = (o.solved_at + k_ - 1) / k_;
       out.tasks.push_back(o);
     }
-    const double total = exploring_ + approaching_ + solving_;
-    out.period_share = {{"exploring", total > 0 ? exploring_ / total : 0.0},
-                        {"approaching", total > 0 ? approaching_ / total : 0.0},
-                        {"solving", total > 0 ? solving_ / total : 0.0}};
+    double total = 0;
+    for (const double n : period_ticks_) total += n;
+    for (int p = 0; p < kPeriods; ++p)
+      out.period_share[period_name(static_cast<Period>(p))] = total > 0 ? period_ticks_[p] / total : 0.0;
+    out.approach_connected_fraction = approach_ticks_ > 0 ? approach_connected_ / approach_ticks_ : 1.0;
+    out.messages = courier_.counts();
+    out.counters = allocator_->counters();
     res.tasks = std::move(out);
   }
 
  private:
-  void release(Task& task) {
-    for (RobotId m : task.crew) robot_task_[m] = -1;
-    task.crew.clear();
-    task.slots.clear();
-  }
-
   const HexMap& map_;
   std::vector<Task> tasks_;
   TaskAllocator* allocator_;
   int k_;
+  Tick hop_latency_;
   PathFinder paths_;
+  Courier courier_;
+  std::uint64_t seed_;
   std::vector<std::string> types_;
-  std::vector<int> robot_task_;
+  std::vector<Assignment> assignments_;
   std::vector<int> task_at_;
-  double exploring_ = 0, approaching_ = 0, solving_ = 0;  // robot-ticks
+  std::array<double, kPeriods> period_ticks_{};  // live robot-ticks per period
+  double approach_ticks_ = 0, approach_connected_ = 0;
 };
 
 }  // namespace hexswarm

@@ -13,6 +13,12 @@ int Task::size() const {
   return n;
 }
 
+int Task::needs_of(const std::string& type) const {
+  for (const auto& [t, count] : needs)
+    if (t == type) return count;
+  return 0;
+}
+
 namespace {
 
 Task task_at(const HexMap& map, CellId cell, std::vector<std::pair<std::string, int>> needs, int duration) {

@@ -2,8 +2,10 @@
 // The reference allocation (issue 4): global communication and perfect knowledge. Every tick, for each
 // open task (earliest found first) whose whole crew can be hired from the free robots now, it hires the
 // nearest free robots of the needed types (path length to the task's cell, ties to the lowest id) and
-// gives each a free cell of the site. Robots that fail are replaced the same way. No messages, no hiring delay: what
-// the paper's sub-task period roaming over the ad hoc network is to be measured against.
+// gives each a free cell of the site. Robots that fail are replaced the same way. No messages, no hiring
+// delay, and its robots know at once when their task is over: what the paper's sub-task period roaming
+// over the ad hoc network is measured against. Its robots are approaching or solving, never arriving or
+// planning: nobody plans.
 #include <map>
 #include <vector>
 
@@ -14,7 +16,7 @@ namespace hexswarm {
 class OracleAllocation final : public TaskAllocator {
  public:
   std::string name() const override { return "oracle"; }
-  std::vector<Hire> plan(const TaskView& view) override;
+  void plan(const TaskView& view, std::vector<Assignment>& assignments) override;
 
  private:
   const std::vector<int>& distances(const HexMap& map, CellId cell);

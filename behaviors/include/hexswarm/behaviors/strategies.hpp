@@ -16,8 +16,7 @@ std::vector<std::string> strategy_names();
 std::unique_ptr<Strategy> make_strategy(const std::string& name);
 // The motion behaviour motion.avoidance names: ReactivePilot, or StraightPilot for "none".
 std::unique_ptr<Pilot> make_pilot(const MotionConfig& motion);
-// Who hires robots for the scenario's tasks: none without tasks; the oracle reference for now (the
-// paper's sub-task period roaming is not built yet).
+// Who hires robots for the scenario's tasks: none without tasks, otherwise what task_allocation names.
 std::unique_ptr<TaskAllocator> make_allocator(const Scenario& s);
 
 }  // namespace hexswarm

@@ -16,12 +16,19 @@ namespace hexswarm {
 
 enum class Activity : std::uint8_t { Idle, Exploring, Moving, Waiting };
 
+// The paper's sub-task periods (4.4): where a robot stands in the work on tasks. Every robot is in
+// exactly one; without tasks, all stay exploring.
+enum class Period : std::uint8_t { Exploring, Arriving, Planning, Approaching, Solving };
+inline constexpr int kPeriods = 5;
+const char* period_name(Period p);
+
 struct TableEntry {
   CellId cell = kNoCell;
   CellId target = kNoCell;  // the cell the robot has claimed (being explored, or its destination)
   Tick heard = -1;          // the tick at which this information was current
   std::uint32_t seq = 0;    // the robot's own change counter: orders several changes within one tick
   Activity activity = Activity::Idle;
+  Period period = Period::Exploring;
   bool listed = false;  // de-listed entries keep their last state but count for nothing
   friend bool operator==(const TableEntry&, const TableEntry&) = default;
 };

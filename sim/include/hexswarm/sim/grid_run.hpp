@@ -58,6 +58,10 @@ struct TaskResult {
   std::string allocator;
   std::vector<TaskOutcome> tasks;
   std::map<std::string, double> period_share;  // share of live robot-ticks in each period
+  // Of the robot-ticks spent approaching a live leader, the share in the leader's network.
+  double approach_connected_fraction = 1.0;
+  MessageCounts messages;  // the allocator's messages (hiring), apart from the beliefs' broadcasts
+  std::map<std::string, std::uint64_t> counters;
 };
 
 struct RunResult {

@@ -128,6 +128,7 @@ struct Scenario {
   MotionConfig motion;
   std::vector<TaskSpec> tasks;
   RandomTasks random_tasks;
+  std::string task_allocation = "roaming";  // one of task_allocation_names()
   int max_ticks = 0;  // 0: a generous bound derived from the map (see default_max_ticks)
 
   int robot_count() const;
@@ -135,6 +136,10 @@ struct Scenario {
   int robot_group(RobotId r) const;
   const std::string& robot_type(RobotId r) const { return groups[robot_group(r)].type; }
 };
+
+// Who hires robots for tasks: "roaming" (the paper's sub-task period roaming over the ad hoc network)
+// or "oracle" (the reference: global knowledge, no messages).
+inline std::vector<std::string> task_allocation_names() { return {"roaming", "oracle"}; }
 
 // A --set override: "key.path=value", the value parsed as YAML.
 struct Override {

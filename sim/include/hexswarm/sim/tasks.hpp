@@ -1,13 +1,21 @@
 #pragma once
 // Tasks (paper 4.4) as the world knows them, and the seam for whoever allocates robots to them. A task
-// is found only when a robot explores its cell; it is solved once robots of every needed type stand on
-// its site (the cell and its passable neighbours, one robot per cell) together for its duration.
+// is found only when a robot explores its cell; it is worked on while robots hired for it, of every needed
+// type, stand on its site (the cell and its passable neighbours, one robot per cell), until they have
+// worked its duration.
+#include <algorithm>
+#include <cstdint>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "hexswarm/robots/belief.hpp"
+#include "hexswarm/sim/courier.hpp"
 #include "hexswarm/sim/hex.hpp"
+#include "hexswarm/sim/knowledge.hpp"
 #include "hexswarm/sim/scenario.hpp"
+#include "hexswarm/sim/topology.hpp"
 
 namespace hexswarm {
 
@@ -20,40 +28,57 @@ struct Task {
   RobotId finder = kNoRobot;
   Tick solved_at = -1;
   bool unsolvable = false;  // a needed type has fewer live robots than the task needs
-  int progress = 0;         // ticks the full crew has worked on site
-  std::vector<RobotId> crew;
-  std::vector<CellId> slots;  // crew[i] works on slots[i]
+  int progress = 0;         // ticks a full group has worked on site, in all
 
   bool open() const { return found_at >= 0 && solved_at < 0 && !unsolvable; }
   int size() const;
+  int needs_of(const std::string& type) const;
+  bool on_site(CellId c) const { return std::find(site.begin(), site.end(), c) != site.end(); }
 };
 
 // The scenario's tasks, then random_tasks drawn from the stream "tasks" (distinct passable cells that
 // hold no listed task).
 std::vector<Task> make_tasks(const Scenario& s, const HexMap& map);
 
-// What an allocator sees. Robots of `robot_task` -1 are free; the others are hired by that task.
+// A robot's part in the tasks, as its allocator decided: its sub-task period and, while it works for a
+// task, which one, on which cell of the site, and who leads it there. A free robot (task -1) given a
+// slot goes there instead of following its strategy (to look for others, say).
+struct Assignment {
+  Period period = Period::Exploring;
+  int task = -1;
+  CellId slot = kNoCell;
+  RobotId leader = kNoRobot;
+  bool hired() const { return task >= 0; }
+};
+
+// What an allocator is given each tick. `tasks` is the world's truth: an allocator that models robots
+// deciding on their own view reads of it only what they sense (a task in the cell one explored, the
+// state of a task whose site one stands on); the robots' beliefs and the network are in `knowledge`,
+// `topology` and `courier`.
 struct TaskView {
+  Tick now;
+  int ticks_per_step;
   const HexMap& map;
   const std::vector<Task>& tasks;
   const std::vector<CellId>& robot_cells;
   const std::vector<char>& alive;
   const std::vector<std::string>& robot_types;
-  const std::vector<int>& robot_task;
-};
-
-struct Hire {
-  RobotId robot;
-  int task;
-  CellId slot;
+  const Topology& topology;
+  const Knowledge& knowledge;
+  Courier& courier;
+  Tick hop_latency;  // ticks per hop
+  std::uint64_t seed;
 };
 
 class TaskAllocator {
  public:
   virtual ~TaskAllocator() = default;
   virtual std::string name() const = 0;
-  // Called every tick: new hires for open tasks (each to a free slot of its task, each robot free).
-  virtual std::vector<Hire> plan(const TaskView& view) = 0;
+  // Called every tick, before the robots act: brings `assignments` (one per robot) up to date. A failed
+  // robot's entry no longer matters. The world checks each hire: a slot on its task's site.
+  virtual void plan(const TaskView& view, std::vector<Assignment>& assignments) = 0;
+  // Counts of the allocator's own events for the summary (e.g. hand-overs, pre-emptions).
+  virtual std::map<std::string, std::uint64_t> counters() const { return {}; }
 };
 
 }  // namespace hexswarm
