@@ -2,8 +2,9 @@
 # 20 x 20 map and solve the tasks they find. A task is found only by exploring its cell, and is solved by
 # robots of the types it needs standing on its site (the cell and its neighbours) for its duration.
 #   hexswarm run scenarios/earthquake.yaml
-# Tasks are allocated by the oracle reference (global communication, nearest free capable robots at
-# discovery); the paper's sub-task period roaming over the ad hoc network is not built yet.
+# Tasks are allocated by the paper's sub-task period roaming: robots hire each other only through
+# messages over the ad hoc network (rule table: behaviors/include/hexswarm/behaviors/roaming_allocation.hpp).
+# The reference: --set task_allocation=oracle (global knowledge, nearest free capable robots at discovery).
 name: earthquake
 seed: 1
 map:
@@ -16,6 +17,7 @@ robots:
   - {type: digger, count: 4}
   - {type: medic, count: 2}
 strategy: gebea
+task_allocation: roaming
 comm: {range: 1, hop_latency: 0, loss: 0.0, hello_timeout: 5, share: network}
 gebea: {consult: alarm}
 tasks:

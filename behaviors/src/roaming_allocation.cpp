@@ -62,6 +62,10 @@ void RoamingAllocation::step(RobotId r, const std::vector<int>& fresh) {
       release(r);
     }
   }
+  // One transition per rule per tick: arrivals are judged on the period the robot began the tick in.
+  const Period before = a.period;
+  if (a.period == Period::Arriving && here == a.slot) start_planning(r);
+  if (a.period == Period::Approaching && here == a.slot) a.period = Period::Solving;
   for (const int i : fresh) {
     if (v_->tasks[i].finder != r) continue;
     if (a.period == Period::Exploring && v_->tasks[i].needs_of(v_->robot_types[r]) > 0) {
@@ -71,11 +75,9 @@ void RoamingAllocation::step(RobotId r, const std::vector<int>& fresh) {
       ++counts_["handovers"];
     }
   }
-  if (a.period == Period::Arriving && here == a.slot) start_planning(r);
-  if (a.period == Period::Approaching && here == a.slot) a.period = Period::Solving;
   if (a.hired() && !leads(r) && a.period == Period::Solving && leader_gone(r) && first_on_site(r)) take_over(r);
   if (a.hired() && a.period != Period::Approaching && a.period != Period::Arriving) watch_work(r);
-  if (leads(r) && a.period != Period::Arriving) tend_group(r);
+  if (leads(r) && (before == Period::Planning || before == Period::Solving)) tend_group(r);
   tend_handovers(r);
   tend_dismissed(r);
   if (!a.hired()) a.slot = seek(r);
@@ -127,7 +129,6 @@ void RoamingAllocation::watch_work(RobotId r) {
     release(r);
   } else if (leads(r) && idle >= 2 * stall()) {
     ++counts_["given_up"];
-    me.handovers.push_back(Handover{a.task, kNoRobot, -1, {}, v_->now + stall()});
     dissolve(r);
   }
 }
@@ -290,8 +291,6 @@ void RoamingAllocation::withdraw(RobotId r) {
   const Assignment& a = (*as_)[r];
   if (leads(r)) {
     ++counts_["preempted_leaders"];
-    roamers_[r].handovers.push_back(Handover{a.task, kNoRobot, -1, {}, -1});
-    ++counts_["handovers"];
     dissolve(r);
   } else {
     ++counts_["preempted"];
@@ -300,10 +299,14 @@ void RoamingAllocation::withdraw(RobotId r) {
   }
 }
 
+// A leader lets its group go. It keeps the task, to lead it again or hand it over after stall() ticks:
+// whatever the reason it stops leading (pre-empted, given up, yielding to a rival, called back), only
+// the robots working on a task know of it, and a task nobody knows of would never be solved.
 void RoamingAllocation::dissolve(RobotId r) {
   const int task = (*as_)[r].task;
   for (const Post& p : roamers_[r].posts)
     if (p.holder != kNoRobot && p.holder != r) send(Message::Kind::Cancel, r, p.holder, task);
+  roamers_[r].handovers.push_back(Handover{task, kNoRobot, -1, {}, v_->now + stall()});
   release(r);
 }
 

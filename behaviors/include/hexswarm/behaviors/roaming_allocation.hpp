@@ -23,8 +23,7 @@
 //                its holder's status shows it working elsewhere)
 //   approaching  on its slot                                     solving      waits for the group
 //   committed    a Hire for an older task (wound-wait)           approaching  withdraws (tells its leader;
-//                                                                             a leader dissolves its group
-//                                                                             and hands its task over)
+//                                                                             a leader dissolves its group)
 //   committed    Cancel from whom it works for                   exploring    (a leader dissolves its group)
 //   committed    on the site, the task solved (sensed)           exploring
 //   solving      its leader unheard or no longer leading, and    planning     takes the lead: keeps the
@@ -32,9 +31,12 @@
 //   solving      the task not worked on for one map crossing    exploring    withdraws: tells its leader,
 //    (assignee)  (width + height steps): its group lacks robots               shuns the task as long again
 //                nobody here can reach
-//   planning,    not worked on for two map crossings             exploring    dissolves its group; keeps
-//   solving                                                                   the task, to lead it again
-//    (leader)                                                                 or hand it over after one
+//   planning,    not worked on for two map crossings             exploring    dissolves its group
+//   solving
+//    (leader)
+//
+// A leader that dissolves its group, for whatever reason, keeps the task: after one map crossing it leads
+// it again if it is free and of a needed type, and hands it over otherwise.
 //   committed    the task called off (unsolvable)                exploring    (the world tells: a stand-in)
 //   exploring    free, and every cell explored as far as it      exploring    goes looking for the robots
 //                knows                                                        it lost contact with, where
