@@ -36,7 +36,7 @@ def run(build, seed, allocation, extra):
 def main():
     build = sys.argv[1]
     runs = int(sys.argv[2]) if len(sys.argv) > 2 and not sys.argv[2].startswith("--") else 30
-    extra = [a.split("=", 1)[0] + "=" + a.split("=", 1)[1] for a in sys.argv[2:] if "=" in a]
+    extra = [a for a in sys.argv[2:] if "=" in a]  # the values of --set KEY=VALUE
     results = {a: [run(build, s, a, extra) for s in range(1, runs + 1)] for a in ("roaming", "oracle")}
     for a, rs in results.items():
         done = [r for r in rs if r["completed"]]

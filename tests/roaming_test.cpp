@@ -28,15 +28,8 @@ class Rig {
         knowledge_(make_knowledge(comm, map.cell_count(), static_cast<int>(this->cells.size()), 1)),
         courier_(comm, 1) {}
 
-  Task& add_task(CellId cell, std::vector<std::pair<std::string, int>> needs) {
-    Task t;
-    t.cell = cell;
-    t.site.push_back(cell);
-    std::array<CellId, 6> nb{};
-    for (int i = 0, k = map.neighbours(cell, nb); i < k; ++i) t.site.push_back(nb[i]);
-    t.needs = std::move(needs);
-    tasks.push_back(t);
-    return tasks.back();
+  void add_task(CellId cell, std::vector<std::pair<std::string, int>> needs) {
+    tasks.push_back(make_task(map, cell, std::move(needs), 1));
   }
   void found(int task, RobotId finder) {
     tasks[task].found_at = now;
@@ -64,6 +57,12 @@ class Rig {
   void fail(RobotId r) {
     alive[r] = 0;
     knowledge_->on_failed(r);
+  }
+  // Task 0 found by robot 0 after a first radio round, then three ticks: it arrives, plans and hires.
+  void found_and_hired() {
+    tick();
+    found(0, 0);
+    for (int i = 0; i < 3; ++i) tick();
   }
   void walk_to_slots() {
     for (std::size_t r = 0; r < cells.size(); ++r)
@@ -188,9 +187,7 @@ TEST(Roaming, ALeaderReplacesAnAssigneeThatFailed) {
   Rig rig(6, 3, {m.id({0, 1}), m.id({1, 1}), m.id({2, 1}), m.id({1, 2})}, {"digger", "digger", "scout", "digger"},
           comm);
   rig.add_task(m.id({0, 1}), {{"digger", 2}});
-  rig.tick();
-  rig.found(0, 0);
-  for (int i = 0; i < 3; ++i) rig.tick();
+  rig.found_and_hired();
   ASSERT_EQ(rig.as[1].task, 0);
   ASSERT_FALSE(rig.as[3].hired());
   rig.walk_to_slots();
@@ -210,9 +207,7 @@ TEST(Roaming, WhenTheLeaderFailsTheLowestIdOnSiteTakesTheLead) {
   Rig rig(6, 3, {m.id({1, 1}), m.id({2, 1}), m.id({3, 1}), m.id({2, 0})}, {"digger", "digger", "medic", "digger"},
           comm);
   rig.add_task(m.id({1, 1}), {{"digger", 2}, {"medic", 1}});
-  rig.tick();
-  rig.found(0, 0);
-  for (int i = 0; i < 3; ++i) rig.tick();
+  rig.found_and_hired();
   ASSERT_EQ(rig.as[1].task, 0);
   ASSERT_EQ(rig.as[2].task, 0);
   rig.walk_to_slots();

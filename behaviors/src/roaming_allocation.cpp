@@ -189,7 +189,7 @@ void RoamingAllocation::receive(const Message& m) {
         } else if (me.handed_to.count(m.task) == 0 || me.handed_to[m.task] != m.from) {
           send(K::Cancel, r, m.from, m.task);  // a second leader, from a request given up on
         }
-      } else if (Post* p = a.task == m.task && leads(r) ? post_of(r, m.from) : nullptr) {
+      } else if (Post* p = post_of(r, m.task, m.from)) {
         if (!p->accepted) p->accepted_at = v_->now;
         p->accepted = true;
       } else {
@@ -203,7 +203,7 @@ void RoamingAllocation::receive(const Message& m) {
             h.declined[m.from] = v_->now + retry();
             h.candidate = kNoRobot;
           }
-      } else if (Post* p = a.task == m.task && leads(r) ? post_of(r, m.from) : nullptr) {
+      } else if (Post* p = post_of(r, m.task, m.from)) {
         if (m.leads && m.from < r) {
           ++counts_["yields"];
           dissolve(r);
@@ -222,7 +222,7 @@ void RoamingAllocation::receive(const Message& m) {
         release(r);
       break;
     case K::Withdraw:
-      if (Post* p = a.task == m.task && leads(r) ? post_of(r, m.from) : nullptr) {
+      if (Post* p = post_of(r, m.task, m.from)) {
         *p = Post{p->type, p->slot};
         me.declined[m.from] = v_->now + stall();  // it left for a reason; ask others first
       }
@@ -497,7 +497,8 @@ Tick RoamingAllocation::patience(RobotId r, RobotId o) const {
   return 2 * hops * v_->hop_latency + 2 * static_cast<Tick>(v_->ticks_per_step);
 }
 
-RoamingAllocation::Post* RoamingAllocation::post_of(RobotId r, RobotId holder) {
+RoamingAllocation::Post* RoamingAllocation::post_of(RobotId r, int task, RobotId holder) {
+  if ((*as_)[r].task != task || !leads(r)) return nullptr;
   for (Post& p : roamers_[r].posts)
     if (p.holder == holder) return &p;
   return nullptr;

@@ -19,9 +19,7 @@ int Task::needs_of(const std::string& type) const {
   return 0;
 }
 
-namespace {
-
-Task task_at(const HexMap& map, CellId cell, std::vector<std::pair<std::string, int>> needs, int duration) {
+Task make_task(const HexMap& map, CellId cell, std::vector<std::pair<std::string, int>> needs, int duration) {
   Task t;
   t.cell = cell;
   t.site.push_back(cell);
@@ -34,13 +32,11 @@ Task task_at(const HexMap& map, CellId cell, std::vector<std::pair<std::string, 
   return t;
 }
 
-}  // namespace
-
 std::vector<Task> make_tasks(const Scenario& s, const HexMap& map) {
   std::vector<Task> out;
   std::vector<char> taken(static_cast<std::size_t>(map.cell_count()), 0);
   for (const TaskSpec& spec : s.tasks) {
-    out.push_back(task_at(map, map.id(spec.cell), spec.needs, spec.duration));
+    out.push_back(make_task(map, map.id(spec.cell), spec.needs, spec.duration));
     taken[map.id(spec.cell)] = 1;
   }
   RandomStream rng(s.seed, "tasks");
@@ -51,7 +47,7 @@ std::vector<Task> make_tasks(const Scenario& s, const HexMap& map) {
     const auto pick = static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(free.size()) - 1));
     const CellId c = free[pick];
     free.erase(free.begin() + static_cast<std::ptrdiff_t>(pick));
-    Task t = task_at(map, c, s.random_tasks.needs, 1);
+    Task t = make_task(map, c, s.random_tasks.needs, 1);
     if (static_cast<int>(t.site.size()) < t.size()) continue;  // too close to walls for its crew: draw again
     t.duration = static_cast<int>(rng.uniform_int(s.random_tasks.duration_min, s.random_tasks.duration_max));
     out.push_back(std::move(t));

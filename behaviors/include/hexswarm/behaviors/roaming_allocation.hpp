@@ -139,7 +139,8 @@ class RoamingAllocation final : public TaskAllocator {
   bool willing(RobotId r, int task) const;
   bool older(int a, int b) const;
   Tick patience(RobotId r, RobotId o) const;
-  Post* post_of(RobotId r, RobotId holder);
+  // The post `holder` holds in the group r leads for `task`; null when r leads no such group.
+  Post* post_of(RobotId r, int task, RobotId holder);
   void send(Message::Kind kind, RobotId from, RobotId to, int task, CellId slot = kNoCell, bool lead = false,
             bool leads = false);
 

@@ -36,6 +36,9 @@ struct Task {
   bool on_site(CellId c) const { return std::find(site.begin(), site.end(), c) != site.end(); }
 };
 
+// A task on `cell`, its site built from the map; not found yet.
+Task make_task(const HexMap& map, CellId cell, std::vector<std::pair<std::string, int>> needs, int duration);
+
 // The scenario's tasks, then random_tasks drawn from the stream "tasks" (distinct passable cells that
 // hold no listed task).
 std::vector<Task> make_tasks(const Scenario& s, const HexMap& map);
