@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 #include <stb_image.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 
@@ -82,6 +84,58 @@ TEST(Render, SeveralRobotTypesGetRingsInTheirTypesColours) {
   const float ring = 0.5f * layout.cell_radius() * 1.2f;  // between the body (0.5) and its ring (0.675)
   EXPECT_EQ(pixel_at(rgba, 640, {c.x, c.y + ring}), palette::group(1));
   EXPECT_EQ(pixel_at(rgba, 640, c), palette::robot(Activity::Moving));
+}
+
+TEST(Render, ARobotBusyWithATaskShowsItsPeriodAsADotInADarkRim) {
+  Frame f = small_frame();
+  f.robots[0].period = Period::Planning;
+  auto canvas = make_offscreen_canvas(640, 480);
+  draw_frame(*canvas, f, "test");
+  std::vector<std::uint8_t> rgba;
+  canvas->read(rgba);
+  const Layout layout(640, 480, 5, 4);
+  const Vec2 c = layout.centre(1, 1);
+  const float body = 0.5f * layout.cell_radius();
+  EXPECT_EQ(pixel_at(rgba, 640, c), palette::period(Period::Planning));
+  EXPECT_EQ(pixel_at(rgba, 640, {c.x, c.y + body * 0.68f}), palette::background);  // the rim
+  EXPECT_EQ(pixel_at(rgba, 640, {c.x, c.y + body * 0.9f}), palette::robot(Activity::Moving));
+  // An exploring robot has no dot: its centre is its body's colour.
+  EXPECT_EQ(pixel_at(rgba, 640, layout.centre(4, 0)), palette::robot(Activity::Exploring));
+}
+
+// Every frame's robots: how often each period was shown, and whether a solving robot ever stood off
+// the site of a task that was found.
+class PeriodTally final : public FrameSink {
+ public:
+  explicit PeriodTally(const HexMap& map) : map_(map) {}
+  void frame(const Frame& f) override {
+    for (const RobotMark& m : f.robots) {
+      ++shown[static_cast<int>(m.period)];
+      if (m.period != Period::Solving) continue;
+      const bool on_a_site = std::any_of(f.tasks.begin(), f.tasks.end(), [&](const TaskMark& t) {
+        return t.state != TaskState::Hidden && map_.distance(t.cell, m.cell) <= 1;
+      });
+      solving_off_site += !on_a_site;
+    }
+  }
+  std::array<int, kPeriods> shown{};
+  int solving_off_site = 0;
+
+ private:
+  const HexMap& map_;
+};
+
+TEST(Render, FramesOfARunWithTasksCarryEachRobotsPeriod) {
+  Scenario s = testing::shipped("earthquake.yaml");
+  s.render.every = 1;
+  const HexMap map = build_map(s);
+  PeriodTally tally(map);
+  RunOptions o;
+  o.frames = &tally;
+  const RunResult r = testing::run(s, "gebea", o);
+  ASSERT_TRUE(r.completed) << r.status;
+  for (int p = 0; p < kPeriods; ++p) EXPECT_GT(tally.shown[p], 0) << period_name(static_cast<Period>(p));
+  EXPECT_EQ(tally.solving_off_site, 0);
 }
 
 TEST(Render, ColoursAtRobotsAndCells) {

@@ -71,6 +71,22 @@ Rgb palette::robot(Activity a) {
   return {245, 245, 245};
 }
 
+Rgb palette::period(Period p) {
+  switch (p) {
+    case Period::Exploring:
+      return robot(Activity::Exploring);
+    case Period::Arriving:
+      return {255, 250, 120};
+    case Period::Planning:
+      return {255, 40, 40};
+    case Period::Approaching:
+      return {90, 255, 140};
+    case Period::Solving:
+      return {40, 60, 255};
+  }
+  return robot(Activity::Exploring);
+}
+
 Layout::Layout(int canvas_width, int canvas_height, int map_width, int map_height) {
   // A pointy-top hexagon of circumradius 1: centres sqrt(3) apart in a row, rows 1.5 apart, odd rows
   // shifted by half a cell.
@@ -152,6 +168,12 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
   for (const RobotMark& m : f.robots)
     polygon(v, cs, robot_at(m), body, m.failed ? 4 : 12, 0.785f,
             m.failed ? palette::failed : palette::robot(m.activity));
+  // A robot busy with a task: its period as a dot in a dark rim, so that it reads on any body colour.
+  for (const RobotMark& m : f.robots) {
+    if (m.failed || m.period == Period::Exploring) continue;
+    polygon(v, cs, robot_at(m), body * 0.75f, 12, 0.785f, palette::background);
+    polygon(v, cs, robot_at(m), body * 0.6f, 12, 0.785f, palette::period(m.period));
+  }
   canvas.triangles(v, cs);
   // Headings, at the motion level: a dark line from the body's centre to its front.
   v.clear();
@@ -199,10 +221,12 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
     canvas.text(x, 26, label, 1.5f, colour == palette::unknown ? Rgb{150, 155, 170} : colour);
     x += 9.5f * static_cast<float>(std::string(label).size()) + 14;
   }
+  // The third line: the robot types, then the tasks' states and the sub-task periods.
+  x = 10;
   if (f.groups.size() > 1)
     for (std::size_t g = 0; g < f.groups.size(); ++g) {
       const std::string& label = f.groups[g];
-      canvas.text(x, 26, label, 1.5f, palette::group(static_cast<int>(g)));
+      canvas.text(x, 44, label, 1.5f, palette::group(static_cast<int>(g)));
       x += 9.5f * static_cast<float>(label.size()) + 14;
     }
   if (f.tasks.empty()) return;
@@ -210,8 +234,14 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
                                      {"found", TaskState::Found},
                                      {"solved", TaskState::Solved},
                                      {"unsolvable", TaskState::Unsolvable}}) {
-    canvas.text(x, 26, label, 1.5f, state == TaskState::Unsolvable ? Rgb{150, 155, 170} : palette::task(state));
+    canvas.text(x, 44, label, 1.5f, state == TaskState::Unsolvable ? Rgb{150, 155, 170} : palette::task(state));
     x += 9.5f * static_cast<float>(std::string(label).size()) + 14;
+  }
+  for (int i = 1; i < kPeriods; ++i) {  // every period but exploring, which robots show by their activity
+    const auto p = static_cast<Period>(i);
+    const std::string label = (p == Period::Arriving ? "period: " : "") + std::string(period_name(p));
+    canvas.text(x, 44, label, 1.5f, palette::period(p));
+    x += 9.5f * static_cast<float>(label.size()) + 14;
   }
 }
 

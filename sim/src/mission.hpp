@@ -201,6 +201,7 @@ class Mission final : public Sensors {
     for (RobotId r = 0; r < static_cast<RobotId>(bodies_.size()); ++r) {
       f.robots.push_back({bodies_[r].cell, bodies_[r].activity, alive_[r] == 0});
       f.robots.back().group = sc_.robot_group(r);
+      if (!tasks_.empty()) f.robots.back().period = tasks_.period(r);
       locomotion_.place(r, f.robots.back());
     }
     locomotion_.decorate(t, f);

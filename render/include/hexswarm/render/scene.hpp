@@ -23,6 +23,8 @@ inline constexpr Rgb link{140, 200, 255};
 inline constexpr Rgb text{235, 235, 235};
 inline constexpr Rgb failed{20, 20, 20};  // a black square where a robot failed
 Rgb robot(Activity a);
+// A dot at the centre of a robot busy with a task, in its sub-task period's colour (none while exploring).
+Rgb period(Period p);
 }  // namespace palette
 
 // Where cell centres land on a canvas: the camera frames the whole map below the overlay band.
@@ -40,7 +42,7 @@ class Layout {
   float y0_;
 };
 
-inline constexpr int kOverlayHeight = 44;
+inline constexpr int kOverlayHeight = 62;  // three lines: the status, then two of legend
 
 void draw_frame(Canvas& canvas, const Frame& frame, const std::string& title, bool cell_ids = false);
 

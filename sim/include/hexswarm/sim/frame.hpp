@@ -18,7 +18,8 @@ struct RobotMark {
   // At the motion level: the body's pose, in cell radii from cell (0, 0)'s centre (y grows with rows).
   bool placed = false;
   float x = 0, y = 0, heading = 0;
-  int group = 0;  // index into Frame::groups: the robot's type
+  int group = 0;                      // index into Frame::groups: the robot's type
+  Period period = Period::Exploring;  // its sub-task period, when the scenario has tasks
 };
 
 enum class TaskState : std::uint8_t { Hidden, Found, Solved, Unsolvable };
