@@ -6,6 +6,7 @@ add_library(hexswarm_behaviors
   src/cell_choice.cpp
   src/reactive_pilot.cpp
   src/oracle_allocation.cpp
+  src/patrol.cpp
   src/roaming_allocation.cpp)
 add_library(hexswarm::behaviors ALIAS hexswarm_behaviors)
 target_include_directories(hexswarm_behaviors PUBLIC include)

@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
 """Sub-task period roaming against the oracle allocation on paired seeds (issue 4).
 
-    python3 scripts/task_table.py BUILD_DIR [RUNS] [--set KEY=VALUE ...]
+    python3 scripts/task_table.py BUILD_DIR [RUNS] [--scenario FILE] [--set KEY=VALUE ...]
 
-Runs `hexswarm run scenarios/earthquake.yaml` for seeds 1..RUNS under each allocation and prints, per
-allocation, mean completion time, mean task latency (steps from discovery to solution, averaged per run)
-and the share of robot-time per period, with 95% confidence intervals; then the paired per-seed ratios
-roaming / oracle.
+Runs `hexswarm run FILE` (default scenarios/earthquake.yaml) for seeds 1..RUNS under each allocation and
+prints, per allocation, mean completion time, mean task latency (steps from discovery to solution,
+averaged per run), mean detection (steps from a task's appearance to its discovery) and the share of
+robot-time per period, with 95% confidence intervals; then the paired per-seed ratios roaming / oracle.
 """
 import json
 import math
@@ -22,9 +22,9 @@ def ci(values):
     return mean, 1.96 * sd / math.sqrt(n)
 
 
-def run(build, seed, allocation, extra):
+def run(build, scenario, seed, allocation, extra):
     with tempfile.TemporaryDirectory() as out:
-        cmd = [f"{build}/hexswarm", "run", "scenarios/earthquake.yaml", "--out", out,
+        cmd = [f"{build}/hexswarm", "run", scenario, "--out", out,
                "--set", f"seed={seed}", "--set", f"task_allocation={allocation}"]
         for s in extra:
             cmd += ["--set", s]
@@ -37,16 +37,18 @@ def main():
     build = sys.argv[1]
     runs = int(sys.argv[2]) if len(sys.argv) > 2 and not sys.argv[2].startswith("--") else 30
     extra = [a for a in sys.argv[2:] if "=" in a]  # the values of --set KEY=VALUE
-    results = {a: [run(build, s, a, extra) for s in range(1, runs + 1)] for a in ("roaming", "oracle")}
+    scenario = sys.argv[sys.argv.index("--scenario") + 1] if "--scenario" in sys.argv else "scenarios/earthquake.yaml"
+    results = {a: [run(build, scenario, s, a, extra) for s in range(1, runs + 1)] for a in ("roaming", "oracle")}
     for a, rs in results.items():
         done = [r for r in rs if r["completed"]]
         t, tc = ci([r["completion_time"] for r in done])
         l, lc = ci([r["task_latency"]["mean"] for r in done])
+        d, dc = ci([r["task_detection"]["mean"] for r in done])
         share = {p: ci([r["period_share"][p] for r in done])[0]
                  for p in ("exploring", "arriving", "planning", "approaching", "solving")}
         msgs = ci([r["task_messages"]["sent"] for r in done])[0]
         print(f"{a}: {len(done)}/{len(rs)} completed; completion {t:.1f} ± {tc:.1f} steps; "
-              f"task latency {l:.1f} ± {lc:.1f}; messages {msgs:.0f}; periods "
+              f"task latency {l:.1f} ± {lc:.1f}; detection {d:.1f} ± {dc:.1f}; messages {msgs:.0f}; periods "
               + ", ".join(f"{p} {v:.3f}" for p, v in share.items()))
     pairs = [(a, b) for a, b in zip(results["roaming"], results["oracle"]) if a["completed"] and b["completed"]]
     t, tc = ci([a["completion_time"] / b["completion_time"] for a, b in pairs])

@@ -69,6 +69,17 @@ TEST(Scenario, TasksAreReadAndBadOnesNamed) {
   EXPECT_EQ(s.tasks[0].cell, (Offset{3, 2}));
   EXPECT_EQ(s.tasks[0].size(), 3);
   EXPECT_EQ(s.tasks[0].duration, 5);
+  EXPECT_EQ(s.tasks[0].appears, 0);  // there from the start unless told
+  EXPECT_EQ(testing::scenario_from(std::string(kGood) + "tasks: [{cell: [3, 2], needs: {digger: 1}, appears: 40}]\n")
+                .tasks[0]
+                .appears,
+            40);
+  EXPECT_NE(
+      error_of(std::string(kGood) + "tasks: [{cell: [3, 2], needs: {digger: 1}, appears: -1}]\n").find("tasks.appears"),
+      std::string::npos);
+  EXPECT_NE(error_of(std::string(kGood) + "random_tasks: {count: 2, needs: {digger: 1}, appears: [50, 10]}\n")
+                .find("random_tasks.appears"),
+            std::string::npos);
   EXPECT_NE(error_of(std::string(kGood) + "tasks: [{cell: [1, 1], duration: 5}]\n").find("a task needs cell and needs"),
             std::string::npos);
   EXPECT_NE(error_of(std::string(kGood) + "tasks: [{cell: [1, 1], needs: {digger: 2}, durations: 5}]\n")

@@ -2,6 +2,9 @@
 // unsolvable tasks, replacement after a failure. The roaming allocation is in roaming_test.cpp.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
+
 #include "helpers.hpp"
 #include "hexswarm/behaviors/oracle_allocation.hpp"
 #include "hexswarm/sim/report.hpp"
@@ -93,6 +96,67 @@ TEST(Tasks, TheOracleHiresTheNearestFreeRobotsOfTheNeededTypes) {
   std::vector<Assignment> none(4);
   oracle.plan(no_medic.view(0, tasks), none);
   EXPECT_TRUE(std::none_of(none.begin(), none.end(), [](const Assignment& a) { return a.hired(); }));
+}
+
+// The whole 6 x 4 map is explored within about 40 steps; a task appears at step 150 on a cell searched
+// long before. Exploring the cell did not find it; a robot that comes back to the cell (the allocators'
+// patrol, once everything is explored) does.
+TEST(Tasks, ATaskThatAppearsInASearchedCellIsFoundByARobotThatComesBack) {
+  for (const char* allocation : {"oracle", "roaming"}) {
+    const Scenario s =
+        scenario_from(std::string(kTeam) + "tasks: [{cell: [4, 1], needs: {digger: 1}, duration: 5, appears: 150}]\n",
+                      {{"task_allocation", allocation}});
+    const RunResult r = testing::run(s, "gebea");
+    ASSERT_TRUE(r.completed) << allocation << ": " << r.status;
+    const auto all_explored = std::find_if(r.coverage.begin(), r.coverage.end(),
+                                           [](const CoverageSample& c) { return c.explored_fraction == 1.0; });
+    ASSERT_NE(all_explored, r.coverage.end());
+    EXPECT_LT(all_explored->time, 150 * r.ticks_per_step) << allocation;
+    const TaskOutcome& t = r.tasks->tasks[0];
+    EXPECT_EQ(t.appears, 150);
+    EXPECT_GE(t.found_at, 150) << allocation;
+    EXPECT_GE(t.solved_at - t.found_at, 5) << allocation;
+    EXPECT_GT(r.tasks->counters.at("patrols"), 0U) << allocation;
+    const auto j = summary_json(r);
+    EXPECT_EQ(j["task_detection"]["mean"].get<double>(), t.found_at - 150) << allocation;
+    EXPECT_EQ(j["tasks"][0]["appears"], 150);
+  }
+}
+
+// A task that appears while nobody has searched its cell yet is found by exploring the cell, as any
+// task: exploring a cell before the task is there finds nothing, exploring it after does.
+TEST(Tasks, ATaskIsFoundByExploringItsCellOnlyOnceItHasAppeared) {
+  const std::string task = "tasks: [{cell: [5, 3], needs: {digger: 1}, duration: 2";
+  const RunResult early = testing::run(scenario_from(std::string(kTeam) + task + "}]\n"), "gebea");
+  const Tick explored_at = early.tasks->tasks[0].found_at;  // when (5, 3) is explored (the map is the same)
+  const RunResult late = testing::run(
+      scenario_from(std::string(kTeam) + task + ", appears: " + std::to_string(explored_at + 1) + "}]\n"), "gebea");
+  ASSERT_TRUE(late.completed) << late.status;
+  EXPECT_GT(late.tasks->tasks[0].found_at, explored_at);
+}
+
+// Drawn tasks appear at steps drawn from their own stream: asking for appearances moves no task.
+TEST(Tasks, RandomTasksAppearWithinTheirRangeAtTheSameCells) {
+  const std::string drawn = "random_tasks: {count: 5, needs: {digger: 1}, duration: [2, 4]";
+  const Scenario at_once = scenario_from(std::string(kTeam) + drawn + "}\n");
+  const Scenario later = scenario_from(std::string(kTeam) + drawn + ", appears: [20, 60]}\n");
+  const HexMap map = build_map(at_once);
+  const auto a = make_tasks(at_once, map), b = make_tasks(later, map);
+  ASSERT_EQ(a.size(), 5U);
+  ASSERT_EQ(b.size(), 5U);
+  std::set<int> steps;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].cell, b[i].cell);
+    EXPECT_EQ(a[i].duration, b[i].duration);
+    EXPECT_EQ(a[i].appears, 0);
+    EXPECT_GE(b[i].appears, 20);
+    EXPECT_LE(b[i].appears, 60);
+    steps.insert(b[i].appears);
+  }
+  EXPECT_GT(steps.size(), 1U);
+  const RunResult r = testing::run(later, "gebea");
+  ASSERT_TRUE(r.completed) << r.status;
+  for (const TaskOutcome& t : r.tasks->tasks) EXPECT_GE(t.found_at, t.appears);
 }
 
 TEST(Tasks, EarthquakeSolvesEveryTaskTheSameWayTwice) {

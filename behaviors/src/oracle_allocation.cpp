@@ -52,8 +52,17 @@ void OracleAllocation::plan(const TaskView& v, std::vector<Assignment>& as) {
       used.push_back(*slot);
     }
   }
-  for (RobotId r = 0; r < n; ++r)
-    if (as[r].hired()) as[r].period = v.robot_cells[r] == as[r].slot ? Period::Solving : Period::Approaching;
+  for (RobotId r = 0; r < n; ++r) {
+    if (as[r].hired())
+      as[r].period = v.robot_cells[r] == as[r].slot ? Period::Solving : Period::Approaching;
+    else if (v.alive[r])
+      as[r].slot = Patrol::due(v, r) ? patrol_.next(v, r) : kNoCell;
+  }
+}
+
+std::map<std::string, std::uint64_t> OracleAllocation::counters() const {
+  if (patrol_.legs() == 0) return {};
+  return {{"patrols", patrol_.legs()}};
 }
 
 }  // namespace hexswarm

@@ -18,7 +18,11 @@ bool leading(Period p) { return p == Period::Arriving || p == Period::Planning |
 
 }  // namespace
 
-std::map<std::string, std::uint64_t> RoamingAllocation::counters() const { return counts_; }
+std::map<std::string, std::uint64_t> RoamingAllocation::counters() const {
+  std::map<std::string, std::uint64_t> out = counts_;
+  if (patrol_.legs() > 0) out["patrols"] = patrol_.legs();
+  return out;
+}
 
 void RoamingAllocation::plan(const TaskView& view, std::vector<Assignment>& assignments) {
   v_ = &view;
@@ -85,22 +89,31 @@ void RoamingAllocation::step(RobotId r, const std::vector<int>& fresh) {
 
 // A free robot that believes every cell explored goes looking for the robots it has lost contact with, at
 // the cells where it last heard of them, nearest first: leaders parked at their sites in other networks
-// can hire only robots they hear. When it has looked everywhere it knows of, it patrols: cells drawn from
-// its own stream "patrol", one after another.
+// can hire only robots they hear. It looks for each once per news of it, and in a round it skips robots
+// it has heard free since the round began: they are searching too, not parked. When it has looked
+// everywhere it knows of, it patrols one leg to a random cell (patrol.hpp), and then begins a new round.
+// Without the patrol legs, free robots chase each other's last cells for ever and never search again the
+// cells where new tasks appear (scenarios/aftershock.yaml: 10 of 30 seeds hit the tick limit).
 CellId RoamingAllocation::seek(RobotId r) {
+  if (!Patrol::due(*v_, r)) return kNoCell;
   const Belief& b = v_->knowledge.view(r);
-  if (b.explored_count() < v_->map.passable_count()) return kNoCell;
-  std::map<RobotId, Tick>& looked = roamers_[r].looked_for;
+  Roamer& me = roamers_[r];
+  std::map<RobotId, Tick>& looked = me.looked_for;
   const CellId here = v_->robot_cells[r];
+  if (me.round_from < 0) me.round_from = v_->now;  // the first round
   for (;;) {
     RobotId best = kNoRobot;
     for (RobotId o = 0; o < static_cast<RobotId>(as_->size()); ++o) {
       const TableEntry& e = b.entry(o);
       if (o == r || e.listed || e.heard < 0 || e.cell == kNoCell) continue;
+      if (e.period == Period::Exploring && e.heard >= me.round_from) continue;
       if (const auto l = looked.find(o); l != looked.end() && l->second >= e.heard) continue;
       if (best == kNoRobot || v_->map.distance(here, e.cell) < v_->map.distance(here, b.entry(best).cell)) best = o;
     }
-    if (best == kNoRobot) return patrol(r);
+    if (best == kNoRobot) {
+      if (patrol_.target(r) == here) me.round_from = v_->now;  // a leg done: the next round begins
+      return patrol_.next(*v_, r);
+    }
     if (b.entry(best).cell != here) {
       if ((*as_)[r].slot != b.entry(best).cell) ++counts_["searches"];
       return b.entry(best).cell;
@@ -449,18 +462,6 @@ RobotId RoamingAllocation::candidate(RobotId r, const std::string& type, CellId 
 }
 
 // ---- views ----
-
-CellId RoamingAllocation::patrol(RobotId r) {
-  Roamer& me = roamers_[r];
-  if (me.patrol_to == kNoCell || me.patrol_to == v_->robot_cells[r]) {
-    RandomStream& rng = patrols_.try_emplace(r, v_->seed, "patrol", static_cast<std::uint64_t>(r)).first->second;
-    do {
-      me.patrol_to = static_cast<CellId>(rng.uniform_int(0, v_->map.cell_count() - 1));
-    } while (!v_->map.passable(me.patrol_to));
-    ++counts_["patrols"];
-  }
-  return me.patrol_to;
-}
 
 bool RoamingAllocation::leader_gone(RobotId r) const {
   const TableEntry& e = v_->knowledge.view(r).entry((*as_)[r].leader);

@@ -207,7 +207,7 @@ class Mission final : public Sensors {
     locomotion_.decorate(t, f);
     std::vector<CellId> cells;
     for (const Body& b : bodies_) cells.push_back(b.cell);
-    f.tasks = tasks_.marks(cells);
+    f.tasks = tasks_.marks(t, cells);
     for (const RobotGroup& g : sc_.groups) f.groups.push_back(g.type);
     for (RobotId r = 0; r < topology_.robot_count(); ++r)
       for (const RobotId* o = topology_.neighbours_begin(r); o != topology_.neighbours_end(r); ++o)
@@ -310,6 +310,7 @@ class Mission final : public Sensors {
       cells[r] = alive_[r] ? bodies_[r].cell : kNoCell;
       waiting[r] = bodies_[r].activity == Activity::Waiting;
     }
+    tasks_.sense(t, cells, times_explored_);
     tasks_.count_periods(alive_, topology_);
     tasks_.work(t, cells, waiting);
   }

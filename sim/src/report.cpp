@@ -73,7 +73,21 @@ std::vector<double> task_latencies(const RunResult& r) {
 
 int tasks_solved(const RunResult& r) { return static_cast<int>(task_latencies(r).size()); }
 
-// tasks_total, tasks_solved, task_latency (steps from a task's discovery to its solution) and each task.
+// Steps from each found task's appearance to its discovery: how long the search took to notice it.
+std::vector<double> task_detections(const RunResult& r) {
+  std::vector<double> out;
+  if (r.tasks)
+    for (const TaskOutcome& t : r.tasks->tasks)
+      if (t.found_at >= 0) out.push_back(static_cast<double>(t.found_at - t.appears));
+  return out;
+}
+
+nlohmann::ordered_json mean_and_max(const std::vector<double>& v) {
+  return {{"mean", describe(v).mean}, {"max", v.empty() ? 0.0 : *std::max_element(v.begin(), v.end())}};
+}
+
+// tasks_total, tasks_solved, task_latency (steps from a task's discovery to its solution),
+// task_detection (from its appearance to its discovery) and each task.
 void add_tasks(const RunResult& r, nlohmann::ordered_json& j) {
   const TaskResult& t = *r.tasks;
   const std::vector<double> latency = task_latencies(r);
@@ -82,8 +96,8 @@ void add_tasks(const RunResult& r, nlohmann::ordered_json& j) {
   j["tasks_solved"] = latency.size();
   j["tasks_unsolvable"] =
       std::count_if(t.tasks.begin(), t.tasks.end(), [](const TaskOutcome& o) { return o.unsolvable; });
-  j["task_latency"] = {{"mean", describe(latency).mean},
-                       {"max", latency.empty() ? 0.0 : *std::max_element(latency.begin(), latency.end())}};
+  j["task_latency"] = mean_and_max(latency);
+  j["task_detection"] = mean_and_max(task_detections(r));
   j["period_share"] = t.period_share;
   j["approach_connected_fraction"] = t.approach_connected_fraction;
   j["task_messages"] = {{"sent", t.messages.sent},
@@ -97,6 +111,7 @@ void add_tasks(const RunResult& r, nlohmann::ordered_json& j) {
     list.push_back({{"cell", {o.cell.col, o.cell.row}},
                     {"robots", o.robots},
                     {"duration", o.duration},
+                    {"appears", o.appears},
                     {"found_at", o.found_at},
                     {"finder", o.finder},
                     {"solved_at", o.solved_at},

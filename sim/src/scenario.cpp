@@ -27,8 +27,8 @@ const std::map<std::string, std::vector<std::string>> kSchema = {
     {"gebea", {"consult", "consult_patience", "stall", "asterisk_radius"}},
     {"render", {"every", "size", "cell_ids"}},
     {"failures[]", {"robot", "at", "rate"}},
-    {"tasks[]", {"cell", "needs", "duration"}},
-    {"random_tasks", {"count", "needs", "duration"}},
+    {"tasks[]", {"cell", "needs", "duration", "appears"}},
+    {"random_tasks", {"count", "needs", "duration", "appears"}},
     {"motion",
      {"cell_radius", "robot_radius", "wheel_base", "max_speed", "max_accel", "time_step", "seconds_per_step",
       "decisions_per_step", "sensor_range", "rays", "sense_every", "safety_margin", "avoidance", "rubble_density",
@@ -195,6 +195,7 @@ void read_tasks(const Reader& rd, const YAML::Node& root, Scenario& s, const Hex
                 "needs " + std::to_string(task.size()) + " robots, but the site of this cell (the cell and its " +
                     "passable neighbours) holds " + std::to_string(site));
       if (item["duration"]) task.duration = rd.integer32(item["duration"], "tasks.duration", 1, 1000000);
+      if (item["appears"]) task.appears = rd.integer32(item["appears"], "tasks.appears", 0, 100000000);
       for (const TaskSpec& other : s.tasks)
         if (other.cell == task.cell) rd.fail(item["cell"], "tasks.cell", "two tasks in one cell");
       s.tasks.push_back(std::move(task));
@@ -210,6 +211,11 @@ void read_tasks(const Reader& rd, const YAML::Node& root, Scenario& s, const Hex
       if (!d.IsSequence() || d.size() != 2) rd.fail(d, "random_tasks.duration", "expected [min, max]");
       g.duration_min = rd.integer32(d[0], "random_tasks.duration", 1, 1000000);
       g.duration_max = rd.integer32(d[1], "random_tasks.duration", g.duration_min, 1000000);
+    }
+    if (const YAML::Node a = r["appears"]) {
+      if (!a.IsSequence() || a.size() != 2) rd.fail(a, "random_tasks.appears", "expected [min, max] in steps");
+      g.appears_min = rd.integer32(a[0], "random_tasks.appears", 0, 100000000);
+      g.appears_max = rd.integer32(a[1], "random_tasks.appears", g.appears_min, 100000000);
     }
     if (g.count + static_cast<int>(s.tasks.size()) > m.passable_count())
       rd.fail(r["count"], "random_tasks.count", "more tasks than passable cells");

@@ -37,11 +37,13 @@ class TaskBoard {
 
   bool empty() const { return tasks_.empty(); }
 
-  // For frames: each task's state, and how many robots hired for it stand on its site.
-  std::vector<TaskMark> marks(const std::vector<CellId>& cells) const {
+  // For frames: each task that has appeared by tick `now`, its state, and how many robots hired for it
+  // stand on its site.
+  std::vector<TaskMark> marks(Tick now, const std::vector<CellId>& cells) const {
     std::vector<TaskMark> out;
     for (int i = 0; i < static_cast<int>(tasks_.size()); ++i) {
       const Task& t = tasks_[i];
+      if (!t.appeared(now, k_)) continue;
       const TaskState state = t.unsolvable       ? TaskState::Unsolvable
                               : t.solved_at >= 0 ? TaskState::Solved
                               : t.found_at >= 0  ? TaskState::Found
@@ -59,12 +61,25 @@ class TaskBoard {
   CellId slot(RobotId r) const { return assignments_[r].slot; }
   Period period(RobotId r) const { return assignments_[r].period; }
 
-  // Robot r finished exploring `cell` at tick t: a task there is found.
+  // Robot r finished exploring `cell` at tick t: a task that is there is found.
   void explored(RobotId r, CellId cell, Tick t) {
     const int i = task_at_[cell];
-    if (i < 0 || tasks_[i].found_at >= 0) return;
+    if (i < 0 || tasks_[i].found_at >= 0 || !tasks_[i].appeared(t, k_)) return;
     tasks_[i].found_at = t;
     tasks_[i].finder = r;
+  }
+
+  // After tick t's actions: a task that appeared in a cell already searched (`searched[c]` > 0) is found
+  // by the lowest-id live robot standing on that cell. A searched cell is not searched again; whoever
+  // stands on it sees what is new there.
+  void sense(Tick t, const std::vector<CellId>& cells, const std::vector<int>& searched) {
+    for (Task& task : tasks_) {
+      if (task.found_at >= 0 || searched[task.cell] == 0 || !task.appeared(t, k_)) continue;
+      const auto on = std::find(cells.begin(), cells.end(), task.cell);
+      if (on == cells.end()) continue;
+      task.found_at = t;
+      task.finder = static_cast<RobotId>(on - cells.begin());
+    }
   }
 
   // Once per tick, before decisions: tasks that can no longer be solved, then the allocator's turn.
@@ -147,7 +162,8 @@ class TaskBoard {
     TaskResult out;
     out.allocator = allocator_->name();
     for (const Task& t : tasks_) {
-      TaskOutcome o{map_.offset(t.cell), t.size(), t.duration, t.found_at, t.solved_at, t.unsolvable, t.finder};
+      TaskOutcome o{map_.offset(t.cell), t.size(),    t.duration,   t.appears,
+                    t.found_at,          t.solved_at, t.unsolvable, t.finder};
       // In grid steps, at both levels.
       if (o.found_at >= 0) o.found_at /= k_;
       if (o.solved_at >= 0) o.solved_at = (o.solved_at + k_ - 1) / k_;

@@ -19,7 +19,8 @@ int Task::needs_of(const std::string& type) const {
   return 0;
 }
 
-Task make_task(const HexMap& map, CellId cell, std::vector<std::pair<std::string, int>> needs, int duration) {
+Task make_task(const HexMap& map, CellId cell, std::vector<std::pair<std::string, int>> needs, int duration,
+               int appears) {
   Task t;
   t.cell = cell;
   t.site.push_back(cell);
@@ -29,6 +30,7 @@ Task make_task(const HexMap& map, CellId cell, std::vector<std::pair<std::string
     if (map.passable(nb[i])) t.site.push_back(nb[i]);
   t.needs = std::move(needs);
   t.duration = duration;
+  t.appears = appears;
   return t;
 }
 
@@ -36,10 +38,10 @@ std::vector<Task> make_tasks(const Scenario& s, const HexMap& map) {
   std::vector<Task> out;
   std::vector<char> taken(static_cast<std::size_t>(map.cell_count()), 0);
   for (const TaskSpec& spec : s.tasks) {
-    out.push_back(make_task(map, map.id(spec.cell), spec.needs, spec.duration));
+    out.push_back(make_task(map, map.id(spec.cell), spec.needs, spec.duration, spec.appears));
     taken[map.id(spec.cell)] = 1;
   }
-  RandomStream rng(s.seed, "tasks");
+  RandomStream rng(s.seed, "tasks"), appearances(s.seed, "task_appearances");
   std::vector<CellId> free;
   for (CellId c = 0; c < map.cell_count(); ++c)
     if (map.passable(c) && !taken[c]) free.push_back(c);
@@ -50,6 +52,7 @@ std::vector<Task> make_tasks(const Scenario& s, const HexMap& map) {
     Task t = make_task(map, c, s.random_tasks.needs, 1);
     if (static_cast<int>(t.site.size()) < t.size()) continue;  // too close to walls for its crew: draw again
     t.duration = static_cast<int>(rng.uniform_int(s.random_tasks.duration_min, s.random_tasks.duration_max));
+    t.appears = static_cast<int>(appearances.uniform_int(s.random_tasks.appears_min, s.random_tasks.appears_max));
     out.push_back(std::move(t));
     ++i;
   }

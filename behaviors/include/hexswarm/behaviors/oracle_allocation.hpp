@@ -5,10 +5,12 @@
 // gives each a free cell of the site. Robots that fail are replaced the same way. No messages, no hiring
 // delay, and its robots know at once when their task is over: what the paper's sub-task period roaming
 // over the ad hoc network is measured against. Its robots are approaching or solving, never arriving or
-// planning: nobody plans.
+// planning: nobody plans. Free robots that have explored everything patrol (patrol.hpp), as the roaming
+// robots do, so that tasks appearing in searched cells are found.
 #include <map>
 #include <vector>
 
+#include "hexswarm/behaviors/patrol.hpp"
 #include "hexswarm/sim/tasks.hpp"
 
 namespace hexswarm {
@@ -17,10 +19,12 @@ class OracleAllocation final : public TaskAllocator {
  public:
   std::string name() const override { return "oracle"; }
   void plan(const TaskView& view, std::vector<Assignment>& assignments) override;
+  std::map<std::string, std::uint64_t> counters() const override;
 
  private:
   const std::vector<int>& distances(const HexMap& map, CellId cell);
   std::map<CellId, std::vector<int>> distances_;  // path lengths to each task's cell, computed once
+  Patrol patrol_;
 };
 
 }  // namespace hexswarm

@@ -38,10 +38,14 @@
 // A leader that dissolves its group, for whatever reason, keeps the task: after one map crossing it leads
 // it again if it is free and of a needed type, and hands it over otherwise.
 //   committed    the task called off (unsolvable)                exploring    (the world tells: a stand-in)
-//   exploring    free, and every cell explored as far as it      exploring    goes looking for the robots
-//                knows                                                        it lost contact with, where
-//                                                                             it last heard of them; then
-//                                                                             patrols random cells
+//   exploring    free, and every cell explored as far as it      exploring    in rounds: goes looking for
+//                knows                                                        the robots it lost contact
+//                                                                             with, where it last heard of
+//                                                                             them (not those heard free
+//                                                                             this round); then patrols one
+//                                                                             leg to a random cell, where
+//                                                                             it may find a task that
+//                                                                             appeared since the search
 //   other                                                        unchanged
 //
 // The leader hires for each vacant post the robot of its type that its status table shows free and
@@ -57,7 +61,7 @@
 #include <map>
 #include <vector>
 
-#include "hexswarm/sim/rng.hpp"
+#include "hexswarm/behaviors/patrol.hpp"
 #include "hexswarm/sim/tasks.hpp"
 
 namespace hexswarm {
@@ -105,7 +109,7 @@ class RoamingAllocation final : public TaskAllocator {
     std::map<int, Tick> shunned;         // tasks it left for want of work: it joins them again only after
     int seen_progress = -1;              // the work on its task it last saw, and since when
     Tick idle_since = -1;
-    CellId patrol_to = kNoCell;
+    Tick round_from = -1;  // when its current round of looking for lost robots began
   };
 
   void step(RobotId r, const std::vector<int>& fresh);  // the rule table, on r's own view
@@ -128,7 +132,6 @@ class RoamingAllocation final : public TaskAllocator {
   Tick stall() const;  // ticks a group may stand idle on its site: one crossing of the map
   Tick retry() const;
   CellId seek(RobotId r);
-  CellId patrol(RobotId r);
   void ask(RobotId r, Post& post, RobotId o);
   RobotId candidate(RobotId r, const std::string& type, CellId near, bool free_only,
                     const std::map<RobotId, Tick>& declined) const;
@@ -147,7 +150,7 @@ class RoamingAllocation final : public TaskAllocator {
   const TaskView* v_ = nullptr;
   std::vector<Assignment>* as_ = nullptr;
   std::vector<Roamer> roamers_;
-  std::map<RobotId, RandomStream> patrols_;
+  Patrol patrol_;
   std::vector<char> noticed_;  // per task: its finder has acted on it
   std::map<std::string, std::uint64_t> counts_;
 };

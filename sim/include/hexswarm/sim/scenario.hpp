@@ -91,21 +91,27 @@ struct RobotGroup {
 };
 
 // A task (paper 4.4): found only by exploring its cell; solved when robots of the needed types stand on
-// its site (the cell and its neighbours, one robot per cell) together for `duration` steps.
+// its site (the cell and its neighbours, one robot per cell) together for `duration` steps. It is there
+// from step `appears` on (the paper's dynamic environment: 0, from the start).
 struct TaskSpec {
   Offset cell;
   std::vector<std::pair<std::string, int>> needs;  // type, count; in the order the scenario lists them
   int duration = 1;
+  int appears = 0;
   int size() const;
 };
 
 // Tasks drawn from the seed (stream "tasks"): `count` distinct passable cells, each task with `needs`
-// and a duration uniform in [duration_min, duration_max].
+// and a duration uniform in [duration_min, duration_max]; each appears at a step uniform in
+// [appears_min, appears_max] (its own stream "task_appearances", so the cells and durations do not
+// depend on it).
 struct RandomTasks {
   int count = 0;
   std::vector<std::pair<std::string, int>> needs;
   int duration_min = 1;
   int duration_max = 1;
+  int appears_min = 0;
+  int appears_max = 0;
 };
 
 struct Scenario {
@@ -129,7 +135,7 @@ struct Scenario {
   std::vector<TaskSpec> tasks;
   RandomTasks random_tasks;
   std::string task_allocation = "roaming";  // one of task_allocation_names()
-  int max_ticks = 0;  // 0: a generous bound derived from the map (see default_max_ticks)
+  int max_ticks = 0;                        // 0: a generous bound derived from the map (see default_max_ticks)
 
   int robot_count() const;
   // Robot r's group (ids run through the groups in the order they are listed) and that group's type.

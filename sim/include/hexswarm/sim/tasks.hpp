@@ -24,6 +24,7 @@ struct Task {
   std::vector<CellId> site;  // the cell, then its passable neighbours
   std::vector<std::pair<std::string, int>> needs;
   int duration = 1;  // grid steps
+  int appears = 0;   // grid step from which it is there to be found
   Tick found_at = -1;
   RobotId finder = kNoRobot;
   Tick solved_at = -1;
@@ -31,16 +32,18 @@ struct Task {
   int progress = 0;         // ticks a full group has worked on site, in all
 
   bool open() const { return found_at >= 0 && solved_at < 0 && !unsolvable; }
+  bool appeared(Tick now, int ticks_per_step) const { return now >= static_cast<Tick>(appears) * ticks_per_step; }
   int size() const;
   int needs_of(const std::string& type) const;
   bool on_site(CellId c) const { return std::find(site.begin(), site.end(), c) != site.end(); }
 };
 
 // A task on `cell`, its site built from the map; not found yet.
-Task make_task(const HexMap& map, CellId cell, std::vector<std::pair<std::string, int>> needs, int duration);
+Task make_task(const HexMap& map, CellId cell, std::vector<std::pair<std::string, int>> needs, int duration,
+               int appears = 0);
 
 // The scenario's tasks, then random_tasks drawn from the stream "tasks" (distinct passable cells that
-// hold no listed task).
+// hold no listed task), their appearances from the stream "task_appearances".
 std::vector<Task> make_tasks(const Scenario& s, const HexMap& map);
 
 // A robot's part in the tasks, as its allocator decided: its sub-task period and, while it works for a
