@@ -21,6 +21,15 @@ Rgb pixel_at(const std::vector<std::uint8_t>& rgba, int width, Vec2 p) {
   return {rgba[i], rgba[i + 1], rgba[i + 2]};
 }
 
+// f drawn on a canvas of w x h pixels, as RGBA bytes.
+std::vector<std::uint8_t> drawn(const Frame& f, int w, int h) {
+  auto canvas = make_offscreen_canvas(w, h);
+  draw_frame(*canvas, f, "test");
+  std::vector<std::uint8_t> rgba;
+  canvas->read(rgba);
+  return rgba;
+}
+
 Frame small_frame() {
   Frame f;
   f.width = 5;
@@ -44,10 +53,7 @@ TEST(Render, MotionFramesDrawBodiesAtTheirPosesAndRubble) {
   f.robots[0].x = sqrt3 * 2.0f;  // row 1 is odd: (1, 1) at 1.5 sqrt(3), (2, 1) at 2.5 sqrt(3)
   f.robots[0].y = 1.5f;
   f.rubble = {{{0.3f, 4.2f}, {0.7f, 4.2f}, {0.5f, 4.6f}}};  // a triangle in cell (0, 3)
-  auto canvas = make_offscreen_canvas(640, 480);
-  draw_frame(*canvas, f, "test");
-  std::vector<std::uint8_t> rgba;
-  canvas->read(rgba);
+  const std::vector<std::uint8_t> rgba = drawn(f, 640, 480);
   const Layout layout(640, 480, 5, 4);
   const Vec2 body = layout.point(sqrt3 * 2.0f, 1.5f);
   // Beside the heading mark (which points along +x), on the body.
@@ -59,10 +65,7 @@ TEST(Render, MotionFramesDrawBodiesAtTheirPosesAndRubble) {
 TEST(Render, TasksAreRingedInTheColourOfTheirState) {
   Frame f = small_frame();
   f.tasks = {{2 * 5 + 1, TaskState::Found, 0, 2}, {3 * 5 + 2, TaskState::Solved, 0, 1}};
-  auto canvas = make_offscreen_canvas(640, 480);
-  draw_frame(*canvas, f, "test");
-  std::vector<std::uint8_t> rgba;
-  canvas->read(rgba);
+  const std::vector<std::uint8_t> rgba = drawn(f, 640, 480);
   const Layout layout(640, 480, 5, 4);
   const float ring = 0.75f * layout.cell_radius();
   const Vec2 found = layout.centre(1, 2), solved = layout.centre(2, 3);
@@ -75,10 +78,7 @@ TEST(Render, SeveralRobotTypesGetRingsInTheirTypesColours) {
   Frame f = small_frame();
   f.groups = {"scout", "digger"};
   f.robots[0].group = 1;
-  auto canvas = make_offscreen_canvas(640, 480);
-  draw_frame(*canvas, f, "test");
-  std::vector<std::uint8_t> rgba;
-  canvas->read(rgba);
+  const std::vector<std::uint8_t> rgba = drawn(f, 640, 480);
   const Layout layout(640, 480, 5, 4);
   const Vec2 c = layout.centre(1, 1);
   const float ring = 0.5f * layout.cell_radius() * 1.2f;  // between the body (0.5) and its ring (0.675)
@@ -89,10 +89,7 @@ TEST(Render, SeveralRobotTypesGetRingsInTheirTypesColours) {
 TEST(Render, ARobotBusyWithATaskShowsItsPeriodAsADotInADarkRim) {
   Frame f = small_frame();
   f.robots[0].period = Period::Planning;
-  auto canvas = make_offscreen_canvas(640, 480);
-  draw_frame(*canvas, f, "test");
-  std::vector<std::uint8_t> rgba;
-  canvas->read(rgba);
+  const std::vector<std::uint8_t> rgba = drawn(f, 640, 480);
   const Layout layout(640, 480, 5, 4);
   const Vec2 c = layout.centre(1, 1);
   const float body = 0.5f * layout.cell_radius();
@@ -139,10 +136,7 @@ TEST(Render, FramesOfARunWithTasksCarryEachRobotsPeriod) {
 }
 
 TEST(Render, ColoursAtRobotsAndCells) {
-  auto canvas = make_offscreen_canvas(320, 240);
-  draw_frame(*canvas, small_frame(), "test");
-  std::vector<std::uint8_t> rgba;
-  canvas->read(rgba);
+  const std::vector<std::uint8_t> rgba = drawn(small_frame(), 320, 240);
   ASSERT_EQ(rgba.size(), 320U * 240U * 4U);
   const Layout layout(320, 240, 5, 4);
   EXPECT_EQ(pixel_at(rgba, 320, layout.centre(1, 1)), palette::robot(Activity::Moving));

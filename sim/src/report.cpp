@@ -63,24 +63,20 @@ std::string fixed(double v, int digits) {
   return os.str();
 }
 
-std::vector<double> task_latencies(const RunResult& r) {
+// Steps from `from` to `to` for every task that got to `to`.
+std::vector<double> task_spans(const RunResult& r, Tick TaskOutcome::*from, Tick TaskOutcome::*to) {
   std::vector<double> out;
   if (r.tasks)
     for (const TaskOutcome& t : r.tasks->tasks)
-      if (t.solved_at >= 0) out.push_back(static_cast<double>(t.solved_at - t.found_at));
+      if (t.*to >= 0) out.push_back(static_cast<double>(t.*to - t.*from));
   return out;
+}
+// From discovery to solution.
+std::vector<double> task_latencies(const RunResult& r) {
+  return task_spans(r, &TaskOutcome::found_at, &TaskOutcome::solved_at);
 }
 
 int tasks_solved(const RunResult& r) { return static_cast<int>(task_latencies(r).size()); }
-
-// Steps from each found task's appearance to its discovery: how long the search took to notice it.
-std::vector<double> task_detections(const RunResult& r) {
-  std::vector<double> out;
-  if (r.tasks)
-    for (const TaskOutcome& t : r.tasks->tasks)
-      if (t.found_at >= 0) out.push_back(static_cast<double>(t.found_at - t.appears));
-  return out;
-}
 
 nlohmann::ordered_json mean_and_max(const std::vector<double>& v) {
   return {{"mean", describe(v).mean}, {"max", v.empty() ? 0.0 : *std::max_element(v.begin(), v.end())}};
@@ -97,7 +93,8 @@ void add_tasks(const RunResult& r, nlohmann::ordered_json& j) {
   j["tasks_unsolvable"] =
       std::count_if(t.tasks.begin(), t.tasks.end(), [](const TaskOutcome& o) { return o.unsolvable; });
   j["task_latency"] = mean_and_max(latency);
-  j["task_detection"] = mean_and_max(task_detections(r));
+  // From appearance to discovery: how long the search took to notice a task.
+  j["task_detection"] = mean_and_max(task_spans(r, &TaskOutcome::appears, &TaskOutcome::found_at));
   j["period_share"] = t.period_share;
   j["approach_connected_fraction"] = t.approach_connected_fraction;
   j["task_messages"] = {{"sent", t.messages.sent},

@@ -48,7 +48,7 @@ struct TaskOutcome {
   Offset cell;
   int robots = 0;  // how many the task needs
   int duration = 0;
-  int appears = 0;  // grid step
+  Tick appears = 0;  // grid step
   Tick found_at = -1;
   Tick solved_at = -1;
   bool unsolvable = false;
