@@ -173,8 +173,9 @@ RunResult run_motion_of(const Scenario& s, const std::string& strategy, RunOptio
 }
 
 TEST(MotionLevel, ShippedScenariosRunToCompletionWithoutAContact) {
-  for (const char* name : {"paper_fig4.yaml", "blocked.yaml", "corner.yaml", "lossy_radio.yaml", "strays.yaml",
-                           "failures.yaml", "motion_demo.yaml", "dense.yaml", "earthquake.yaml", "large.yaml"}) {
+  for (const char* name :
+       {"paper_fig4.yaml", "blocked.yaml", "corner.yaml", "lossy_radio.yaml", "strays.yaml", "failures.yaml",
+        "motion_demo.yaml", "dense.yaml", "earthquake.yaml", "aftershock.yaml", "large.yaml"}) {
     const Scenario s = shipped(name);
     const RunResult r = run_motion_of(s, s.strategy);
     ASSERT_TRUE(r.motion.has_value());
