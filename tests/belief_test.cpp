@@ -60,6 +60,19 @@ TEST(Belief, MergeIsAUnion) {
   EXPECT_EQ(a.entry(0).cell, 2);
 }
 
+TEST(Belief, ATaskSeenIsNewsOnceAndItsSolutionOnce) {
+  Belief a(10, 2), b(10, 2);
+  EXPECT_TRUE(a.note_task({3, 40, false}));
+  EXPECT_FALSE(a.note_task({3, 40, false}));
+  EXPECT_TRUE(a.note_task({3, 40, true}));
+  EXPECT_FALSE(a.note_task({3, 40, false}));  // solved stays solved
+  EXPECT_TRUE(b.note_task({7, 12, false}));
+  EXPECT_TRUE(b.merge(a));
+  ASSERT_EQ(b.tasks_seen().size(), 2U);
+  EXPECT_EQ(b.tasks_seen()[1], (TaskSeen{3, 40, true}));
+  EXPECT_FALSE(b.merge(a));
+}
+
 TEST(Belief, DelistingReleasesClaims) {
   Belief b(50, 3);
   b.learn(0, at(1, kNoCell, 10));

@@ -32,6 +32,27 @@ TEST(Knowledge, HopLatencyDelaysEachHop) {
   EXPECT_EQ(learned, (std::vector<Tick>{0, 2, 4, 6}));
 }
 
+// A task seen travels like an explored cell: hop by hop, and within the tick without latency.
+TEST(Knowledge, TasksSeenTravelHopByHop) {
+  HexMap m(10, 3);
+  const std::vector<CellId> line{m.id({0, 0}), m.id({1, 0}), m.id({2, 0}), m.id({3, 0})};
+  for (const Tick latency : {0, 2}) {
+    CommConfig comm;
+    comm.hop_latency = latency;
+    auto k = make_knowledge(comm, m.cell_count(), 4, 7);
+    Topology topo(m);
+    topo.rebuild(line, 1);
+    std::vector<Tick> learned(4, -1);
+    for (Tick t = 0; t <= 10; ++t) {
+      k->exchange(t, topo, selves_at(line, t));
+      if (t == 0) k->record_task(0, {m.id({9, 2}), 0, false});
+      for (RobotId r = 0; r < 4; ++r)
+        if (learned[r] < 0 && !k->view(r).tasks_seen().empty()) learned[r] = t;
+    }
+    EXPECT_EQ(learned, (std::vector<Tick>{0, latency, 2 * latency, 3 * latency})) << "latency " << latency;
+  }
+}
+
 TEST(Knowledge, LossDropsHopsAtTheGivenRate) {
   HexMap m(4, 1);
   const std::vector<CellId> pair{0, 1};

@@ -54,6 +54,13 @@ class Rig {
     for (std::size_t r = 0; r < cells.size(); ++r) history[r].push_back(as[r].period);
     ++now;
   }
+  // r hears of task i (tasks seen), as it stands now.
+  void see(RobotId r, int i) {
+    knowledge_->record_task(r, {tasks[i].cell, tasks[i].found_at, tasks[i].solved_at >= 0});
+  }
+  void explore_everything(RobotId r) {
+    for (CellId c = 0; c < map.cell_count(); ++c) knowledge_->record_explored(r, c);
+  }
   void fail(RobotId r) {
     alive[r] = 0;
     knowledge_->on_failed(r);
@@ -223,6 +230,33 @@ TEST(Roaming, WhenTheLeaderFailsTheLowestIdOnSiteTakesTheLead) {
   EXPECT_EQ(rig.as[3].leader, 1);
 }
 
+// Once it believes every cell explored, a free robot goes to the oldest task it has seen that needs its
+// type and that it has not heard solved; the others it leaves alone.
+TEST(Roaming, AFreeRobotWithNothingToExploreGoesToTheOldestSeenTaskOfItsType) {
+  // A digger at (0, 1) and a medic at (0, 0); two digger tasks, the older one at (5, 0), and nobody there.
+  Rig rig(6, 3, {6, 0}, {"digger", "medic"});
+  rig.add_task(rig.map.id({3, 2}), {{"digger", 1}});
+  rig.add_task(rig.map.id({5, 0}), {{"digger", 1}});
+  rig.tick();
+  rig.tasks[1].found_at = 0;  // by robots long gone (no finder here to act on them): heard of only
+  rig.tasks[0].found_at = 1;
+  for (RobotId r : {0, 1}) {
+    rig.explore_everything(r);
+    rig.see(r, 0);
+    rig.see(r, 1);
+  }
+  rig.tick();
+  EXPECT_EQ(rig.as[0].slot, rig.tasks[1].cell);
+  EXPECT_FALSE(rig.as[0].hired());
+  EXPECT_NE(rig.as[1].slot, rig.tasks[0].cell);  // no task needs a medic
+  EXPECT_NE(rig.as[1].slot, rig.tasks[1].cell);
+  // Heard solved, the older task is no longer worth a visit: the digger heads for the other one.
+  rig.tasks[1].solved_at = rig.now;
+  rig.see(0, 1);
+  rig.tick();
+  EXPECT_EQ(rig.as[0].slot, rig.tasks[0].cell);
+}
+
 TEST(Roaming, EveryPeriodChangeIsOneTheRuleTableAllows) {
   const Scenario s = testing::shipped("earthquake.yaml");
   ASSERT_EQ(s.task_allocation, "roaming");
@@ -301,12 +335,8 @@ TEST(Courier, MessagesAreLostPerHopAndDroppedWithoutARoute) {
   EXPECT_TRUE(lossless.idle());
 }
 
-// Seed 2: with these losses seed 1 is the one of seeds 1..30 that does not finish (groups in separate
-// networks each hold robots another needs; README, "Roaming against the oracle"), and this test is about
-// what late and lost messages do to a run that does.
 TEST(Roaming, EarthquakeSolvesEveryTaskWithLateAndLostMessages) {
-  const Scenario s =
-      testing::shipped("earthquake.yaml", {{"seed", "2"}, {"comm.hop_latency", "1"}, {"comm.loss", "0.2"}});
+  const Scenario s = testing::shipped("earthquake.yaml", {{"comm.hop_latency", "1"}, {"comm.loss", "0.2"}});
   const RunResult r = testing::run(s, "gebea");
   ASSERT_TRUE(r.completed) << r.status;
   EXPECT_EQ(summary_json(r)["tasks_solved"], 12);

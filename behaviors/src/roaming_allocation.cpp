@@ -84,7 +84,36 @@ void RoamingAllocation::step(RobotId r, const std::vector<int>& fresh) {
   if (leads(r) && (before == Period::Planning || before == Period::Solving)) tend_group(r);
   tend_handovers(r);
   tend_dismissed(r);
+  if (!a.hired()) visit_seen_task(r);
   if (!a.hired()) a.slot = seek(r);
+}
+
+// The oldest task r knows of (its status map's tasks seen) that it has not heard solved, that needs its
+// type, and that it has not visited or left lately; -1 if none.
+int RoamingAllocation::seen_task(RobotId r) const {
+  const Roamer& me = roamers_[r];
+  int best = -1;
+  for (const TaskSeen& t : v_->knowledge.view(r).tasks_seen()) {
+    if (t.solved) continue;
+    const auto i = static_cast<int>(
+        std::find_if(v_->tasks.begin(), v_->tasks.end(), [&](const Task& x) { return x.cell == t.cell; }) -
+        v_->tasks.begin());
+    const Task& task = v_->tasks[i];
+    if (task.unsolvable || task.needs_of(v_->robot_types[r]) == 0) continue;
+    if (const auto v = me.visited.find(i); v != me.visited.end() && v->second > v_->now) continue;
+    if (const auto s = me.shunned.find(i); s != me.shunned.end() && s->second > v_->now) continue;
+    if (best < 0 || std::pair(task.found_at, task.cell) < std::pair(v_->tasks[best].found_at, v_->tasks[best].cell))
+      best = i;
+  }
+  return best;
+}
+
+// A free robot that reached the cell of the seen task it was heading for moves on: the group's leader
+// there, if it lacks r's type, hired it on the way in. It goes there again only after a map crossing.
+void RoamingAllocation::visit_seen_task(RobotId r) {
+  if (!Patrol::due(*v_, r)) return;
+  const int i = seen_task(r);
+  if (i >= 0 && v_->robot_cells[r] == v_->tasks[i].cell) roamers_[r].visited[i] = v_->now + stall();
 }
 
 // A free robot that believes every cell explored goes looking for the robots it has lost contact with, at
@@ -96,6 +125,7 @@ void RoamingAllocation::step(RobotId r, const std::vector<int>& fresh) {
 // cells where new tasks appear (scenarios/aftershock.yaml: 10 of 30 seeds hit the tick limit).
 CellId RoamingAllocation::seek(RobotId r) {
   if (!Patrol::due(*v_, r)) return kNoCell;
+  if (const int i = seen_task(r); i >= 0) return v_->tasks[i].cell;
   const Belief& b = v_->knowledge.view(r);
   Roamer& me = roamers_[r];
   std::map<RobotId, Tick>& looked = me.looked_for;

@@ -1,5 +1,6 @@
 #include "hexswarm/robots/belief.hpp"
 
+#include <algorithm>
 #include <bit>
 
 namespace hexswarm {
@@ -45,6 +46,18 @@ void Belief::index(RobotId r, int sign) {
   };
   if (e.cell != kNoCell) count(robots_at_, e.cell);
   if (e.target != kNoCell) count(claim_count_, e.target);
+}
+
+bool Belief::note_task(const TaskSeen& t) {
+  const auto known =
+      std::find_if(tasks_seen_.begin(), tasks_seen_.end(), [&](const TaskSeen& k) { return k.cell == t.cell; });
+  if (known == tasks_seen_.end()) {
+    tasks_seen_.push_back(t);
+    return true;
+  }
+  if (known->solved || !t.solved) return false;
+  known->solved = true;
+  return true;
 }
 
 bool Belief::learn(RobotId r, const TableEntry& e) {
@@ -145,6 +158,7 @@ bool Belief::merge(const Belief& other, RobotId self) {
   }
   for (RobotId r = 0; r < robot_count(); ++r)
     if (r != self) changed |= learn(r, other.table_[r]);
+  for (const TaskSeen& t : other.tasks_seen_) changed |= note_task(t);
   return changed;
 }
 

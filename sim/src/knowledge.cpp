@@ -42,6 +42,10 @@ class SharedKnowledge final : public Knowledge {
     messages_ += static_cast<std::uint64_t>(broadcast_reach(r));
   }
 
+  void record_task(RobotId r, const TaskSeen& t) override {
+    if (own_store(r).note_task(t)) messages_ += static_cast<std::uint64_t>(broadcast_reach(r));
+  }
+
   void exchange(Tick t, const Topology& topology, const std::vector<TableEntry>& selves) override {
     topology_ = &topology;
     if (comm_.share == Share::Global) {
@@ -197,11 +201,15 @@ class GossipKnowledge final : public Knowledge {
   const Belief& view(RobotId r) const override { return beliefs_[r]; }
 
   void record_explored(RobotId r, CellId c) override {
-    if (beliefs_[r].mark_explored(c)) broadcast(r, Packet{{}, {c}, nullptr});
+    if (beliefs_[r].mark_explored(c)) broadcast(r, Packet{{}, {c}, nullptr, {}});
+  }
+
+  void record_task(RobotId r, const TaskSeen& t) override {
+    if (beliefs_[r].note_task(t)) broadcast(r, Packet{{}, {}, nullptr, {t}});
   }
 
   void record_self(RobotId r, const TableEntry& e) override {
-    if (beliefs_[r].learn(r, e)) broadcast(r, Packet{{{r, e}}, {}, nullptr});
+    if (beliefs_[r].learn(r, e)) broadcast(r, Packet{{{r, e}}, {}, nullptr, {}});
   }
 
   void exchange(Tick t, const Topology& topology, const std::vector<TableEntry>& selves) override {
@@ -220,7 +228,7 @@ class GossipKnowledge final : public Knowledge {
       const bool resync = (t + r) % comm_.hello_timeout == 0;
       for (const RobotId* o = topology.neighbours_begin(r); o != topology.neighbours_end(r); ++o) {
         if (linked_before(r, *o) && !resync) continue;
-        send(*o, Packet{{}, {}, std::make_shared<const Belief>(beliefs_[r])});
+        send(*o, Packet{{}, {}, std::make_shared<const Belief>(beliefs_[r]), {}});
       }
     }
     previous_links_.clear();
@@ -247,6 +255,7 @@ class GossipKnowledge final : public Knowledge {
     std::vector<std::pair<RobotId, TableEntry>> entries;
     std::vector<CellId> explored;
     std::shared_ptr<const Belief> whole;  // a full belief, exchanged when two robots come into range
+    std::vector<TaskSeen> tasks;
   };
 
   static std::uint64_t key(RobotId a, RobotId b) {
@@ -295,10 +304,12 @@ class GossipKnowledge final : public Knowledge {
       if (r != to && b.learn(r, e)) relay.entries.emplace_back(r, e);
     for (CellId c : packet.explored)
       if (b.mark_explored(c)) relay.explored.push_back(c);
+    for (const TaskSeen& t : packet.tasks)
+      if (b.note_task(t)) relay.tasks.push_back(t);
     if (packet.whole) {
       if (b.merge(*packet.whole, to)) relay.whole = std::make_shared<const Belief>(b);
     }
-    if (!relay.entries.empty() || !relay.explored.empty() || relay.whole) broadcast(to, relay);
+    if (!relay.entries.empty() || !relay.explored.empty() || !relay.tasks.empty() || relay.whole) broadcast(to, relay);
   }
 
   CommConfig comm_;

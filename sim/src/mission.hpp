@@ -313,6 +313,7 @@ class Mission final : public Sensors {
     tasks_.sense(t, cells, times_explored_);
     tasks_.count_periods(alive_, topology_);
     tasks_.work(t, cells, waiting);
+    for (const auto& [r, seen] : tasks_.sensed(cells)) knowledge_->record_task(r, seen);
   }
 
   bool needs_decision(RobotId r) const {

@@ -136,6 +136,19 @@ class TaskBoard {
     }
   }
 
+  // What robots sense of the tasks after tick t, for their status maps ("tasks seen"): every live robot
+  // on the site of a task that has been found sees it, and sees whether it is solved.
+  std::vector<std::pair<RobotId, TaskSeen>> sensed(const std::vector<CellId>& cells) const {
+    std::vector<std::pair<RobotId, TaskSeen>> out;
+    for (const Task& task : tasks_) {
+      if (task.found_at < 0) continue;
+      for (std::size_t r = 0; r < cells.size(); ++r)
+        if (cells[r] != kNoCell && task.on_site(cells[r]))
+          out.emplace_back(static_cast<RobotId>(r), TaskSeen{task.cell, task.found_at, task.solved_at >= 0});
+    }
+    return out;
+  }
+
   // Per live robot-tick: its period; and, for robots approaching a live leader, whether they are in the
   // leader's network (what hiring through the network does to connectivity, measured).
   void count_periods(const std::vector<char>& alive, const Topology& topology) {

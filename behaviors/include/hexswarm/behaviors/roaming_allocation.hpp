@@ -107,6 +107,7 @@ class RoamingAllocation final : public TaskAllocator {
     std::map<int, RobotId> handed_to;
     std::map<RobotId, Tick> looked_for;  // robots it went looking for, with what it knew of them then
     std::map<int, Tick> shunned;         // tasks it left for want of work: it joins them again only after
+    std::map<int, Tick> visited;         // seen tasks it went to: it goes there again only after
     int seen_progress = -1;              // the work on its task it last saw, and since when
     Tick idle_since = -1;
     Tick round_from = -1;  // when its current round of looking for lost robots began
@@ -132,6 +133,8 @@ class RoamingAllocation final : public TaskAllocator {
   Tick stall() const;  // ticks a group may stand idle on its site: one crossing of the map
   Tick retry() const;
   CellId seek(RobotId r);
+  int seen_task(RobotId r) const;
+  void visit_seen_task(RobotId r);
   void ask(RobotId r, Post& post, RobotId o);
   RobotId candidate(RobotId r, const std::string& type, CellId near, bool free_only,
                     const std::map<RobotId, Tick>& declined) const;

@@ -33,6 +33,15 @@ struct TableEntry {
   friend bool operator==(const TableEntry&, const TableEntry&) = default;
 };
 
+// A task as a robot knows of it (the status map's "tasks seen"): where, when it was found, and whether
+// the robot has learnt that it is solved.
+struct TaskSeen {
+  CellId cell = kNoCell;
+  Tick found_at = -1;
+  bool solved = false;
+  friend bool operator==(const TaskSeen&, const TaskSeen&) = default;
+};
+
 class Belief {
  public:
   Belief(int cells, int robots);
@@ -44,6 +53,11 @@ class Belief {
   // Returns true when the cell was not yet known explored.
   bool mark_explored(CellId c);
   int explored_count() const { return explored_count_; }
+
+  // Returns true when `t` is news: a task not known yet, or known solved for the first time.
+  bool note_task(const TaskSeen& t);
+  // In the order they became known.
+  const std::vector<TaskSeen>& tasks_seen() const { return tasks_seen_; }
   // Calls f(cell) for every cell not known explored, in increasing id order (a word at a time).
   template <class F>
   void for_each_unexplored(F&& f) const {
@@ -89,7 +103,8 @@ class Belief {
   std::uint64_t uid() const { return uid_.value; }
   std::uint64_t layout_version() const { return layout_version_; }
 
-  // Union with another belief of the same sizes: explored cells are or-ed, table entries take the newer.
+  // Union with another belief of the same sizes: explored cells and tasks seen are or-ed, table entries
+  // take the newer.
   // `self`'s own entry is left alone: nobody knows better than a robot where it is. Returns true when
   // anything changed.
   bool merge(const Belief& other, RobotId self = kNoRobot);
@@ -121,6 +136,7 @@ class Belief {
   int listed_count_ = 0;
   std::vector<std::uint64_t> explored_;
   std::vector<TableEntry> table_;
+  std::vector<TaskSeen> tasks_seen_;  // a handful: searched linearly
   // Derived from the listed entries of table_, kept so that "is a robot near this cell" is a lookup.
   // Flat (open-addressing) maps: a network that splits copies its belief, and a flat map copies as a
   // few contiguous blocks where a node-based one allocates once per entry.
