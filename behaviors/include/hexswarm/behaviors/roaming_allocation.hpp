@@ -38,8 +38,12 @@
 // A leader that dissolves its group, for whatever reason, keeps the task: after one map crossing it leads
 // it again if it is free and of a needed type, and hands it over otherwise.
 //   committed    the task called off (unsolvable)                exploring    (the world tells: a stand-in)
+//   exploring    free, every cell explored as far as it knows,   exploring    goes to the task's cell (a
+//                and a task seen (its status map) not heard                   leader there hires it if it
+//                solved that needs its type and that it has not               lacks its type); the oldest
+//                visited for a map crossing                                   such task first
 //   exploring    free, and every cell explored as far as it      exploring    in rounds: goes looking for
-//                knows                                                        the robots it lost contact
+//                knows, no such task                                          the robots it lost contact
 //                                                                             with, where it last heard of
 //                                                                             them (not those heard free
 //                                                                             this round); then patrols one
