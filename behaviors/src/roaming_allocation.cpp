@@ -84,7 +84,6 @@ void RoamingAllocation::step(RobotId r, const std::vector<int>& fresh) {
   if (leads(r) && (before == Period::Planning || before == Period::Solving)) tend_group(r);
   tend_handovers(r);
   tend_dismissed(r);
-  if (!a.hired()) visit_seen_task(r);
   if (!a.hired()) a.slot = seek(r);
 }
 
@@ -108,28 +107,26 @@ int RoamingAllocation::seen_task(RobotId r) const {
   return best;
 }
 
-// A free robot that reached the cell of the seen task it was heading for moves on: the group's leader
-// there, if it lacks r's type, hired it on the way in. It goes there again only after a map crossing.
-void RoamingAllocation::visit_seen_task(RobotId r) {
-  if (!Patrol::due(*v_, r)) return;
-  const int i = seen_task(r);
-  if (i >= 0 && v_->robot_cells[r] == v_->tasks[i].cell) roamers_[r].visited[i] = v_->now + stall();
-}
-
-// A free robot that believes every cell explored goes looking for the robots it has lost contact with, at
-// the cells where it last heard of them, nearest first: leaders parked at their sites in other networks
-// can hire only robots they hear. It looks for each once per news of it, and in a round it skips robots
-// it has heard free since the round began: they are searching too, not parked. When it has looked
-// everywhere it knows of, it patrols one leg to a random cell (patrol.hpp), and then begins a new round.
+// A free robot that believes every cell explored goes to the seen task seen_task() picks, and otherwise
+// looks for the robots it has lost contact with, at the cells where it last heard of them, nearest first:
+// leaders parked at their sites in other networks can hire only robots they hear. It looks for each once per news of
+// it, and in a round it skips robots it has heard free since the round began: they are searching too, not parked. When
+// it has looked everywhere it knows of, it patrols one leg to a random cell (patrol.hpp), and then begins a new round.
 // Without the patrol legs, free robots chase each other's last cells for ever and never search again the
 // cells where new tasks appear (scenarios/aftershock.yaml: 10 of 30 seeds hit the tick limit).
 CellId RoamingAllocation::seek(RobotId r) {
   if (!Patrol::due(*v_, r)) return kNoCell;
-  if (const int i = seen_task(r); i >= 0) return v_->tasks[i].cell;
-  const Belief& b = v_->knowledge.view(r);
   Roamer& me = roamers_[r];
-  std::map<RobotId, Tick>& looked = me.looked_for;
   const CellId here = v_->robot_cells[r];
+  int seen = seen_task(r);
+  if (seen >= 0 && here == v_->tasks[seen].cell) {
+    // Reached: the group's leader there, if it lacks r's type, hired it on the way in. On to the next.
+    me.visited[seen] = v_->now + stall();
+    seen = seen_task(r);
+  }
+  if (seen >= 0) return v_->tasks[seen].cell;
+  const Belief& b = v_->knowledge.view(r);
+  std::map<RobotId, Tick>& looked = me.looked_for;
   if (me.round_from < 0) me.round_from = v_->now;  // the first round
   for (;;) {
     RobotId best = kNoRobot;

@@ -138,7 +138,6 @@ class RoamingAllocation final : public TaskAllocator {
   Tick retry() const;
   CellId seek(RobotId r);
   int seen_task(RobotId r) const;
-  void visit_seen_task(RobotId r);
   void ask(RobotId r, Post& post, RobotId o);
   RobotId candidate(RobotId r, const std::string& type, CellId near, bool free_only,
                     const std::map<RobotId, Tick>& declined) const;
