@@ -31,7 +31,8 @@ class Knowledge {
   virtual void record_explored(RobotId r, CellId c) = 0;
   // r's own status changed (a claim, a move); `e.heard` is the current tick.
   virtual void record_self(RobotId r, const TableEntry& e) = 0;
-  // r sensed a task: it found it, or stands on its cell, or saw it solved. Broadcast only when news to r.
+  // r sensed a task: it found it, or stands on its site (and sees whether it is solved). Broadcast only
+  // when news to r.
   virtual void record_task(RobotId r, const TaskSeen& t) = 0;
   // The radio round at the start of tick t: hellos carrying `selves` (each live robot's own entry,
   // heard == t), relays, merges of networks that met, and de-listing of robots not heard for the timeout.
