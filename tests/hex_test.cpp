@@ -45,6 +45,22 @@ TEST(Hex, NeighboursOfEvenAndOddRows) {
   for (const Offset& o : even) EXPECT_EQ(hex_distance(o, Offset{2, 2}), 1);
 }
 
+TEST(Hex, NeighboursAreTheDirectionsInAxialCoordinates) {
+  for (const auto& [w, h] : {std::pair{1, 1}, {1, 5}, {5, 1}, {2, 3}, {7, 6}}) {
+    HexMap m(w, h);
+    for (CellId c = 0; c < m.cell_count(); ++c) {
+      std::vector<CellId> expected;
+      for (const Axial& d : kDirections) {
+        const Offset o = to_offset({m.axial(c).q + d.q, m.axial(c).r + d.r});
+        if (m.contains(o)) expected.push_back(m.id(o));
+      }
+      std::array<CellId, 6> nb{};
+      const int k = m.neighbours(c, nb);
+      EXPECT_EQ(std::vector<CellId>(nb.begin(), nb.begin() + k), expected) << w << "x" << h << " cell " << c;
+    }
+  }
+}
+
 TEST(Hex, RingsAndDisks) {
   for (int r = 0; r <= 4; ++r) {
     const auto cells = ring({0, 0}, r);
@@ -86,6 +102,24 @@ TEST(Hex, ShortestPathGoesRoundBlockedCells) {
   m.set_blocked(m.id({3, 6}), true);  // close the gap
   EXPECT_FALSE(pf.reachable(m.id({0, 0}), m.id({6, 0})));
   EXPECT_TRUE(pf.path(m.id({0, 0}), m.id({6, 0})).empty());
+}
+
+// On a map without blocked cells the path is drawn without a search; it must be the search's own path,
+// cell for cell, since the cells a robot passes decide what it hears and every figure with it.
+TEST(Hex, OpenMapPathIsTheSearchPath) {
+  for (const auto& [w, h] : {std::pair{1, 6}, {6, 1}, {2, 9}, {9, 2}, {3, 3}, {12, 10}, {31, 17}}) {
+    HexMap m(w, h);
+    PathFinder pf(m);
+    for (CellId s = 0; s < m.cell_count(); s += 3) {
+      for (CellId g = 0; g < m.cell_count(); g += 2) {
+        if (s == g) continue;
+        ASSERT_EQ(pf.nearest(s, [g](CellId c, int) { return c == g; }), g);
+        const std::vector<CellId> searched = pf.path_after_search(s, g);
+        ASSERT_EQ(pf.path(s, g), searched) << w << "x" << h << " from " << s << " to " << g;
+        ASSERT_EQ(static_cast<int>(searched.size()), m.distance(s, g));
+      }
+    }
+  }
 }
 
 TEST(Hex, NearestBreaksTiesByLowestCellId) {

@@ -1,5 +1,6 @@
 #include "hexswarm/sim/hex.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <deque>
 #include <stdexcept>
@@ -49,12 +50,20 @@ void HexMap::set_blocked(CellId c, bool blocked) {
 }
 
 int HexMap::neighbours(CellId c, std::array<CellId, 6>& out) const {
-  const Axial a = axial(c);
+  // kDirections in offset terms: rows above and below are shifted by half a cell, to the right on odd
+  // rows. Written out rather than converted through axial coordinates: every search calls this per cell.
+  const int row = c / width_;
+  const int col = c - row * width_;
+  const int shift = row & 1;
+  const std::array<Offset, 6> around{{{col + 1, row},
+                                      {col + shift, row - 1},
+                                      {col + shift - 1, row - 1},
+                                      {col - 1, row},
+                                      {col + shift - 1, row + 1},
+                                      {col + shift, row + 1}}};
   int k = 0;
-  for (const Axial& d : kDirections) {
-    const Offset o = to_offset({a.q + d.q, a.r + d.r});
+  for (const Offset& o : around)
     if (contains(o)) out[k++] = id(o);
-  }
   return k;
 }
 
@@ -79,8 +88,31 @@ bool PathFinder::visit(CellId c, CellId parent) {
 
 std::vector<CellId> PathFinder::path(CellId start, CellId goal) {
   if (start == goal || !map_.passable(goal)) return {};
+  if (map_.passable_count() == map_.cell_count()) return straight_path(start, goal);
   if (nearest(start, [goal](CellId c, int) { return c == goal; }) == kNoCell) return {};
   return path_after_search(start, goal);
+}
+
+// The search's path is, of all shortest paths, the one whose sequence of directions (in kDirections
+// order) is lowest: a layer is walked in the order its cells were reached, and each cell's neighbours in
+// direction order, so a cell's parent is its neighbour one step nearer whose own path is lowest. On a map
+// without blocked cells every cell one step nearer the goal by hex distance still has a shortest path
+// to it inside the map, so that path can be drawn step by step, taking the first direction that gets
+// nearer, in O(distance) rather than a search of O(distance^2) cells.
+std::vector<CellId> PathFinder::straight_path(CellId start, CellId goal) const {
+  const Axial to = map_.axial(goal);
+  Axial at = map_.axial(start);
+  std::vector<CellId> out;
+  for (int left = hex_distance(at, to); left > 0; --left) {
+    const auto step = std::find_if(kDirections.begin(), kDirections.end(), [&](const Axial& d) {
+      const Axial n{at.q + d.q, at.r + d.r};
+      return hex_distance(n, to) == left - 1 && map_.contains(to_offset(n));
+    });
+    if (step == kDirections.end()) throw std::logic_error("no straight path inside the map");
+    at = {at.q + step->q, at.r + step->r};
+    out.push_back(map_.id(to_offset(at)));
+  }
+  return out;
 }
 
 std::vector<CellId> PathFinder::path_after_search(CellId start, CellId goal) {

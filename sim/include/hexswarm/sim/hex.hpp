@@ -99,6 +99,7 @@ class PathFinder {
  private:
   void begin();
   bool visit(CellId c, CellId parent);
+  std::vector<CellId> straight_path(CellId start, CellId goal) const;
 
   const HexMap& map_;
   std::vector<std::uint32_t> stamp_;
