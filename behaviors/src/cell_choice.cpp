@@ -1,21 +1,34 @@
-#include "cell_choice.hpp"
+#include "hexswarm/behaviors/cell_choice.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace hexswarm::detail {
 
-CellId nearest_free_cell(PathFinder& paths, const HexMap& map, const Belief& b, RobotId self, CellId from) {
-  auto accept = [&](CellId c, int) { return c != from && free_to_take(b, self, c); };
-  if (map.passable_count() != map.cell_count()) return paths.nearest(from, accept);
-  // Search outwards while the disc searched (about 3 r^2 cells) is smaller than the list of unexplored
-  // cells; past that, going through the list is the cheaper way to the same answer.
-  const double unexplored = map.cell_count() - b.explored_count();
-  const int reach = std::max(8, static_cast<int>(std::sqrt(unexplored / 3.0)));
-  if (const CellId near = paths.nearest(from, accept, reach); near != kNoCell) return near;
-  // An open map: path length is hex distance, so rank the cells the belief holds unexplored directly.
-  NearestByDistance nearest(map, from);
-  b.for_each_unexplored([&](CellId c) { nearest.offer(c, [&](CellId x) { return free_to_take(b, self, x); }); });
+CellId FreeCellSearch::nearest(PathFinder& paths, const Belief& b, RobotId self, CellId from) {
+  auto ok = [&](CellId c) { return c != from && free_to_take(b, self, c); };
+  if (map_.passable_count() != map_.cell_count()) return paths.nearest(from, [&](CellId c, int) { return ok(c); });
+  // On an open map path length is hex distance, so the cells free to anyone can be ranked directly. The
+  // list is drawn up once per layout; while there is none, or it is long, search outwards first while
+  // the disc searched (about 3 r^2 cells) is smaller than the list would be.
+  const std::vector<CellId>* list = free_.find(b);
+  const double listed = list != nullptr ? static_cast<double>(list->size()) : map_.cell_count() - b.explored_count();
+  const int reach = static_cast<int>(std::sqrt(listed / 3.0));
+  if (reach >= 8) {
+    if (const CellId near = paths.nearest(
+            from, [&](CellId c, int) { return ok(c); }, reach);
+        near != kNoCell)
+      return near;
+  }
+  if (list == nullptr) {
+    list = &free_.get(b, [&](std::vector<CellId>& cells) {
+      b.for_each_unexplored([&](CellId c) {
+        if (free_to_take(b, kNoRobot, c)) cells.push_back(c);
+      });
+    });
+  }
+  NearestByDistance nearest(map_, from);
+  offer_with_own(nearest, *list, b, self, ok);
   return nearest.best();
 }
 

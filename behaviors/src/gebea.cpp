@@ -1,6 +1,6 @@
 #include "hexswarm/behaviors/gebea.hpp"
 
-#include "cell_choice.hpp"
+#include "hexswarm/behaviors/cell_choice.hpp"
 
 namespace hexswarm {
 
@@ -16,6 +16,7 @@ void Gebea::reset(const StrategyContext& context) {
   mark_.assign(static_cast<std::size_t>(context.map.cell_count()), 0);
   stamp_ = 0;
   candidates_.clear();
+  free_cells_ = std::make_unique<detail::FreeCellSearch>(context.map);
   open_map_ = context.map.passable_count() == context.map.cell_count();
   stall_fallbacks_ = consult_waits_ = consult_overrides_ = idle_waits_ = regroups_ = asterisk_moves_ = 0;
 }
@@ -31,16 +32,21 @@ CellId Gebea::nearest_expansion(const Belief& b, RobotId self, CellId from) {
   const bool self_listed = b.entry(self).listed;
   if (b.listed_count() - (self_listed ? 1 : 0) == 0) return kNoCell;  // it hears nobody: no expansion
   auto accept = [&](CellId c, int) { return c != from && is_expansion(b, self, c); };
-  // Expansions are usually a few cells away: search there first, cell by cell.
-  const CellId near = paths_->nearest(from, accept, 4 * range_ + 2);
-  if (near != kNoCell) return near;
+  // Expansions are usually a few cells away: search there first, cell by cell, unless this belief's
+  // candidates are known and fewer than the cells that search would test.
+  const int near_radius = 4 * range_ + 2;
+  const std::vector<CellId>* known = open_map_ ? candidates_.find(b) : nullptr;
+  if (known == nullptr || known->size() > static_cast<std::size_t>(3 * near_radius * (near_radius + 1) + 1)) {
+    const CellId near = paths_->nearest(from, accept, near_radius);
+    if (near != kNoCell) return near;
+  }
   // Further out, only cells in range of a believed robot can qualify: take them from the candidates of
   // this belief instead of testing every cell on the way, which is what a robot deep inside a large team
   // would otherwise do at every decision.
   const std::vector<CellId>& cand = candidates(b);
   if (open_map_) {
     detail::NearestByDistance nearest(*map_, from);
-    for (CellId c : cand) nearest.offer(c, [&](CellId x) { return is_expansion(b, self, x); });
+    detail::offer_with_own(nearest, cand, b, self, [&](CellId x) { return is_expansion(b, self, x); });
     return nearest.best();
   }
   next_stamp();
@@ -62,21 +68,16 @@ void Gebea::next_stamp() {
 }
 
 const std::vector<CellId>& Gebea::candidates(const Belief& b) {
-  if (candidates_.size() > 4096) candidates_.clear();  // entries of beliefs long merged away
-  Candidates& entry = candidates_[b.uid()];
-  if (entry.filled && entry.layout_version == b.layout_version()) return entry.cells;
-  entry.cells.clear();
-  next_stamp();
-  b.for_each_robot_cell([&](CellId rc) {
-    map_->for_each_within(rc, range_, [&](CellId c) {
-      if (mark_[c] == stamp_) return;
-      mark_[c] = stamp_;
-      if (map_->passable(c) && detail::free_to_take(b, kNoRobot, c)) entry.cells.push_back(c);
+  return candidates_.get(b, [&](std::vector<CellId>& cells) {
+    next_stamp();
+    b.for_each_robot_cell([&](CellId rc) {
+      map_->for_each_within(rc, range_, [&](CellId c) {
+        if (mark_[c] == stamp_) return;
+        mark_[c] = stamp_;
+        if (map_->passable(c) && detail::free_to_take(b, kNoRobot, c)) cells.push_back(c);
+      });
     });
   });
-  entry.layout_version = b.layout_version();
-  entry.filled = true;
-  return entry.cells;
 }
 
 CellId Gebea::regroup_cell(const Belief& b, RobotId self, CellId from) const {
@@ -142,7 +143,7 @@ Command Gebea::decide(const RobotView& v) {
     }
   }
   if (target == kNoCell) {
-    target = detail::nearest_free_cell(*paths_, *map_, b, v.self, v.cell);
+    target = free_cells_->nearest(*paths_, b, v.self, v.cell);
     if (target == kNoCell) {
       ++idle_waits_;  // every cell it believes unexplored is someone else's: nothing to do for now
       return Command::wait();

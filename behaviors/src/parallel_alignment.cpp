@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cell_choice.hpp"
+#include "hexswarm/behaviors/cell_choice.hpp"
 
 namespace hexswarm {
 
@@ -14,6 +14,7 @@ void ParallelAlignment::reset(const StrategyContext& context) {
   lane_height_ = std::min(n, context.map.height());
   lanes_ = (context.map.height() + lane_height_ - 1) / lane_height_;
   paths_ = std::make_unique<PathFinder>(context.map);
+  free_cells_ = std::make_unique<detail::FreeCellSearch>(context.map);
   step_.assign(static_cast<std::size_t>(n), 0);
 }
 
@@ -45,7 +46,7 @@ Command ParallelAlignment::decide(const RobotView& v) {
     // The sweep is over. Cells a failed (or unheard) member left behind are still unexplored: each
     // robot takes the nearest such cell it knows of, until none is left.
     if (detail::should_explore_here(v)) return Command::explore(v.cell);
-    const CellId left = detail::nearest_free_cell(*paths_, *map_, v.belief, v.self, v.cell);
+    const CellId left = free_cells_->nearest(*paths_, v.belief, v.self, v.cell);
     return left == kNoCell ? Command::wait() : detail::go_to(*paths_, v.cell, left);
   }
   const CellId mine = slot(v.self, step);

@@ -5,6 +5,7 @@
 // costs GEBEA is measured against this.
 #include <memory>
 
+#include "hexswarm/behaviors/cell_choice.hpp"
 #include "hexswarm/sim/strategy.hpp"
 
 namespace hexswarm {
@@ -19,6 +20,7 @@ class Frontier final : public Strategy {
  private:
   const HexMap* map_ = nullptr;
   std::unique_ptr<PathFinder> paths_;
+  std::unique_ptr<detail::FreeCellSearch> free_cells_;
 };
 
 }  // namespace hexswarm

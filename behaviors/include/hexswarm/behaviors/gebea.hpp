@@ -29,9 +29,9 @@
 //   robot, and a robot in transit over explored cells may hear nobody.
 #include <cstdint>
 #include <memory>
-#include <unordered_map>
 #include <vector>
 
+#include "hexswarm/behaviors/cell_choice.hpp"
 #include "hexswarm/sim/strategy.hpp"
 
 namespace hexswarm {
@@ -59,13 +59,9 @@ class Gebea final : public Strategy {
   const std::vector<CellId>& candidates(const Belief& belief);
   void next_stamp();
 
-  struct Candidates {
-    std::uint64_t layout_version = 0;
-    bool filled = false;
-    std::vector<CellId> cells;
-  };
-  std::unordered_map<std::uint64_t, Candidates> candidates_;  // by Belief::uid
-  bool open_map_ = true;                                      // no blocked cells: path length equals hex distance
+  detail::LayoutCache candidates_{1 << 22};
+  std::unique_ptr<detail::FreeCellSearch> free_cells_;
+  bool open_map_ = true;  // no blocked cells: path length equals hex distance
 
   const HexMap* map_ = nullptr;
   int range_ = 1;

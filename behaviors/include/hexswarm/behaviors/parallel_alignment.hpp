@@ -20,6 +20,7 @@
 #include <memory>
 #include <vector>
 
+#include "hexswarm/behaviors/cell_choice.hpp"
 #include "hexswarm/sim/strategy.hpp"
 
 namespace hexswarm {
@@ -43,6 +44,7 @@ class ParallelAlignment final : public Strategy {
   int lane_height_ = 0;
   int lanes_ = 0;
   std::unique_ptr<PathFinder> paths_;
+  std::unique_ptr<detail::FreeCellSearch> free_cells_;
   std::vector<int> step_;  // per robot: the sweep step it is working on
 };
 
