@@ -82,6 +82,21 @@ TEST(Hex, RingsAndDisks) {
   EXPECT_EQ(corner, 3);  // clipped by the map edge
 }
 
+TEST(Hex, WithinRadiusIsEveryCellThatNearInIdOrder) {
+  for (const auto& [w, h] : {std::pair{1, 4}, {4, 1}, {9, 8}}) {
+    HexMap m(w, h);
+    for (int radius : {0, 1, 2, 5}) {
+      for (CellId c = 0; c < m.cell_count(); ++c) {
+        std::vector<CellId> expected, got;
+        for (CellId x = 0; x < m.cell_count(); ++x)
+          if (m.distance(c, x) <= radius) expected.push_back(x);
+        m.for_each_within(c, radius, [&](CellId x) { got.push_back(x); });
+        ASSERT_EQ(got, expected) << w << "x" << h << " cell " << c << " radius " << radius;
+      }
+    }
+  }
+}
+
 TEST(Hex, ShortestPathGoesRoundBlockedCells) {
   HexMap m(7, 7);
   for (int row = 0; row < 6; ++row) m.set_blocked(m.id({3, row}), true);  // a wall with a gap at row 6

@@ -11,7 +11,7 @@ CellId FreeCellSearch::nearest(PathFinder& paths, const Belief& b, RobotId self,
   // On an open map path length is hex distance, so the cells free to anyone can be ranked directly. The
   // list is drawn up once per layout; while there is none, or it is long, search outwards first while
   // the disc searched (about 3 r^2 cells) is smaller than the list would be.
-  const std::vector<CellId>* list = free_.find(b);
+  std::vector<CellId>* list = free_.find(b);
   const double listed = list != nullptr ? static_cast<double>(list->size()) : map_.cell_count() - b.explored_count();
   const int reach = static_cast<int>(std::sqrt(listed / 3.0));
   if (reach >= 8) {
@@ -28,7 +28,20 @@ CellId FreeCellSearch::nearest(PathFinder& paths, const Belief& b, RobotId self,
     });
   }
   NearestByDistance nearest(map_, from);
-  offer_with_own(nearest, *list, b, self, ok);
+  for (std::size_t i = 0; i < list->size();) {
+    const CellId c = (*list)[i];
+    if (nearest.contends(c) && !free_to_take(b, kNoRobot, c)) {
+      // Claimed since the list was drawn up, and so until the layout changes: drop it, so that robots
+      // deciding after a wave of claims (late in a run, when every cell left is taken) do not test it
+      // again one by one. The order of the list does not matter: ties go by id.
+      (*list)[i] = list->back();
+      list->pop_back();
+      continue;
+    }
+    nearest.offer(c, ok);
+    ++i;
+  }
+  offer_own(nearest, b, self, ok);
   return nearest.best();
 }
 

@@ -46,7 +46,9 @@ CellId Gebea::nearest_expansion(const Belief& b, RobotId self, CellId from) {
   const std::vector<CellId>& cand = candidates(b);
   if (open_map_) {
     detail::NearestByDistance nearest(*map_, from);
-    detail::offer_with_own(nearest, cand, b, self, [&](CellId x) { return is_expansion(b, self, x); });
+    auto ok = [&](CellId x) { return is_expansion(b, self, x); };
+    for (CellId c : cand) nearest.offer(c, ok);
+    detail::offer_own(nearest, b, self, ok);
     return nearest.best();
   }
   next_stamp();

@@ -30,12 +30,15 @@ class NearestByDistance {
   NearestByDistance(const HexMap& map, CellId from) : map_(map), from_(from) {}
   template <class Ok>
   void offer(CellId c, Ok&& ok) {
-    if (c == from_) return;
-    const int d = map_.distance(from_, c);
-    if (best_ != kNoCell && (d > best_d_ || (d == best_d_ && c > best_))) return;
-    if (!ok(c)) return;
+    if (!contends(c) || !ok(c)) return;
     best_ = c;
-    best_d_ = d;
+    best_d_ = map_.distance(from_, c);
+  }
+  // c would win if it passed the test.
+  bool contends(CellId c) const {
+    if (c == from_) return false;
+    const int d = map_.distance(from_, c);
+    return best_ == kNoCell || d < best_d_ || (d == best_d_ && c < best_);
   }
   CellId best() const { return best_; }
 
@@ -49,7 +52,9 @@ class NearestByDistance {
 // Cell lists derived from a belief's layout (see Belief::layout_version): computed once per layout of
 // each Belief object and shared by every robot holding it. Claims made since the list was drawn up only
 // take cells away, so a list of cells free to anyone is a superset: a user re-checks what it takes, and
-// offers the cells the list leaves out for being `self`'s own (its claim, the cell it stands on).
+// offers the cells the list leaves out for being `self`'s own (its claim, the cell it stands on). For
+// the same reason a user may drop from the list a cell claimed since: nothing frees it again without a
+// new layout.
 class LayoutCache {
  public:
   // At most `budget` cells kept over all beliefs: under network sharing there may be hundreds.
@@ -57,7 +62,7 @@ class LayoutCache {
 
   // The list for b's current layout, drawn up by build(cells) when there is none.
   template <class Build>
-  const std::vector<CellId>& get(const Belief& b, Build&& build) {
+  std::vector<CellId>& get(const Belief& b, Build&& build) {
     Entry* e = fresh(b);
     if (e != nullptr) return e->cells;
     if (held_ > budget_) {
@@ -74,8 +79,8 @@ class LayoutCache {
     return entry.cells;
   }
   // The list for b's current layout if there is one, otherwise nullptr.
-  const std::vector<CellId>* find(const Belief& b) {
-    const Entry* e = fresh(b);
+  std::vector<CellId>* find(const Belief& b) {
+    Entry* e = fresh(b);
     return e != nullptr ? &e->cells : nullptr;
   }
   void clear() {
@@ -100,12 +105,10 @@ class LayoutCache {
   std::unordered_map<std::uint64_t, Entry> entries_;  // by Belief::uid
 };
 
-// Offers to `nearest` the cells of `list`, and those `self` may take that the list of cells free to
-// anyone leaves out (its own claim, and the cell it stands on).
+// Offers to `nearest` the cells `self` may take that a list of cells free to anyone leaves out: its own
+// claim, and the cell it stands on.
 template <class Ok>
-void offer_with_own(NearestByDistance& nearest, const std::vector<CellId>& list, const Belief& b, RobotId self,
-                    Ok&& ok) {
-  for (CellId c : list) nearest.offer(c, ok);
+void offer_own(NearestByDistance& nearest, const Belief& b, RobotId self, Ok&& ok) {
   const TableEntry& own = b.entry(self);
   if (!own.listed) return;
   if (own.target != kNoCell) nearest.offer(own.target, ok);

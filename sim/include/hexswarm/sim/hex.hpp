@@ -1,6 +1,7 @@
 #pragma once
 // Hexagonal map geometry: pointy-top hexagons in "odd-r" offset layout (odd rows shifted right by half
 // a cell), converted to axial/cube coordinates for distance, rings and lines.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -54,17 +55,19 @@ class HexMap {
 
   // In-map neighbours of c (blocked ones included), in kDirections order. Returns how many were written.
   int neighbours(CellId c, std::array<CellId, 6>& out) const;
-  // Every in-map cell within `radius` of c, c included, in ring order.
+  // Every in-map cell within `radius` of c, c included, in increasing id order: row by row, where the
+  // axial range [q_lo, q_hi] of a row is a run of columns.
   template <class F>
   void for_each_within(CellId c, int radius, F&& f) const {
     const Axial a = axial(c);
     for (int dr = -radius; dr <= radius; ++dr) {
+      const int row = a.r + dr;
+      if (row < 0 || row >= height_) continue;
       const int q_lo = dr < 0 ? -radius - dr : -radius;
       const int q_hi = dr < 0 ? radius : radius - dr;
-      for (int dq = q_lo; dq <= q_hi; ++dq) {
-        const Offset o = to_offset({a.q + dq, a.r + dr});
-        if (contains(o)) f(id(o));
-      }
+      const int west = std::max(0, to_offset({a.q + q_lo, row}).col);
+      const int east = std::min(width_ - 1, to_offset({a.q + q_hi, row}).col);
+      for (int col = west; col <= east; ++col) f(row * width_ + col);
     }
   }
 
