@@ -97,6 +97,31 @@ TEST(Hex, WithinRadiusIsEveryCellThatNearInIdOrder) {
   }
 }
 
+// Without blocked cells the nearest search walks rings instead of searching; with one blocked cell far
+// away it searches. Both must find the same cell, and on the ring the same lowest id.
+TEST(Hex, NearestOnAnOpenMapIsTheSearchsAnswer) {
+  for (const auto& [w, h] : {std::pair{1, 7}, {7, 1}, {2, 5}, {13, 11}}) {
+    HexMap open(w, h);
+    HexMap searched(w + 1, h);  // the extra column, blocked, is out of everyone's way
+    for (int row = 0; row < h; ++row) searched.set_blocked(searched.id({w, row}), true);
+    PathFinder po(open), ps(searched);
+    for (CellId s = 0; s < open.cell_count(); ++s) {
+      for (int mod : {1, 3, 7, 1000}) {
+        // Accept cells whose id (in the open map's numbering) is a multiple of mod, bar the start.
+        auto in_open = [&](CellId c, int) { return c != s && c % mod == 0; };
+        const Offset so = open.offset(s);
+        auto in_searched = [&](CellId c, int) {
+          const CellId o = open.id(searched.offset(c));
+          return o != s && o % mod == 0;
+        };
+        const CellId a = po.nearest(s, in_open);
+        const CellId b = ps.nearest(searched.id(so), in_searched);
+        ASSERT_EQ(a, b == kNoCell ? kNoCell : open.id(searched.offset(b))) << w << "x" << h << " from " << s;
+      }
+    }
+  }
+}
+
 TEST(Hex, ShortestPathGoesRoundBlockedCells) {
   HexMap m(7, 7);
   for (int row = 0; row < 6; ++row) m.set_blocked(m.id({3, row}), true);  // a wall with a gap at row 6

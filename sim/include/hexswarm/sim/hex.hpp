@@ -70,6 +70,35 @@ class HexMap {
       for (int col = west; col <= east; ++col) f(row * width_ + col);
     }
   }
+  // The lowest-id in-map cell at exactly distance `radius` from c that `accept` takes, or kNoCell;
+  // `in_map` tells whether the ring has any cell in the map at all.
+  template <class Accept>
+  CellId first_on_ring(CellId c, int radius, Accept&& accept, bool& in_map) const {
+    const Axial a = axial(c);
+    in_map = false;
+    for (int dr = -radius; dr <= radius; ++dr) {
+      const int row = a.r + dr;
+      if (row < 0 || row >= height_) continue;
+      const int q_lo = dr < 0 ? -radius - dr : -radius;
+      const int q_hi = dr < 0 ? radius : radius - dr;
+      const int west = to_offset({a.q + q_lo, row}).col;
+      const int east = to_offset({a.q + q_hi, row}).col;
+      // The top and bottom rows of a ring are runs; between them, a ring has only its two ends in a row.
+      if (dr == -radius || dr == radius) {
+        for (int col = std::max(0, west); col <= std::min(width_ - 1, east); ++col) {
+          in_map = true;
+          if (accept(row * width_ + col)) return row * width_ + col;
+        }
+        continue;
+      }
+      for (const int col : {west, east}) {
+        if (col < 0 || col >= width_) continue;
+        in_map = true;
+        if (accept(row * width_ + col)) return row * width_ + col;
+      }
+    }
+    return kNoCell;
+  }
 
  private:
   int width_;
@@ -115,6 +144,17 @@ class PathFinder {
 
 template <class Accept>
 CellId PathFinder::nearest(CellId start, Accept&& accept, int max_distance) {
+  if (map_.passable_count() == map_.cell_count()) {
+    // Without blocked cells a layer is a ring of the hex distance (clipped by the map), which can be
+    // walked in id order without a search; the first ring with no cell in the map ends it.
+    for (int d = 0; d <= max_distance; ++d) {
+      bool in_map = false;
+      const CellId found = map_.first_on_ring(
+          start, d, [&](CellId c) { return accept(c, d); }, in_map);
+      if (found != kNoCell || !in_map) return found;
+    }
+    return kNoCell;
+  }
   begin();
   origin_ = start;
   visit(start, kNoCell);
