@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <limits>
 
 namespace hexswarm {
 
@@ -65,6 +66,7 @@ bool Belief::learn(RobotId r, const TableEntry& e) {
   const bool newer = e.heard > old.heard || (e.heard == old.heard && e.seq > old.seq) ||
                      (e.heard == old.heard && e.seq == old.seq && old.listed && !e.listed);
   if (!newer || e == old) return false;
+  if (e.listed) oldest_heard_ = std::min(oldest_heard_, e.heard);
   if (e.cell == old.cell && e.target == old.target && e.listed == old.listed) {
     table_[r] = e;  // only fresher: the indexes stay as they are (the common case, every hello)
     return true;
@@ -78,11 +80,20 @@ bool Belief::learn(RobotId r, const TableEntry& e) {
 }
 
 int Belief::delist_unheard_since(Tick cutoff, RobotId keep, std::vector<RobotId>* delisted) {
+  // Nobody listed was heard before oldest_heard_: a sweep would find nothing (the common case: a store
+  // whose listed robots all said hello within the timeout).
+  if (cutoff <= oldest_heard_) return 0;
   int n = 0;
+  Tick oldest = std::numeric_limits<Tick>::max();
   for (RobotId r = 0; r < robot_count(); ++r) {
     const TableEntry& e = table_[r];
-    if (e.listed && e.heard < cutoff && r != keep) ++n;
+    if (!e.listed) continue;
+    if (e.heard < cutoff && r != keep)
+      ++n;
+    else
+      oldest = std::min(oldest, e.heard);
   }
+  oldest_heard_ = oldest;
   if (n == 0) return 0;
   ++layout_version_;
   // A part that split off a large network drops thousands of entries at once: then rebuilding the

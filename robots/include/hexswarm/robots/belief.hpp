@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "hexswarm/robots/ids.hpp"
@@ -134,6 +135,8 @@ class Belief {
   int cells_;
   int explored_count_ = 0;
   int listed_count_ = 0;
+  // No listed entry was heard earlier than this (a lower bound: entries only grow fresher).
+  Tick oldest_heard_ = std::numeric_limits<Tick>::max();
   std::vector<std::uint64_t> explored_;
   std::vector<TableEntry> table_;
   std::vector<TaskSeen> tasks_seen_;  // a handful: searched linearly
