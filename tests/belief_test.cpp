@@ -86,5 +86,22 @@ TEST(Belief, DelistingReleasesClaims) {
   EXPECT_TRUE(b.entry(2).listed);
 }
 
+// A belief skips the sweep while nobody listed can have timed out; entries that arrive older than any
+// it holds, by a merge, must still go on time, and so must a robot kept once and not heard since.
+TEST(Belief, DelistingCatchesOlderEntriesMergedIn) {
+  Belief b(50, 3), old(50, 3);
+  b.learn(0, at(1, kNoCell, 20));
+  EXPECT_EQ(b.delist_unheard_since(18), 0);
+  old.learn(1, at(2, kNoCell, 12));
+  b.merge(old);
+  EXPECT_EQ(b.delist_unheard_since(18), 1);  // robot 1, heard at 12
+  EXPECT_FALSE(b.entry(1).listed);
+  b.learn(2, at(3, kNoCell, 15));
+  EXPECT_EQ(b.delist_unheard_since(19, 2), 0);  // robot 2 kept as asked
+  EXPECT_EQ(b.delist_unheard_since(19), 1);
+  EXPECT_EQ(b.delist_unheard_since(21), 1);  // robot 0, heard at 20
+  EXPECT_EQ(b.listed_count(), 0);
+}
+
 }  // namespace
 }  // namespace hexswarm
