@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Time and peak memory of one gebea run per size, one process each (peak RSS is per process), on the
 # default radio (comm.share network, consult alarm) with the robots deployed as a cluster in a corner.
-# Usage: bench/scale.sh [BUILD_DIR] [SIZES...]   where a size is ROBOTSxWIDTH (square maps), e.g. 1000x300
+# Usage: [SHARE=global] bench/scale.sh [BUILD_DIR] [SIZES...]   where a size is ROBOTSxWIDTH (square
+# maps), e.g. 1000x300; SHARE sets comm.share (default network).
 # Prints CSV: robots,width,cells,wall_s,peak_rss_mib,completion_time,lower_bound,max_belief_objects
 set -euo pipefail
 build=${1:-build}
@@ -17,7 +18,7 @@ for size in "${sizes[@]}"; do
   width=${size#*x}
   /usr/bin/time -f "%e %M" -o "$out/time" "$bin" run "$(dirname "$0")/../scenarios/large.yaml" \
     --set robots.count="$robots" --set robots.start=corner --set map.width="$width" --set map.height="$width" \
-    --out "$out/run" >/dev/null
+    --set comm.share="${SHARE:-network}" --out "$out/run" >/dev/null
   read -r wall rss <"$out/time"
   ct=$(grep -o '"completion_time": [0-9]*' "$out/run/summary.json" | grep -o '[0-9]*$')
   lb=$(grep -o '"lower_bound": [0-9]*' "$out/run/summary.json" | grep -o '[0-9]*$')
