@@ -1,6 +1,5 @@
 #include "hexswarm/behaviors/cell_choice.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace hexswarm::detail {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "hexswarm/robots/ids.hpp"
@@ -55,19 +56,15 @@ class HexMap {
 
   // In-map neighbours of c (blocked ones included), in kDirections order. Returns how many were written.
   int neighbours(CellId c, std::array<CellId, 6>& out) const;
-  // Every in-map cell within `radius` of c, c included, in increasing id order: row by row, where the
-  // axial range [q_lo, q_hi] of a row is a run of columns.
+  // Every in-map cell within `radius` of c, c included, in increasing id order (row by row).
   template <class F>
   void for_each_within(CellId c, int radius, F&& f) const {
     const Axial a = axial(c);
     for (int dr = -radius; dr <= radius; ++dr) {
       const int row = a.r + dr;
       if (row < 0 || row >= height_) continue;
-      const int q_lo = dr < 0 ? -radius - dr : -radius;
-      const int q_hi = dr < 0 ? radius : radius - dr;
-      const int west = std::max(0, to_offset({a.q + q_lo, row}).col);
-      const int east = std::min(width_ - 1, to_offset({a.q + q_hi, row}).col);
-      for (int col = west; col <= east; ++col) f(row * width_ + col);
+      const auto [west, east] = row_span(a, dr, radius);
+      for (int col = std::max(0, west); col <= std::min(width_ - 1, east); ++col) f(row * width_ + col);
     }
   }
   // The lowest-id in-map cell at exactly distance `radius` from c that `accept` takes, or kNoCell;
@@ -79,10 +76,7 @@ class HexMap {
     for (int dr = -radius; dr <= radius; ++dr) {
       const int row = a.r + dr;
       if (row < 0 || row >= height_) continue;
-      const int q_lo = dr < 0 ? -radius - dr : -radius;
-      const int q_hi = dr < 0 ? radius : radius - dr;
-      const int west = to_offset({a.q + q_lo, row}).col;
-      const int east = to_offset({a.q + q_hi, row}).col;
+      const auto [west, east] = row_span(a, dr, radius);
       // The top and bottom rows of a ring are runs; between them, a ring has only its two ends in a row.
       if (dr == -radius || dr == radius) {
         for (int col = std::max(0, west); col <= std::min(width_ - 1, east); ++col) {
@@ -101,6 +95,14 @@ class HexMap {
   }
 
  private:
+  // The columns, first and last (not clipped to the map), of the cells of row a.r + dr within `radius`
+  // of a: the axial range [q_lo, q_hi] of a row is a run of columns.
+  static std::pair<int, int> row_span(Axial a, int dr, int radius) {
+    const int q_lo = dr < 0 ? -radius - dr : -radius;
+    const int q_hi = dr < 0 ? radius : radius - dr;
+    return {to_offset({a.q + q_lo, a.r + dr}).col, to_offset({a.q + q_hi, a.r + dr}).col};
+  }
+
   int width_;
   int height_;
   int passable_count_;
