@@ -43,7 +43,6 @@ CellId Gebea::nearest_expansion(const Belief& b, RobotId self, CellId from) {
   // Further out, only cells in range of a believed robot can qualify: take them from the candidates of
   // this belief instead of testing every cell on the way, which is what a robot deep inside a large team
   // would otherwise do at every decision.
-  if (open_map_ && known == nullptr && first_far_search(b)) return nearest_around_robots(b, self, from);
   const std::vector<CellId>& cand = candidates(b);
   if (open_map_) {
     detail::NearestByDistance nearest(*map_, from);
@@ -61,25 +60,6 @@ CellId Gebea::nearest_expansion(const Belief& b, RobotId self, CellId from) {
   }
   if (!any) return kNoCell;
   return paths_->nearest(from, [&](CellId c, int) { return mark_[c] == stamp_; });
-}
-
-bool Gebea::first_far_search(const Belief& b) {
-  if (far_searched_.size() > 4096) far_searched_.clear();  // entries of beliefs long merged away
-  auto [it, fresh] = far_searched_.try_emplace(b.uid(), b.layout_version());
-  if (!fresh && it->second == b.layout_version()) return false;
-  it->second = b.layout_version();
-  return true;
-}
-
-CellId Gebea::nearest_around_robots(const Belief& b, RobotId self, CellId from) const {
-  detail::NearestByDistance nearest(*map_, from);
-  auto ok = [&](CellId x) { return is_expansion(b, self, x); };
-  b.for_each_robot_cell([&](CellId rc) {
-    // Every cell in range of rc is at least this far: it cannot beat the best found so far.
-    if (nearest.best() != kNoCell && map_->distance(from, rc) - range_ > nearest.best_distance()) return;
-    map_->for_each_within(rc, range_, [&](CellId c) { nearest.offer(c, ok); });
-  });
-  return nearest.best();
 }
 
 void Gebea::next_stamp() {

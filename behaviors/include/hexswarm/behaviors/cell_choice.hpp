@@ -41,7 +41,6 @@ class NearestByDistance {
     return best_ == kNoCell || d < best_d_ || (d == best_d_ && c < best_);
   }
   CellId best() const { return best_; }
-  int best_distance() const { return best_d_; }
 
  private:
   const HexMap& map_;

@@ -29,7 +29,6 @@
 //   robot, and a robot in transit over explored cells may hear nobody.
 #include <cstdint>
 #include <memory>
-#include <unordered_map>
 #include <vector>
 
 #include "hexswarm/behaviors/cell_choice.hpp"
@@ -58,17 +57,9 @@ class Gebea final : public Strategy {
   // "other than r" condition. Computed once per belief layout (see Belief::layout_version), shared by
   // all robots holding that belief; a cell claimed since is re-checked by the caller.
   const std::vector<CellId>& candidates(const Belief& belief);
-  // Listing the candidates pays only when several robots search the same layout: under network sharing
-  // hundreds of beliefs change layout every tick, and most are searched once per layout. True on the
-  // first far search of b's current layout.
-  bool first_far_search(const Belief& belief);
-  // The nearest expansion on an open map, from the cells in range of every robot the belief places,
-  // skipping robots too far to beat the best found so far; the same answer as the candidates give.
-  CellId nearest_around_robots(const Belief& belief, RobotId self, CellId from) const;
   void next_stamp();
 
   detail::LayoutCache candidates_{1 << 22};
-  std::unordered_map<std::uint64_t, std::uint64_t> far_searched_;  // Belief::uid -> layout searched
   std::unique_ptr<detail::FreeCellSearch> free_cells_;
   bool open_map_ = true;  // no blocked cells: path length equals hex distance
 
