@@ -59,7 +59,7 @@ class Gebea final : public Strategy {
   const std::vector<CellId>& candidates(const Belief& belief);
   void next_stamp();
 
-  detail::LayoutCache candidates_{1 << 22};
+  detail::LayoutCache candidates_{1 << 22};  // about 4 million cells over all beliefs: 16 MiB
   std::unique_ptr<detail::FreeCellSearch> free_cells_;
   bool open_map_ = true;  // no blocked cells: path length equals hex distance
 
