@@ -6,7 +6,7 @@ namespace hexswarm::detail {
 
 CellId FreeCellSearch::nearest(PathFinder& paths, const Belief& b, RobotId self, CellId from) {
   auto ok = [&](CellId c) { return c != from && free_to_take(b, self, c); };
-  if (map_.passable_count() != map_.cell_count()) return paths.nearest(from, [&](CellId c, int) { return ok(c); });
+  if (!map_.open()) return paths.nearest(from, [&](CellId c, int) { return ok(c); });
   // On an open map path length is hex distance, so the cells free to anyone can be ranked directly. The
   // list is drawn up once per layout; while there is none, or it is long, search outwards first while
   // the disc searched (about 3 r^2 cells) is smaller than the list would be.

@@ -17,7 +17,6 @@ void Gebea::reset(const StrategyContext& context) {
   stamp_ = 0;
   candidates_.clear();
   free_cells_ = std::make_unique<detail::FreeCellSearch>(context.map);
-  open_map_ = context.map.passable_count() == context.map.cell_count();
   stall_fallbacks_ = consult_waits_ = consult_overrides_ = idle_waits_ = regroups_ = asterisk_moves_ = 0;
 }
 
@@ -35,7 +34,7 @@ CellId Gebea::nearest_expansion(const Belief& b, RobotId self, CellId from) {
   // Expansions are usually a few cells away: search there first, cell by cell, unless this belief's
   // candidates are known and fewer than the cells that search would test.
   const int near_radius = 4 * range_ + 2;
-  const std::vector<CellId>* known = open_map_ ? candidates_.find(b) : nullptr;
+  const std::vector<CellId>* known = map_->open() ? candidates_.find(b) : nullptr;
   if (known == nullptr || known->size() > static_cast<std::size_t>(3 * near_radius * (near_radius + 1) + 1)) {
     const CellId near = paths_->nearest(from, accept, near_radius);
     if (near != kNoCell) return near;
@@ -44,7 +43,7 @@ CellId Gebea::nearest_expansion(const Belief& b, RobotId self, CellId from) {
   // this belief instead of testing every cell on the way, which is what a robot deep inside a large team
   // would otherwise do at every decision.
   const std::vector<CellId>& cand = candidates(b);
-  if (open_map_) {
+  if (map_->open()) {
     detail::NearestByDistance nearest(*map_, from);
     auto ok = [&](CellId x) { return is_expansion(b, self, x); };
     for (CellId c : cand) nearest.offer(c, ok);

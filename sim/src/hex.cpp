@@ -88,7 +88,7 @@ bool PathFinder::visit(CellId c, CellId parent) {
 
 std::vector<CellId> PathFinder::path(CellId start, CellId goal) {
   if (start == goal || !map_.passable(goal)) return {};
-  if (map_.passable_count() == map_.cell_count()) return straight_path(start, goal);
+  if (map_.open()) return straight_path(start, goal);
   if (nearest(start, [goal](CellId c, int) { return c == goal; }) == kNoCell) return {};
   return path_after_search(start, goal);
 }

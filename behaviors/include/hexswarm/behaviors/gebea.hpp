@@ -61,7 +61,6 @@ class Gebea final : public Strategy {
 
   detail::LayoutCache candidates_{1 << 22};  // about 4 million cells over all beliefs: 16 MiB
   std::unique_ptr<detail::FreeCellSearch> free_cells_;
-  bool open_map_ = true;  // no blocked cells: path length equals hex distance
 
   const HexMap* map_ = nullptr;
   int range_ = 1;

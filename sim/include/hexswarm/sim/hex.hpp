@@ -43,6 +43,8 @@ class HexMap {
   int height() const { return height_; }
   int cell_count() const { return width_ * height_; }
   int passable_count() const { return passable_count_; }
+  // No cell is blocked: path length is hex distance, and searches can take geometric shortcuts.
+  bool open() const { return passable_count_ == cell_count(); }
 
   bool contains(Offset o) const { return o.col >= 0 && o.row >= 0 && o.col < width_ && o.row < height_; }
   CellId id(Offset o) const { return o.row * width_ + o.col; }
@@ -146,9 +148,11 @@ class PathFinder {
 
 template <class Accept>
 CellId PathFinder::nearest(CellId start, Accept&& accept, int max_distance) {
-  if (map_.passable_count() == map_.cell_count()) {
+  if (map_.open()) {
     // Without blocked cells a layer is a ring of the hex distance (clipped by the map), which can be
-    // walked in id order without a search; the first ring with no cell in the map ends it.
+    // walked in id order without a search; the first ring with no cell in the map ends it. No search
+    // tree is left for path_after_search, which then draws the path itself.
+    origin_ = kNoCell;
     for (int d = 0; d <= max_distance; ++d) {
       bool in_map = false;
       const CellId found = map_.first_on_ring(
