@@ -30,19 +30,19 @@ class NearestByDistance {
   NearestByDistance(const HexMap& map, CellId from) : map_(map), from_(from) {}
   template <class Ok>
   void offer(CellId c, Ok&& ok) {
-    if (!contends(c) || !ok(c)) return;
+    if (c == from_) return;
+    const int d = map_.distance(from_, c);
+    if (!wins(c, d) || !ok(c)) return;
     best_ = c;
-    best_d_ = map_.distance(from_, c);
+    best_d_ = d;
   }
   // c would win if it passed the test.
-  bool contends(CellId c) const {
-    if (c == from_) return false;
-    const int d = map_.distance(from_, c);
-    return best_ == kNoCell || d < best_d_ || (d == best_d_ && c < best_);
-  }
+  bool contends(CellId c) const { return c != from_ && wins(c, map_.distance(from_, c)); }
   CellId best() const { return best_; }
 
  private:
+  bool wins(CellId c, int d) const { return best_ == kNoCell || d < best_d_ || (d == best_d_ && c < best_); }
+
   const HexMap& map_;
   CellId from_;
   CellId best_ = kNoCell;
@@ -75,7 +75,6 @@ class LayoutCache {
     build(entry.cells);
     held_ += entry.cells.size();
     entry.layout_version = b.layout_version();
-    entry.filled = true;
     return entry.cells;
   }
   // The list for b's current layout if there is one, otherwise nullptr.
@@ -90,13 +89,12 @@ class LayoutCache {
 
  private:
   struct Entry {
-    std::uint64_t layout_version = 0;
-    bool filled = false;
+    std::uint64_t layout_version = 0;  // entries exist only once built
     std::vector<CellId> cells;
   };
   Entry* fresh(const Belief& b) {
     const auto it = entries_.find(b.uid());
-    if (it == entries_.end() || !it->second.filled || it->second.layout_version != b.layout_version()) return nullptr;
+    if (it == entries_.end() || it->second.layout_version != b.layout_version()) return nullptr;
     return &it->second;
   }
 
