@@ -25,7 +25,8 @@ const char* period_name(Period p) {
 Belief::Belief(int cells, int robots)
     : cells_(cells),
       explored_((static_cast<std::size_t>(cells) + 63) / 64, 0),
-      table_(static_cast<std::size_t>(robots)) {}
+      table_(static_cast<std::size_t>(robots)),
+      listed_((static_cast<std::size_t>(robots) + 63) / 64) {}
 
 bool Belief::mark_explored(CellId c) {
   const std::uint64_t mask = std::uint64_t{1} << bit(c);
@@ -39,6 +40,18 @@ bool Belief::mark_explored(CellId c) {
 void Belief::index(RobotId r, int sign) {
   const TableEntry& e = table_[r];
   if (!e.listed) return;
+  ListedBlock& block = listed_[static_cast<std::size_t>(r) >> 6];
+  const std::uint64_t mask = std::uint64_t{1} << (static_cast<unsigned>(r) & 63U);
+  if (sign > 0) {
+    block.mask |= mask;
+    block.oldest = std::min(block.oldest, e.heard);
+  } else {
+    block.mask &= ~mask;
+  }
+  count_in_indexes(e, sign);
+}
+
+void Belief::count_in_indexes(const TableEntry& e, int sign) {
   listed_count_ += sign;
   auto count = [sign](absl::flat_hash_map<CellId, std::int32_t>& m, CellId c) {
     std::int32_t& n = m[c];
@@ -83,36 +96,47 @@ int Belief::delist_unheard_since(Tick cutoff, RobotId keep, std::vector<RobotId>
   // Nobody listed was heard before oldest_heard_: a sweep would find nothing (the common case: a store
   // whose listed robots all said hello within the timeout).
   if (cutoff <= oldest_heard_) return 0;
-  int n = 0;
+  expired_.clear();
   Tick oldest = std::numeric_limits<Tick>::max();
-  for (RobotId r = 0; r < robot_count(); ++r) {
-    const TableEntry& e = table_[r];
-    if (!e.listed) continue;
-    if (e.heard < cutoff && r != keep)
-      ++n;
-    else
-      oldest = std::min(oldest, e.heard);
+  for (std::size_t j = 0; j < listed_.size(); ++j) {
+    ListedBlock& block = listed_[j];
+    if (block.mask == 0) continue;
+    if (block.oldest < cutoff) {
+      Tick stays = std::numeric_limits<Tick>::max();
+      for (std::uint64_t m = block.mask; m; m &= m - 1) {
+        const auto r = static_cast<RobotId>(j * 64 + static_cast<std::size_t>(__builtin_ctzll(m)));
+        const Tick heard = table_[r].heard;
+        if (heard < cutoff && r != keep)
+          expired_.push_back(r);
+        else
+          stays = std::min(stays, heard);
+      }
+      block.oldest = stays;
+    }
+    oldest = std::min(oldest, block.oldest);
   }
   oldest_heard_ = oldest;
+  const int n = static_cast<int>(expired_.size());
   if (n == 0) return 0;
   ++layout_version_;
   // A part that split off a large network drops thousands of entries at once: then rebuilding the
   // indexes from the few that stay is cheaper than taking each one out.
-  const bool rebuild = 2 * n > listed_count_;
-  if (rebuild) {
+  if (2 * n > listed_count_) {
+    for (RobotId r : expired_) {
+      listed_[static_cast<std::size_t>(r) >> 6].mask &= ~(std::uint64_t{1} << (static_cast<unsigned>(r) & 63U));
+      table_[r].listed = false;
+    }
     robots_at_.clear();
     claim_count_.clear();
     listed_count_ = 0;
+    for_each_listed([&](RobotId r) { count_in_indexes(table_[r], +1); });
+  } else {
+    for (RobotId r : expired_) {
+      index(r, -1);
+      table_[r].listed = false;
+    }
   }
-  for (RobotId r = 0; r < robot_count(); ++r) {
-    TableEntry& e = table_[r];
-    if (!e.listed) continue;
-    const bool drop = e.heard < cutoff && r != keep;
-    if (drop && !rebuild) index(r, -1);
-    if (drop) e.listed = false;
-    if (drop && delisted) delisted->push_back(r);
-    if (!drop && rebuild) index(r, +1);
-  }
+  if (delisted) delisted->insert(delisted->end(), expired_.begin(), expired_.end());
   return n;
 }
 
@@ -138,15 +162,15 @@ RobotId Belief::rival_claimant(CellId c, RobotId self) const {
   // table; only callers that need the id, or a conflict of two claims, get here often enough to matter.
   RobotId best = kNoRobot;
   bool best_on_cell = false;
-  for (RobotId r = 0; r < robot_count(); ++r) {
+  for_each_listed([&](RobotId r) {
     const TableEntry& e = table_[r];
-    if (r == self || !e.listed || e.target != c) continue;
-    const bool on_cell = table_[r].cell == c;
-    if (best == kNoRobot || (on_cell && !best_on_cell) || (on_cell == best_on_cell && r < best)) {
-      best = r;
+    if (r == self || e.target != c) return;
+    const bool on_cell = e.cell == c;
+    if (best == kNoRobot || (on_cell && !best_on_cell)) {
+      best = r;  // ids come in increasing order: of equals, the first is the lowest
       best_on_cell = on_cell;
     }
-  }
+  });
   if (best == kNoRobot || self == kNoRobot) return best;
   // self keeps the cell if its own claim takes precedence over the best rival's.
   const TableEntry& mine = table_[self];

@@ -114,7 +114,16 @@ class Belief {
   static std::size_t word(CellId c) { return static_cast<std::size_t>(c) >> 6; }
   static unsigned bit(CellId c) { return static_cast<unsigned>(c) & 63U; }
   bool stands_on(RobotId r, CellId c) const { return r != kNoRobot && table_[r].listed && table_[r].cell == c; }
+  // Adds (+1) or removes (-1) r's entry, if listed, to or from the listed blocks and the indexes.
   void index(RobotId r, int sign);
+  void count_in_indexes(const TableEntry& e, int sign);
+  // Calls f(robot) for every listed robot, in increasing id order.
+  template <class F>
+  void for_each_listed(F&& f) const {
+    for (std::size_t j = 0; j < listed_.size(); ++j)
+      for (std::uint64_t m = listed_[j].mask; m; m &= m - 1)
+        f(static_cast<RobotId>(j * 64 + static_cast<std::size_t>(__builtin_ctzll(m))));
+  }
 
   struct Uid {
     static std::uint64_t next() {
@@ -139,6 +148,15 @@ class Belief {
   Tick oldest_heard_ = std::numeric_limits<Tick>::max();
   std::vector<std::uint64_t> explored_;
   std::vector<TableEntry> table_;
+  // The same for each block of 64 robots (robot r is bit r % 64 of block r / 64), with which of them are
+  // listed: a de-listing sweep or a search for claimants reads only the listed entries of blocks that may
+  // hold what it looks for, where a network cut off from the rest lists a few robots out of thousands.
+  struct ListedBlock {
+    std::uint64_t mask = 0;
+    Tick oldest = std::numeric_limits<Tick>::max();
+  };
+  std::vector<ListedBlock> listed_;
+  std::vector<RobotId> expired_;  // scratch for the de-listing sweep
   std::vector<TaskSeen> tasks_seen_;  // a handful: searched linearly
   // Derived from the listed entries of table_, kept so that "is a robot near this cell" is a lookup.
   // Flat (open-addressing) maps: a network that splits copies its belief, and a flat map copies as a
