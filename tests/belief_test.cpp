@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 namespace hexswarm {
 namespace {
 
@@ -101,6 +103,76 @@ TEST(Belief, DelistingCatchesOlderEntriesMergedIn) {
   EXPECT_EQ(b.delist_unheard_since(19), 1);
   EXPECT_EQ(b.delist_unheard_since(21), 1);  // robot 0, heard at 20
   EXPECT_EQ(b.listed_count(), 0);
+}
+
+// A copy shares the original's blocks until either writes; what one learns afterwards stays its own until
+// a merge.
+TEST(Belief, ACopyDriftsApartAndMergesBack) {
+  const int cells = 3 * 4096 + 7;  // several blocks of the explored map, the last one partial
+  Belief a(cells, 2);
+  a.mark_explored(5);
+  a.mark_explored(cells - 1);
+  Belief b = a;
+  EXPECT_NE(a.uid(), b.uid());
+  EXPECT_TRUE(b.mark_explored(4096 + 3));
+  EXPECT_TRUE(a.mark_explored(2 * 4096));
+  EXPECT_FALSE(a.explored(4096 + 3));
+  EXPECT_FALSE(b.explored(2 * 4096));
+  EXPECT_EQ(a.explored_count(), 3);
+  EXPECT_EQ(b.explored_count(), 3);
+  EXPECT_TRUE(a.merge(b));
+  EXPECT_EQ(a.explored_count(), 4);
+  EXPECT_TRUE(a.explored(4096 + 3) && a.explored(2 * 4096) && a.explored(5) && a.explored(cells - 1));
+  EXPECT_TRUE(b.merge(a));  // b's blocks were a subset of a's: b takes them
+  EXPECT_EQ(b.explored_count(), 4);
+  EXPECT_TRUE(a.mark_explored(6));  // a write after sharing again reaches one of them only
+  EXPECT_FALSE(b.explored(6));
+  int unexplored = 0;
+  b.for_each_unexplored([&](CellId) { ++unexplored; });
+  EXPECT_EQ(unexplored, cells - 4);
+}
+
+// Listings, claims and robots per cell stay what the entries say, over hundreds of robots (several
+// blocks of the listing) learnt, merged and de-listed at random.
+TEST(Belief, IndexesAgreeWithTheEntries) {
+  const int cells = 40, robots = 300;
+  Belief b(cells, robots), other(cells, robots);
+  std::uint64_t x = 12345;
+  auto next = [&](int n) {
+    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<int>((x >> 33) % static_cast<std::uint64_t>(n));
+  };
+  for (Tick t = 0; t < 60; ++t) {
+    for (int k = 0; k < 40; ++k) {
+      Belief& into = next(3) == 0 ? other : b;
+      into.learn(next(robots), at(next(cells), next(4) == 0 ? kNoCell : next(cells), t, static_cast<std::uint32_t>(k)));
+    }
+    if (t % 7 == 0) b.merge(other, next(robots));
+    const Tick cutoff = t - 4;
+    const RobotId keep = next(robots);
+    b.delist_unheard_since(cutoff, keep);
+    int listed = 0;
+    std::vector<int> on(cells, 0);
+    for (RobotId r = 0; r < robots; ++r) {
+      const TableEntry& e = b.entry(r);
+      if (!e.listed) continue;
+      ++listed;
+      ++on[e.cell];
+      EXPECT_TRUE(e.heard >= cutoff || r == keep);
+    }
+    ASSERT_EQ(b.listed_count(), listed);
+    for (CellId c = 0; c < cells; ++c) {
+      ASSERT_EQ(b.robots_at(c), on[c]);
+      RobotId first = kNoRobot;  // the rival of a robot without a claim: on the cell first, then lowest id
+      for (RobotId r = 0; r < robots; ++r) {
+        const TableEntry& e = b.entry(r);
+        if (!e.listed || e.target != c) continue;
+        if (first == kNoRobot || (e.cell == c && b.entry(first).cell != c)) first = r;
+      }
+      ASSERT_EQ(b.rival_claimant(c, kNoRobot), first);
+      ASSERT_EQ(b.claimed_by_other(c, kNoRobot), first != kNoRobot);
+    }
+  }
 }
 
 }  // namespace

@@ -24,14 +24,14 @@ const char* period_name(Period p) {
 
 Belief::Belief(int cells, int robots)
     : cells_(cells),
-      explored_((static_cast<std::size_t>(cells) + 63) / 64, 0),
+      explored_((static_cast<std::size_t>(cells) + 63) / 64),
       table_(static_cast<std::size_t>(robots)),
       listed_((static_cast<std::size_t>(robots) + 63) / 64) {}
 
 bool Belief::mark_explored(CellId c) {
   const std::uint64_t mask = std::uint64_t{1} << bit(c);
   if (explored_[word(c)] & mask) return false;
-  explored_[word(c)] |= mask;
+  explored_.writable(word(c)) |= mask;
   ++explored_count_;
   ++layout_version_;
   return true;
@@ -183,13 +183,28 @@ RobotId Belief::rival_claimant(CellId c, RobotId self) const {
 
 bool Belief::merge(const Belief& other, RobotId self) {
   bool changed = false;
-  for (std::size_t i = 0; i < explored_.size(); ++i) {
-    const std::uint64_t added = other.explored_[i] & ~explored_[i];
-    if (!added) continue;
-    explored_[i] |= added;
-    explored_count_ += std::popcount(added);
+  // Blocks both still share hold the same; of the others, a block of this belief's that holds nothing
+  // `other`'s does not is replaced by other's, so that the two share it again.
+  for (std::size_t j = 0; j < explored_.block_count(); ++j) {
+    if (explored_.shares_block(j, other.explored_)) continue;
+    const auto& mine = explored_.block(j);
+    const auto& theirs = other.explored_.block(j);
+    int added = 0;
+    bool subset = true;
+    for (std::size_t w = 0; w < mine.size(); ++w) {
+      if (const std::uint64_t add = theirs[w] & ~mine[w]) added += std::popcount(add);
+      subset = subset && (mine[w] & ~theirs[w]) == 0;
+    }
+    if (added == 0) continue;
+    explored_count_ += added;
     changed = true;
     ++layout_version_;
+    if (subset) {
+      explored_.share_block(j, other.explored_);
+      continue;
+    }
+    auto& words = explored_.writable_block(j);
+    for (std::size_t w = 0; w < words.size(); ++w) words[w] |= theirs[w];
   }
   for (RobotId r = 0; r < robot_count(); ++r)
     if (r != self) changed |= learn(r, other.table_[r]);

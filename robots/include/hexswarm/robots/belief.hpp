@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "hexswarm/robots/ids.hpp"
+#include "hexswarm/robots/shared_blocks.hpp"
 
 namespace hexswarm {
 
@@ -146,7 +147,11 @@ class Belief {
   int listed_count_ = 0;
   // No listed entry was heard earlier than this (a lower bound: entries only grow fresher).
   Tick oldest_heard_ = std::numeric_limits<Tick>::max();
-  std::vector<std::uint64_t> explored_;
+  // Bit c of word c / 64: cell c known explored. Shared by blocks with the belief this one was copied
+  // from (see shared_blocks.hpp): robots explore a few cells a tick, where a split copies the map.
+  SharedBlocks<std::uint64_t, 64> explored_;
+  // Not shared by blocks: every member's hello rewrites its entry every tick, so the blocks of two parts
+  // of a network stop being shared a tick after it splits.
   std::vector<TableEntry> table_;
   // The same for each block of 64 robots (robot r is bit r % 64 of block r / 64), with which of them are
   // listed: a de-listing sweep or a search for claimants reads only the listed entries of blocks that may
