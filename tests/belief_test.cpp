@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
 #include <vector>
 
 namespace hexswarm {
@@ -173,6 +175,54 @@ TEST(Belief, IndexesAgreeWithTheEntries) {
       ASSERT_EQ(b.claimed_by_other(c, kNoRobot), first != kNoRobot);
     }
   }
+}
+
+// A list of cells derived from the layout (here: cells free to anyone next to a robot, on a line of
+// cells), drawn up once and then only caught up with the openings, still holds every cell that
+// qualifies, whatever the belief learnt, merged, explored or de-listed in between.
+TEST(Belief, OpeningsKeepADerivedListComplete) {
+  const int cells = 60, robots = 150;
+  Belief b(cells, robots), other(cells, robots);
+  std::uint64_t x = 777;
+  auto next = [&](int n) {
+    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<int>((x >> 33) % static_cast<std::uint64_t>(n));
+  };
+  auto free_near = [&](CellId around, std::set<CellId>& list) {
+    for (CellId c = std::max(0, around - 1); c <= std::min(cells - 1, around + 1); ++c)
+      if (!b.explored(c) && !b.claimed_by_other(c, kNoRobot) && b.robots_at(c) == 0) list.insert(c);
+  };
+  auto draw_up = [&](std::set<CellId>& list) {
+    list.clear();
+    b.for_each_robot_cell([&](CellId c) { free_near(c, list); });
+  };
+  std::set<CellId> list;
+  draw_up(list);
+  std::uint64_t since = b.openings_end();
+  int caught_up = 0;
+  auto catch_up = [&](Tick t) {
+    if (b.for_each_opening_since(since, [&](CellId c) { free_near(c, list); }))
+      ++caught_up;
+    else
+      draw_up(list);
+    since = b.openings_end();
+    std::set<CellId> now;
+    draw_up(now);
+    for (CellId c : now) ASSERT_TRUE(list.count(c)) << "cell " << c << " at tick " << t;
+  };
+  for (Tick t = 0; t < 300; ++t) {
+    for (int k = 0; k < 4; ++k) {
+      Belief& into = next(4) == 0 ? other : b;
+      into.learn(next(robots), at(next(cells), next(3) == 0 ? kNoCell : next(cells), t, static_cast<std::uint32_t>(k)));
+    }
+    if (next(5) == 0) b.mark_explored(next(cells));
+    if (next(9) == 0) b.merge(other);
+    catch_up(t);
+    // Now and then nearly everyone goes at once, right after the list caught up.
+    b.delist_unheard_since(t - (next(6) == 0 ? 1 : 20));
+    catch_up(t);
+  }
+  EXPECT_GT(caught_up, 300);  // most steps caught up rather than drew up
 }
 
 }  // namespace

@@ -69,16 +69,31 @@ void Gebea::next_stamp() {
 }
 
 const std::vector<CellId>& Gebea::candidates(const Belief& b) {
-  return candidates_.get(b, [&](std::vector<CellId>& cells) {
-    next_stamp();
-    b.for_each_robot_cell([&](CellId rc) {
-      map_->for_each_within(rc, range_, [&](CellId c) {
-        if (mark_[c] == stamp_) return;
-        mark_[c] = stamp_;
-        if (map_->passable(c) && detail::free_to_take(b, kNoRobot, c)) cells.push_back(c);
-      });
+  // Cells in range of `around` that are free to anyone, each once.
+  auto add_near = [&](CellId around, std::vector<CellId>& cells) {
+    map_->for_each_within(around, range_, [&](CellId c) {
+      if (mark_[c] == stamp_) return;
+      mark_[c] = stamp_;
+      if (map_->passable(c) && detail::free_to_take(b, kNoRobot, c)) cells.push_back(c);
     });
-  });
+  };
+  auto build = [&](std::vector<CellId>& cells) {
+    next_stamp();
+    b.for_each_robot_cell([&](CellId rc) { add_near(rc, cells); });
+  };
+  // A belief that lists thousands of robots a network lost touch with (until they time out) changes a
+  // little each tick: its list then catches up with the openings instead of being drawn up again. Cells
+  // that no robot is near any more may stay in it; is_expansion tests every cell taken from it.
+  auto catch_up = [&](std::vector<CellId>& cells, std::uint64_t since) {
+    next_stamp();
+    std::erase_if(cells, [&](CellId c) {
+      if (mark_[c] == stamp_ || !detail::free_to_take(b, kNoRobot, c)) return true;
+      mark_[c] = stamp_;
+      return false;
+    });
+    return b.for_each_opening_since(since, [&](CellId c) { add_near(c, cells); });
+  };
+  return candidates_.get(b, build, catch_up);
 }
 
 CellId Gebea::regroup_cell(const Belief& b, RobotId self, CellId from) const {

@@ -62,6 +62,18 @@ void Belief::count_in_indexes(const TableEntry& e, int sign) {
   if (e.target != kNoCell) count(claim_count_, e.target);
 }
 
+void Belief::open(CellId c) {
+  // Past about one opening per robot, drawing a list up afresh costs less than catching up.
+  if (openings_.cells.size() >= static_cast<std::size_t>(robot_count()) + 64) forget_openings();
+  openings_.cells.push_back(c);
+}
+
+void Belief::forget_openings() {
+  // One position past the end, so that a list brought up to date just now cannot catch up either.
+  openings_.base += openings_.cells.size() + 1;
+  openings_.cells.clear();
+}
+
 bool Belief::note_task(const TaskSeen& t) {
   const auto known =
       std::find_if(tasks_seen_.begin(), tasks_seen_.end(), [&](const TaskSeen& k) { return k.cell == t.cell; });
@@ -86,6 +98,10 @@ bool Belief::learn(RobotId r, const TableEntry& e) {
   }
   const bool claim_released = old.listed && old.target != kNoCell && (!e.listed || e.target != old.target);
   if (e.cell != old.cell || e.listed != old.listed || claim_released) ++layout_version_;
+  const bool moved = e.cell != old.cell || e.listed != old.listed;
+  if (moved && old.listed && old.cell != kNoCell) open(old.cell);
+  if (moved && e.listed && e.cell != kNoCell) open(e.cell);
+  if (claim_released) open(old.target);
   index(r, -1);
   table_[r] = e;
   index(r, +1);
@@ -122,6 +138,7 @@ int Belief::delist_unheard_since(Tick cutoff, RobotId keep, std::vector<RobotId>
   // A part that split off a large network drops thousands of entries at once: then rebuilding the
   // indexes from the few that stay is cheaper than taking each one out.
   if (2 * n > listed_count_) {
+    forget_openings();  // lists drawn up before are mostly stale now: better drawn up afresh
     for (RobotId r : expired_) {
       listed_[static_cast<std::size_t>(r) >> 6].mask &= ~(std::uint64_t{1} << (static_cast<unsigned>(r) & 63U));
       table_[r].listed = false;
@@ -132,6 +149,9 @@ int Belief::delist_unheard_since(Tick cutoff, RobotId keep, std::vector<RobotId>
     for_each_listed([&](RobotId r) { count_in_indexes(table_[r], +1); });
   } else {
     for (RobotId r : expired_) {
+      const TableEntry& e = table_[r];
+      if (e.cell != kNoCell) open(e.cell);
+      if (e.target != kNoCell) open(e.target);
       index(r, -1);
       table_[r].listed = false;
     }

@@ -63,18 +63,29 @@ class LayoutCache {
   // The list for b's current layout, drawn up by build(cells) when there is none.
   template <class Build>
   std::vector<CellId>& get(const Belief& b, Build&& build) {
+    return get(b, build, [](std::vector<CellId>&, std::uint64_t) { return false; });
+  }
+  // The same, but a list drawn up for an earlier layout of b is first offered to catch_up(cells, since),
+  // which brings it up to date from b's openings since that position (see Belief::openings_end) and
+  // returns true, or returns false if it cannot (then build runs).
+  template <class Build, class CatchUp>
+  std::vector<CellId>& get(const Belief& b, Build&& build, CatchUp&& catch_up) {
     Entry* e = fresh(b);
     if (e != nullptr) return e->cells;
     if (held_ > budget_) {
       entries_.clear();  // the lists of beliefs long merged away go too
       held_ = 0;
     }
-    Entry& entry = entries_[b.uid()];
+    const auto [it, made] = entries_.try_emplace(b.uid());
+    Entry& entry = it->second;
     held_ -= entry.cells.size();
-    entry.cells.clear();
-    build(entry.cells);
+    if (made || !catch_up(entry.cells, entry.openings)) {
+      entry.cells.clear();
+      build(entry.cells);
+    }
     held_ += entry.cells.size();
     entry.layout_version = b.layout_version();
+    entry.openings = b.openings_end();
     return entry.cells;
   }
   // The list for b's current layout if there is one, otherwise nullptr.
@@ -90,6 +101,7 @@ class LayoutCache {
  private:
   struct Entry {
     std::uint64_t layout_version = 0;  // entries exist only once built
+    std::uint64_t openings = 0;        // b.openings_end() when last brought up to date
     std::vector<CellId> cells;
   };
   Entry* fresh(const Belief& b) {

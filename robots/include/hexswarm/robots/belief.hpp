@@ -105,6 +105,24 @@ class Belief {
   std::uint64_t uid() const { return uid_.value; }
   std::uint64_t layout_version() const { return layout_version_; }
 
+  // Openings: the cells at which a change of layout may have made room for a robot, in order: a robot
+  // arrived there (cells in its range come within reach), left it, or released its claim on it. Cells
+  // explored, robots de-listed far away and claims made only ever take room away. So a list of cells
+  // drawn up from an earlier layout of this object, plus what qualifies near each opening since, holds
+  // every cell that qualifies now. Positions count every opening since this object was made; a copy keeps
+  // none of its original's (a copy is a new object to caches: see uid), and older ones are dropped once
+  // a list would be cheaper to draw up afresh.
+  std::uint64_t openings_end() const { return openings_.base + openings_.cells.size(); }
+  // Calls f(cell) for each opening from position `from` on, and returns true; returns false, calling
+  // nothing, when some of those are no longer kept.
+  template <class F>
+  bool for_each_opening_since(std::uint64_t from, F&& f) const {
+    if (from < openings_.base) return false;
+    for (std::size_t i = static_cast<std::size_t>(from - openings_.base); i < openings_.cells.size(); ++i)
+      f(openings_.cells[i]);
+    return true;
+  }
+
   // Union with another belief of the same sizes: explored cells and tasks seen are or-ed, table entries
   // take the newer.
   // `self`'s own entry is left alone: nobody knows better than a robot where it is. Returns true when
@@ -118,6 +136,8 @@ class Belief {
   // Adds (+1) or removes (-1) r's entry, if listed, to or from the listed blocks and the indexes.
   void index(RobotId r, int sign);
   void count_in_indexes(const TableEntry& e, int sign);
+  void open(CellId c);
+  void forget_openings();
   // Calls f(robot) for every listed robot, in increasing id order.
   template <class F>
   void for_each_listed(F&& f) const {
@@ -141,6 +161,18 @@ class Belief {
   };
 
   Uid uid_;
+  struct Openings {
+    std::uint64_t base = 0;  // position of cells[0]
+    std::vector<CellId> cells;
+    Openings() = default;
+    Openings(const Openings& o) : base(o.base + o.cells.size()) {}
+    Openings& operator=(const Openings& o) {
+      base = o.base + o.cells.size();
+      cells.clear();
+      return *this;
+    }
+  };
+  Openings openings_;
   std::uint64_t layout_version_ = 0;
   int cells_;
   int explored_count_ = 0;
