@@ -157,6 +157,7 @@ int Belief::delist_unheard_since(Tick cutoff, RobotId keep, std::vector<RobotId>
     }
   }
   if (delisted) delisted->insert(delisted->end(), expired_.begin(), expired_.end());
+  expired_.clear();  // so that a copy of this belief does not copy it
   return n;
 }
 
