@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <random>
 #include <set>
 #include <vector>
 
@@ -12,6 +13,13 @@ namespace {
 TableEntry at(CellId cell, CellId target, Tick heard, std::uint32_t seq = 0) {
   return TableEntry{cell, target, heard, seq, Activity::Idle, Period::Exploring, true};
 }
+
+// Numbers for the randomised tests: a fixed seed each, so that a failure repeats.
+struct Dice {
+  std::mt19937 rng;
+  explicit Dice(unsigned seed) : rng(seed) {}
+  int operator()(int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); }
+};
 
 TEST(Belief, LearnKeepsTheNewestEntry) {
   Belief b(100, 3);
@@ -139,11 +147,7 @@ TEST(Belief, ACopyDriftsApartAndMergesBack) {
 TEST(Belief, IndexesAgreeWithTheEntries) {
   const int cells = 40, robots = 300;
   Belief b(cells, robots), other(cells, robots);
-  std::uint64_t x = 12345;
-  auto next = [&](int n) {
-    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<int>((x >> 33) % static_cast<std::uint64_t>(n));
-  };
+  Dice next(12345);
   for (Tick t = 0; t < 60; ++t) {
     for (int k = 0; k < 40; ++k) {
       Belief& into = next(3) == 0 ? other : b;
@@ -183,11 +187,7 @@ TEST(Belief, IndexesAgreeWithTheEntries) {
 TEST(Belief, OpeningsKeepADerivedListComplete) {
   const int cells = 60, robots = 150;
   Belief b(cells, robots), other(cells, robots);
-  std::uint64_t x = 777;
-  auto next = [&](int n) {
-    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<int>((x >> 33) % static_cast<std::uint64_t>(n));
-  };
+  Dice next(777);
   auto free_near = [&](CellId around, std::set<CellId>& list) {
     for (CellId c = std::max(0, around - 1); c <= std::min(cells - 1, around + 1); ++c)
       if (!b.explored(c) && !b.claimed_by_other(c, kNoRobot) && b.robots_at(c) == 0) list.insert(c);
