@@ -185,9 +185,10 @@ class Belief {
   // Not shared by blocks: every member's hello rewrites its entry every tick, so the blocks of two parts
   // of a network stop being shared a tick after it splits.
   std::vector<TableEntry> table_;
-  // The same for each block of 64 robots (robot r is bit r % 64 of block r / 64), with which of them are
-  // listed: a de-listing sweep or a search for claimants reads only the listed entries of blocks that may
-  // hold what it looks for, where a network cut off from the rest lists a few robots out of thousands.
+  // Per block of 64 robots (robot r is bit r % 64 of block r / 64): which are listed, and a lower bound
+  // on when they were heard, as oldest_heard_ is for all. A de-listing sweep or a search for claimants
+  // reads only the listed entries of blocks that may hold what it looks for, where a network cut off
+  // from the rest lists a few robots out of thousands.
   struct ListedBlock {
     std::uint64_t mask = 0;
     Tick oldest = std::numeric_limits<Tick>::max();

@@ -17,7 +17,6 @@ template <class T, std::size_t K>
 class SharedBlocks {
  public:
   using Block = std::array<T, K>;
-  static constexpr std::size_t kBlockSize = K;
 
   // n value-initialised items, all blocks one shared block until written to.
   explicit SharedBlocks(std::size_t n) : size_(n), blocks_((n + K - 1) / K, std::make_shared<Block>()) {}
