@@ -40,8 +40,8 @@ bool Belief::mark_explored(CellId c) {
 void Belief::index(RobotId r, int sign) {
   const TableEntry& e = table_[r];
   if (!e.listed) return;
-  ListedBlock& block = listed_[static_cast<std::size_t>(r) >> 6];
-  const std::uint64_t mask = std::uint64_t{1} << (static_cast<unsigned>(r) & 63U);
+  ListedBlock& block = listed_[word(r)];
+  const std::uint64_t mask = std::uint64_t{1} << bit(r);
   if (sign > 0) {
     block.mask |= mask;
     block.oldest = std::min(block.oldest, e.heard);
@@ -140,7 +140,7 @@ int Belief::delist_unheard_since(Tick cutoff, RobotId keep, std::vector<RobotId>
   if (2 * n > listed_count_) {
     forget_openings();  // lists drawn up before are mostly stale now: better drawn up afresh
     for (RobotId r : expired_) {
-      listed_[static_cast<std::size_t>(r) >> 6].mask &= ~(std::uint64_t{1} << (static_cast<unsigned>(r) & 63U));
+      listed_[word(r)].mask &= ~(std::uint64_t{1} << bit(r));
       table_[r].listed = false;
     }
     robots_at_.clear();

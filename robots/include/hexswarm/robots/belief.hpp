@@ -130,8 +130,9 @@ class Belief {
   bool merge(const Belief& other, RobotId self = kNoRobot);
 
  private:
-  static std::size_t word(CellId c) { return static_cast<std::size_t>(c) >> 6; }
-  static unsigned bit(CellId c) { return static_cast<unsigned>(c) & 63U; }
+  // Where id i sits in a bit set of 64-bit words: the explored map's cells, the listed blocks' robots.
+  static std::size_t word(std::int32_t i) { return static_cast<std::size_t>(i) >> 6; }
+  static unsigned bit(std::int32_t i) { return static_cast<unsigned>(i) & 63U; }
   bool stands_on(RobotId r, CellId c) const { return r != kNoRobot && table_[r].listed && table_[r].cell == c; }
   // Adds (+1) or removes (-1) r's entry, if listed, to or from the listed blocks and the indexes.
   void index(RobotId r, int sign);
