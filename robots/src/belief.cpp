@@ -25,7 +25,8 @@ const char* period_name(Period p) {
 Belief::Belief(int cells, int robots)
     : cells_(cells),
       explored_((static_cast<std::size_t>(cells) + 63) / 64),
-      table_(static_cast<std::size_t>(robots)),
+      fresh_(static_cast<std::size_t>(robots), freshness(-1, 0, false)),
+      place_(static_cast<std::size_t>(robots)),
       listed_((static_cast<std::size_t>(robots) + 63) / 64) {}
 
 bool Belief::mark_explored(CellId c) {
@@ -38,20 +39,19 @@ bool Belief::mark_explored(CellId c) {
 }
 
 void Belief::index(RobotId r, int sign) {
-  const TableEntry& e = table_[r];
-  if (!e.listed) return;
+  if (!listed(r)) return;
   ListedBlock& block = listed_[word(r)];
   const std::uint64_t mask = std::uint64_t{1} << bit(r);
   if (sign > 0) {
     block.mask |= mask;
-    block.oldest = std::min(block.oldest, e.heard);
+    block.oldest = std::min(block.oldest, heard_in(fresh_[r]));
   } else {
     block.mask &= ~mask;
   }
-  count_in_indexes(e, sign);
+  count_in_indexes(place_[r], sign);
 }
 
-void Belief::count_in_indexes(const TableEntry& e, int sign) {
+void Belief::count_in_indexes(const Place& e, int sign) {
   listed_count_ += sign;
   auto count = [sign](absl::flat_hash_map<CellId, std::int32_t>& m, CellId c) {
     std::int32_t& n = m[c];
@@ -87,25 +87,32 @@ bool Belief::note_task(const TaskSeen& t) {
 }
 
 bool Belief::learn(RobotId r, const TableEntry& e) {
-  const TableEntry& old = table_[r];
-  const bool newer = e.heard > old.heard || (e.heard == old.heard && e.seq > old.seq) ||
-                     (e.heard == old.heard && e.seq == old.seq && old.listed && !e.listed);
-  if (!newer || e == old) return false;
-  if (e.listed) oldest_heard_ = std::min(oldest_heard_, e.heard);
-  if (e.cell == old.cell && e.target == old.target && e.listed == old.listed) {
-    table_[r] = e;  // only fresher: the indexes stay as they are (the common case, every hello)
-    return true;
+  const std::uint64_t k = freshness(e.heard, e.seq, e.listed);
+  if (k <= fresh_[r]) return false;  // equal freshness: the same entry
+  take(r, k, {e.cell, e.target, e.activity, e.period});
+  return true;
+}
+
+void Belief::take(RobotId r, std::uint64_t k, const Place& e) {
+  const Place old = place_[r];
+  const bool was_listed = listed(r);
+  const bool now_listed = listed_in(k);
+  if (now_listed) oldest_heard_ = std::min(oldest_heard_, heard_in(k));
+  if (e.cell == old.cell && e.target == old.target && now_listed == was_listed) {
+    fresh_[r] = k;  // only fresher: the indexes stay as they are (the common case, every hello)
+    place_[r] = e;
+    return;
   }
-  const bool claim_released = old.listed && old.target != kNoCell && (!e.listed || e.target != old.target);
-  if (e.cell != old.cell || e.listed != old.listed || claim_released) ++layout_version_;
-  const bool moved = e.cell != old.cell || e.listed != old.listed;
-  if (moved && old.listed && old.cell != kNoCell) open(old.cell);
-  if (moved && e.listed && e.cell != kNoCell) open(e.cell);
+  const bool claim_released = was_listed && old.target != kNoCell && (!now_listed || e.target != old.target);
+  const bool moved = e.cell != old.cell || now_listed != was_listed;
+  if (moved || claim_released) ++layout_version_;
+  if (moved && was_listed && old.cell != kNoCell) open(old.cell);
+  if (moved && now_listed && e.cell != kNoCell) open(e.cell);
   if (claim_released) open(old.target);
   index(r, -1);
-  table_[r] = e;
+  fresh_[r] = k;
+  place_[r] = e;
   index(r, +1);
-  return true;
 }
 
 int Belief::delist_unheard_since(Tick cutoff, RobotId keep, std::vector<RobotId>* delisted) {
@@ -121,7 +128,7 @@ int Belief::delist_unheard_since(Tick cutoff, RobotId keep, std::vector<RobotId>
       Tick stays = std::numeric_limits<Tick>::max();
       for (std::uint64_t m = block.mask; m; m &= m - 1) {
         const auto r = static_cast<RobotId>(j * 64 + static_cast<std::size_t>(__builtin_ctzll(m)));
-        const Tick heard = table_[r].heard;
+        const Tick heard = heard_in(fresh_[r]);
         if (heard < cutoff && r != keep)
           expired_.push_back(r);
         else
@@ -141,19 +148,19 @@ int Belief::delist_unheard_since(Tick cutoff, RobotId keep, std::vector<RobotId>
     forget_openings();  // lists drawn up before are mostly stale now: better drawn up afresh
     for (RobotId r : expired_) {
       listed_[word(r)].mask &= ~(std::uint64_t{1} << bit(r));
-      table_[r].listed = false;
+      fresh_[r] |= 1U;
     }
     robots_at_.clear();
     claim_count_.clear();
     listed_count_ = 0;
-    for_each_listed([&](RobotId r) { count_in_indexes(table_[r], +1); });
+    for_each_listed([&](RobotId r) { count_in_indexes(place_[r], +1); });
   } else {
     for (RobotId r : expired_) {
-      const TableEntry& e = table_[r];
+      const Place& e = place_[r];
       if (e.cell != kNoCell) open(e.cell);
       if (e.target != kNoCell) open(e.target);
       index(r, -1);
-      table_[r].listed = false;
+      fresh_[r] |= 1U;
     }
   }
   if (delisted) delisted->insert(delisted->end(), expired_.begin(), expired_.end());
@@ -164,7 +171,7 @@ int Belief::delist_unheard_since(Tick cutoff, RobotId keep, std::vector<RobotId>
 bool Belief::claimed_by_other(CellId c, RobotId self) const {
   const auto it = claim_count_.find(c);
   const int claims = it == claim_count_.end() ? 0 : it->second;
-  const bool self_claims = self != kNoRobot && table_[self].listed && table_[self].target == c;
+  const bool self_claims = claims_listed(self, c);
   if (!self_claims) return claims > 0;  // any claim stands against a robot that has none on c
   return claims > 1 && rival_claimant(c, self) != kNoRobot;
 }
@@ -177,14 +184,14 @@ int Belief::robots_at(CellId c) const {
 RobotId Belief::rival_claimant(CellId c, RobotId self) const {
   const auto it = claim_count_.find(c);
   const int claims = it == claim_count_.end() ? 0 : it->second;
-  const bool self_claims = self != kNoRobot && table_[self].listed && table_[self].target == c;
+  const bool self_claims = claims_listed(self, c);
   if (claims - (self_claims ? 1 : 0) == 0) return kNoRobot;
   // Someone else claims c. Finding who (and whether self's claim takes precedence) means reading the
   // table; only callers that need the id, or a conflict of two claims, get here often enough to matter.
   RobotId best = kNoRobot;
   bool best_on_cell = false;
   for_each_listed([&](RobotId r) {
-    const TableEntry& e = table_[r];
+    const Place& e = place_[r];
     if (r == self || e.target != c) return;
     const bool on_cell = e.cell == c;
     if (best == kNoRobot || (on_cell && !best_on_cell)) {
@@ -194,9 +201,8 @@ RobotId Belief::rival_claimant(CellId c, RobotId self) const {
   });
   if (best == kNoRobot || self == kNoRobot) return best;
   // self keeps the cell if its own claim takes precedence over the best rival's.
-  const TableEntry& mine = table_[self];
-  if (mine.listed && mine.target == c) {
-    const bool self_on_cell = mine.cell == c;
+  if (claims_listed(self, c)) {
+    const bool self_on_cell = place_[self].cell == c;
     if ((self_on_cell && !best_on_cell) || (self_on_cell == best_on_cell && self < best)) return kNoRobot;
   }
   return best;
@@ -227,8 +233,11 @@ bool Belief::merge(const Belief& other, RobotId self) {
     auto& words = explored_.writable_block(j);
     for (std::size_t w = 0; w < words.size(); ++w) words[w] |= theirs[w];
   }
-  for (RobotId r = 0; r < robot_count(); ++r)
-    if (r != self) changed |= learn(r, other.table_[r]);
+  for (RobotId r = 0; r < robot_count(); ++r) {
+    if (other.fresh_[r] <= fresh_[r] || r == self) continue;
+    take(r, other.fresh_[r], other.place_[r]);
+    changed = true;
+  }
   for (const TaskSeen& t : other.tasks_seen_) changed |= note_task(t);
   return changed;
 }

@@ -49,7 +49,7 @@ class Belief {
   Belief(int cells, int robots);
 
   int cell_count() const { return cells_; }
-  int robot_count() const { return static_cast<int>(table_.size()); }
+  int robot_count() const { return static_cast<int>(fresh_.size()); }
 
   bool explored(CellId c) const { return (explored_[word(c)] >> bit(c)) & 1U; }
   // Returns true when the cell was not yet known explored.
@@ -74,7 +74,11 @@ class Belief {
     }
   }
 
-  const TableEntry& entry(RobotId r) const { return table_[r]; }
+  TableEntry entry(RobotId r) const {
+    const std::uint64_t k = fresh_[r];
+    const Place& p = place_[r];
+    return {p.cell, p.target, heard_in(k), static_cast<std::uint32_t>(k >> 1), p.activity, p.period, listed_in(k)};
+  }
   // Takes `e` as r's entry when it is newer (by heard, then seq) than what is held; on a tie a de-listing
   // wins, so that merging two beliefs never revives a robot one of them already gave up on. Returns true
   // when it changed.
@@ -133,10 +137,28 @@ class Belief {
   // Where id i sits in a bit set of 64-bit words: the explored map's cells, the listed blocks' robots.
   static std::size_t word(std::int32_t i) { return static_cast<std::size_t>(i) >> 6; }
   static unsigned bit(std::int32_t i) { return static_cast<unsigned>(i) & 63U; }
-  bool stands_on(RobotId r, CellId c) const { return r != kNoRobot && table_[r].listed && table_[r].cell == c; }
+  // A table entry is kept in two parts. Its freshness packs heard, seq and listed so that a greater value
+  // is newer information (by heard, then seq, then a de-listing over a listing: see learn): a merge then
+  // compares one word per robot. Its place is the rest: where the robot was and what it was doing.
+  static std::uint64_t freshness(Tick heard, std::uint32_t seq, bool listed) {
+    return (static_cast<std::uint64_t>(heard + 1) << 33) | (static_cast<std::uint64_t>(seq) << 1) | (listed ? 0U : 1U);
+  }
+  static Tick heard_in(std::uint64_t k) { return static_cast<Tick>(k >> 33) - 1; }
+  static bool listed_in(std::uint64_t k) { return (k & 1U) == 0; }
+  struct Place {
+    CellId cell = kNoCell;
+    CellId target = kNoCell;
+    Activity activity = Activity::Idle;
+    Period period = Period::Exploring;
+  };
+  bool listed(RobotId r) const { return listed_in(fresh_[r]); }
+  bool stands_on(RobotId r, CellId c) const { return r != kNoRobot && listed(r) && place_[r].cell == c; }
+  bool claims_listed(RobotId r, CellId c) const { return r != kNoRobot && listed(r) && place_[r].target == c; }
+  // Takes (k, p) as r's entry, which the caller made sure is newer than the one held.
+  void take(RobotId r, std::uint64_t k, const Place& p);
   // Adds (+1) or removes (-1) r's entry, if listed, to or from the listed blocks and the indexes.
   void index(RobotId r, int sign);
-  void count_in_indexes(const TableEntry& e, int sign);
+  void count_in_indexes(const Place& p, int sign);
   void open(CellId c);
   void forget_openings();
   // Calls f(robot) for every listed robot, in increasing id order.
@@ -183,9 +205,10 @@ class Belief {
   // Bit c of word c / 64: cell c known explored. Shared by blocks with the belief this one was copied
   // from (see shared_blocks.hpp): robots explore a few cells a tick, where a split copies the map.
   SharedBlocks<std::uint64_t, 64> explored_;
-  // Not shared by blocks: every member's hello rewrites its entry every tick, so the blocks of two parts
-  // of a network stop being shared a tick after it splits.
-  std::vector<TableEntry> table_;
+  // The status table. Not shared by blocks: every member's hello rewrites its entry every tick, so the
+  // blocks of two parts of a network stop being shared a tick after it splits.
+  std::vector<std::uint64_t> fresh_;
+  std::vector<Place> place_;
   // Per block of 64 robots (robot r is bit r % 64 of block r / 64): which are listed, and a lower bound
   // on when they were heard, as oldest_heard_ is for all. A de-listing sweep or a search for claimants
   // reads only the listed entries of blocks that may hold what it looks for, where a network cut off
@@ -197,11 +220,11 @@ class Belief {
   std::vector<ListedBlock> listed_;
   std::vector<RobotId> expired_;  // scratch for the de-listing sweep
   std::vector<TaskSeen> tasks_seen_;  // a handful: searched linearly
-  // Derived from the listed entries of table_, kept so that "is a robot near this cell" is a lookup.
+  // Derived from the listed entries of the table, kept so that "is a robot near this cell" is a lookup.
   // Flat (open-addressing) maps: a network that splits copies its belief, and a flat map copies as a
   // few contiguous blocks where a node-based one allocates once per entry.
   absl::flat_hash_map<CellId, std::int32_t> robots_at_;
-  absl::flat_hash_map<CellId, std::int32_t> claim_count_;  // who claims is in table_: see rival_claimant
+  absl::flat_hash_map<CellId, std::int32_t> claim_count_;  // who claims is in the table: see rival_claimant
 };
 
 }  // namespace hexswarm
