@@ -54,9 +54,12 @@ void Belief::index(RobotId r, int sign) {
 void Belief::count_in_indexes(const Place& e, int sign) {
   listed_count_ += sign;
   auto count = [sign](absl::flat_hash_map<CellId, std::int32_t>& m, CellId c) {
-    std::int32_t& n = m[c];
-    n += sign;
-    if (n == 0) m.erase(c);
+    if (sign > 0) {
+      ++m[c];
+      return;
+    }
+    const auto it = m.find(c);  // a listed entry's cells are counted: it is there
+    if (--it->second == 0) m.erase(it);
   };
   if (e.cell != kNoCell) count(robots_at_, e.cell);
   if (e.target != kNoCell) count(claim_count_, e.target);
