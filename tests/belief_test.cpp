@@ -37,6 +37,25 @@ TEST(Belief, LearnKeepsTheNewestEntry) {
   EXPECT_EQ(b.listed_count(), 0);
 }
 
+TEST(Belief, EntriesKeepEveryFieldAndOrderAtTheExtremes) {
+  // The table packs heard, seq and listed into one word: nothing may be lost, and a later tick must win
+  // over any seq of an earlier one.
+  Belief b(100, 2);
+  const TableEntry last_seq{3, 4, 1999999999, 0xFFFFFFFFU, Activity::Moving, Period::Solving, true};
+  EXPECT_TRUE(b.learn(0, last_seq));
+  EXPECT_EQ(b.entry(0), last_seq);
+  const TableEntry next_tick{5, kNoCell, 2000000000, 0, Activity::Waiting, Period::Planning, true};
+  EXPECT_TRUE(b.learn(0, next_tick));
+  EXPECT_EQ(b.entry(0), next_tick);
+  EXPECT_FALSE(b.learn(0, last_seq));
+  TableEntry dropped = next_tick;
+  dropped.listed = false;
+  EXPECT_TRUE(b.learn(0, dropped));
+  EXPECT_EQ(b.entry(0), dropped);
+  EXPECT_EQ(b.entry(1), TableEntry{});  // never heard
+  EXPECT_FALSE(b.learn(1, TableEntry{}));
+}
+
 TEST(Belief, ClaimPrecedence) {
   Belief b(100, 4);
   b.learn(2, at(10, 20, 0));                // heading to 20

@@ -140,8 +140,11 @@ class Belief {
   // A table entry is kept in two parts. Its freshness packs heard, seq and listed so that a greater value
   // is newer information (by heard, then seq, then a de-listing over a listing: see learn): a merge then
   // compares one word per robot. Its place is the rest: where the robot was and what it was doing.
+  // heard + 1 (from 0 for "never heard") takes the top 31 bits: ticks stay below 2^31 - 1, as max_ticks
+  // is at most 2e9.
   static std::uint64_t freshness(Tick heard, std::uint32_t seq, bool listed) {
-    return (static_cast<std::uint64_t>(heard + 1) << 33) | (static_cast<std::uint64_t>(seq) << 1) | (listed ? 0U : 1U);
+    const auto since_never = static_cast<std::uint64_t>(static_cast<std::int64_t>(heard) + 1);
+    return (since_never << 33) | (static_cast<std::uint64_t>(seq) << 1) | (listed ? 0U : 1U);
   }
   static Tick heard_in(std::uint64_t k) { return static_cast<Tick>(k >> 33) - 1; }
   static bool listed_in(std::uint64_t k) { return (k & 1U) == 0; }
