@@ -77,7 +77,7 @@ class Belief {
   TableEntry entry(RobotId r) const {
     const std::uint64_t k = fresh_[r];
     const Place& p = place_[r];
-    return {p.cell, p.target, heard_in(k), static_cast<std::uint32_t>(k >> 1), p.activity, p.period, listed_in(k)};
+    return {p.cell, p.target, heard_in(k), seq_in(k), p.activity, p.period, listed_in(k)};
   }
   // Takes `e` as r's entry when it is newer (by heard, then seq) than what is held; on a tie a de-listing
   // wins, so that merging two beliefs never revives a robot one of them already gave up on. Returns true
@@ -147,6 +147,7 @@ class Belief {
     return (since_never << 33) | (static_cast<std::uint64_t>(seq) << 1) | (listed ? 0U : 1U);
   }
   static Tick heard_in(std::uint64_t k) { return static_cast<Tick>(k >> 33) - 1; }
+  static std::uint32_t seq_in(std::uint64_t k) { return static_cast<std::uint32_t>(k >> 1); }
   static bool listed_in(std::uint64_t k) { return (k & 1U) == 0; }
   struct Place {
     CellId cell = kNoCell;
