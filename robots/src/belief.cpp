@@ -22,12 +22,13 @@ const char* period_name(Period p) {
   return "?";
 }
 
-Belief::Belief(int cells, int robots)
+Belief::Belief(int cells, int robots, std::shared_ptr<Whereabouts> whereabouts)
     : cells_(cells),
       explored_((static_cast<std::size_t>(cells) + 63) / 64),
       fresh_(static_cast<std::size_t>(robots), freshness(-1, 0, false)),
       place_(static_cast<std::size_t>(robots)),
-      listed_((static_cast<std::size_t>(robots) + 63) / 64) {}
+      listed_((static_cast<std::size_t>(robots) + 63) / 64),
+      whereabouts_(whereabouts ? std::move(whereabouts) : std::make_shared<Whereabouts>(cells, robots)) {}
 
 bool Belief::mark_explored(CellId c) {
   const std::uint64_t mask = std::uint64_t{1} << bit(c);
@@ -39,7 +40,7 @@ bool Belief::mark_explored(CellId c) {
 }
 
 void Belief::index(RobotId r, int sign) {
-  if (!listed(r)) return;
+  if (!listed_in(fresh_[r])) return;
   ListedBlock& block = listed_[word(r)];
   const std::uint64_t mask = std::uint64_t{1} << bit(r);
   if (sign > 0) {
@@ -48,21 +49,7 @@ void Belief::index(RobotId r, int sign) {
   } else {
     block.mask &= ~mask;
   }
-  count_in_indexes(place_[r], sign);
-}
-
-void Belief::count_in_indexes(const Place& e, int sign) {
   listed_count_ += sign;
-  auto count = [sign](absl::flat_hash_map<CellId, std::int32_t>& m, CellId c) {
-    if (sign > 0) {
-      ++m[c];
-      return;
-    }
-    const auto it = m.find(c);  // a listed entry's cells are counted: it is there
-    if (--it->second == 0) m.erase(it);
-  };
-  if (e.cell != kNoCell) count(robots_at_, e.cell);
-  if (e.target != kNoCell) count(claim_count_, e.target);
 }
 
 void Belief::open(CellId c) {
@@ -92,15 +79,20 @@ bool Belief::note_task(const TaskSeen& t) {
 bool Belief::learn(RobotId r, const TableEntry& e) {
   const std::uint64_t k = freshness(e.heard, e.seq, e.listed);
   if (k <= fresh_[r]) return false;  // equal freshness: the same entry
-  take(r, k, {e.cell, e.target, e.activity, e.period});
+  take(r, k, {e.cell, e.target, e.activity, e.period}, false);
   return true;
 }
 
-void Belief::take(RobotId r, std::uint64_t k, const Place& e) {
+void Belief::take(RobotId r, std::uint64_t k, const Place& e, bool noted) {
   const Place old = place_[r];
   const bool was_listed = listed(r);
   const bool now_listed = listed_in(k);
-  if (now_listed) oldest_heard_ = std::min(oldest_heard_, heard_in(k));
+  if (now_listed) {
+    const Tick heard = heard_in(k);
+    oldest_heard_ = std::min(oldest_heard_, heard);
+    if (!noted && e.cell != kNoCell) whereabouts_->standing.note(r, e.cell, heard);
+    if (!noted && e.target != kNoCell) whereabouts_->claiming.note(r, e.target, heard);
+  }
   if (e.cell == old.cell && e.target == old.target && now_listed == was_listed) {
     fresh_[r] = k;  // only fresher: the indexes stay as they are (the common case, every hello)
     place_[r] = e;
@@ -145,26 +137,18 @@ int Belief::delist_unheard_since(Tick cutoff, RobotId keep, std::vector<RobotId>
   const int n = static_cast<int>(expired_.size());
   if (n == 0) return 0;
   ++layout_version_;
-  // A part that split off a large network drops thousands of entries at once: then rebuilding the
-  // indexes from the few that stay is cheaper than taking each one out.
-  if (2 * n > listed_count_) {
-    forget_openings();  // lists drawn up before are mostly stale now: better drawn up afresh
-    for (RobotId r : expired_) {
-      listed_[word(r)].mask &= ~(std::uint64_t{1} << bit(r));
-      fresh_[r] |= 1U;
-    }
-    robots_at_.clear();
-    claim_count_.clear();
-    listed_count_ = 0;
-    for_each_listed([&](RobotId r) { count_in_indexes(place_[r], +1); });
-  } else {
-    for (RobotId r : expired_) {
+  // A part that split off a large network drops thousands of entries at once: lists drawn up before are
+  // then mostly stale, and better drawn up afresh than caught up with thousands of openings.
+  const bool most = 2 * n > listed_count_;
+  if (most) forget_openings();
+  for (RobotId r : expired_) {
+    if (!most) {
       const Place& e = place_[r];
       if (e.cell != kNoCell) open(e.cell);
       if (e.target != kNoCell) open(e.target);
-      index(r, -1);
-      fresh_[r] |= 1U;
     }
+    index(r, -1);
+    fresh_[r] |= 1U;
   }
   if (delisted) delisted->insert(delisted->end(), expired_.begin(), expired_.end());
   expired_.clear();  // so that a copy of this belief does not copy it
@@ -172,33 +156,29 @@ int Belief::delist_unheard_since(Tick cutoff, RobotId keep, std::vector<RobotId>
 }
 
 bool Belief::claimed_by_other(CellId c, RobotId self) const {
-  const auto it = claim_count_.find(c);
-  const int claims = it == claim_count_.end() ? 0 : it->second;
-  const bool self_claims = claims_listed(self, c);
-  if (!self_claims) return claims > 0;  // any claim stands against a robot that has none on c
-  return claims > 1 && rival_claimant(c, self) != kNoRobot;
+  if (!claims_listed(self, c)) {  // any claim stands against a robot that has none on c
+    bool claimed = false;
+    whereabouts_->claiming.for_each_noted(c, [&](RobotId r) { claimed = claimed || claims_listed(r, c); });
+    return claimed;
+  }
+  return rival_claimant(c, self) != kNoRobot;
 }
 
 int Belief::robots_at(CellId c) const {
-  const auto it = robots_at_.find(c);
-  return it == robots_at_.end() ? 0 : it->second;
+  int n = 0;
+  whereabouts_->standing.for_each_noted(c, [&](RobotId r) { n += stands_on(r, c); });
+  return n;
 }
 
 RobotId Belief::rival_claimant(CellId c, RobotId self) const {
-  const auto it = claim_count_.find(c);
-  const int claims = it == claim_count_.end() ? 0 : it->second;
-  const bool self_claims = claims_listed(self, c);
-  if (claims - (self_claims ? 1 : 0) == 0) return kNoRobot;
-  // Someone else claims c. Finding who (and whether self's claim takes precedence) means reading the
-  // table; only callers that need the id, or a conflict of two claims, get here often enough to matter.
+  // Of the others that claim c, one standing on it first, then the lowest id.
   RobotId best = kNoRobot;
   bool best_on_cell = false;
-  for_each_listed([&](RobotId r) {
-    const Place& e = place_[r];
-    if (r == self || e.target != c) return;
-    const bool on_cell = e.cell == c;
-    if (best == kNoRobot || (on_cell && !best_on_cell)) {
-      best = r;  // ids come in increasing order: of equals, the first is the lowest
+  whereabouts_->claiming.for_each_noted(c, [&](RobotId r) {
+    if (r == self || !claims_listed(r, c)) return;
+    const bool on_cell = place_[r].cell == c;
+    if (best == kNoRobot || (on_cell && !best_on_cell) || (on_cell == best_on_cell && r < best)) {
+      best = r;
       best_on_cell = on_cell;
     }
   });
@@ -236,9 +216,11 @@ bool Belief::merge(const Belief& other, RobotId self) {
     auto& words = explored_.writable_block(j);
     for (std::size_t w = 0; w < words.size(); ++w) words[w] |= theirs[w];
   }
+  // What a belief of the same team lists is noted in the log they share already.
+  const bool noted = other.whereabouts_ == whereabouts_;
   for (RobotId r = 0; r < robot_count(); ++r) {
     if (other.fresh_[r] <= fresh_[r] || r == self) continue;
-    take(r, other.fresh_[r], other.place_[r]);
+    take(r, other.fresh_[r], other.place_[r], noted);
     changed = true;
   }
   for (const TaskSeen& t : other.tasks_seen_) changed |= note_task(t);

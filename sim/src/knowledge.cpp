@@ -19,7 +19,8 @@ class SharedKnowledge final : public Knowledge {
       : comm_(comm),
         cells_(cells),
         robots_(robots),
-        blank_(cells, robots),
+        whereabouts_(std::make_shared<Whereabouts>(cells, robots)),
+        blank_(cells, robots, whereabouts_),
         store_of_(static_cast<std::size_t>(robots), kNone) {
     // Before its first radio round a robot knows nothing (kNone: no store yet, so that a large team does
     // not start with a map per robot); under global sharing there is one store for all from the start.
@@ -70,6 +71,7 @@ class SharedKnowledge final : public Knowledge {
         if (reachable && topology.component(x) >= 0) false_delistings_ += holders;
       }
     }
+    whereabouts_->forget_before(cutoff);  // every store in use lists only robots heard since
   }
 
   void on_failed(RobotId r) override {
@@ -109,7 +111,7 @@ class SharedKnowledge final : public Knowledge {
 
   // A store slot holding a copy of `from`, or an empty belief.
   int allocate(const Belief* from) {
-    auto belief = from ? std::make_unique<Belief>(*from) : std::make_unique<Belief>(cells_, robots_);
+    auto belief = from ? std::make_unique<Belief>(*from) : std::make_unique<Belief>(cells_, robots_, whereabouts_);
     if (!free_.empty()) {
       const int s = free_.back();
       free_.pop_back();
@@ -180,6 +182,7 @@ class SharedKnowledge final : public Knowledge {
   CommConfig comm_;
   int cells_;
   int robots_;
+  std::shared_ptr<Whereabouts> whereabouts_;  // shared by every store
   Belief blank_;
   std::vector<std::unique_ptr<Belief>> stores_;
   std::vector<int> users_;
@@ -193,9 +196,9 @@ class SharedKnowledge final : public Knowledge {
 class GossipKnowledge final : public Knowledge {
  public:
   GossipKnowledge(const CommConfig& comm, int cells, int robots, std::uint64_t seed)
-      : comm_(comm), loss_rng_(seed, "radio_loss") {
+      : comm_(comm), loss_rng_(seed, "radio_loss"), whereabouts_(std::make_shared<Whereabouts>(cells, robots)) {
     beliefs_.reserve(static_cast<std::size_t>(robots));
-    for (int i = 0; i < robots; ++i) beliefs_.emplace_back(cells, robots);
+    for (int i = 0; i < robots; ++i) beliefs_.emplace_back(cells, robots, whereabouts_);
   }
 
   const Belief& view(RobotId r) const override { return beliefs_[r]; }
@@ -244,6 +247,9 @@ class GossipKnowledge final : public Knowledge {
       delistings_ += static_cast<std::uint64_t>(beliefs_[r].delist_unheard_since(cutoff, r, &delisted_));
       for (RobotId x : delisted_) false_delistings_ += topology.component(x) == topology.component(r);
     }
+    // Every live robot's belief lists only robots heard since, but for the robot itself: it keeps its own
+    // entry, which it renews at every exchange.
+    whereabouts_->forget_before(cutoff);
   }
 
   void on_failed(RobotId) override {}
@@ -314,6 +320,7 @@ class GossipKnowledge final : public Knowledge {
 
   CommConfig comm_;
   RandomStream loss_rng_;
+  std::shared_ptr<Whereabouts> whereabouts_;  // shared by every robot's belief
   std::vector<Belief> beliefs_;
   const Topology* topology_ = nullptr;
   Tick now_ = 0;

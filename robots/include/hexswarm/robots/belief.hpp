@@ -4,14 +4,14 @@
 // A belief changes only through learn()/mark_explored()/merge(): what the robot sensed or heard.
 // Several robots may share one Belief object when they provably hold the same belief (see
 // sim/knowledge.hpp); the meaning stays per robot.
-#include <absl/container/flat_hash_map.h>
-
 #include <atomic>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "hexswarm/robots/ids.hpp"
+#include "hexswarm/robots/presence_log.hpp"
 #include "hexswarm/robots/shared_blocks.hpp"
 
 namespace hexswarm {
@@ -46,7 +46,8 @@ struct TaskSeen {
 
 class Belief {
  public:
-  Belief(int cells, int robots);
+  // The beliefs of one team share `whereabouts` (see presence_log.hpp); without it, the belief keeps its own.
+  Belief(int cells, int robots, std::shared_ptr<Whereabouts> whereabouts = nullptr);
 
   int cell_count() const { return cells_; }
   int robot_count() const { return static_cast<int>(fresh_.size()); }
@@ -90,10 +91,12 @@ class Belief {
   // Listed robots believed to stand on c.
   int robots_at(CellId c) const;
   int listed_count() const { return listed_count_; }
-  // Calls f(cell) for every cell on which the belief places at least one listed robot (unordered).
+  // Calls f(cell) for the cell of every listed robot that has one: a cell once per robot on it.
   template <class F>
   void for_each_robot_cell(F&& f) const {
-    for (const auto& kv : robots_at_) f(kv.first);
+    for_each_listed([&](RobotId r) {
+      if (place_[r].cell != kNoCell) f(place_[r].cell);
+    });
   }
   // Listed robots other than `self` believed to stand on c.
   int others_at(CellId c, RobotId self) const { return robots_at(c) - (stands_on(self, c) ? 1 : 0); }
@@ -155,14 +158,16 @@ class Belief {
     Activity activity = Activity::Idle;
     Period period = Period::Exploring;
   };
-  bool listed(RobotId r) const { return listed_in(fresh_[r]); }
+  // The same as the freshness word says, read from the listed blocks: a bit set small enough to stay in
+  // cache, where a check of who stands on or claims a cell reads it for robots all over the table.
+  bool listed(RobotId r) const { return (listed_[word(r)].mask >> bit(r)) & 1U; }
   bool stands_on(RobotId r, CellId c) const { return r != kNoRobot && listed(r) && place_[r].cell == c; }
   bool claims_listed(RobotId r, CellId c) const { return r != kNoRobot && listed(r) && place_[r].target == c; }
-  // Takes (k, p) as r's entry, which the caller made sure is newer than the one held.
-  void take(RobotId r, std::uint64_t k, const Place& p);
-  // Adds (+1) or removes (-1) r's entry, if listed, to or from the listed blocks and the indexes.
+  // Takes (k, p) as r's entry, which the caller made sure is newer than the one held; `noted` when the
+  // place is in whereabouts_ already.
+  void take(RobotId r, std::uint64_t k, const Place& p, bool noted);
+  // Adds (+1) or removes (-1) r's entry, if listed, to or from the listed blocks.
   void index(RobotId r, int sign);
-  void count_in_indexes(const Place& p, int sign);
   void open(CellId c);
   void forget_openings();
   // Calls f(robot) for every listed robot, in increasing id order.
@@ -224,11 +229,9 @@ class Belief {
   std::vector<ListedBlock> listed_;
   std::vector<RobotId> expired_;  // scratch for the de-listing sweep
   std::vector<TaskSeen> tasks_seen_;  // a handful: searched linearly
-  // Derived from the listed entries of the table, kept so that "is a robot near this cell" is a lookup.
-  // Flat (open-addressing) maps: a network that splits copies its belief, and a flat map copies as a
-  // few contiguous blocks where a node-based one allocates once per entry.
-  absl::flat_hash_map<CellId, std::int32_t> robots_at_;
-  absl::flat_hash_map<CellId, std::int32_t> claim_count_;  // who claims is in the table: see rival_claimant
+  // Every place a listed entry of this belief's holds is noted there, so that "who stands on (or claims)
+  // this cell" reads a few candidates, not the table.
+  std::shared_ptr<Whereabouts> whereabouts_;
 };
 
 }  // namespace hexswarm
