@@ -161,8 +161,32 @@ TEST(Belief, ACopyDriftsApartAndMergesBack) {
   EXPECT_EQ(unexplored, cells - 4);
 }
 
-// Listings, claims and robots per cell stay what the entries say, over hundreds of robots (several
-// blocks of the listing) learnt, merged and de-listed at random.
+// Listings, claims and robots per cell are what b's entries say.
+void expect_indexes_agree(const Belief& b, int cells) {
+  int listed = 0;
+  std::vector<int> on(static_cast<std::size_t>(cells), 0);
+  for (RobotId r = 0; r < b.robot_count(); ++r) {
+    const TableEntry& e = b.entry(r);
+    if (!e.listed) continue;
+    ++listed;
+    ++on[e.cell];
+  }
+  ASSERT_EQ(b.listed_count(), listed);
+  for (CellId c = 0; c < cells; ++c) {
+    ASSERT_EQ(b.robots_at(c), on[c]);
+    RobotId first = kNoRobot;  // the rival of a robot without a claim: on the cell first, then lowest id
+    for (RobotId r = 0; r < b.robot_count(); ++r) {
+      const TableEntry& e = b.entry(r);
+      if (!e.listed || e.target != c) continue;
+      if (first == kNoRobot || (e.cell == c && b.entry(first).cell != c)) first = r;
+    }
+    ASSERT_EQ(b.rival_claimant(c, kNoRobot), first);
+    ASSERT_EQ(b.claimed_by_other(c, kNoRobot), first != kNoRobot);
+  }
+}
+
+// Over hundreds of robots (several blocks of the listing) learnt, merged and de-listed at random, by
+// two beliefs that each keep their own whereabouts.
 TEST(Belief, IndexesAgreeWithTheEntries) {
   const int cells = 40, robots = 300;
   Belief b(cells, robots), other(cells, robots);
@@ -176,27 +200,37 @@ TEST(Belief, IndexesAgreeWithTheEntries) {
     const Tick cutoff = t - 4;
     const RobotId keep = next(robots);
     b.delist_unheard_since(cutoff, keep);
-    int listed = 0;
-    std::vector<int> on(cells, 0);
-    for (RobotId r = 0; r < robots; ++r) {
-      const TableEntry& e = b.entry(r);
-      if (!e.listed) continue;
-      ++listed;
-      ++on[e.cell];
-      EXPECT_TRUE(e.heard >= cutoff || r == keep);
+    for (RobotId r = 0; r < robots; ++r) EXPECT_TRUE(!b.entry(r).listed || b.entry(r).heard >= cutoff || r == keep);
+    expect_indexes_agree(b, cells);
+  }
+}
+
+// The same for a team of beliefs that share one record of whereabouts, used as the radio uses it: each
+// robot's hellos and moves go into one belief, beliefs are copied (a network splits) and merged (networks
+// meet), every belief de-lists the robots not heard within the timeout, and then the record forgets
+// what is older. Robots move a cell at a time, so that they often come back to a cell they left.
+TEST(Belief, IndexesAgreeWithTheEntriesAcrossATeam) {
+  const int cells = 30, robots = 200, timeout = 3;
+  auto whereabouts = std::make_shared<Whereabouts>(cells, robots);
+  std::vector<Belief> team(4, Belief(cells, robots, whereabouts));
+  std::vector<CellId> cell(robots), target(robots, kNoCell);
+  Dice next(2024);
+  for (RobotId r = 0; r < robots; ++r) cell[r] = next(cells);
+  for (Tick t = 0; t < 200; ++t) {
+    for (int k = 0; k < 60; ++k) {
+      const RobotId r = next(robots);
+      if (next(2) == 0) cell[r] = std::clamp(cell[r] + next(3) - 1, 0, cells - 1);
+      if (next(3) == 0) target[r] = next(4) == 0 ? kNoCell : std::clamp(cell[r] + next(5) - 2, 0, cells - 1);
+      // A robot talks to one network at a time; which one changes now and then.
+      team[static_cast<std::size_t>((r + t / 10) % 4)].learn(r, at(cell[r], target[r], t, static_cast<std::uint32_t>(k)));
     }
-    ASSERT_EQ(b.listed_count(), listed);
-    for (CellId c = 0; c < cells; ++c) {
-      ASSERT_EQ(b.robots_at(c), on[c]);
-      RobotId first = kNoRobot;  // the rival of a robot without a claim: on the cell first, then lowest id
-      for (RobotId r = 0; r < robots; ++r) {
-        const TableEntry& e = b.entry(r);
-        if (!e.listed || e.target != c) continue;
-        if (first == kNoRobot || (e.cell == c && b.entry(first).cell != c)) first = r;
-      }
-      ASSERT_EQ(b.rival_claimant(c, kNoRobot), first);
-      ASSERT_EQ(b.claimed_by_other(c, kNoRobot), first != kNoRobot);
-    }
+    const std::size_t a = static_cast<std::size_t>(next(4)), b = static_cast<std::size_t>(next(4));
+    if (next(4) == 0) team[a] = team[b];  // a split: one part carries on with a copy of the other's
+    if (next(3) == 0) team[a].merge(team[b]);
+    const Tick cutoff = t - timeout + 1;
+    for (Belief& belief : team) belief.delist_unheard_since(cutoff);
+    whereabouts->forget_before(cutoff);
+    for (const Belief& belief : team) expect_indexes_agree(belief, cells);
   }
 }
 
