@@ -10,11 +10,7 @@ PresenceLog::PresenceLog(int cells, int robots)
       current_(static_cast<std::size_t>(robots), kNoCell),
       last_(static_cast<std::size_t>(robots), std::numeric_limits<Tick>::min()) {}
 
-void PresenceLog::note(RobotId r, CellId c, Tick heard) {
-  if (c == current_[r]) {
-    last_[r] = std::max(last_[r], heard);
-    return;
-  }
+void PresenceLog::note_elsewhere(RobotId r, CellId c, Tick heard) {
   if (heard < last_[r]) {  // an older place, heard of late: it stays an older place
     Note& n = note_at(c, r, heard);
     n.last = std::max(n.last, heard);
@@ -56,7 +52,6 @@ void PresenceLog::drop_stale(CellId c) {
 }
 
 PresenceLog::Note& PresenceLog::note_at(CellId c, RobotId r, Tick heard) {
-  drop_stale(c);
   auto& notes = at_[c];
   const auto it = std::find_if(notes.begin(), notes.end(), [r](const Note& n) { return n.robot == r; });
   if (it != notes.end()) return *it;

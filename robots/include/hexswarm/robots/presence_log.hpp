@@ -6,10 +6,11 @@
 // table, and copy it whenever a network splits: under network sharing, thousands of beliefs hold mostly
 // the same places.
 //
-// One log serves all the beliefs of a team (their copies share it). Notes heard before the horizon,
-// before which no belief lists anything, are dropped as the horizon passes them.
+// One log serves all the beliefs of a team (their copies share it). The notes a robot left behind are
+// dropped once the horizon (before which no belief lists anything) passes them; its newest stays.
 #include <absl/container/inlined_vector.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 #include <limits>
@@ -25,7 +26,13 @@ class PresenceLog {
   PresenceLog(int cells, int robots);
 
   // Some belief lists r at c, heard at tick `heard`.
-  void note(RobotId r, CellId c, Tick heard);
+  void note(RobotId r, CellId c, Tick heard) {
+    if (c != current_[r]) {
+      note_elsewhere(r, c, heard);
+      return;
+    }
+    last_[r] = std::max(last_[r], heard);  // the common case: a hello from where it was
+  }
   // Calls f(robot) once for every robot noted at c since the horizon, and maybe for some noted earlier,
   // in no particular order: a superset of those any belief lists at c.
   template <class F>
@@ -41,7 +48,8 @@ class PresenceLog {
     RobotId robot;
     Tick last;  // the newest tick it was heard at this cell; for the cell it is noted at now, see last_
   };
-  // The note of r at c, made if there is none; drops the notes at c heard before the horizon.
+  void note_elsewhere(RobotId r, CellId c, Tick heard);
+  // The note of r at c, made if there is none.
   Note& note_at(CellId c, RobotId r, Tick heard);
   void drop_stale(CellId c);
   Tick last_heard(CellId c, const Note& n) const { return current_[n.robot] == c ? last_[n.robot] : n.last; }
