@@ -22,13 +22,13 @@ const char* period_name(Period p) {
   return "?";
 }
 
-Belief::Belief(int cells, int robots, std::shared_ptr<Whereabouts> whereabouts)
+Belief::Belief(int cells, int robots, std::shared_ptr<Whereabouts> team)
     : cells_(cells),
       explored_((static_cast<std::size_t>(cells) + 63) / 64),
       fresh_(static_cast<std::size_t>(robots), freshness(-1, 0, false)),
       place_(static_cast<std::size_t>(robots)),
       listed_((static_cast<std::size_t>(robots) + 63) / 64),
-      whereabouts_(whereabouts ? std::move(whereabouts) : std::make_shared<Whereabouts>(cells, robots)) {}
+      whereabouts_(std::move(team)) {}
 
 bool Belief::mark_explored(CellId c) {
   const std::uint64_t mask = std::uint64_t{1} << bit(c);
@@ -50,6 +50,20 @@ void Belief::index(RobotId r, int sign) {
     block.mask &= ~mask;
   }
   listed_count_ += sign;
+  if (!whereabouts_) count(place_[r], sign);
+}
+
+void Belief::count(const Place& p, int sign) {
+  auto add = [sign](absl::flat_hash_map<CellId, std::int32_t>& m, CellId c) {
+    if (sign > 0) {
+      ++m[c];
+      return;
+    }
+    const auto it = m.find(c);  // a listed entry's cells are counted: it is there
+    if (--it->second == 0) m.erase(it);
+  };
+  if (p.cell != kNoCell) add(robots_at_, p.cell);
+  if (p.target != kNoCell) add(claim_count_, p.target);
 }
 
 void Belief::open(CellId c) {
@@ -90,8 +104,8 @@ void Belief::take(RobotId r, std::uint64_t k, const Place& e, bool noted) {
   if (now_listed) {
     const Tick heard = heard_in(k);
     oldest_heard_ = std::min(oldest_heard_, heard);
-    if (!noted && e.cell != kNoCell) whereabouts_->standing.note(r, e.cell, heard);
-    if (!noted && e.target != kNoCell) whereabouts_->claiming.note(r, e.target, heard);
+    if (whereabouts_ && !noted && e.cell != kNoCell) whereabouts_->standing.note(r, e.cell, heard);
+    if (whereabouts_ && !noted && e.target != kNoCell) whereabouts_->claiming.note(r, e.target, heard);
   }
   if (e.cell == old.cell && e.target == old.target && now_listed == was_listed) {
     fresh_[r] = k;  // only fresher: the indexes stay as they are (the common case, every hello)
@@ -155,8 +169,16 @@ int Belief::delist_unheard_since(Tick cutoff, RobotId keep, std::vector<RobotId>
   return n;
 }
 
+int Belief::claims_on(CellId c) const {
+  const auto it = claim_count_.find(c);
+  return it == claim_count_.end() ? 0 : it->second;
+}
+
 bool Belief::claimed_by_other(CellId c, RobotId self) const {
-  if (!claims_listed(self, c)) {  // any claim stands against a robot that has none on c
+  const bool self_claims = claims_listed(self, c);
+  if (!whereabouts_ && claims_on(c) == (self_claims ? 1 : 0)) return false;  // nobody else claims c
+  if (!self_claims) {  // any claim stands against a robot that has none on c
+    if (!whereabouts_) return true;
     bool claimed = false;
     whereabouts_->claiming.for_each_noted(c, [&](RobotId r) { claimed = claimed || claims_listed(r, c); });
     return claimed;
@@ -165,23 +187,33 @@ bool Belief::claimed_by_other(CellId c, RobotId self) const {
 }
 
 int Belief::robots_at(CellId c) const {
+  if (!whereabouts_) {
+    const auto it = robots_at_.find(c);
+    return it == robots_at_.end() ? 0 : it->second;
+  }
   int n = 0;
   whereabouts_->standing.for_each_noted(c, [&](RobotId r) { n += stands_on(r, c); });
   return n;
 }
 
 RobotId Belief::rival_claimant(CellId c, RobotId self) const {
-  // Of the others that claim c, one standing on it first, then the lowest id.
+  // Of the others that claim c, one standing on it first, then the lowest id: found among the robots
+  // noted at c, or, for a belief alone, among all it lists once its counts say someone else claims c
+  // (only callers that need the id, or a conflict of two claims, get there often enough to matter).
   RobotId best = kNoRobot;
   bool best_on_cell = false;
-  whereabouts_->claiming.for_each_noted(c, [&](RobotId r) {
+  auto consider = [&](RobotId r) {
     if (r == self || !claims_listed(r, c)) return;
     const bool on_cell = place_[r].cell == c;
     if (best == kNoRobot || (on_cell && !best_on_cell) || (on_cell == best_on_cell && r < best)) {
       best = r;
       best_on_cell = on_cell;
     }
-  });
+  };
+  if (whereabouts_)
+    whereabouts_->claiming.for_each_noted(c, consider);
+  else if (claims_on(c) > (claims_listed(self, c) ? 1 : 0))
+    for_each_listed(consider);
   if (best == kNoRobot || self == kNoRobot) return best;
   // self keeps the cell if its own claim takes precedence over the best rival's.
   if (claims_listed(self, c)) {
@@ -217,7 +249,7 @@ bool Belief::merge(const Belief& other, RobotId self) {
     for (std::size_t w = 0; w < words.size(); ++w) words[w] |= theirs[w];
   }
   // What a belief of the same team lists is noted in the log they share already.
-  const bool noted = other.whereabouts_ == whereabouts_;
+  const bool noted = whereabouts_ && other.whereabouts_ == whereabouts_;
   for (RobotId r = 0; r < robot_count(); ++r) {
     if (other.fresh_[r] <= fresh_[r] || r == self) continue;
     take(r, other.fresh_[r], other.place_[r], noted);

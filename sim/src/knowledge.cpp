@@ -19,7 +19,7 @@ class SharedKnowledge final : public Knowledge {
       : comm_(comm),
         cells_(cells),
         robots_(robots),
-        whereabouts_(std::make_shared<Whereabouts>(cells, robots)),
+        whereabouts_(comm.share == Share::Global ? nullptr : std::make_shared<Whereabouts>(cells, robots)),
         blank_(cells, robots, whereabouts_),
         store_of_(static_cast<std::size_t>(robots), kNone) {
     // Before its first radio round a robot knows nothing (kNone: no store yet, so that a large team does
@@ -71,7 +71,7 @@ class SharedKnowledge final : public Knowledge {
         if (reachable && topology.component(x) >= 0) false_delistings_ += holders;
       }
     }
-    whereabouts_->forget_before(cutoff);  // every store in use lists only robots heard since
+    if (whereabouts_) whereabouts_->forget_before(cutoff);  // every store in use lists only robots heard since
   }
 
   void on_failed(RobotId r) override {
@@ -182,7 +182,7 @@ class SharedKnowledge final : public Knowledge {
   CommConfig comm_;
   int cells_;
   int robots_;
-  std::shared_ptr<Whereabouts> whereabouts_;  // shared by every store
+  std::shared_ptr<Whereabouts> whereabouts_;  // shared by every store; none for the one store of global sharing
   Belief blank_;
   std::vector<std::unique_ptr<Belief>> stores_;
   std::vector<int> users_;
@@ -196,9 +196,9 @@ class SharedKnowledge final : public Knowledge {
 class GossipKnowledge final : public Knowledge {
  public:
   GossipKnowledge(const CommConfig& comm, int cells, int robots, std::uint64_t seed)
-      : comm_(comm), loss_rng_(seed, "radio_loss"), whereabouts_(std::make_shared<Whereabouts>(cells, robots)) {
+      : comm_(comm), loss_rng_(seed, "radio_loss") {
     beliefs_.reserve(static_cast<std::size_t>(robots));
-    for (int i = 0; i < robots; ++i) beliefs_.emplace_back(cells, robots, whereabouts_);
+    for (int i = 0; i < robots; ++i) beliefs_.emplace_back(cells, robots);
   }
 
   const Belief& view(RobotId r) const override { return beliefs_[r]; }
@@ -247,9 +247,6 @@ class GossipKnowledge final : public Knowledge {
       delistings_ += static_cast<std::uint64_t>(beliefs_[r].delist_unheard_since(cutoff, r, &delisted_));
       for (RobotId x : delisted_) false_delistings_ += topology.component(x) == topology.component(r);
     }
-    // Every live robot's belief lists only robots heard since, but for the robot itself: it keeps its own
-    // entry, which it renews at every exchange.
-    whereabouts_->forget_before(cutoff);
   }
 
   void on_failed(RobotId) override {}
@@ -320,7 +317,6 @@ class GossipKnowledge final : public Knowledge {
 
   CommConfig comm_;
   RandomStream loss_rng_;
-  std::shared_ptr<Whereabouts> whereabouts_;  // shared by every robot's belief
   std::vector<Belief> beliefs_;
   const Topology* topology_ = nullptr;
   Tick now_ = 0;

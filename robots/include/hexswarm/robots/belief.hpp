@@ -4,6 +4,8 @@
 // A belief changes only through learn()/mark_explored()/merge(): what the robot sensed or heard.
 // Several robots may share one Belief object when they provably hold the same belief (see
 // sim/knowledge.hpp); the meaning stays per robot.
+#include <absl/container/flat_hash_map.h>
+
 #include <atomic>
 #include <cstdint>
 #include <limits>
@@ -46,8 +48,11 @@ struct TaskSeen {
 
 class Belief {
  public:
-  // The beliefs of one team share `whereabouts` (see presence_log.hpp); without it, the belief keeps its own.
-  Belief(int cells, int robots, std::shared_ptr<Whereabouts> whereabouts = nullptr);
+  // A belief alone (the one of global sharing; one per robot under gossip, for small teams) counts the
+  // robots and claims per cell itself. The beliefs of a team of many (network sharing: one per network,
+  // thousands at scale) share `team` instead: their own counts would be updated by every one of them at
+  // every change, and copied at every split (see presence_log.hpp).
+  Belief(int cells, int robots, std::shared_ptr<Whereabouts> team = nullptr);
 
   int cell_count() const { return cells_; }
   int robot_count() const { return static_cast<int>(fresh_.size()); }
@@ -166,8 +171,10 @@ class Belief {
   // Takes (k, p) as r's entry, which the caller made sure is newer than the one held; `noted` when the
   // place is in whereabouts_ already.
   void take(RobotId r, std::uint64_t k, const Place& p, bool noted);
-  // Adds (+1) or removes (-1) r's entry, if listed, to or from the listed blocks.
+  // Adds (+1) or removes (-1) r's entry, if listed, to or from the listed blocks and own counts.
   void index(RobotId r, int sign);
+  void count(const Place& p, int sign);
+  int claims_on(CellId c) const;  // own counts only
   void open(CellId c);
   void forget_openings();
   // Calls f(robot) for every listed robot, in increasing id order.
@@ -230,8 +237,11 @@ class Belief {
   std::vector<RobotId> expired_;  // scratch for the de-listing sweep
   std::vector<TaskSeen> tasks_seen_;  // a handful: searched linearly
   // Every place a listed entry of this belief's holds is noted there, so that "who stands on (or claims)
-  // this cell" reads a few candidates, not the table.
+  // this cell" reads a few candidates, not the table. Null for a belief alone, which counts them below.
   std::shared_ptr<Whereabouts> whereabouts_;
+  // Flat (open-addressing) maps: a copy copies a few contiguous blocks, not one allocation per entry.
+  absl::flat_hash_map<CellId, std::int32_t> robots_at_;
+  absl::flat_hash_map<CellId, std::int32_t> claim_count_;  // who claims is in the table: see rival_claimant
 };
 
 }  // namespace hexswarm
