@@ -5,7 +5,8 @@
 namespace hexswarm {
 
 PresenceLog::PresenceLog(int cells, int robots)
-    : noted_((static_cast<std::size_t>(cells) + 63) / 64),
+    : at_(static_cast<std::size_t>(cells)),
+      noted_((static_cast<std::size_t>(cells) + 63) / 64),
       current_(static_cast<std::size_t>(robots), kNoCell),
       last_(static_cast<std::size_t>(robots), std::numeric_limits<Tick>::min()) {}
 
@@ -18,7 +19,7 @@ void PresenceLog::note_elsewhere(RobotId r, CellId c, Tick heard) {
   }
   // The robot's newest place: the one it leaves keeps when it was last heard there.
   if (current_[r] != kNoCell) {
-    auto& old = at_.find(current_[r])->second;
+    auto& old = at_[current_[r]];
     std::find_if(old.begin(), old.end(), [r](const Note& n) { return n.robot == r; })->last = last_[r];
     retired_.emplace_back(current_[r], last_[r]);
   }
@@ -37,9 +38,7 @@ void PresenceLog::forget_before(Tick t) {
 }
 
 void PresenceLog::drop_stale(CellId c) {
-  const auto at = at_.find(c);
-  if (at == at_.end()) return;
-  auto& notes = at->second;
+  auto& notes = at_[c];
   const auto stale = std::remove_if(notes.begin(), notes.end(), [&](const Note& n) {
     if (last_heard(c, n) >= horizon_) return false;
     if (current_[n.robot] == c) {  // its newest place is forgotten with it
@@ -49,9 +48,7 @@ void PresenceLog::drop_stale(CellId c) {
     return true;
   });
   notes.erase(stale, notes.end());
-  if (!notes.empty()) return;
-  at_.erase(at);
-  noted_[word(c)] &= ~bit(c);
+  if (notes.empty()) noted_[word(c)] &= ~bit(c);
 }
 
 PresenceLog::Note& PresenceLog::note_at(CellId c, RobotId r, Tick heard) {

@@ -8,7 +8,6 @@
 //
 // One log serves all the beliefs of a team (their copies share it). The notes a robot left behind are
 // dropped once the horizon (before which no belief lists anything) passes them; its newest stays.
-#include <absl/container/flat_hash_map.h>
 #include <absl/container/inlined_vector.h>
 
 #include <algorithm>
@@ -39,7 +38,7 @@ class PresenceLog {
   template <class F>
   void for_each_noted(CellId c, F&& f) const {
     if ((noted_[word(c)] & bit(c)) == 0) return;  // most cells: nobody noted, and the bit set is in cache
-    for (const Note& n : at_.find(c)->second) f(n.robot);
+    for (const Note& n : at_[c]) f(n.robot);
   }
   // No belief lists an entry heard before `t` any more (ticks only move forwards).
   void forget_before(Tick t);
@@ -57,10 +56,10 @@ class PresenceLog {
   static std::size_t word(CellId c) { return static_cast<std::size_t>(c) >> 6; }
   static std::uint64_t bit(CellId c) { return std::uint64_t{1} << (static_cast<unsigned>(c) & 63U); }
 
-  // The notes of the cells that have any (a few per robot, where a map has up to millions of cells),
-  // up to two held in place: a query about a cell then reads one slot, where most hold a note or two.
-  absl::flat_hash_map<CellId, absl::InlinedVector<Note, 2>> at_;
-  std::vector<std::uint64_t> noted_;  // bit c % 64 of word c / 64: c is in at_
+  // Per cell, held in place up to two notes (no more room than a std::vector takes): a query about a
+  // cell then reads one place, where most cells hold a note or two.
+  std::vector<absl::InlinedVector<Note, 2>> at_;
+  std::vector<std::uint64_t> noted_;  // bit c % 64 of word c / 64: at_[c] is not empty
   // (cell, tick) for every note that stopped being a robot's newest, or was noted late as an older one:
   // once the horizon passes the tick, that cell's notes are checked for staleness.
   std::deque<std::pair<CellId, Tick>> retired_;

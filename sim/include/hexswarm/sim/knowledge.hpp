@@ -6,6 +6,8 @@
 //   they share one Belief object. Networks that meet merge their objects (union); a network that splits
 //   copies its object, so the parts then drift apart as their robots learn different things. Memory is
 //   one belief per network, not per robot, which is what lets thousands of robots run on a large map.
+//   Under network sharing the objects share one presence log (robots/presence_log.hpp) for "who stands
+//   on or claims this cell", instead of each keeping counts that every split would copy.
 // - GossipKnowledge (hop_latency > 0 or loss > 0): every robot holds its own belief; every broadcast
 //   (hello, claim, explored cell) is relayed hop by hop, hop_latency ticks per hop, each hop lost with
 //   probability loss; two robots that come into range exchange their whole beliefs, and neighbours
