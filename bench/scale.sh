@@ -9,7 +9,7 @@ build=${1:-build}
 shift || true
 sizes=("$@")
 # The default sizes are those of the README's growth table; 10000x1000 under network sharing takes
-# about 8 minutes, so it is asked for by name.
+# about 6 minutes, so it is asked for by name.
 [ ${#sizes[@]} -gt 0 ] || sizes=(100x100 300x100 1000x100 1000x200 1000x300 1000x600 3000x300)
 bin="$build/hexswarm"
 out=$(mktemp -d)
