@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <random>
+
 #include "helpers.hpp"
 
 namespace hexswarm {
@@ -118,6 +121,63 @@ TEST(Knowledge, SharedAndGossipAgreeWithoutLatencyOrLoss) {
       EXPECT_EQ(shared.strategy_counters, gossip.strategy_counters) << consult << " seed " << seed;
     }
   }
+}
+
+// Without latency or loss, what any belief holds of robot x is x's own state at the end of one tick:
+// the last tick x was in a network that belief descends from (its contact tick), listed while that
+// tick is within the timeout. Robots wander on a small map, so networks split and meet every few
+// ticks; they change their claims and cells within a tick as well. (The premise of a belief kept as
+// contact ticks over one history of states, which the README's benchmarks section discusses.)
+TEST(Knowledge, SharedBeliefsHoldEachRobotsStateAtItsLastContact) {
+  HexMap m(12, 12);
+  const int robots = 24, timeout = 4, ticks = 150;
+  CommConfig comm;
+  comm.hello_timeout = timeout;
+  auto k = make_knowledge(comm, m.cell_count(), robots, 5);
+  Topology topo(m);
+  std::mt19937 rng(99);
+  auto dice = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
+  std::vector<TableEntry> self(robots);
+  std::vector<CellId> cells(robots);
+  for (RobotId r = 0; r < robots; ++r) self[r] = TableEntry{dice(m.cell_count()), kNoCell, 0, 0, Activity::Idle, Period::Exploring, true};
+  std::vector<std::vector<TableEntry>> end_of(static_cast<std::size_t>(ticks), self);  // [tick][robot]
+  int checked = 0, stale = 0;
+  for (Tick t = 0; t < ticks; ++t) {
+    for (RobotId r = 0; r < robots; ++r) {
+      cells[r] = self[r].cell;
+      self[r].heard = t;
+    }
+    topo.rebuild(cells, 2);
+    k->exchange(t, topo, self);
+    for (int changes = 0; changes < robots; ++changes) {
+      const RobotId r = dice(robots);
+      TableEntry& e = self[r];
+      if (dice(2) == 0) {
+        std::array<CellId, 6> near{};
+        e.cell = near[static_cast<std::size_t>(dice(m.neighbours(e.cell, near)))];
+      } else {
+        e.target = dice(3) == 0 ? kNoCell : dice(m.cell_count());
+      }
+      ++e.seq;
+      k->record_self(r, e);
+    }
+    end_of[static_cast<std::size_t>(t)] = self;
+    for (RobotId v = 0; v < robots; ++v) {
+      for (RobotId x = 0; x < robots; ++x) {
+        const TableEntry held = k->view(v).entry(x);
+        if (held.heard < 0) {  // never in a network with v's
+          ASSERT_FALSE(held.listed);
+          continue;
+        }
+        TableEntry expected = end_of[static_cast<std::size_t>(held.heard)][x];
+        expected.listed = held.heard >= t - timeout + 1;
+        ASSERT_EQ(held, expected) << "robot " << v << "'s entry of " << x << " at tick " << t;
+        ++checked;
+        stale += held.heard < t;
+      }
+    }
+  }
+  EXPECT_GT(stale, checked / 10);  // the networks did split: many entries are from earlier ticks
 }
 
 TEST(Knowledge, StaleBeliefsCauseOverlapOnlyUnderNetworkSharing) {
