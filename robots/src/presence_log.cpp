@@ -19,8 +19,7 @@ void PresenceLog::note_elsewhere(RobotId r, CellId c, Tick heard) {
   }
   // The robot's newest place: the one it leaves keeps when it was last heard there.
   if (current_[r] != kNoCell) {
-    auto& old = at_[current_[r]];
-    std::find_if(old.begin(), old.end(), [r](const Note& n) { return n.robot == r; })->last = last_[r];
+    find(at_[current_[r]], r)->last = last_[r];
     retired_.emplace_back(current_[r], last_[r]);
   }
   const Tick before = note_at(c, r, heard).last;
@@ -52,9 +51,8 @@ void PresenceLog::drop_stale(CellId c) {
 }
 
 PresenceLog::Note& PresenceLog::note_at(CellId c, RobotId r, Tick heard) {
-  auto& notes = at_[c];
-  const auto it = std::find_if(notes.begin(), notes.end(), [r](const Note& n) { return n.robot == r; });
-  if (it != notes.end()) return *it;
+  Notes& notes = at_[c];
+  if (const auto it = find(notes, r); it != notes.end()) return *it;
   noted_[word(c)] |= bit(c);
   notes.push_back({r, heard});
   return notes.back();

@@ -48,6 +48,10 @@ class PresenceLog {
     RobotId robot;
     Tick last;  // the newest tick it was heard at this cell; for the cell it is noted at now, see last_
   };
+  using Notes = absl::InlinedVector<Note, 2>;
+  static Notes::iterator find(Notes& notes, RobotId r) {
+    return std::find_if(notes.begin(), notes.end(), [r](const Note& n) { return n.robot == r; });
+  }
   void note_elsewhere(RobotId r, CellId c, Tick heard);
   // The note of r at c, made if there is none.
   Note& note_at(CellId c, RobotId r, Tick heard);
@@ -58,7 +62,7 @@ class PresenceLog {
 
   // Per cell, held in place up to two notes (no more room than a std::vector takes): a query about a
   // cell then reads one place, where most cells hold a note or two.
-  std::vector<absl::InlinedVector<Note, 2>> at_;
+  std::vector<Notes> at_;
   std::vector<std::uint64_t> noted_;  // bit c % 64 of word c / 64: at_[c] is not empty
   // (cell, tick) for every note that stopped being a robot's newest, or was noted late as an older one:
   // once the horizon passes the tick, that cell's notes are checked for staleness.
