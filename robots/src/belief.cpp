@@ -24,6 +24,7 @@ const char* period_name(Period p) {
 
 Belief::Belief(int cells, int robots, std::shared_ptr<Whereabouts> team)
     : cells_(cells),
+      heard_total_(-static_cast<std::int64_t>(robots)),
       explored_((static_cast<std::size_t>(cells) + 63) / 64),
       fresh_(static_cast<std::size_t>(robots), freshness(-1, 0, false)),
       place_(static_cast<std::size_t>(robots)),
@@ -101,6 +102,7 @@ void Belief::take(RobotId r, std::uint64_t k, const Place& e, bool noted) {
   const Place old = place_[r];
   const bool was_listed = listed(r);
   const bool now_listed = listed_in(k);
+  heard_total_ += heard_in(k) - heard_in(fresh_[r]);
   if (now_listed) {
     const Tick heard = heard_in(k);
     oldest_heard_ = std::min(oldest_heard_, heard);

@@ -144,26 +144,32 @@ class SharedKnowledge final : public Knowledge {
     // Robots that never heard anything yet (kNone) bring nothing to the union.
     held_.erase(std::remove_if(held_.begin(), held_.end(), [](const auto& h) { return h.first == kNone; }),
                 held_.end());
-    // The union is built in the store most members already hold, so that a robot rejoining a large
-    // network merges its small news into it rather than the whole network into its copy.
-    if (!held_.empty()) {
-      const auto most = std::max_element(held_.begin(), held_.end(),
-                                         [](const auto& a, const auto& b) { return a.second < b.second; });
-      std::iter_swap(held_.begin(), most);
-    }
     int base = kNone;
     if (held_.empty()) {
       base = allocate(nullptr);
-    } else if (users_[held_.front().first] != held_.front().second) {
-      // Robots outside this network still use it: they must not see what this network learns next.
-      base = allocate(stores_[held_.front().first].get());
-      users_[held_.front().first] -= held_.front().second;
-      ++splits_;
     } else {
-      base = held_.front().first;
+      // Robots outside this network still use the store most of its members hold: the network split.
+      const auto most = std::max_element(held_.begin(), held_.end(),
+                                         [](const auto& a, const auto& b) { return a.second < b.second; });
+      if (users_[most->first] != most->second) ++splits_;
+      // The union is built in the store with the newest entries (see Belief::heard_total), so that it takes
+      // few from the others: a robot rejoining a large network brings little news, and of two parts that
+      // split off at different times the later one holds the newer entries of all it left behind. When
+      // robots outside this network use that store too, they must not see what this network learns next:
+      // the union is built in a copy.
+      const auto newest = std::max_element(held_.begin(), held_.end(), [&](const auto& a, const auto& b) {
+        return stores_[a.first]->heard_total() < stores_[b.first]->heard_total();
+      });
+      const auto [s, n] = *newest;
+      held_.erase(newest);
+      if (users_[s] == n) {
+        base = s;
+      } else {
+        base = allocate(stores_[s].get());
+        users_[s] -= n;
+      }
     }
-    for (std::size_t i = held_.empty() ? 0 : 1; i < held_.size(); ++i) {
-      const auto [s, n] = held_[i];
+    for (const auto& [s, n] : held_) {
       stores_[base]->merge(*stores_[s]);
       users_[s] -= n;
       if (users_[s] == 0) release(s);

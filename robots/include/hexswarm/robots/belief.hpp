@@ -93,6 +93,11 @@ class Belief {
   // releases its claim. Returns how many were de-listed, and appends their ids to `delisted` if given.
   int delist_unheard_since(Tick cutoff, RobotId keep = kNoRobot, std::vector<RobotId>* delisted = nullptr);
 
+  // The sum over all robots of the tick each was last heard (-1 for never). Entries only grow newer, so of
+  // two beliefs of one team the one with the greater total mostly holds the newer entries: a union built
+  // in it takes few from the other.
+  std::int64_t heard_total() const { return heard_total_; }
+
   // Listed robots believed to stand on c.
   int robots_at(CellId c) const;
   int listed_count() const { return listed_count_; }
@@ -216,6 +221,7 @@ class Belief {
   int cells_;
   int explored_count_ = 0;
   int listed_count_ = 0;
+  std::int64_t heard_total_;
   // No listed entry was heard earlier than this (a lower bound: entries only grow fresher).
   Tick oldest_heard_ = std::numeric_limits<Tick>::max();
   // Bit c of word c / 64: cell c known explored. Shared by blocks with the belief this one was copied
