@@ -164,14 +164,17 @@ TEST(Belief, ACopyDriftsApartAndMergesBack) {
 // Listings, claims and robots per cell are what b's entries say.
 void expect_indexes_agree(const Belief& b, int cells) {
   int listed = 0;
+  std::int64_t heard = 0;
   std::vector<int> on(static_cast<std::size_t>(cells), 0);
   for (RobotId r = 0; r < b.robot_count(); ++r) {
     const TableEntry& e = b.entry(r);
+    heard += e.heard;
     if (!e.listed) continue;
     ++listed;
     ++on[e.cell];
   }
   ASSERT_EQ(b.listed_count(), listed);
+  ASSERT_EQ(b.heard_total(), heard);
   for (CellId c = 0; c < cells; ++c) {
     ASSERT_EQ(b.robots_at(c), on[c]);
     RobotId first = kNoRobot;  // the rival of a robot without a claim: on the cell first, then lowest id
