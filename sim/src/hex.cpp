@@ -1,23 +1,10 @@
 #include "hexswarm/sim/hex.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <deque>
 #include <stdexcept>
 
 namespace hexswarm {
-
-Axial to_axial(Offset o) { return {o.col - (o.row - (o.row & 1)) / 2, o.row}; }
-
-Offset to_offset(Axial a) { return {a.q + (a.r - (a.r & 1)) / 2, a.r}; }
-
-int hex_distance(Axial a, Axial b) {
-  const int dq = a.q - b.q;
-  const int dr = a.r - b.r;
-  return (std::abs(dq) + std::abs(dr) + std::abs(dq + dr)) / 2;
-}
-
-int hex_distance(Offset a, Offset b) { return hex_distance(to_axial(a), to_axial(b)); }
 
 std::vector<Axial> ring(Axial center, int radius) {
   if (radius == 0) return {center};

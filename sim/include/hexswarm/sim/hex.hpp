@@ -3,6 +3,7 @@
 // a cell), converted to axial/cube coordinates for distance, rings and lines.
 #include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -23,10 +24,15 @@ struct Axial {
   friend bool operator==(const Axial&, const Axial&) = default;
 };
 
-Axial to_axial(Offset o);
-Offset to_offset(Axial a);
-int hex_distance(Axial a, Axial b);
-int hex_distance(Offset a, Offset b);
+// Inline: searches and distance rankings call these billions of times at scale.
+inline Axial to_axial(Offset o) { return {o.col - (o.row - (o.row & 1)) / 2, o.row}; }
+inline Offset to_offset(Axial a) { return {a.q + (a.r - (a.r & 1)) / 2, a.r}; }
+inline int hex_distance(Axial a, Axial b) {
+  const int dq = a.q - b.q;
+  const int dr = a.r - b.r;
+  return (std::abs(dq) + std::abs(dr) + std::abs(dq + dr)) / 2;
+}
+inline int hex_distance(Offset a, Offset b) { return hex_distance(to_axial(a), to_axial(b)); }
 
 // The six axial directions, in the order neighbours are always visited: E, NE, NW, W, SW, SE.
 inline constexpr std::array<Axial, 6> kDirections{{{1, 0}, {1, -1}, {0, -1}, {-1, 0}, {-1, 1}, {0, 1}}};
