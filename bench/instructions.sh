@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Counts the instructions two hexswarm binaries execute on the same run (valgrind's cachegrind, without
 # its cache simulation). Unlike wall time on a shared VM the count does not drift from run to run, so the
-# two run at once, one per core. It does not see cache misses, which matter at scale: confirm a gain
-# in wall time with bench/alternate.sh. Then checks that both gave the same summary.
-# Needs valgrind (apt-get install valgrind). Runs about 50 times slower than without it.
+# two run at once, one per core. It does not see cache misses, which matter at scale, and it counts a
+# large memcpy (glibc's `rep movsb`) per byte: confirm a gain in wall time with bench/alternate.sh.
+# Then checks that both gave the same summary.
+# Needs valgrind (apt-get install valgrind). Runs about 10 times slower than without it.
 # Usage: bench/instructions.sh BIN_A BIN_B ROBOTS WIDTH [--set KEY=VALUE ...]
 #   e.g. bench/instructions.sh /tmp/old/hexswarm build/hexswarm 10000 1000 --set max_ticks=150
 # Prints the instructions of each and B's as a share of A's.
 set -euo pipefail
-[ $# -ge 4 ] || { sed -n '2,9p' "$0" >&2; exit 2; }
+[ $# -ge 4 ] || { sed -n '2,10p' "$0" >&2; exit 2; }
 command -v valgrind >/dev/null || { echo "instructions.sh: valgrind not found (apt-get install valgrind)" >&2; exit 2; }
 a=$1 b=$2 robots=$3 width=$4
 shift 4
