@@ -173,13 +173,16 @@ TEST(Gebea, FastNearestExpansionMatchesTheDefinition) {
         b.mark_explored(passable[rng.uniform_int(0, static_cast<std::int64_t>(passable.size()) - 1)]);
       const int robots = static_cast<int>(rng.uniform_int(2, 12));
       for (RobotId r = 0; r < robots; ++r) {
-        TableEntry e{passable[rng.uniform_int(0, static_cast<std::int64_t>(passable.size()) - 1)],
-                     kNoCell,
-                     0,
-                     0,
-                     Activity::Idle,
-                     Period::Exploring,
-                     true};
+        // Some robots share a cell, as robots passing through one another's do.
+        const bool shares = r > 0 && rng.chance(0.3);
+        TableEntry e{
+            shares ? b.entry(r - 1).cell : passable[rng.uniform_int(0, static_cast<std::int64_t>(passable.size()) - 1)],
+            kNoCell,
+            0,
+            0,
+            Activity::Idle,
+            Period::Exploring,
+            true};
         if (rng.chance(0.3)) e.target = passable[rng.uniform_int(0, static_cast<std::int64_t>(passable.size()) - 1)];
         b.learn(r, e);
       }

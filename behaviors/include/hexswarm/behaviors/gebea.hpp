@@ -75,7 +75,7 @@ class Gebea final : public Strategy {
     bool over = false;  // it heard someone, or the rays outgrew the map
   };
   std::vector<Asterisk> asterisk_;
-  std::vector<std::uint32_t> mark_;  // per cell: == stamp_ when it is an expansion in the current search
+  std::vector<std::uint32_t> mark_;           // per cell: == stamp_ when it is an expansion in the current search
   std::vector<std::uint32_t> looked_around_;  // per cell: == stamp_ once the list being drawn up covers its range
   std::uint32_t stamp_ = 0;
   std::int64_t stall_fallbacks_ = 0;

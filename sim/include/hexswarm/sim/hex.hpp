@@ -3,8 +3,8 @@
 // a cell), converted to axial/cube coordinates for distance, rings and lines.
 #include <algorithm>
 #include <array>
-#include <cstdlib>
 #include <cstdint>
+#include <cstdlib>
 #include <utility>
 #include <vector>
 
