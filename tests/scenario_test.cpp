@@ -35,6 +35,18 @@ TEST(Scenario, UnknownKeyNamesLineColumnAndSuggests) {
             "test.yaml:3:8: error: comm.rnage: unknown key 'rnage'; did you mean 'range'?");
 }
 
+TEST(Scenario, KeyInTheWrongSectionSuggestsTheSectionThatHasIt) {
+  EXPECT_EQ(error_of(std::string(kGood) + "explore_time: [1, 5]\n"),
+            "test.yaml:3:1: error: explore_time: unknown key 'explore_time'; did you mean 'map.explore_time'?");
+  EXPECT_EQ(error_of(std::string(kGood) + "comm: {consult: off}\n"),
+            "test.yaml:3:8: error: comm.consult: unknown key 'consult'; did you mean 'gebea.consult'?");
+  // A near spelling in the same section comes first; a key no section has gets no suggestion.
+  EXPECT_EQ(error_of(std::string(kGood) + "comm: {rnage: 2}\n"),
+            "test.yaml:3:8: error: comm.rnage: unknown key 'rnage'; did you mean 'range'?");
+  EXPECT_EQ(error_of(std::string(kGood) + "comm: {zzzzzz: 2}\n"),
+            "test.yaml:3:8: error: comm.zzzzzz: unknown key 'zzzzzz'");
+}
+
 TEST(Scenario, BadValuesAreNamed) {
   EXPECT_EQ(error_of("map: {width: -3, height: 6}\nrobots: {count: 3}\n"),
             "test.yaml:1:14: error: map.width: must be between 1 and 4096, got -3");

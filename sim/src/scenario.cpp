@@ -35,6 +35,18 @@ const std::map<std::string, std::vector<std::string>> kSchema = {
       "rubble"}},
 };
 
+// The section (a top-level key) whose mapping allows `key`, for a key written in the wrong place; empty
+// when none or several do. Sections of list items ("tasks[]") are left out: their keys are not a path.
+std::string section_with(const std::string& key) {
+  std::string found;
+  for (const auto& [section, keys] : kSchema) {
+    if (section.empty() || section.back() == ']' || std::find(keys.begin(), keys.end(), key) == keys.end()) continue;
+    if (!found.empty()) return "";
+    found = section;
+  }
+  return found;
+}
+
 class Reader {
  public:
   Reader(std::string source, std::set<std::string> overridden)
@@ -65,7 +77,11 @@ class Reader {
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
         std::string msg = "unknown key '" + key + "'";
         const std::string near = nearest_word(key, allowed);
+        // Within a list item a key of some section is more likely a wrong item than a wrong place.
+        const bool in_item = !schema_key.empty() && schema_key.back() == ']';
+        const std::string elsewhere = near.empty() && !in_item ? section_with(key) : "";
         if (!near.empty()) msg += "; did you mean '" + near + "'?";
+        if (!elsewhere.empty()) msg += "; did you mean '" + elsewhere + "." + key + "'?";
         fail(kv.first, full, msg);
       }
     }
