@@ -225,7 +225,8 @@ TEST(Belief, IndexesAgreeWithTheEntriesAcrossATeam) {
       if (next(2) == 0) cell[r] = std::clamp(cell[r] + next(3) - 1, 0, cells - 1);
       if (next(3) == 0) target[r] = next(4) == 0 ? kNoCell : std::clamp(cell[r] + next(5) - 2, 0, cells - 1);
       // A robot talks to one network at a time; which one changes now and then.
-      team[static_cast<std::size_t>((r + t / 10) % 4)].learn(r, at(cell[r], target[r], t, static_cast<std::uint32_t>(k)));
+      team[static_cast<std::size_t>((r + t / 10) % 4)].learn(r,
+                                                             at(cell[r], target[r], t, static_cast<std::uint32_t>(k)));
     }
     const std::size_t a = static_cast<std::size_t>(next(4)), b = static_cast<std::size_t>(next(4));
     if (next(4) == 0) team[a] = team[b];  // a split: one part carries on with a copy of the other's
@@ -253,10 +254,12 @@ TEST(Belief, OpeningsKeepADerivedListComplete) {
     b.for_each_robot_cell([&](CellId c) { free_near(c, list); });
   };
   std::set<CellId> list;
+  b.want_openings();  // as a cache does before it draws a list up or catches one up
   draw_up(list);
   std::uint64_t since = b.openings_end();
   int caught_up = 0;
   auto catch_up = [&](Tick t) {
+    b.want_openings();
     if (b.for_each_opening_since(since, [&](CellId c) { free_near(c, list); }))
       ++caught_up;
     else
@@ -279,6 +282,30 @@ TEST(Belief, OpeningsKeepADerivedListComplete) {
     catch_up(t);
   }
   EXPECT_GT(caught_up, 300);  // most steps caught up rather than drew up
+}
+
+// Openings are recorded only once a cache asked for them, and again only after it asks anew once they
+// were forgotten: no list can catch up across that point, so none can miss them.
+TEST(Belief, RecordsOpeningsOnlyOnceWanted) {
+  Belief b(20, 4);
+  b.learn(0, at(3, kNoCell, 0, 0));
+  b.learn(0, at(4, kNoCell, 1, 0));
+  EXPECT_EQ(b.openings_end(), 0U);
+  b.want_openings();
+  b.learn(0, at(5, kNoCell, 2, 0));  // left 4, arrived at 5
+  EXPECT_EQ(b.openings_end(), 2U);
+  std::vector<CellId> opened;
+  EXPECT_TRUE(b.for_each_opening_since(0, [&](CellId c) { opened.push_back(c); }));
+  EXPECT_EQ(opened, (std::vector<CellId>{4, 5}));
+  // The only listed robot goes: most of the table at once, so the openings are forgotten.
+  EXPECT_EQ(b.delist_unheard_since(10), 1);
+  const std::uint64_t after_forgetting = b.openings_end();
+  EXPECT_FALSE(b.for_each_opening_since(2, [](CellId) {}));
+  b.learn(1, at(7, kNoCell, 11, 0));
+  EXPECT_EQ(b.openings_end(), after_forgetting);
+  b.want_openings();
+  b.learn(1, at(8, kNoCell, 12, 0));
+  EXPECT_EQ(b.openings_end(), after_forgetting + 2);
 }
 
 }  // namespace

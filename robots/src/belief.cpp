@@ -68,6 +68,7 @@ void Belief::count(const Place& p, int sign) {
 }
 
 void Belief::open(CellId c) {
+  if (!openings_.wanted) return;
   // Past about one opening per robot, drawing a list up afresh costs less than catching up.
   if (openings_.cells.size() >= static_cast<std::size_t>(robot_count()) + 64) forget_openings();
   openings_.cells.push_back(c);
@@ -77,6 +78,7 @@ void Belief::forget_openings() {
   // One position past the end, so that a list brought up to date just now cannot catch up either.
   openings_.base += openings_.cells.size() + 1;
   openings_.cells.clear();
+  openings_.wanted = false;  // no list can catch up past this point: none need recording until one is drawn
 }
 
 bool Belief::note_task(const TaskSeen& t) {
@@ -158,7 +160,7 @@ int Belief::delist_unheard_since(Tick cutoff, RobotId keep, std::vector<RobotId>
   const bool most = 2 * n > listed_count_;
   if (most) forget_openings();
   for (RobotId r : expired_) {
-    if (!most) {
+    if (!most && openings_.wanted) {
       const Place& e = place_[r];
       if (e.cell != kNoCell) open(e.cell);
       if (e.target != kNoCell) open(e.target);

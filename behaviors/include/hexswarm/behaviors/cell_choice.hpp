@@ -63,13 +63,29 @@ class LayoutCache {
   // The list for b's current layout, drawn up by build(cells) when there is none.
   template <class Build>
   std::vector<CellId>& get(const Belief& b, Build&& build) {
-    return get(b, build, [](std::vector<CellId>&, std::uint64_t) { return false; });
+    return fetch(b, build, [](std::vector<CellId>&, std::uint64_t) { return false; });
   }
   // The same, but a list drawn up for an earlier layout of b is first offered to catch_up(cells, since),
   // which brings it up to date from b's openings since that position (see Belief::openings_end) and
   // returns true, or returns false if it cannot (then build runs).
   template <class Build, class CatchUp>
   std::vector<CellId>& get(const Belief& b, Build&& build, CatchUp&& catch_up) {
+    b.want_openings();  // what changes from here on is what the next catch-up of this list reads
+    return fetch(b, build, catch_up);
+  }
+  // The list for b's current layout if there is one, otherwise nullptr.
+  std::vector<CellId>* find(const Belief& b) {
+    Entry* e = fresh(b);
+    return e != nullptr ? &e->cells : nullptr;
+  }
+  void clear() {
+    entries_.clear();
+    held_ = 0;
+  }
+
+ private:
+  template <class Build, class CatchUp>
+  std::vector<CellId>& fetch(const Belief& b, Build&& build, CatchUp&& catch_up) {
     Entry* e = fresh(b);
     if (e != nullptr) return e->cells;
     if (held_ > budget_) {
@@ -88,17 +104,6 @@ class LayoutCache {
     entry.openings = b.openings_end();
     return entry.cells;
   }
-  // The list for b's current layout if there is one, otherwise nullptr.
-  std::vector<CellId>* find(const Belief& b) {
-    Entry* e = fresh(b);
-    return e != nullptr ? &e->cells : nullptr;
-  }
-  void clear() {
-    entries_.clear();
-    held_ = 0;
-  }
-
- private:
   struct Entry {
     std::uint64_t layout_version = 0;  // entries exist only once built
     std::uint64_t openings = 0;        // b.openings_end() when last brought up to date

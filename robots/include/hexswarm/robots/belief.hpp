@@ -126,10 +126,15 @@ class Belief {
   // arrived there (cells in its range come within reach), left it, or released its claim on it. Cells
   // explored, robots de-listed far away and claims made only ever take room away. So a list of cells
   // drawn up from an earlier layout of this object, plus what qualifies near each opening since, holds
-  // every cell that qualifies now. Positions count every opening since this object was made; a copy keeps
-  // none of its original's (a copy is a new object to caches: see uid), and older ones are dropped once
-  // a list would be cheaper to draw up afresh.
+  // every cell that qualifies now. Positions count every opening since a cache first asked for them (see
+  // want_openings); a copy keeps none of its original's (a copy is a new object to caches: see uid), and
+  // older ones are dropped once a list would be cheaper to draw up afresh.
   std::uint64_t openings_end() const { return openings_.base + openings_.cells.size(); }
+  // A cache is about to draw up or catch up a list from this object and will catch it up again later:
+  // openings are recorded from now on. Until then none are: most objects under network sharing change
+  // and split for ticks on end without anyone asking for a list, and recording what a de-listed robot
+  // frees costs a read of its place, a cache miss, each.
+  void want_openings() const { openings_.wanted = true; }
   // Calls f(cell) for each opening from position `from` on, and returns true; returns false, calling
   // nothing, when some of those are no longer kept.
   template <class F>
@@ -208,11 +213,15 @@ class Belief {
   struct Openings {
     std::uint64_t base = 0;  // position of cells[0]
     std::vector<CellId> cells;
+    // Whether they are being recorded: from want_openings() until they are next forgotten. Not part of
+    // the belief's meaning, so that a cache may set it through a const reference.
+    mutable bool wanted = false;
     Openings() = default;
     Openings(const Openings& o) : base(o.base + o.cells.size()) {}
     Openings& operator=(const Openings& o) {
       base = o.base + o.cells.size();
       cells.clear();
+      wanted = false;
       return *this;
     }
   };
@@ -240,7 +249,7 @@ class Belief {
     Tick oldest = std::numeric_limits<Tick>::max();
   };
   std::vector<ListedBlock> listed_;
-  std::vector<RobotId> expired_;  // scratch for the de-listing sweep
+  std::vector<RobotId> expired_;      // scratch for the de-listing sweep
   std::vector<TaskSeen> tasks_seen_;  // a handful: searched linearly
   // Every place a listed entry of this belief's holds is noted there, so that "who stands on (or claims)
   // this cell" reads a few candidates, not the table. Null for a belief alone, which counts them below.
