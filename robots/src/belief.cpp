@@ -69,8 +69,12 @@ void Belief::count(const Place& p, int sign) {
 
 void Belief::open(CellId c) {
   if (!openings_.wanted) return;
-  // Past about one opening per robot, drawing a list up afresh costs less than catching up.
-  if (openings_.cells.size() >= static_cast<std::size_t>(robot_count()) + 64) forget_openings();
+  // Past about one opening per robot, drawing a list up afresh costs less than catching up: no list
+  // will catch up with this one either.
+  if (openings_.cells.size() >= static_cast<std::size_t>(robot_count()) + 64) {
+    forget_openings();
+    return;
+  }
   openings_.cells.push_back(c);
 }
 
