@@ -35,12 +35,15 @@ const std::map<std::string, std::vector<std::string>> kSchema = {
       "rubble"}},
 };
 
+// The schema of one item of a list ("tasks[]"), not of a section's mapping.
+bool item_schema(const std::string& schema_key) { return !schema_key.empty() && schema_key.back() == ']'; }
+
 // The section (a top-level key) whose mapping allows `key`, for a key written in the wrong place; empty
-// when none or several do. Sections of list items ("tasks[]") are left out: their keys are not a path.
+// when none or several do. Schemas of list items are left out: their keys are not a path.
 std::string section_with(const std::string& key) {
   std::string found;
   for (const auto& [section, keys] : kSchema) {
-    if (section.empty() || section.back() == ']' || std::find(keys.begin(), keys.end(), key) == keys.end()) continue;
+    if (section.empty() || item_schema(section) || std::find(keys.begin(), keys.end(), key) == keys.end()) continue;
     if (!found.empty()) return "";
     found = section;
   }
@@ -78,8 +81,7 @@ class Reader {
         std::string msg = "unknown key '" + key + "'";
         const std::string near = nearest_word(key, allowed);
         // Within a list item a key of some section is more likely a wrong item than a wrong place.
-        const bool in_item = !schema_key.empty() && schema_key.back() == ']';
-        const std::string elsewhere = near.empty() && !in_item ? section_with(key) : "";
+        const std::string elsewhere = near.empty() && !item_schema(schema_key) ? section_with(key) : "";
         if (!near.empty()) msg += "; did you mean '" + near + "'?";
         if (!elsewhere.empty()) msg += "; did you mean '" + elsewhere + "." + key + "'?";
         fail(kv.first, full, msg);
