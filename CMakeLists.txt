@@ -12,6 +12,7 @@ option(HEXSWARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(HEXSWARM_BENCH "Build the benchmarks under bench/" ON)
 
 find_package(absl REQUIRED)
+find_package(Boost 1.74 REQUIRED)
 find_package(box2d REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -2,11 +2,13 @@
 # Checks that two hexswarm binaries give byte-identical outputs on a fixed set of reference runs: every
 # shipped grid scenario with each exploring strategy, the paper scenario over more seeds and settings,
 # a few larger swarms (network sharing, regroup stall, range 2) and a 10-run compare. An optimisation
-# that claims to change no result must pass this; wall-time lines are left out of the comparison.
-# Takes about 20 s per binary on a 2-core VM. Usage: bench/same_outputs.sh BIN_A BIN_B
+# that claims to change no result must pass this. The JSON keys named in IGNORE (default: profile, the
+# per-phase wall times) are left out of the comparison wherever they stand, e.g. IGNORE=profile,ci95
+# for a change of the confidence interval alone.
+# Takes about 20 s per binary on a 2-core VM. Usage: [IGNORE=k1,k2] bench/same_outputs.sh BIN_A BIN_B
 # Prints the number of runs and "identical", or "differ:" and the first files that differ (exit 1).
 set -euo pipefail
-[ $# -eq 2 ] || { sed -n '2,6p' "$0" >&2; exit 2; }
+[ $# -eq 2 ] || { sed -n '2,9p' "$0" >&2; exit 2; }
 here=$(cd "$(dirname "$0")/.." && pwd)
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
@@ -40,7 +42,7 @@ reference_runs() {
   local rc=0
   "$bin" compare "$paper" --runs 10 --out "$dir/compare" >/dev/null 2>&1 || rc=$?
   echo "compare --runs 10 -> $rc" >>"$dir/runs.txt"
-  find "$dir" \( -name summary.json -o -name compare.json \) -exec sed -i '/wall/d' {} +
+  find "$dir" \( -name summary.json -o -name compare.json \) -exec "$here/bench/strip_keys.py" "${IGNORE:-profile}" {} +
   # The runs' paths name the checkout; the outputs themselves must not.
   sed -i "s|$here/||g" "$dir/runs.txt"
 }

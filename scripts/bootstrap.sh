@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
-  libabsl-dev libbox2d-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libabsl-dev libboost-dev libbox2d-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libosmesa6-dev libstb-dev libpng-dev
   libgtest-dev libbenchmark-dev
 )

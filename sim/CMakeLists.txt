@@ -15,4 +15,4 @@ target_include_directories(hexswarm_sim PUBLIC include)
 target_link_libraries(hexswarm_sim
   PUBLIC hexswarm::robots nlohmann_json::nlohmann_json Threads::Threads box2d::box2d
   PRIVATE OpenMP::OpenMP_CXX
-  PRIVATE yaml-cpp hexswarm_warnings)
+  PRIVATE yaml-cpp Boost::headers hexswarm_warnings)

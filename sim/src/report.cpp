@@ -1,5 +1,7 @@
 #include "hexswarm/sim/report.hpp"
 
+#include <boost/math/distributions/students_t.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -13,14 +15,11 @@
 namespace hexswarm {
 namespace {
 
-// Two-sided 97.5% quantiles of Student's t for 1..30 degrees of freedom; beyond, the normal 1.96 is
-// within 2%.
+// The two-sided 95% interval's quantile of Student's t with df degrees of freedom, for every df: a
+// table cut off at 30 with the normal 1.96 beyond understated the interval by 2-4% at 32 to 60 runs.
 double t975(int df) {
-  static const double table[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
-                                 2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
-                                 2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
   if (df < 1) return 0;
-  return df <= 30 ? table[df - 1] : 1.96;
+  return boost::math::quantile(boost::math::students_t_distribution<double>(df), 0.975);
 }
 
 nlohmann::ordered_json stat_json(const Stat& s) { return {{"mean", s.mean}, {"std", s.std}, {"ci95", s.ci95}}; }
