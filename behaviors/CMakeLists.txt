@@ -2,7 +2,7 @@ add_library(hexswarm_behaviors
   src/gebea.cpp
   src/frontier.cpp
   src/parallel_alignment.cpp
-  src/strategies.cpp
+  src/components.cpp
   src/cell_choice.cpp
   src/reactive_pilot.cpp
   src/oracle_allocation.cpp

@@ -5,7 +5,7 @@
 
 #include <thread>
 
-#include "hexswarm/behaviors/strategies.hpp"
+#include "hexswarm/behaviors/components.hpp"
 #include "hexswarm/sim/batch.hpp"
 
 namespace hs = hexswarm;
@@ -13,13 +13,14 @@ namespace hs = hexswarm;
 namespace {
 
 hs::Scenario paper() {
-  return hs::load_scenario(std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/paper_fig4.yaml", {}, hs::strategy_names());
+  return hs::load_scenario(std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/paper_fig4.yaml", {},
+                           hs::shipped_components());
 }
 
 void PaperRun(benchmark::State& state, const std::string& strategy) {
   const hs::Scenario s = paper();
   for (auto _ : state) {
-    auto st = hs::make_strategy(strategy);
+    auto st = hs::make_strategy(hs::shipped_components(), s, strategy);
     benchmark::DoNotOptimize(hs::run_grid(s, *st).completion_time);
   }
 }
@@ -33,7 +34,9 @@ void PaperCompare30(benchmark::State& state) {
   for (auto _ : state) {
     auto runs = hs::run_paired(
         s, {{"gebea"}, {"parallel_alignment"}, {"frontier"}}, 30,
-        [](const hs::Scenario& sc, const hs::Variant& v) { return hs::run_grid(sc, *hs::make_strategy(v.strategy)); },
+        [](const hs::Scenario& sc, const hs::Variant& v) {
+          return hs::run_grid(sc, *hs::make_strategy(hs::shipped_components(), sc, v.strategy));
+        },
         threads);
     benchmark::DoNotOptimize(runs.front().front().completion_time);
   }

@@ -1,5 +1,7 @@
 add_library(hexswarm_sim
   src/hex.cpp
+  src/options.cpp
+  src/registry.cpp
   src/scenario.cpp
   src/topology.cpp
   src/knowledge.cpp

@@ -165,3 +165,21 @@ TEST(Cli, HelpForEveryVerb) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, ListAndKeysPrintTheRegistryAndTheSchema) {
+  const Outcome list = sh("list");
+  EXPECT_EQ(list.code, 0) << list.err;
+  EXPECT_EQ(list.out.rfind("strategy  gebea ", 0), 0U) << list.out;
+  EXPECT_NE(list.out.find("\nstrategy  parallel_alignment  reconstruction:"), std::string::npos) << list.out;
+  const Outcome keys = sh("keys comm");
+  EXPECT_EQ(keys.code, 0) << keys.err;
+  EXPECT_EQ(keys.out.rfind("comm.range ", 0), 0U) << keys.out;
+  EXPECT_NE(keys.out.find("\ncomm.share          choice   network  network|global"), std::string::npos) << keys.out;
+  const Outcome bad = sh("keys comn");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("keys: error: no section 'comn'; did you mean 'comm'?"), std::string::npos) << bad.err;
+}
+
+}  // namespace

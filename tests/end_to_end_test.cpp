@@ -23,7 +23,7 @@ TEST(EndToEnd, EveryShippedScenarioCompletesWithEveryConsult) {
   ASSERT_GE(files.size(), 4U);
   for (const auto& file : files) {
     for (const char* consult : {"off", "alarm", "alarm_at_target"}) {
-      for (const auto& strategy : strategy_names()) {
+      for (const auto& strategy : testing::components().strategy_names()) {
         const Scenario s = testing::shipped(file, {{"gebea.consult", consult}});
         check_runnable(s);
         const RunResult r = testing::run(s, strategy);

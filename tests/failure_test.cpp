@@ -43,8 +43,8 @@ TEST(Failures, ReconnectionGoesToTheLastHeardRobotsCell) {
   const Scenario s =
       testing::scenario_from("map: {width: 12, height: 8}\nrobots: {count: 3}\ngebea: {stall: regroup}\n");
   const HexMap map = build_map(s);
-  Gebea g;
-  g.reset({s, map, {0, 1, 2}});
+  Gebea g(s.options("gebea"));
+  g.reset({map, {0, 1, 2}});
   Belief b(map.cell_count(), 3);
   const CellId here = map.id({2, 2}), failed_at = map.id({6, 5}), older = map.id({10, 1});
   b.learn(0, {here, kNoCell, 20, 0, Activity::Idle, Period::Exploring, true});
@@ -64,8 +64,8 @@ TEST(Strays, AsteriskRaysGoOutAndBackAlongTheSixDirections) {
       testing::scenario_from("map: {width: 15, height: 15}\nrobots: {count: 2}\ngebea: {asterisk_radius: 2}\n");
   const HexMap map = build_map(s);
   const CellId origin = map.id({7, 7});
-  Gebea g;
-  g.reset({s, map, {origin, 0}});
+  Gebea g(s.options("gebea"));
+  g.reset({map, {origin, 0}});
   Belief b(map.cell_count(), 2);  // robot 0 has heard nobody: not even robot 1
   b.learn(0, {origin, kNoCell, 0, 0, Activity::Idle, Period::Exploring, true});
   testing::FakeSensors sensors;

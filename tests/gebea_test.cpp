@@ -18,7 +18,7 @@ struct Fixture {
   HexMap map = build_map(scenario);
   Gebea gebea;
   Belief belief{map.cell_count(), 2};
-  Fixture() { gebea.reset({scenario, map, {0, 1}}); }
+  Fixture() { gebea.reset({map, {0, 1}}); }
 };
 
 TEST(Gebea, ExpansionNeedsAnotherRobotInRange) {
@@ -92,8 +92,8 @@ TEST(Gebea, AlarmMakesItWaitWithoutHoldingTheCell) {
 TEST(Gebea, PatienceEndsAStandingAlarm) {
   Scenario s = testing::scenario_from("map: {width: 9, height: 9}\nrobots: {count: 2}\ngebea: {consult_patience: 3}\n");
   const HexMap map = build_map(s);
-  Gebea g;
-  g.reset({s, map, {0, 1}});
+  Gebea g(s.options("gebea"));
+  g.reset({map, {0, 1}});
   Belief b(map.cell_count(), 2);
   const CellId self = map.id({2, 4});
   b.learn(0, at(self));
@@ -167,7 +167,7 @@ TEST(Gebea, FastNearestExpansionMatchesTheDefinition) {
     for (std::uint64_t trial = 0; trial < 200; ++trial) {
       RandomStream rng(trial, "fast_nearest_test");
       Gebea g;
-      g.reset({s, map, std::vector<CellId>(12, 0)});
+      g.reset({map, std::vector<CellId>(12, 0)});
       Belief b(map.cell_count(), 12);
       for (int i = 0; i < 220; ++i)
         b.mark_explored(passable[rng.uniform_int(0, static_cast<std::int64_t>(passable.size()) - 1)]);
@@ -210,7 +210,7 @@ TEST(Frontier, FastNearestFreeCellMatchesAPlainSearch) {
     for (std::uint64_t trial = 0; trial < 100; ++trial) {
       RandomStream rng(trial, "fast_free_test");
       Frontier f;
-      f.reset({s, map, std::vector<CellId>(6, 0)});
+      f.reset({map, std::vector<CellId>(6, 0)});
       Belief b(map.cell_count(), 6);
       // Late in a run: all but a few cells explored.
       std::vector<char> open(static_cast<std::size_t>(map.cell_count()), 0);

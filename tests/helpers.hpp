@@ -5,19 +5,21 @@
 #include <filesystem>
 #include <string>
 
-#include "hexswarm/behaviors/strategies.hpp"
+#include "hexswarm/behaviors/components.hpp"
 #include "hexswarm/sim/grid_run.hpp"
 #include "hexswarm/sim/knowledge.hpp"
 #include "hexswarm/sim/scenario.hpp"
 
 namespace hexswarm::testing {
 
+inline const Registry& components() { return shipped_components(); }
+
 inline Scenario scenario_from(const std::string& yaml, const std::vector<Override>& overrides = {}) {
-  return parse_scenario(yaml, "test.yaml", overrides, strategy_names());
+  return parse_scenario(yaml, "test.yaml", overrides, components());
 }
 
 inline Scenario shipped(const std::string& name, const std::vector<Override>& overrides = {}) {
-  return load_scenario(std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/" + name, overrides, strategy_names());
+  return load_scenario(std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/" + name, overrides, components());
 }
 
 // Sensors a test sets by hand: what a strategy sees besides its belief.
@@ -45,8 +47,8 @@ inline std::filesystem::path scratch(const std::string& name) {
 
 // A grid run; the scenario's tasks, if any, get the allocator the command line would give them.
 inline RunResult run(const Scenario& s, const std::string& strategy, RunOptions options = {}) {
-  auto st = make_strategy(strategy);
-  const auto allocator = make_allocator(s);
+  auto st = make_strategy(components(), s, strategy);
+  const auto allocator = make_allocator(components(), s);
   if (!options.allocator) options.allocator = allocator.get();
   return run_grid(s, *st, options);
 }

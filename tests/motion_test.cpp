@@ -165,9 +165,9 @@ TEST(MotionWorld, RubbleStaysInsideItsCellAndClearOfTheLanesBetweenCentres) {
 }
 
 RunResult run_motion_of(const Scenario& s, const std::string& strategy, RunOptions options = {}) {
-  auto st = make_strategy(strategy);
-  auto pilot = make_pilot(s.motion);
-  const auto allocator = make_allocator(s);
+  auto st = make_strategy(testing::components(), s, strategy);
+  auto pilot = testing::components().pilot(s.motion.avoidance)->make(pilot_params(s.motion));
+  const auto allocator = make_allocator(testing::components(), s);
   options.allocator = allocator.get();
   return run_motion(s, *st, *pilot, options);
 }

@@ -13,7 +13,7 @@ TEST(ParallelAlignment, SweepsBoustrophedonLanes) {
   const Scenario s = testing::scenario_from("map: {width: 4, height: 5}\nrobots: {count: 2, start: line}\n");
   const HexMap map = build_map(s);
   ParallelAlignment pa;
-  pa.reset({s, map, start_cells(s, map)});
+  pa.reset({map, start_cells(s, map)});
   EXPECT_EQ(pa.steps(), 3 * 4);  // lanes of 2 rows: rows 0-1, 2-3, 4
   EXPECT_EQ(pa.slot(0, 0), map.id({0, 0}));
   EXPECT_EQ(pa.slot(1, 3), map.id({3, 1}));

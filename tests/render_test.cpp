@@ -201,19 +201,19 @@ TEST(Render, RunWritesFramesOnlyWhenAsked) {
 }
 
 TEST(Render, CoverageChartShowsEachStrategy) {
-  const Scenario s = testing::shipped("paper_fig4.yaml");
-  std::vector<std::vector<RunResult>> runs(2);
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    Scenario x = s;
-    x.seed = seed;
-    runs[0].push_back(testing::run(x, "gebea"));
-    runs[1].push_back(testing::run(x, "frontier"));
+  // Plain series, as the command line builds them from a comparison's bands: one fast, one slow.
+  std::vector<CoverageSeries> series(2);
+  for (int t = 0; t <= 400; ++t) {
+    const double fast = std::min(1.0, t / 200.0), slow = t / 400.0;
+    series[0].band.mean.push_back(fast);
+    series[0].band.low.push_back(fast * 0.9);
+    series[0].band.high.push_back(std::min(1.0, fast * 1.1));
+    series[1].band.mean.push_back(slow);
+    series[1].band.low.push_back(slow * 0.9);
+    series[1].band.high.push_back(std::min(1.0, slow * 1.1));
   }
-  const auto series = coverage_series({"gebea", "frontier"}, runs);
-  ASSERT_EQ(series.size(), 2U);
-  EXPECT_DOUBLE_EQ(series[0].band.mean.back(), 1.0);
-  EXPECT_LE(series[1].band.low[300], series[1].band.mean[300]);
-  EXPECT_LE(series[1].band.mean[300], series[1].band.high[300]);
+  series[0].name = "fast";
+  series[1].name = "slow";
   auto canvas = make_offscreen_canvas(640, 360);
   draw_coverage_chart(*canvas, series, "chart");
   std::vector<std::uint8_t> rgba;

@@ -1,11 +1,11 @@
 // The statistics compare.json reports: mean, sample standard deviation and the half-width of the 95%
 // confidence interval of the mean, with Student's t quantile at n-1 degrees of freedom.
+#include "hexswarm/sim/report.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
-
-#include "hexswarm/sim/report.hpp"
 
 namespace hexswarm {
 namespace {
@@ -40,6 +40,38 @@ TEST(Statistics, OneValueHasNoSpread) {
   EXPECT_EQ(s.n, 1);
   EXPECT_DOUBLE_EQ(s.mean, 7);
   EXPECT_DOUBLE_EQ(s.ci95, 0);
+}
+
+RunResult with_coverage(const std::vector<double>& fractions, int ticks_per_step = 1) {
+  RunResult r;
+  r.ticks_per_step = ticks_per_step;
+  for (std::size_t t = 0; t < fractions.size(); ++t) r.coverage.push_back({static_cast<Tick>(t), fractions[t], 1, 1.0});
+  return r;
+}
+
+TEST(CoverageBands, MeanLowestAndHighestRunPerStepAFinishedRunStayingAtItsEnd) {
+  // Strategy 0: a run done at step 2 and one at step 4; strategy 1: one run.
+  const std::vector<std::vector<RunResult>> runs = {
+      {with_coverage({0, 0.5, 1.0}), with_coverage({0, 0.25, 0.5, 0.75, 1.0})}, {with_coverage({0, 0.1, 0.2})}};
+  const auto bands = coverage_bands(runs);
+  ASSERT_EQ(bands.size(), 2U);
+  const std::vector<double> mean0 = {0, 0.375, 0.75, 0.875, 1.0}, low0 = {0, 0.25, 0.5, 0.75, 1.0},
+                            high0 = {0, 0.5, 1.0, 1.0, 1.0};
+  EXPECT_EQ(bands[0].mean, mean0);
+  EXPECT_EQ(bands[0].low, low0);
+  EXPECT_EQ(bands[0].high, high0);
+  // Every band runs to the longest run's end.
+  const std::vector<double> one = {0, 0.1, 0.2, 0.2, 0.2};
+  EXPECT_EQ(bands[1].mean, one);
+  EXPECT_EQ(bands[1].low, one);
+  EXPECT_EQ(bands[1].high, one);
+}
+
+TEST(CoverageBands, SampledOncePerGridStepAtTheMotionLevel) {
+  // 2 ticks per step: samples at ticks 0, 2, 4 are steps 0, 1, 2.
+  const auto bands = coverage_bands({{with_coverage({0, 0.1, 0.3, 0.6, 1.0}, 2)}});
+  const std::vector<double> expected = {0, 0.3, 1.0};
+  EXPECT_EQ(bands[0].mean, expected);
 }
 
 }  // namespace

@@ -4,15 +4,36 @@
 
 namespace hexswarm {
 
+OptionSchema Gebea::option_schema() {
+  OptionSchema s;
+  s.choice("consult", "alarm", {"off", "alarm", "alarm_at_target"},
+           "the router consult before leaving: off; alarm, a neighbour alarms when the robot is its only router; "
+           "alarm_at_target, when the move would cut some robot off")
+      .choice("stall", "frontier", {"frontier", "regroup"},
+              "with no expansion: frontier, the nearest believed-unexplored free cell; regroup, first walk back to "
+              "where a robot was last heard")
+      .integer("consult_patience", 0, 0, 1000000,
+               "grid steps a robot waits on a standing alarm before it leaves anyway; 0: as long as it stands")
+      .integer("asterisk_radius", 6, 1, 100000, "cells a stray's first asterisk rays reach; doubled each round");
+  return s;
+}
+
+Gebea::Gebea(const Options& o)
+    : consult_(o.word("consult") == "off"     ? Consult::Off
+               : o.word("consult") == "alarm" ? Consult::Alarm
+                                              : Consult::AlarmAtTarget),
+      stall_(o.word("stall") == "regroup" ? Stall::Regroup : Stall::Frontier),
+      consult_patience_steps_(static_cast<int>(o.integer("consult_patience"))),
+      asterisk_radius_(static_cast<int>(o.integer("asterisk_radius"))) {}
+
 void Gebea::reset(const StrategyContext& context) {
   map_ = &context.map;
-  range_ = context.scenario.comm.range;
-  config_ = context.scenario.gebea;
-  config_.consult_patience *= context.ticks_per_step;  // the patience is in grid steps
+  range_ = context.radio_range;
+  consult_patience_ = consult_patience_steps_ * context.ticks_per_step;
   paths_ = std::make_unique<PathFinder>(context.map);
   waited_.assign(context.start_cells.size(), 0);
   asterisk_.clear();
-  for (CellId start : context.start_cells) asterisk_.push_back({start, 0, config_.asterisk_radius, true, false});
+  for (CellId start : context.start_cells) asterisk_.push_back({start, 0, asterisk_radius_, true, false});
   mark_.assign(static_cast<std::size_t>(context.map.cell_count()), 0);
   looked_around_.assign(mark_.size(), 0);
   stamp_ = 0;
@@ -158,7 +179,7 @@ Command Gebea::decide(const RobotView& v) {
   }
   const Belief& b = v.belief;
   CellId target = nearest_expansion(b, v.self, v.cell);
-  if (target == kNoCell && config_.stall == Stall::Regroup) {
+  if (target == kNoCell && stall_ == Stall::Regroup) {
     if (const CellId back = regroup_cell(b, v.self, v.cell); back != kNoCell) {
       ++regroups_;
       waited_[v.self] = 0;
@@ -174,10 +195,10 @@ Command Gebea::decide(const RobotView& v) {
     ++stall_fallbacks_;
   }
   // The router consult happens before leaving a cell, not on the way.
-  const bool alarm = config_.consult != Consult::Off && !v.in_transit &&
-                     v.sensors.departure_alarm(v.self, config_.consult == Consult::AlarmAtTarget ? target : kNoCell);
+  const bool alarm = consult_ != Consult::Off && !v.in_transit &&
+                     v.sensors.departure_alarm(v.self, consult_ == Consult::AlarmAtTarget ? target : kNoCell);
   if (alarm) {
-    if (config_.consult_patience == 0 || waited_[v.self] < config_.consult_patience) {
+    if (consult_patience_ == 0 || waited_[v.self] < consult_patience_) {
       ++waited_[v.self];
       ++consult_waits_;
       // Waiting releases the claim: a robot held by an alarm must not also hold a cell that a robot free

@@ -5,20 +5,8 @@
 #include <cstdio>
 
 #include "hexswarm/render/png.hpp"
-#include "hexswarm/sim/report.hpp"
 
 namespace hexswarm::render {
-
-std::vector<CoverageSeries> coverage_series(const std::vector<std::string>& strategies,
-                                            const std::vector<std::vector<RunResult>>& runs) {
-  auto bands = coverage_bands(runs);
-  std::vector<CoverageSeries> out;
-  for (std::size_t s = 0; s < strategies.size(); ++s) {
-    const bool reconstructed = strategy_note(strategies[s]).rfind("reconstruction", 0) == 0;
-    out.push_back({strategies[s] + (reconstructed ? " (reconstruction)" : ""), std::move(bands[s])});
-  }
-  return out;
-}
 
 Rgb series_colour(std::size_t i) {
   static const Rgb colours[] = {{230, 90, 40}, {40, 120, 220}, {40, 160, 80}, {150, 70, 190}, {200, 160, 0}};

@@ -1,5 +1,6 @@
-// hexswarm: the command line. Verbs: run (one scenario, one seed), compare (paired seeds, several
-// strategies and levels), validate (the motion level, looking for collisions and broken invariants).
+// hexswarm: the command line, the one place that knows every library. Verbs: run (one scenario, one
+// seed), compare (paired seeds, several strategies and levels), validate (the motion level, looking for
+// collisions and broken invariants), list (the registered components), keys (every scenario key).
 // Exit codes: 0 success, 1 a run that did not complete or a validation that found a fault, 2 bad usage or
 // a bad scenario.
 #include <unistd.h>
@@ -12,7 +13,7 @@
 #include <sstream>
 #include <thread>
 
-#include "hexswarm/behaviors/strategies.hpp"
+#include "hexswarm/behaviors/components.hpp"
 #include "hexswarm/render/chart.hpp"
 #include "hexswarm/render/scene.hpp"
 #include "hexswarm/sim/batch.hpp"
@@ -22,6 +23,16 @@
 namespace hs = hexswarm;
 
 namespace {
+
+const hs::Registry& registry() { return hs::shipped_components(); }
+
+const std::vector<std::string> kLevels = {"grid", "motion"};
+
+std::string join(const std::vector<std::string>& words) {
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : ", ") + w;
+  return out;
+}
 
 struct Common {
   std::string file;
@@ -40,7 +51,7 @@ void add_common(CLI::App* cmd, Common& c) {
 hs::Scenario load(const Common& c) {
   std::vector<hs::Override> overrides;
   for (const auto& s : c.sets) overrides.push_back(hs::parse_override(s));
-  hs::Scenario sc = hs::load_scenario(c.file, overrides, hs::strategy_names());
+  hs::Scenario sc = hs::load_scenario(c.file, overrides, registry());
   hs::check_runnable(sc);
   return sc;
 }
@@ -48,35 +59,35 @@ hs::Scenario load(const Common& c) {
 // One run uses every core for the motion level's sensing and steering; compare runs one run per core.
 int all_cores() { return static_cast<int>(std::max(1U, std::thread::hardware_concurrency())); }
 
-void check_level(const std::string& flag, const std::string& level) {
-  if (level == "grid" || level == "motion") return;
-  const auto near = hs::nearest_word(level, {"grid", "motion"});
-  throw hs::ScenarioError(flag + ": error: unknown level '" + level + "'" +
-                          (near.empty() ? "; expected grid or motion" : "; did you mean '" + near + "'?"));
+// Throws a usage error naming `flag` (and the nearest valid name) when `name` is not one of `names`.
+void check_name(const std::string& flag, const char* what, const std::string& name,
+                const std::vector<std::string>& names) {
+  if (std::find(names.begin(), names.end(), name) != names.end()) return;
+  const auto near = hs::nearest_word(name, names);
+  throw hs::ScenarioError(flag + ": error: unknown " + what + " '" + name + "'" +
+                          (near.empty() ? "; expected one of: " + join(names) : "; did you mean '" + near + "'?"));
 }
 
-// One run of sc at a level; the motion level's behaviour is the one motion.avoidance names.
-// One run of sc at a level; the motion level's behaviour is the one motion.avoidance names, and the
-// scenario's tasks get their allocator.
-hs::RunResult run_at(const std::string& level, const hs::Scenario& sc, hs::Strategy& strategy,
+// One run of the scenario's strategy `name` at a level: the motion level's bodies are steered by the
+// pilot motion.avoidance names, and the scenario's tasks get their allocator.
+hs::RunResult run_at(const std::string& level, const hs::Scenario& sc, const std::string& name,
                      hs::RunOptions options = {}) {
-  const auto allocator = hs::make_allocator(sc);
+  const auto strategy = hs::make_strategy(registry(), sc, name);
+  const auto allocator = hs::make_allocator(registry(), sc);
   options.allocator = allocator.get();
-  if (level == "grid") return hs::run_grid(sc, strategy, options);
-  const auto pilot = hs::make_pilot(sc.motion);
-  return hs::run_motion(sc, strategy, *pilot, options);
+  hs::RunResult r;
+  if (level == "grid") {
+    r = hs::run_grid(sc, *strategy, options);
+  } else {
+    const auto pilot = registry().pilot(sc.motion.avoidance)->make(hs::pilot_params(sc.motion));
+    r = hs::run_motion(sc, *strategy, *pilot, options);
+  }
+  r.strategy_note = registry().strategy(name)->description;
+  return r;
 }
 
 std::string default_out(const Common& c, const std::string& suffix) {
   return (std::filesystem::path("out") / (std::filesystem::path(c.file).stem().string() + suffix)).string();
-}
-
-std::vector<std::string> split(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream ss(list);
-  for (std::string item; std::getline(ss, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
 }
 
 void print_run(const hs::RunResult& r) {
@@ -91,15 +102,6 @@ void print_run(const hs::RunResult& r) {
             << m.robot_obstacle << ", robot-wall " << m.robot_wall << "; min clearance " << m.min_clearance << " m\n";
 }
 
-// Throws a usage error naming `flag` (and the nearest valid name) when `name` is no strategy.
-void check_strategy(const std::string& flag, const std::string& name) {
-  const auto names = hs::strategy_names();
-  if (std::find(names.begin(), names.end(), name) != names.end()) return;
-  const auto near = hs::nearest_word(name, names);
-  throw hs::ScenarioError(flag + ": error: unknown strategy '" + name + "'" +
-                          (near.empty() ? "" : "; did you mean '" + near + "'?"));
-}
-
 bool on_path(const std::string& program) {
   const char* path = std::getenv("PATH");
   std::stringstream dirs(path ? path : "");
@@ -108,7 +110,6 @@ bool on_path(const std::string& program) {
   return false;
 }
 
-// Frames go to DIR/.frames.tmp while the run lasts and become DIR/frames only when it has finished.
 // A line on stderr every few seconds while a long run lasts.
 std::function<void(hs::Tick, double)> progress_line() {
   auto start = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
@@ -121,8 +122,8 @@ std::function<void(hs::Tick, double)> progress_line() {
   };
 }
 
-int record_frames(const std::string& out, const std::string& level, const hs::Scenario& sc, hs::Strategy& strategy,
-                  hs::RunResult& result) {
+// Frames go to DIR/.frames.tmp while the run lasts and become DIR/frames only when it has finished.
+int record_frames(const std::string& out, const std::string& level, const hs::Scenario& sc, hs::RunResult& result) {
   namespace fs = std::filesystem;
   const fs::path tmp = fs::path(out) / ".frames.tmp", final_dir = fs::path(out) / "frames";
   fs::remove_all(tmp);
@@ -135,7 +136,7 @@ int record_frames(const std::string& out, const std::string& level, const hs::Sc
     options.frames = &recorder;
     options.progress = progress_line();
     options.threads = all_cores();
-    result = run_at(level, sc, strategy, options);
+    result = run_at(level, sc, sc.strategy, options);
     written = recorder.finish();
   }
   fs::remove_all(final_dir);
@@ -145,25 +146,24 @@ int record_frames(const std::string& out, const std::string& level, const hs::Sc
 
 int cmd_run(const Common& c, const std::string& strategy_name, const std::vector<std::uint64_t>& seed, bool frames,
             const std::string& video) {
-  check_level("--level", c.level);
+  check_name("--level", "level", c.level, kLevels);
   if (!video.empty() && !on_path("ffmpeg"))
     throw hs::ScenarioError(
         "--video: error: ffmpeg is not installed (apt-get install ffmpeg); the frames alone "
         "need only --frames");
   hs::Scenario sc = load(c);
   if (!strategy_name.empty()) {
-    check_strategy("--strategy", strategy_name);
+    check_name("--strategy", "strategy", strategy_name, registry().strategy_names());
     sc.strategy = strategy_name;
   }
   if (!seed.empty()) sc.seed = seed.front();
-  auto strategy = hs::make_strategy(sc.strategy);
   const std::string out = c.out.empty() ? default_out(c, "") : c.out;
   hs::RunResult r;
   int written = 0;
   if (frames || !video.empty())
-    written = record_frames(out, c.level, sc, *strategy, r);
+    written = record_frames(out, c.level, sc, r);
   else
-    r = run_at(c.level, sc, *strategy, {hs::KnowledgeModel::Automatic, nullptr, progress_line(), all_cores()});
+    r = run_at(c.level, sc, sc.strategy, {hs::KnowledgeModel::Automatic, nullptr, progress_line(), all_cores()});
   hs::write_outputs(out, {{"summary.json", hs::summary_json(r).dump(2) + "\n"}, {"coverage.csv", hs::coverage_csv(r)}});
   print_run(r);
   std::cout << "wrote " << out << "/summary.json and " << out << "/coverage.csv\n";
@@ -177,15 +177,24 @@ int cmd_run(const Common& c, const std::string& strategy_name, const std::vector
   return r.completed ? 0 : 1;
 }
 
-int cmd_compare(const Common& c, const std::string& strategy_list, const std::string& levels, int runs,
-                unsigned threads) {
-  const auto level_names = split(levels);
+// The chart's series: one per variant, a reconstructed strategy labelled so.
+std::vector<hs::render::CoverageSeries> chart_series(const std::vector<hs::Variant>& variants,
+                                                     std::vector<hs::CoverageBand> bands) {
+  std::vector<hs::render::CoverageSeries> out;
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    const bool reconstructed = registry().strategy(variants[v].strategy)->description.rfind("reconstruction", 0) == 0;
+    out.push_back({variants[v].label() + (reconstructed ? " (reconstruction)" : ""), std::move(bands[v])});
+  }
+  return out;
+}
+
+int cmd_compare(const Common& c, const std::vector<std::string>& strategy_names,
+                const std::vector<std::string>& level_names, int runs, unsigned threads) {
   if (level_names.empty()) throw hs::ScenarioError("--levels: error: name at least one level");
-  for (const auto& level : level_names) check_level("--levels", level);
+  for (const auto& level : level_names) check_name("--levels", "level", level, kLevels);
   const hs::Scenario sc = load(c);
-  const auto strategy_names = split(strategy_list);
   if (strategy_names.empty()) throw hs::ScenarioError("--strategies: error: name at least one strategy");
-  for (const auto& s : strategy_names) check_strategy("--strategies", s);
+  for (const auto& s : strategy_names) check_name("--strategies", "strategy", s, registry().strategy_names());
   std::vector<hs::Variant> variants;
   std::vector<std::string> strategies;  // the variants' labels
   for (const auto& s : strategy_names)
@@ -202,16 +211,14 @@ int cmd_compare(const Common& c, const std::string& strategy_list, const std::st
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cerr << "compare: " << done << "/" << total << " runs, " << s << " s\n";
   };
-  auto run_variant = [](const hs::Scenario& s, const hs::Variant& v) {
-    auto strategy = hs::make_strategy(v.strategy);
-    return run_at(v.level, s, *strategy);
-  };
+  auto run_variant = [](const hs::Scenario& s, const hs::Variant& v) { return run_at(v.level, s, v.strategy); };
   const auto results = hs::run_paired(sc, variants, runs, run_variant, threads, progress);
   const auto j = hs::compare_json(sc.name, strategies, results);
   const std::string out = c.out.empty() ? default_out(c, "-compare") : c.out;
-  hs::write_outputs(out, {{"compare.json", j.dump(2) + "\n"},
-                          {"coverage_mean.csv", hs::compare_coverage_csv(strategies, hs::coverage_bands(results))}});
-  hs::render::write_coverage_chart(out + "/coverage.png", hs::render::coverage_series(strategies, results),
+  const auto bands = hs::coverage_bands(results);
+  hs::write_outputs(
+      out, {{"compare.json", j.dump(2) + "\n"}, {"coverage_mean.csv", hs::compare_coverage_csv(strategies, bands)}});
+  hs::render::write_coverage_chart(out + "/coverage.png", chart_series(variants, bands),
                                    sc.name + ": coverage over " + std::to_string(runs) + " paired runs");
   bool all_completed = true;
   for (std::size_t s = 0; s < strategies.size(); ++s) {
@@ -231,12 +238,11 @@ int cmd_compare(const Common& c, const std::string& strategy_list, const std::st
 int cmd_validate(const Common& c, const std::string& strategy_name) {
   hs::Scenario sc = load(c);
   if (!strategy_name.empty()) {
-    check_strategy("--strategy", strategy_name);
+    check_name("--strategy", "strategy", strategy_name, registry().strategy_names());
     sc.strategy = strategy_name;
   }
-  auto strategy = hs::make_strategy(sc.strategy);
   const hs::RunResult r =
-      run_at("motion", sc, *strategy, {hs::KnowledgeModel::Automatic, nullptr, progress_line(), all_cores()});
+      run_at("motion", sc, sc.strategy, {hs::KnowledgeModel::Automatic, nullptr, progress_line(), all_cores()});
   print_run(r);
   const hs::MotionResult& m = *r.motion;
   for (const auto& f : m.faults) std::cout << c.file << ": fault: " << f << "\n";
@@ -248,6 +254,11 @@ int cmd_validate(const Common& c, const std::string& strategy_name) {
   const bool ok = m.fault_count == 0 && !timed_out;
   std::cout << (ok ? "valid: " : "INVALID: ") << m.fault_count << " faults (contacts and broken invariants)\n";
   return ok ? 0 : 1;
+}
+
+int cmd_keys(const std::string& section, bool markdown) {
+  std::cout << (markdown ? hs::keys_markdown(registry()) : hs::keys_listing(registry(), section));
+  return 0;
 }
 
 }  // namespace
@@ -265,20 +276,22 @@ int main(int argc, char** argv) {
   add_common(run, run_opts);
   run->add_option("--level", run_opts.level, "grid (the paper's model) or motion (Box2D bodies)")
       ->capture_default_str();
-  run->add_option("--strategy", run_strategy, "strategy, overriding the scenario's");
+  run->add_option("--strategy", run_strategy, "strategy, overriding the scenario's (hexswarm list)");
   run->add_option("--seed", run_seed, "seed, overriding the scenario's")->expected(1);
-  run->add_flag("--frames", frames, "write DIR/frames/frame_NNNNNN.png every render.every ticks");
+  run->add_flag("--frames", frames, "write DIR/frames/frame_NNNNNN.png every render.every grid steps");
   run->add_option("--video", video, "also make an MP4 of the frames (needs ffmpeg)")->type_name("FILE.mp4");
 
   Common cmp_opts;
-  std::string strategies = "gebea,parallel_alignment,frontier";
-  std::string levels = "grid";
+  std::vector<std::string> strategies = {"gebea", "parallel_alignment", "frontier"};
+  std::vector<std::string> levels = {"grid"};
   int runs = 30;
   unsigned threads = std::max(1U, std::thread::hardware_concurrency());
   CLI::App* cmp = app.add_subcommand("compare", "paired seeds across strategies; writes DIR/compare.json");
   add_common(cmp, cmp_opts);
-  cmp->add_option("--strategies", strategies, "comma-separated strategies")->capture_default_str();
-  cmp->add_option("--levels", levels, "comma-separated levels: grid, motion")->capture_default_str();
+  cmp->add_option("--strategies", strategies, "comma-separated strategies (hexswarm list)")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmp->add_option("--levels", levels, "comma-separated levels: grid, motion")->delimiter(',')->capture_default_str();
   cmp->add_option("--runs", runs, "paired runs per strategy: seeds seed .. seed+runs-1")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
@@ -292,6 +305,14 @@ int main(int argc, char** argv) {
   val->add_option("--set", val_opts.sets, "override a scenario key (repeatable)")->type_name("KEY.PATH=VALUE");
   val->add_option("--strategy", val_strategy, "strategy, overriding the scenario's");
 
+  CLI::App* list = app.add_subcommand("list", "print the registered strategies, task allocators and pilots");
+
+  std::string keys_section;
+  bool markdown = false;
+  CLI::App* keys = app.add_subcommand("keys", "print every scenario key: path, type, default, range or choices, doc");
+  keys->add_option("SECTION", keys_section, "only the keys of this section (map, comm, gebea, ...)");
+  keys->add_flag("--markdown", markdown, "as the Markdown table of docs/scenario-keys.md");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -301,6 +322,11 @@ int main(int argc, char** argv) {
   try {
     if (*run) return cmd_run(run_opts, run_strategy, run_seed, frames, video);
     if (*val) return cmd_validate(val_opts, val_strategy);
+    if (*list) {
+      std::cout << registry().listing();
+      return 0;
+    }
+    if (*keys) return cmd_keys(keys_section, markdown);
     return cmd_compare(cmp_opts, strategies, levels, runs, threads);
   } catch (const hs::ScenarioError& e) {
     std::cerr << e.what() << "\n";

@@ -78,7 +78,7 @@ class Mission final : public Sensors {
     released_.assign(static_cast<std::size_t>(n), 0);
     times_explored_.assign(static_cast<std::size_t>(map_.cell_count()), 0);
     explorer_on_.assign(static_cast<std::size_t>(map_.cell_count()), kNoRobot);
-    strategy_.reset({sc, map_, starts_, k_});
+    strategy_.reset({map_, starts_, k_, sc.comm.range});
   }
 
   bool cell_taken_by_other(RobotId self) const override {

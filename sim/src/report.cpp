@@ -1,8 +1,7 @@
 #include "hexswarm/sim/report.hpp"
 
-#include <boost/math/distributions/students_t.hpp>
-
 #include <algorithm>
+#include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -157,18 +156,11 @@ Stat describe(const std::vector<double>& values) {
   return s;
 }
 
-std::string strategy_note(const std::string& strategy) {
-  if (strategy == "parallel_alignment")
-    return "reconstruction: the original text (Schlecht, Altenburg et al. 2003) is not available; see DESIGN.md";
-  if (strategy == "frontier") return "reference: nearest frontier with global communication";
-  return "";
-}
-
 nlohmann::ordered_json summary_json(const RunResult& r) {
   nlohmann::ordered_json j;
   j["scenario"] = r.scenario;
   j["strategy"] = r.strategy;
-  if (const auto note = strategy_note(r.strategy); !note.empty()) j["strategy_note"] = note;
+  if (!r.strategy_note.empty()) j["strategy_note"] = r.strategy_note;
   j["level"] = r.motion ? "motion" : "grid";
   j["seed"] = r.seed;
   j["comm_share"] = r.share;
@@ -241,7 +233,7 @@ nlohmann::ordered_json compare_json(const std::string& scenario, const std::vect
   for (std::size_t s = 0; s < strategies.size(); ++s) {
     const auto& rs = runs[s];
     nlohmann::ordered_json e;
-    if (const auto note = strategy_note(strategies[s]); !note.empty()) e["note"] = note;
+    if (!rs.empty() && !rs.front().strategy_note.empty()) e["note"] = rs.front().strategy_note;
     e["runs"] = rs.size();
     e["completed"] = std::count_if(rs.begin(), rs.end(), [](const RunResult& r) { return r.completed; });
     e["level"] = rs.empty() || !rs.front().motion ? "grid" : "motion";

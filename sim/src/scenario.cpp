@@ -12,48 +12,115 @@
 #include <set>
 #include <sstream>
 
+#include "hexswarm/sim/registry.hpp"
+
 namespace hexswarm {
 namespace {
 
-// The keys a scenario may hold, as dotted paths; "robots[]" stands for each item of a robots list.
-const std::map<std::string, std::vector<std::string>> kSchema = {
-    {"",
-     {"name", "seed", "map", "robots", "strategy", "comm", "gebea", "render", "max_ticks", "failures", "tasks",
-      "motion", "random_tasks", "task_allocation"}},
-    {"map", {"width", "height", "explore_time", "blocked"}},
-    {"robots", {"count", "start", "type"}},
-    {"robots[]", {"type", "count"}},
-    {"comm", {"range", "hop_latency", "loss", "hello_timeout", "share"}},
-    {"gebea", {"consult", "consult_patience", "stall", "asterisk_radius"}},
-    {"render", {"every", "size", "cell_ids"}},
-    {"failures[]", {"robot", "at", "rate"}},
-    {"tasks[]", {"cell", "needs", "duration", "appears"}},
-    {"random_tasks", {"count", "needs", "duration", "appears"}},
-    {"motion",
-     {"cell_radius", "robot_radius", "wheel_base", "max_speed", "max_accel", "time_step", "seconds_per_step",
-      "decisions_per_step", "sensor_range", "rays", "sense_every", "safety_margin", "avoidance", "rubble_density",
-      "rubble"}},
-};
+// The scenario's own sections. Ranges and defaults live here once: the reader reads every scalar key
+// through its spec, and `hexswarm keys` prints the same specs.
+std::vector<SchemaSection> core_schema(const Registry& registry) {
+  const auto strategies = registry.strategy_names(), allocators = registry.allocator_names(),
+             pilots = registry.pilot_names();
+  if (strategies.empty() || allocators.empty() || pilots.empty())
+    throw std::logic_error("the registry needs at least one strategy, one allocator and one pilot");
+  std::vector<SchemaSection> out;
+  OptionSchema top;
+  top.structured("name", "text", "the file's path", "", "the scenario's name in outputs and frame captions")
+      .integer("seed", 1, 0, 1LL << 62, "the seed of every random stream; run i of a compare uses seed + i")
+      .section("map", "the hex map")
+      .section("robots", "the team: {count, start, type}, or a list of typed groups [{type, count}, ...]")
+      .choice("strategy", strategies.front(), strategies, "the exploring strategy (hexswarm list)")
+      .section("comm", "the radio and how knowledge travels")
+      .section("render", "PNG frames (run --frames)")
+      .integer("max_ticks", 0, 0, 2000000000,
+               "grid steps after which a run stops unfinished; 0: a generous bound from the map's size")
+      .structured("failures", "list", "[]", "",
+                  "robots that stop for good: [{robot: ID, at: STEP}, ...] and at most one {rate: P}")
+      .structured("tasks", "list", "[]", "", "tasks found by exploring their cell: [{cell, needs, duration, appears}]")
+      .section("motion", "the motion level's bodies, physics and sensors")
+      .section("random_tasks", "tasks drawn from the seed")
+      .choice("task_allocation", allocators.front(), allocators, "who hires robots for tasks (hexswarm list)");
+  out.push_back({"", std::move(top)});
+  OptionSchema map;
+  map.integer("width", 20, 1, 4096, "columns of pointy-top hexagons, odd rows shifted right").required();
+  map.integer("height", 20, 1, 4096, "rows").required();
+  map.structured("explore_time", "[min, max]", "[1, 30]", "1..1000000, min <= max",
+                 "grid steps to explore a cell, drawn uniformly per cell from the seed and the cell id");
+  map.structured("blocked", "list of [col, row]", "[]", "cells on the map",
+                 "impassable cells; not counted for coverage");
+  out.push_back({"map", std::move(map)});
+  OptionSchema robots;
+  robots.integer("count", 1, 1, 1000000, "robots in the team").required();
+  robots.structured("start", "line|corner|center|list of [col, row]", "corner", "one cell per robot for a list",
+                    "where the robots start: a line at the west edge, a cluster in a corner or the centre, or cells");
+  robots.text("type", "robot", "the robots' type, as tasks' needs name it");
+  out.push_back({"robots", std::move(robots)});
+  OptionSchema group;
+  group.text("type", "robot", "the group's robot type, as tasks' needs name it")
+      .integer("count", 1, 1, 1000000, "robots in the group")
+      .required();
+  out.push_back({"robots[]", std::move(group)});
+  OptionSchema comm;
+  comm.integer("range", 1, 1, 64, "hex distance within which two robots hear each other (1: the six neighbours)")
+      .integer("hop_latency", 0, 0, 1000, "grid steps per radio hop; 0: across the whole network within the step")
+      .real("loss", 0.0, 0.0, 1.0, "chance that one hop of a message is lost")
+      .integer("hello_timeout", 5, 1, 1000000, "grid steps without a hello after which a robot is de-listed")
+      .choice("share", "network", {"network", "global"},
+              "network: knowledge travels only over the ad hoc network; global: an ideal channel to everyone");
+  out.push_back({"comm", std::move(comm)});
+  OptionSchema render;
+  render
+      .integer("every", 10, 1, 1000000000, "between frames: grid steps at the grid level, seconds at the motion level")
+      .structured("size", "[width, height]", "[1280, 720]", "64..8192", "frame size in pixels")
+      .boolean("cell_ids", false, "print each cell's id on it");
+  out.push_back({"render", std::move(render)});
+  OptionSchema failure;
+  failure.integer("robot", 0, 0, 999999, "the robot's id (ids run 0..n-1 in the order robots are listed)")
+      .integer("at", 0, 0, 2000000000, "the grid step at which it fails")
+      .real("rate", 0.0, 0.0, 1.0, "chance per live robot per grid step, from the robot's own stream");
+  out.push_back({"failures[]", std::move(failure)});
+  OptionSchema task;
+  task.structured("cell", "[col, row]", "required", "a passable cell", "where the task is")
+      .structured("needs", "{type: count}", "required", "1..7 robots in all",
+                  "robots of each type that must stand on the site (the cell and its neighbours) together")
+      .integer("duration", 1, 1, 1000000, "grid steps the full group works on site")
+      .integer("appears", 0, 0, 100000000, "the grid step from which the task is there to be found");
+  out.push_back({"tasks[]", std::move(task)});
+  OptionSchema random;
+  random.integer("count", 0, 0, 100000000, "tasks on distinct passable cells drawn from the seed").required();
+  random.structured("needs", "{type: count}", "required", "1..7 robots in all", "as tasks[].needs, for every task")
+      .structured("duration", "[min, max]", "[1, 1]", "1..1000000", "grid steps, uniform per task")
+      .structured("appears", "[min, max]", "[0, 0]", "0..100000000", "the grid step it appears, uniform per task");
+  out.push_back({"random_tasks", std::move(random)});
+  OptionSchema motion;
+  motion.real("cell_radius", 1.0, 0.05, 1000.0, "m, a cell's centre to its corner")
+      .real("robot_radius", 0.15, 0.001, 1000.0, "m; at most a quarter of cell_radius")
+      .real("wheel_base", 0.25, 0.001, 1000.0, "m between the wheels")
+      .real("max_speed", 0.5, 0.001, 1000.0, "m/s, per wheel and forward")
+      .real("max_accel", 1.0, 0.001, 10000.0, "m/s^2, per wheel")
+      .real("time_step", 0.05, 0.001, 1.0, "s, the fixed physics step")
+      .real("seconds_per_step", 0.0, 0.0, 1e6, "s one grid step lasts; 0: the time to cross a cell at max_speed")
+      .integer("decisions_per_step", 8, 1, 1000, "decision rounds per grid step")
+      .real("sensor_range", 1.0, 0.01, 1000.0, "m, for the range rays and for sensing other robots")
+      .integer("rays", 8, 0, 360, "range-finder rays, spread evenly around the robot")
+      .integer("sense_every", 1, 1, 1000, "physics steps between sensor readings")
+      .real("safety_margin", 0.03, 0.0, 1000.0, "m the avoidance keeps clear beyond touching")
+      .choice("avoidance", pilots.front(), pilots, "the pilot that steers the bodies (hexswarm list)")
+      .real_upto("rubble_density", 0.0, 0.0, 1.0, "chance per passable cell of a rubble piece, from the seed")
+      .structured("rubble", "list of [col, row]", "[]", "cells on the map",
+                  "cells that get a rubble piece whatever the density");
+  out.push_back({"motion", std::move(motion)});
+  return out;
+}
 
 // The schema of one item of a list ("tasks[]"), not of a section's mapping.
 bool item_schema(const std::string& schema_key) { return !schema_key.empty() && schema_key.back() == ']'; }
 
-// The section (a top-level key) whose mapping allows `key`, for a key written in the wrong place; empty
-// when none or several do. Schemas of list items are left out: their keys are not a path.
-std::string section_with(const std::string& key) {
-  std::string found;
-  for (const auto& [section, keys] : kSchema) {
-    if (section.empty() || item_schema(section) || std::find(keys.begin(), keys.end(), key) == keys.end()) continue;
-    if (!found.empty()) return "";
-    found = section;
-  }
-  return found;
-}
-
 class Reader {
  public:
-  Reader(std::string source, std::set<std::string> overridden)
-      : source_(std::move(source)), overridden_(std::move(overridden)) {}
+  Reader(std::string source, std::set<std::string> overridden, std::vector<SchemaSection> schema)
+      : source_(std::move(source)), overridden_(std::move(overridden)), schema_(std::move(schema)) {}
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& msg) const {
     std::ostringstream os;
@@ -71,9 +138,21 @@ class Reader {
     throw ScenarioError(os.str());
   }
 
+  const OptionSchema& schema(const std::string& schema_key) const {
+    for (const auto& s : schema_)
+      if (s.path == schema_key) return s.schema;
+    throw std::logic_error("no schema for '" + schema_key + "'");
+  }
+
+  const OptionSpec& spec(const std::string& schema_key, const std::string& key) const {
+    const OptionSpec* s = schema(schema_key).find(key);
+    if (!s) throw std::logic_error("no key '" + key + "' in the schema of '" + schema_key + "'");
+    return *s;
+  }
+
   void check_keys(const YAML::Node& map, const std::string& path, const std::string& schema_key) const {
     if (!map.IsMap()) fail(map, path, "expected a mapping of keys");
-    const auto& allowed = kSchema.at(schema_key);
+    const auto allowed = schema(schema_key).keys();
     for (const auto& kv : map) {
       const std::string key = kv.first.as<std::string>();
       const std::string full = path.empty() ? key : path + "." + key;
@@ -89,6 +168,45 @@ class Reader {
     }
   }
 
+  // One scalar key of a mapping, read and checked as its spec says.
+  OptionValue value(const YAML::Node& n, const std::string& key, const OptionSpec& spec) const {
+    switch (spec.type) {
+      case OptionType::Integer:
+        return integer(n, key, static_cast<long long>(spec.min), static_cast<long long>(spec.max));
+      case OptionType::Real:
+        return real(n, key, spec.min, spec.max, spec.max_inclusive);
+      case OptionType::Boolean: {
+        bool v = false;
+        if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) fail(n, key, "expected true or false");
+        return v;
+      }
+      case OptionType::Choice:
+        return word(n, key, spec.choices);
+      case OptionType::Text:
+        return text(n, key);
+      case OptionType::Structured:
+      case OptionType::Section:
+        break;
+    }
+    throw std::logic_error("key '" + key + "' is read by hand");
+  }
+
+  // A section's scalar keys, checked against its schema; defaults for what the section leaves out (and
+  // for the whole section when `node` is absent). Structured keys are the caller's to read.
+  Options section(const YAML::Node& node, const std::string& path, const std::string& schema_key) const {
+    const OptionSchema& sch = schema(schema_key);
+    Options out(sch);
+    if (!node) return out;
+    check_keys(node, path, schema_key);
+    for (const OptionSpec& spec : sch.specs()) {
+      const std::string full = path.empty() ? spec.key : path + "." + spec.key;
+      if (spec.required && !node[spec.key]) fail(node, full, "missing required key");
+      if (spec.type == OptionType::Structured || spec.type == OptionType::Section || !node[spec.key]) continue;
+      out.set(spec.key, value(node[spec.key], full, spec));
+    }
+    return out;
+  }
+
   long long integer(const YAML::Node& n, const std::string& key, long long lo, long long hi) const {
     long long v = 0;
     if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) fail(n, key, "expected an integer");
@@ -102,12 +220,13 @@ class Reader {
     return static_cast<int>(integer(n, key, lo, hi));
   }
 
-  double real(const YAML::Node& n, const std::string& key, double lo, double hi_exclusive) const {
+  double real(const YAML::Node& n, const std::string& key, double lo, double hi, bool inclusive) const {
     double v = 0;
     if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) fail(n, key, "expected a number");
-    if (!(v >= lo && v < hi_exclusive))
-      fail(n, key,
-           "must be at least " + shortest(lo) + " and below " + shortest(hi_exclusive) + ", got " + shortest(v));
+    if (inclusive && !(v >= lo && v <= hi))
+      fail(n, key, "must be between " + shortest(lo) + " and " + shortest(hi) + ", got " + shortest(v));
+    if (!inclusive && !(v >= lo && v < hi))
+      fail(n, key, "must be at least " + shortest(lo) + " and below " + shortest(hi) + ", got " + shortest(v));
     return v;
   }
 
@@ -144,8 +263,21 @@ class Reader {
   }
 
  private:
+  // The section (a top-level key) whose mapping allows `key`, for a key written in the wrong place; empty
+  // when none or several do. Schemas of list items are left out: their keys are not a path.
+  std::string section_with(const std::string& key) const {
+    std::string found;
+    for (const auto& [section, sch] : schema_) {
+      if (section.empty() || item_schema(section) || !sch.find(key)) continue;
+      if (!found.empty()) return "";
+      found = section;
+    }
+    return found;
+  }
+
   std::string source_;
   std::set<std::string> overridden_;
+  std::vector<SchemaSection> schema_;
 };
 
 void apply_override(YAML::Node& root, const Override& o) {
@@ -212,8 +344,9 @@ void read_tasks(const Reader& rd, const YAML::Node& root, Scenario& s, const Hex
         rd.fail(item["needs"], "tasks.needs",
                 "needs " + std::to_string(task.size()) + " robots, but the site of this cell (the cell and its " +
                     "passable neighbours) holds " + std::to_string(site));
-      if (item["duration"]) task.duration = rd.integer32(item["duration"], "tasks.duration", 1, 1000000);
-      if (item["appears"]) task.appears = rd.integer32(item["appears"], "tasks.appears", 0, 100000000);
+      const Options given = rd.section(item, "tasks", "tasks[]");
+      task.duration = static_cast<int>(given.integer("duration"));
+      task.appears = static_cast<int>(given.integer("appears"));
       for (const TaskSpec& other : s.tasks)
         if (other.cell == task.cell) rd.fail(item["cell"], "tasks.cell", "two tasks in one cell");
       s.tasks.push_back(std::move(task));
@@ -241,26 +374,25 @@ void read_tasks(const Reader& rd, const YAML::Node& root, Scenario& s, const Hex
 }
 
 void read_motion(const Reader& rd, const YAML::Node& m, Scenario& s) {
-  rd.check_keys(m, "motion", "motion");
+  const Options o = rd.section(m, "motion", "motion");
   MotionConfig& c = s.motion;
-  auto metres = [&](const char* key, double& v, double lo, double hi) {
-    if (m[key]) v = rd.real(m[key], std::string("motion.") + key, lo, hi);
-  };
-  metres("cell_radius", c.cell_radius, 0.05, 1000.0);
-  metres("robot_radius", c.robot_radius, 0.001, 1000.0);
-  metres("wheel_base", c.wheel_base, 0.001, 1000.0);
-  metres("max_speed", c.max_speed, 0.001, 1000.0);
-  metres("max_accel", c.max_accel, 0.001, 10000.0);
-  metres("time_step", c.time_step, 0.001, 1.0);
-  metres("seconds_per_step", c.seconds_per_step, 0.0, 1e6);
-  metres("sensor_range", c.sensor_range, 0.01, 1000.0);
-  metres("safety_margin", c.safety_margin, 0.0, 1000.0);
-  metres("rubble_density", c.rubble_density, 0.0, 1.0000001);
-  if (m["decisions_per_step"])
-    c.decisions_per_step = rd.integer32(m["decisions_per_step"], "motion.decisions_per_step", 1, 1000);
-  if (m["rays"]) c.rays = rd.integer32(m["rays"], "motion.rays", 0, 360);
-  if (m["sense_every"]) c.sense_every = rd.integer32(m["sense_every"], "motion.sense_every", 1, 1000);
-  if (m["avoidance"]) c.avoidance = rd.word(m["avoidance"], "motion.avoidance", {"reactive", "none"}) == "reactive";
+  auto real = [&](const char* key) { return o.real(key); };
+  auto integer = [&](const char* key) { return static_cast<int>(o.integer(key)); };
+  c.cell_radius = real("cell_radius");
+  c.robot_radius = real("robot_radius");
+  c.wheel_base = real("wheel_base");
+  c.max_speed = real("max_speed");
+  c.max_accel = real("max_accel");
+  c.time_step = real("time_step");
+  c.seconds_per_step = real("seconds_per_step");
+  c.decisions_per_step = integer("decisions_per_step");
+  c.sensor_range = real("sensor_range");
+  c.rays = integer("rays");
+  c.sense_every = integer("sense_every");
+  c.safety_margin = real("safety_margin");
+  c.avoidance = o.word("avoidance");
+  c.rubble_density = real("rubble_density");
+  if (!m) return;
   if (const YAML::Node r = m["rubble"]) {
     if (!r.IsSequence()) rd.fail(r, "motion.rubble", "expected a list of [col, row] cells");
     for (const auto& cell : r) s.motion.rubble.push_back(rd.cell(cell, "motion.rubble", s.width, s.height));
@@ -335,8 +467,7 @@ std::string nearest_word(const std::string& word, const std::vector<std::string>
   return best_d * 2 <= std::max<std::size_t>(word.size(), 2) ? best : std::string{};
 }
 
-Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides,
-                       const std::vector<std::string>& strategies) {
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides, const Registry& registry) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw ScenarioError(path + ": error: " + (std::filesystem::exists(path, ec) ? "not a file" : "no such file"));
@@ -344,11 +475,20 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   if (!in) throw ScenarioError(path + ": error: cannot open the scenario file");
   std::stringstream text;
   text << in.rdbuf();
-  return parse_scenario(text.str(), path, overrides, strategies);
+  return parse_scenario(text.str(), path, overrides, registry);
+}
+
+std::vector<SchemaSection> scenario_schema(const Registry& registry) {
+  std::vector<SchemaSection> out = core_schema(registry);
+  for (const Registry::Section& c : registry.sections()) {
+    out.front().schema.section(c.name, "options of " + c.name + " (hexswarm list)");
+    out.push_back({c.name, *c.schema});
+  }
+  return out;
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& source, const std::vector<Override>& overrides,
-                        const std::vector<std::string>& strategies) {
+                        const Registry& registry) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -362,21 +502,22 @@ Scenario parse_scenario(const std::string& text, const std::string& source, cons
     apply_override(root, o);
     overridden.insert(o.path);
   }
-  Reader rd(source, overridden);
-  rd.check_keys(root, "", "");
+  const Reader rd(source, overridden, scenario_schema(registry));
+  const Options top = rd.section(root, "", "");
 
   Scenario s;
   s.source = source;
   s.name = root["name"] ? rd.text(root["name"], "name") : source;
-  if (root["seed"]) s.seed = static_cast<std::uint64_t>(rd.integer(root["seed"], "seed", 0, 1LL << 62));
+  s.seed = static_cast<std::uint64_t>(top.integer("seed"));
+  s.strategy = top.word("strategy");
+  s.task_allocation = top.word("task_allocation");
+  s.max_ticks = static_cast<int>(top.integer("max_ticks"));
 
   if (!root["map"]) rd.fail(root, "map", "missing required key 'map'");
   const YAML::Node map = root["map"];
-  rd.check_keys(map, "map", "map");
-  if (!map["width"]) rd.fail(map, "map.width", "missing required key");
-  if (!map["height"]) rd.fail(map, "map.height", "missing required key");
-  s.width = rd.integer32(map["width"], "map.width", 1, 4096);
-  s.height = rd.integer32(map["height"], "map.height", 1, 4096);
+  const Options m_opts = rd.section(map, "map", "map");
+  s.width = static_cast<int>(m_opts.integer("width"));
+  s.height = static_cast<int>(m_opts.integer("height"));
   if (const YAML::Node et = map["explore_time"]) {
     if (!et.IsSequence() || et.size() != 2) rd.fail(et, "map.explore_time", "expected [min, max]");
     s.explore_min = rd.integer32(et[0], "map.explore_time", 1, 1000000);
@@ -392,10 +533,8 @@ Scenario parse_scenario(const std::string& text, const std::string& source, cons
   YAML::Node start;
   bool has_start = false;
   auto read_group = [&](const YAML::Node& g, const std::string& schema_key) {
-    rd.check_keys(g, "robots", schema_key);
-    if (!g["count"]) rd.fail(g, "robots.count", "missing required key");
-    s.groups.push_back({g["type"] ? rd.text(g["type"], "robots.type") : "robot",
-                        rd.integer32(g["count"], "robots.count", 1, 1000000)});
+    const Options group = rd.section(g, "robots", schema_key);
+    s.groups.push_back({group.word("type"), static_cast<int>(group.integer("count"))});
   };
   if (robots.IsSequence()) {
     for (const auto& g : robots) read_group(g, "robots[]");
@@ -427,71 +566,150 @@ Scenario parse_scenario(const std::string& text, const std::string& source, cons
             std::to_string(s.robot_count()) + " robots do not fit on " + std::to_string(m.passable_count()) +
                 " passable cells");
 
-  if (root["strategy"]) s.strategy = rd.word(root["strategy"], "strategy", strategies);
-  if (root["task_allocation"])
-    s.task_allocation = rd.word(root["task_allocation"], "task_allocation", task_allocation_names());
+  const Options comm = rd.section(root["comm"], "comm", "comm");
+  s.comm.range = static_cast<int>(comm.integer("range"));
+  s.comm.hop_latency = static_cast<int>(comm.integer("hop_latency"));
+  s.comm.loss = comm.real("loss");
+  s.comm.hello_timeout = static_cast<int>(comm.integer("hello_timeout"));
+  s.comm.share = comm.word("share") == "global" ? Share::Global : Share::Network;
 
-  if (const YAML::Node comm = root["comm"]) {
-    rd.check_keys(comm, "comm", "comm");
-    if (comm["range"]) s.comm.range = rd.integer32(comm["range"], "comm.range", 1, 64);
-    if (comm["hop_latency"]) s.comm.hop_latency = rd.integer32(comm["hop_latency"], "comm.hop_latency", 0, 1000);
-    if (comm["loss"]) s.comm.loss = rd.real(comm["loss"], "comm.loss", 0.0, 1.0);
-    if (comm["hello_timeout"])
-      s.comm.hello_timeout = rd.integer32(comm["hello_timeout"], "comm.hello_timeout", 1, 1000000);
-    if (comm["share"])
-      s.comm.share =
-          rd.word(comm["share"], "comm.share", {"network", "global"}) == "global" ? Share::Global : Share::Network;
+  const YAML::Node r = root["render"];
+  const Options render = rd.section(r, "render", "render");
+  s.render.every = static_cast<int>(render.integer("every"));
+  s.render.cell_ids = render.boolean("cell_ids");
+  if (r && r["size"]) {
+    const YAML::Node size = r["size"];
+    if (!size.IsSequence() || size.size() != 2) rd.fail(size, "render.size", "expected [width, height] in pixels");
+    s.render.width = rd.integer32(size[0], "render.size", 64, 8192);
+    s.render.height = rd.integer32(size[1], "render.size", 64, 8192);
   }
-  if (const YAML::Node g = root["gebea"]) {
-    rd.check_keys(g, "gebea", "gebea");
-    if (g["consult"]) {
-      const std::string c = rd.word(g["consult"], "gebea.consult", {"off", "alarm", "alarm_at_target"});
-      s.gebea.consult = c == "off" ? Consult::Off : c == "alarm" ? Consult::Alarm : Consult::AlarmAtTarget;
-    }
-    if (g["stall"])
-      s.gebea.stall =
-          rd.word(g["stall"], "gebea.stall", {"frontier", "regroup"}) == "regroup" ? Stall::Regroup : Stall::Frontier;
-    if (g["asterisk_radius"])
-      s.gebea.asterisk_radius = rd.integer32(g["asterisk_radius"], "gebea.asterisk_radius", 1, 100000);
-    if (g["consult_patience"])
-      s.gebea.consult_patience = rd.integer32(g["consult_patience"], "gebea.consult_patience", 0, 1000000);
-  }
-  if (const YAML::Node r = root["render"]) {
-    rd.check_keys(r, "render", "render");
-    if (r["cell_ids"]) {
-      bool v = false;
-      if (!r["cell_ids"].IsScalar() || !YAML::convert<bool>::decode(r["cell_ids"], v))
-        rd.fail(r["cell_ids"], "render.cell_ids", "expected true or false");
-      s.render.cell_ids = v;
-    }
-    if (r["every"]) s.render.every = rd.integer32(r["every"], "render.every", 1, 1000000000);
-    if (const YAML::Node size = r["size"]) {
-      if (!size.IsSequence() || size.size() != 2) rd.fail(size, "render.size", "expected [width, height] in pixels");
-      s.render.width = rd.integer32(size[0], "render.size", 64, 8192);
-      s.render.height = rd.integer32(size[1], "render.size", 64, 8192);
-    }
-  }
+
   if (const YAML::Node f = root["failures"]) {
     // A list of {robot, at} (scheduled) and at most one {rate} (random), e.g. [{robot: 3, at: 120}, {rate: 0.001}].
     if (!f.IsSequence()) rd.fail(f, "failures", "expected a list of {robot: ID, at: TICK} and {rate: P}");
     bool has_rate = false;
     for (const auto& item : f) {
-      rd.check_keys(item, "failures", "failures[]");
+      const Options failure = rd.section(item, "failures", "failures[]");
       if (item["rate"]) {
         if (has_rate || item["robot"] || item["at"]) rd.fail(item, "failures.rate", "give one {rate: P} on its own");
-        s.failures.rate = rd.real(item["rate"], "failures.rate", 0.0, 1.0);
+        s.failures.rate = failure.real("rate");
         has_rate = true;
         continue;
       }
       if (!item["robot"] || !item["at"]) rd.fail(item, "failures", "a scheduled failure needs robot and at");
       s.failures.scheduled.push_back({rd.integer32(item["robot"], "failures.robot", 0, s.robot_count() - 1),
-                                      rd.integer32(item["at"], "failures.at", 0, 2000000000)});
+                                      static_cast<Tick>(failure.integer("at"))});
     }
   }
-  if (const YAML::Node motion = root["motion"]) read_motion(rd, motion, s);
+  read_motion(rd, root["motion"], s);
   read_tasks(rd, root, s, m);
-  if (root["max_ticks"]) s.max_ticks = rd.integer32(root["max_ticks"], "max_ticks", 1, 2000000000);
+  for (const Registry::Section& c : registry.sections())
+    s.components.emplace(c.name, rd.section(root[c.name], c.name, c.name));
   return s;
+}
+
+namespace {
+
+// A key's path as `hexswarm keys` prints it: "comm.range", "tasks[].cell", "seed".
+std::string key_path(const std::string& section, const std::string& key) {
+  return section.empty() ? key : section + "." + key;
+}
+
+struct KeyRow {
+  std::string path, type, fallback, range, doc;
+};
+
+std::vector<KeyRow> key_rows(const Registry& registry, const std::string& only) {
+  std::vector<KeyRow> rows;
+  bool found = only.empty();
+  for (const SchemaSection& sec : scenario_schema(registry)) {
+    // A list's items belong to the list's section: `keys tasks` lists tasks[].cell.
+    const std::string name = item_schema(sec.path) ? sec.path.substr(0, sec.path.size() - 2) : sec.path;
+    if (!only.empty() && name != only) continue;
+    found = true;
+    for (const OptionSpec& spec : sec.schema.specs()) {
+      if (spec.type == OptionType::Section) continue;  // its keys follow under its own name
+      rows.push_back(
+          {key_path(sec.path, spec.key), spec.type_text(), spec.default_as_text(), spec.range_as_text(), spec.doc});
+    }
+  }
+  if (!found) {
+    std::vector<std::string> names;
+    for (const SchemaSection& sec : scenario_schema(registry))
+      if (!sec.path.empty() && !item_schema(sec.path)) names.push_back(sec.path);
+    const std::string near = nearest_word(only, names);
+    throw ScenarioError("keys: error: no section '" + only + "'" +
+                        (near.empty() ? "" : "; did you mean '" + near + "'?"));
+  }
+  return rows;
+}
+
+}  // namespace
+
+std::string keys_listing(const Registry& registry, const std::string& section) {
+  const auto rows = key_rows(registry, section);
+  std::size_t w[4] = {0, 0, 0, 0};
+  for (const KeyRow& r : rows) {
+    w[0] = std::max(w[0], r.path.size());
+    w[1] = std::max(w[1], r.type.size());
+    w[2] = std::max(w[2], r.fallback.size());
+    w[3] = std::max(w[3], r.range.size());
+  }
+  std::string out;
+  for (const KeyRow& r : rows) {
+    const std::string* cols[4] = {&r.path, &r.type, &r.fallback, &r.range};
+    for (int i = 0; i < 4; ++i) out += *cols[i] + std::string(w[i] - cols[i]->size() + 2, ' ');
+    out += r.doc + "\n";
+  }
+  return out;
+}
+
+std::string keys_markdown(const Registry& registry) {
+  std::string out =
+      "# Scenario keys\n\n"
+      "Every key a scenario file may hold, with its type, default, range or choices. Generated by\n"
+      "`hexswarm keys --markdown`; a test fails when this page and the program differ. A key written\n"
+      "`tasks[].cell` is a key of each item of the list `tasks`. Unknown keys are an error.\n\n"
+      "| key | type | default | range or choices | meaning |\n|---|---|---|---|---|\n";
+  auto cell = [](std::string text) {
+    std::string escaped;
+    for (char c : text) escaped += c == '|' ? std::string("\\|") : std::string(1, c);
+    return escaped;
+  };
+  for (const KeyRow& r : key_rows(registry, ""))
+    out += "| `" + r.path + "` | " + cell(r.type) + " | " + cell(r.fallback) + " | " + cell(r.range) + " | " +
+           cell(r.doc) + " |\n";
+  return out;
+}
+
+namespace {
+template <class Info>
+Options options_for(const Scenario& s, const Info& info) {
+  return info.options.empty() ? Options() : s.options(info.name);
+}
+}  // namespace
+
+std::unique_ptr<Strategy> make_strategy(const Registry& registry, const Scenario& s, const std::string& name) {
+  const StrategyInfo* info = registry.strategy(name);
+  if (!info) {
+    const std::string near = nearest_word(name, registry.strategy_names());
+    throw ScenarioError("error: unknown strategy '" + name + "'" +
+                        (near.empty() ? "" : "; did you mean '" + near + "'?"));
+  }
+  return info->make(options_for(s, *info));
+}
+
+std::unique_ptr<TaskAllocator> make_allocator(const Registry& registry, const Scenario& s) {
+  if (s.tasks.empty() && s.random_tasks.count == 0) return nullptr;
+  const AllocatorInfo* info = registry.allocator(s.task_allocation);
+  if (!info) throw ScenarioError(s.source + ": error: task_allocation: unknown allocator '" + s.task_allocation + "'");
+  return info->make(options_for(s, *info));
+}
+
+const Options& Scenario::options(const std::string& component) const {
+  const auto it = components.find(component);
+  if (it == components.end()) throw std::logic_error("no options for component '" + component + "'");
+  return it->second;
 }
 
 HexMap build_map(const Scenario& s) {

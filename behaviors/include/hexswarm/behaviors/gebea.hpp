@@ -32,12 +32,18 @@
 #include <vector>
 
 #include "hexswarm/behaviors/cell_choice.hpp"
+#include "hexswarm/sim/options.hpp"
 #include "hexswarm/sim/strategy.hpp"
 
 namespace hexswarm {
 
 class Gebea final : public Strategy {
  public:
+  // The scenario's gebea: section (gebea.consult, gebea.stall, gebea.consult_patience,
+  // gebea.asterisk_radius), as option_schema() declares it.
+  static OptionSchema option_schema();
+  explicit Gebea(const Options& options = Options(option_schema()));
+
   std::string name() const override { return "gebea"; }
   void reset(const StrategyContext& context) override;
   Command decide(const RobotView& view) override;
@@ -62,9 +68,27 @@ class Gebea final : public Strategy {
   detail::LayoutCache candidates_{1 << 22};  // about 4 million cells over all beliefs: 16 MiB
   std::unique_ptr<detail::FreeCellSearch> free_cells_;
 
+  // The router consult (section 4.3): Off; Alarm, a neighbour alarms when the departing robot is its only
+  // router (the paper's words); AlarmAtTarget, a neighbour alarms only when the robot's move to its
+  // destination would leave some robot of the network without a route (the paper's "its navigation to a
+  // new unexplored cell may cause ... to lose connection", judged at the destination).
+  enum class Consult { Off, Alarm, AlarmAtTarget };
+  // What a robot does when it has no expansion (the paper is silent): Frontier, go to the nearest cell it
+  // believes unexplored and free; Regroup, when it hears nobody, first walk to where it last heard a robot
+  // (as the paper's reconnection rule walks to a failed robot's cell), and go frontier otherwise.
+  enum class Stall { Frontier, Regroup };
+  Consult consult_;
+  Stall stall_;
+  // Grid steps a robot keeps waiting on a standing alarm before it leaves anyway (0: for as long as the
+  // alarm stands); in decisions once reset() knows how many a step holds.
+  int consult_patience_steps_;
+  int consult_patience_ = 0;
+  // A stray's asterisk search: rays along the six hex directions from its start cell, out this many cells
+  // and back, doubling after each full asterisk: the paper's "estimated distance to the main group".
+  int asterisk_radius_;
+
   const HexMap* map_ = nullptr;
   int range_ = 1;
-  GebeaConfig config_;
   std::unique_ptr<PathFinder> paths_;
   std::vector<int> waited_;  // per robot: consecutive ticks waiting on an alarm
   struct Asterisk {

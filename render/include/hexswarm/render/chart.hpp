@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "hexswarm/render/canvas.hpp"
-#include "hexswarm/sim/report.hpp"
+#include "hexswarm/sim/series.hpp"
 
 namespace hexswarm::render {
 
@@ -14,8 +14,6 @@ struct CoverageSeries {
   CoverageBand band;
 };
 
-std::vector<CoverageSeries> coverage_series(const std::vector<std::string>& strategies,
-                                            const std::vector<std::vector<RunResult>>& runs);
 Rgb series_colour(std::size_t i);
 void draw_coverage_chart(Canvas& canvas, const std::vector<CoverageSeries>& series, const std::string& title);
 // Draws the chart at 1280 x 720 and writes it as a PNG.

@@ -68,7 +68,8 @@ struct TaskResult {
 struct RunResult {
   std::string scenario;
   std::string strategy;
-  std::string share;  // the comm.share actually used
+  std::string strategy_note;  // the registry's description of the strategy, when the caller gives it
+  std::string share;          // the comm.share actually used
   std::uint64_t seed = 0;
   bool completed = false;
   std::string status;  // "completed" or why the run ended early

@@ -1,5 +1,5 @@
 #pragma once
-// Output files (the contract in DESIGN.md): summary.json and coverage.csv for a run, compare.json for a
+// Output files (docs/outputs.md): summary.json and coverage.csv for a run, compare.json for a
 // batch of paired runs. Everything is rendered to text first and written only once all of it exists, so
 // a failure never leaves half an output behind.
 #include <map>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hexswarm/sim/grid_run.hpp"
+#include "hexswarm/sim/series.hpp"
 
 namespace hexswarm {
 
@@ -28,11 +29,8 @@ std::string coverage_csv(const RunResult& r);
 // runs[s][i] is variant s (named strategies[s]) on seed base + i: pairs share an index.
 nlohmann::ordered_json compare_json(const std::string& scenario, const std::vector<std::string>& strategies,
                                     const std::vector<std::vector<RunResult>>& runs);
-// Coverage per tick over a strategy's runs: the mean, and the lowest and highest run. All bands of one
-// comparison run to its longest run's end (a finished run stays at its final coverage).
-struct CoverageBand {
-  std::vector<double> mean, low, high;
-};
+// Coverage per grid step over each strategy's runs. All bands of one comparison run to its longest run's
+// end (a finished run stays at its final coverage).
 std::vector<CoverageBand> coverage_bands(const std::vector<std::vector<RunResult>>& runs);
 // One row per tick: time, then mean, min and max for each strategy.
 std::string compare_coverage_csv(const std::vector<std::string>& strategies, const std::vector<CoverageBand>& bands);
@@ -40,8 +38,5 @@ std::string compare_coverage_csv(const std::vector<std::string>& strategies, con
 // Writes every (name, text) into dir, creating dir; each file goes to a temporary name first and is
 // renamed into place, so readers never see a partial file.
 void write_outputs(const std::string& dir, const std::map<std::string, std::string>& files);
-
-// How a strategy is labelled where it is reported (parallel alignment is a reconstruction).
-std::string strategy_note(const std::string& strategy);
 
 }  // namespace hexswarm

@@ -3,22 +3,26 @@
 // and column (or, for a --set override, the key path) and the key, and suggests the nearest valid key
 // when a key is unknown.
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "hexswarm/sim/hex.hpp"
+#include "hexswarm/sim/options.hpp"
 
 namespace hexswarm {
 
+class Registry;
+class Strategy;
+class TaskAllocator;
+
 enum class Share { Network, Global };
 enum class StartMode { Line, Corner, Center, Cells };
-// The router consult (section 4.3): Off; Alarm, a neighbour alarms when the departing robot is its only
-// router (the paper's words); AlarmAtTarget, a neighbour alarms only when the robot's move to its
-// destination would leave some robot of the network without a route (the paper's "its navigation to a
-// new unexplored cell may cause ... to lose connection", judged at the destination).
-enum class Consult { Off, Alarm, AlarmAtTarget };
 
+// The defaults of every config below are those of the scenario's schema (scenario_schema), which the
+// reader fills them from; a test checks that the two agree.
 struct CommConfig {
   int range = 1;
   int hop_latency = 0;
@@ -27,25 +31,8 @@ struct CommConfig {
   Share share = Share::Network;
 };
 
-// What a GEBEA robot does when it has no expansion (the paper is silent): Frontier, go to the nearest
-// cell it believes unexplored and free; Regroup, when it hears nobody, first walk to where it last heard
-// a robot (as the paper's reconnection rule walks to a failed robot's cell), and go frontier otherwise.
-enum class Stall { Frontier, Regroup };
-
-struct GebeaConfig {
-  Consult consult = Consult::Alarm;
-  Stall stall = Stall::Frontier;
-  // Ticks a robot keeps waiting on a standing alarm before it leaves anyway; 0 waits for as long as the
-  // alarm stands.
-  int consult_patience = 0;
-  // A robot that has heard nobody since it was deployed (a stray) runs the asterisk search: rays along
-  // the six hex directions from its start cell, out this many cells and back, doubling after each full
-  // asterisk: the paper's "estimated distance to the main group".
-  int asterisk_radius = 6;
-};
-
 struct RenderConfig {
-  int every = 10;  // ticks between frames
+  int every = 10;  // between frames: grid steps at the grid level, simulated seconds at the motion level
   int width = 1280;
   int height = 720;
   bool cell_ids = false;  // print each cell's id on it
@@ -62,7 +49,7 @@ struct FailureConfig {
   double rate = 0.0;  // chance per live robot per tick, from the robot's own stream "failure"
 };
 
-// The motion level (DESIGN.md): metres, seconds, and the robots' bodies. A grid step (one move, one tick
+// The motion level (docs/model.md): metres, seconds, and the robots' bodies. A grid step (one move, one tick
 // of exploring) lasts seconds_per_step; the decision layer runs decisions_per_step rounds per step.
 struct MotionConfig {
   double cell_radius = 1.0;    // m, centre to corner
@@ -78,7 +65,7 @@ struct MotionConfig {
   int rays = 8;                 // range-finder rays, spread evenly around the robot
   int sense_every = 1;          // physics steps between sensor readings
   double safety_margin = 0.03;  // m the avoidance keeps clear beyond touching
-  bool avoidance = true;        // false: robots drive straight at their waypoints (motion.avoidance: none)
+  std::string avoidance;        // the registered pilot that steers the bodies; empty: the first registered
   double rubble_density = 0.0;  // chance per passable cell of a rubble piece, from the seed
   std::vector<Offset> rubble;   // cells that get a rubble piece whatever the density
 
@@ -126,26 +113,25 @@ struct Scenario {
   std::vector<RobotGroup> groups;
   StartMode start = StartMode::Corner;
   std::vector<Offset> start_cells;  // with StartMode::Cells
-  std::string strategy = "gebea";
+  std::string strategy;             // a registered strategy; the reader sets the first registered by default
   CommConfig comm;
-  GebeaConfig gebea;
   RenderConfig render;
   FailureConfig failures;
   MotionConfig motion;
   std::vector<TaskSpec> tasks;
   RandomTasks random_tasks;
-  std::string task_allocation = "roaming";  // one of task_allocation_names()
-  int max_ticks = 0;                        // 0: a generous bound derived from the map (see default_max_ticks)
+  std::string task_allocation;  // a registered allocator; the reader sets the first registered by default
+  int max_ticks = 0;            // 0: a generous bound derived from the map (see default_max_ticks)
+  // Each registered component's options (its section, `gebea:` for gebea), defaults where not given.
+  std::map<std::string, Options> components;
+  // Throws std::logic_error for a component without options.
+  const Options& options(const std::string& component) const;
 
   int robot_count() const;
   // Robot r's group (ids run through the groups in the order they are listed) and that group's type.
   int robot_group(RobotId r) const;
   const std::string& robot_type(RobotId r) const { return groups[robot_group(r)].type; }
 };
-
-// Who hires robots for tasks: "roaming" (the paper's sub-task period roaming over the ad hoc network)
-// or "oracle" (the reference: global knowledge, no messages).
-inline std::vector<std::string> task_allocation_names() { return {"roaming", "oracle"}; }
 
 // A --set override: "key.path=value", the value parsed as YAML.
 struct Override {
@@ -158,12 +144,31 @@ class ScenarioError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// `strategies` lists the strategy names the caller can run; `strategy:` must be one of them.
-Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides,
-                       const std::vector<std::string>& strategies);
+// Component names (strategy, task_allocation, motion.avoidance) and component sections are validated
+// against `registry`.
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides, const Registry& registry);
 Scenario parse_scenario(const std::string& text, const std::string& source, const std::vector<Override>& overrides,
-                        const std::vector<std::string>& strategies);
+                        const Registry& registry);
 Override parse_override(const std::string& arg);
+
+// The keys a scenario may hold: one schema per section, "" for the top level, "robots[]" for each item
+// of a list; the registered components' sections last.
+struct SchemaSection {
+  std::string path;
+  OptionSchema schema;
+};
+std::vector<SchemaSection> scenario_schema(const Registry& registry);
+// `hexswarm keys [SECTION]`: one line per key, "key.path  type  default  range-or-choices  doc", columns
+// aligned; every key, or those of one section. Throws ScenarioError for a section that does not exist.
+std::string keys_listing(const Registry& registry, const std::string& section = "");
+// The same keys as a Markdown page (docs/scenario-keys.md is this text).
+std::string keys_markdown(const Registry& registry);
+
+// The registered strategy `name`, made with the scenario's options for it. Throws ScenarioError for a
+// name the registry does not have.
+std::unique_ptr<Strategy> make_strategy(const Registry& registry, const Scenario& s, const std::string& name);
+// The scenario's task allocator (task_allocation), or none when the scenario has no tasks.
+std::unique_ptr<TaskAllocator> make_allocator(const Registry& registry, const Scenario& s);
 
 HexMap build_map(const Scenario& s);
 int default_max_ticks(const Scenario& s);

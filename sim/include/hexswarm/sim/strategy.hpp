@@ -1,5 +1,5 @@
 #pragma once
-// The one seam between decisions and the executors (DESIGN.md): when a robot is idle the strategy gets
+// The one seam between decisions and the executors (docs/architecture.md): when a robot is idle the strategy gets
 // the robot's own view (its belief and its sensors) and returns a command. A strategy never sees time
 // units, Box2D or pixels; the grid executor carries a command out in ticks, a motion executor would
 // turn the same path into waypoints.
@@ -10,7 +10,6 @@
 
 #include "hexswarm/robots/belief.hpp"
 #include "hexswarm/sim/hex.hpp"
-#include "hexswarm/sim/scenario.hpp"
 
 namespace hexswarm {
 
@@ -45,14 +44,15 @@ struct RobotView {
   const Sensors& sensors;
 };
 
-// What a strategy is told once, before a run.
+// What a strategy is told of the world once, before a run. Its own options it got when it was made
+// (the registry's factory, from its scenario section).
 struct StrategyContext {
-  const Scenario& scenario;
   const HexMap& map;
   std::vector<CellId> start_cells;
   // Decisions per grid step: 1 at the grid level, motion.decisions_per_step at the motion level. A
   // strategy that counts decisions to measure time (a patience) scales by it.
   int ticks_per_step = 1;
+  int radio_range = 1;  // comm.range: the hex distance within which robots hear each other
 };
 
 class Strategy {
