@@ -1,6 +1,6 @@
 #pragma once
 // Parallel alignment, the paper's baseline (Schlecht, Altenburg et al. 2003), RECONSTRUCTED: the
-// original text is not available; this follows DESIGN.md's reconstruction and is labelled as one
+// original text is not available; this follows the reconstruction in docs/model.md and is labelled as one
 // wherever it is reported.
 //
 // The robots stand in a vertical line (one column, consecutive rows: always neighbours in odd-r). Each

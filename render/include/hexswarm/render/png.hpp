@@ -1,5 +1,5 @@
 #pragma once
-// PNG files from RGBA rows. Encoding is the slow part of producing frames (DESIGN.md: libpng at level 1
+// PNG files from RGBA rows. Encoding is the slow part of producing frames (measured on a 2-core VM: libpng at level 1
 // without filtering about 8 ms at 1280 x 720, stb 17-43 ms), so a sequence is encoded on a worker thread
 // while the next frame is drawn.
 #include <condition_variable>

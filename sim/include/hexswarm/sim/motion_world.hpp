@@ -1,5 +1,5 @@
 #pragma once
-// The motion level's world (DESIGN.md): Box2D circle bodies driven as differential drives among static
+// The motion level's world (docs/model.md): Box2D circle bodies driven as differential drives among static
 // obstacles, with the step written as its phases: sense, steer (two-phase, from a frozen snapshot), act,
 // physics, contact events. Robots are referred to by id; nothing outside holds a b2Body.
 #include <Eigen/Core>
