@@ -31,6 +31,14 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
+// A summary.json's text without its profile (wall times), reformatted.
+std::string without_profile(const fs::path& summary) {
+  auto j = nlohmann::ordered_json::parse(slurp(summary));
+  EXPECT_TRUE(j.contains("profile")) << summary;
+  j.erase("profile");
+  return j.dump(2);
+}
+
 Outcome sh(const std::string& args) {
   const fs::path err = scratch("stderr.txt"), out = scratch("stdout.txt");
   const int status = std::system((kBinary + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
@@ -57,7 +65,7 @@ TEST(Cli, SameSeedSameBytes) {
   const fs::path a = scratch("det_a"), b = scratch("det_b");
   for (const fs::path& out : {a, b})
     ASSERT_EQ(sh("run " + kScenarios + "lossy_radio.yaml --seed 4 --out " + out.string()).code, 0);
-  EXPECT_EQ(slurp(a / "summary.json"), slurp(b / "summary.json"));
+  EXPECT_EQ(without_profile(a / "summary.json"), without_profile(b / "summary.json"));
   EXPECT_EQ(slurp(a / "coverage.csv"), slurp(b / "coverage.csv"));
   // compare on two threads and on one: the same bytes.
   ASSERT_EQ(sh("compare " + kScenarios + "paper_fig4.yaml --runs 6 --threads 2 --out " + a.string()).code, 0);
@@ -65,7 +73,7 @@ TEST(Cli, SameSeedSameBytes) {
   EXPECT_EQ(slurp(a / "compare.json"), slurp(b / "compare.json"));
   const fs::path c = scratch("det_c");
   ASSERT_EQ(sh("run " + kScenarios + "lossy_radio.yaml --seed 5 --out " + c.string()).code, 0);
-  EXPECT_NE(slurp(a / "summary.json"), slurp(c / "summary.json"));  // and another seed differs
+  EXPECT_NE(without_profile(a / "summary.json"), without_profile(c / "summary.json"));  // another seed differs
 }
 
 TEST(Cli, CompareReportsPairedStatistics) {

@@ -159,8 +159,8 @@ TEST(Failures, EveryRobotLostEndsTheRunClearly) {
 
 TEST(Failures, DeterministicWithFailuresAndLoss) {
   const Scenario s = testing::shipped("lossy_radio.yaml", {{"failures", "[{rate: 0.001}, ]"}});
-  const auto a = summary_json(testing::run(s, "gebea")).dump();
-  const auto b = summary_json(testing::run(s, "gebea")).dump();
+  const auto a = testing::results_json(testing::run(s, "gebea"));
+  const auto b = testing::results_json(testing::run(s, "gebea"));
   EXPECT_EQ(a, b);
 }
 

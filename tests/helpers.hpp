@@ -8,6 +8,7 @@
 #include "hexswarm/behaviors/components.hpp"
 #include "hexswarm/sim/grid_run.hpp"
 #include "hexswarm/sim/knowledge.hpp"
+#include "hexswarm/sim/report.hpp"
 #include "hexswarm/sim/scenario.hpp"
 
 namespace hexswarm::testing {
@@ -51,6 +52,14 @@ inline RunResult run(const Scenario& s, const std::string& strategy, RunOptions 
   const auto allocator = make_allocator(components(), s);
   if (!options.allocator) options.allocator = allocator.get();
   return run_grid(s, *st, options);
+}
+
+// summary.json without its profile (wall times, which differ from run to run): what must be identical
+// for the same scenario and seed.
+inline std::string results_json(const RunResult& r) {
+  auto j = summary_json(r);
+  j.erase("profile");
+  return j.dump();
 }
 
 // What an allocator is given, for robots standing still on `cells`: a topology of range 1, beliefs that

@@ -209,7 +209,7 @@ TEST(MotionLevel, TheSameSeedGivesTheSameTrajectories) {
     RunOptions o;
     o.frames = &h;
     const RunResult r = run_motion_of(s, "gebea", o);
-    return std::pair{h.hash, summary_json(r).dump()};
+    return std::pair{h.hash, testing::results_json(r)};
   };
   const auto a = trajectory(1), b = trajectory(1), c = trajectory(2);
   EXPECT_EQ(a, b);

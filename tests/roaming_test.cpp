@@ -342,7 +342,7 @@ TEST(Roaming, EarthquakeSolvesEveryTaskWithLateAndLostMessages) {
   EXPECT_EQ(summary_json(r)["tasks_solved"], 12);
   EXPECT_GT(r.tasks->messages.lost, 0U);
   EXPECT_GT(r.tasks->counters.at("sent_again"), 0U);
-  EXPECT_EQ(summary_json(r).dump(), summary_json(testing::run(s, "gebea")).dump());
+  EXPECT_EQ(testing::results_json(r), testing::results_json(testing::run(s, "gebea")));
 }
 
 }  // namespace

@@ -164,7 +164,7 @@ TEST(Tasks, EarthquakeSolvesEveryTaskTheSameWayTwice) {
   const RunResult a = testing::run(s, "gebea"), b = testing::run(s, "gebea");
   EXPECT_TRUE(a.completed) << a.status;
   EXPECT_EQ(summary_json(a)["tasks_solved"], 12);
-  EXPECT_EQ(summary_json(a).dump(), summary_json(b).dump());
+  EXPECT_EQ(testing::results_json(a), testing::results_json(b));
 }
 
 }  // namespace

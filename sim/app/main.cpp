@@ -122,6 +122,14 @@ std::function<void(hs::Tick, double)> progress_line() {
   };
 }
 
+// A run the user waits for: a progress line, and every core for the motion level's sensing and steering.
+hs::RunOptions long_run_options() {
+  hs::RunOptions options;
+  options.progress = progress_line();
+  options.threads = all_cores();
+  return options;
+}
+
 // Frames go to DIR/.frames.tmp while the run lasts and become DIR/frames only when it has finished.
 int record_frames(const std::string& out, const std::string& level, const hs::Scenario& sc, hs::RunResult& result) {
   namespace fs = std::filesystem;
@@ -132,10 +140,8 @@ int record_frames(const std::string& out, const std::string& level, const hs::Sc
   {
     hs::render::PngFrameRecorder recorder(tmp.string(), sc.render.width, sc.render.height,
                                           sc.name + " / " + sc.strategy, sc.render.cell_ids);
-    hs::RunOptions options;
+    hs::RunOptions options = long_run_options();
     options.frames = &recorder;
-    options.progress = progress_line();
-    options.threads = all_cores();
     result = run_at(level, sc, sc.strategy, options);
     written = recorder.finish();
   }
@@ -163,7 +169,7 @@ int cmd_run(const Common& c, const std::string& strategy_name, const std::vector
   if (frames || !video.empty())
     written = record_frames(out, c.level, sc, r);
   else
-    r = run_at(c.level, sc, sc.strategy, {hs::KnowledgeModel::Automatic, nullptr, progress_line(), all_cores()});
+    r = run_at(c.level, sc, sc.strategy, long_run_options());
   hs::write_outputs(out, {{"summary.json", hs::summary_json(r).dump(2) + "\n"}, {"coverage.csv", hs::coverage_csv(r)}});
   print_run(r);
   std::cout << "wrote " << out << "/summary.json and " << out << "/coverage.csv\n";
@@ -241,8 +247,7 @@ int cmd_validate(const Common& c, const std::string& strategy_name) {
     check_name("--strategy", "strategy", strategy_name, registry().strategy_names());
     sc.strategy = strategy_name;
   }
-  const hs::RunResult r =
-      run_at("motion", sc, sc.strategy, {hs::KnowledgeModel::Automatic, nullptr, progress_line(), all_cores()});
+  const hs::RunResult r = run_at("motion", sc, sc.strategy, long_run_options());
   print_run(r);
   const hs::MotionResult& m = *r.motion;
   for (const auto& f : m.faults) std::cout << c.file << ": fault: " << f << "\n";

@@ -1,8 +1,10 @@
 #pragma once
-// The decision loop both levels share: failures, the radio round, decisions, actions and metrics, tick
-// by tick. How a robot gets from cell to cell is the Locomotion's business: one cell per tick at the
-// grid level, Box2D bodies at the motion level. Private to sim/.
+// The decision loop both levels share, tick by tick, as a short list of phases (the way Box2D's world
+// step reads): failures, the radio round, decisions, actions, then the observers that measure. How a
+// robot gets from cell to cell is the Locomotion's business (locomotion.hpp). Each phase is timed into
+// the run's profile. Private to sim/.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -10,44 +12,14 @@
 
 #include "hexswarm/sim/grid_run.hpp"
 #include "hexswarm/sim/knowledge.hpp"
+#include "hexswarm/sim/observer.hpp"
 #include "hexswarm/sim/rng.hpp"
 #include "hexswarm/sim/topology.hpp"
+#include "locomotion.hpp"
+#include "loop_observers.hpp"
 #include "task_board.hpp"
 
 namespace hexswarm {
-
-class Locomotion {
- public:
-  virtual ~Locomotion() = default;
-  // Ticks per grid step: 1 at the grid level; the motion level decides several times per step.
-  virtual int ticks_per_step() const = 0;
-  // Set off along `path` (the current cell excluded, the destination last).
-  virtual void start(RobotId r, std::vector<CellId> path) = 0;
-  // Stop and stay; while `explore` is a cell, the robot is exploring it and must not leave it.
-  virtual void hold(RobotId r, CellId explore) = 0;
-  virtual void freeze(RobotId r) = 0;  // failed for good
-  // Carries every moving robot on by one tick; afterwards cell() and arrived() tell where each one is.
-  virtual void advance(Tick t) = 0;
-  virtual CellId cell(RobotId r) const = 0;
-  virtual bool arrived(RobotId r) const = 0;
-  // An explorer's clock runs only once it has settled in its cell (a body told to explore while still
-  // rolling first comes to rest at the cell's centre).
-  virtual bool settled(RobotId) const { return true; }
-  // Frames: ticks between them for render.every (ticks at the grid level, seconds at the motion level),
-  // where a robot is drawn, and whatever else the level shows.
-  virtual Tick frame_interval(int every) const { return every; }
-  virtual void place(RobotId, RobotMark&) const {}
-  virtual void decorate(Tick, Frame&) const {}
-  // The level's own results, after the last tick.
-  virtual void finish(Tick, RunResult&) {}
-};
-
-struct Body {
-  CellId cell = kNoCell;
-  Activity activity = Activity::Idle;
-  CellId target = kNoCell;
-  int progress = 0;
-};
 
 class Mission final : public Sensors {
  public:
@@ -56,8 +28,6 @@ class Mission final : public Sensors {
       : sc_(sc),
         strategy_(strategy),
         locomotion_(locomotion),
-        frames_(options.frames),
-        progress_(options.progress),
         map_(map),
         times_(explore_times(sc, map_)),
         starts_(starts),
@@ -68,6 +38,7 @@ class Mission final : public Sensors {
     const int n = static_cast<int>(starts_.size());
     knowledge_ = make_knowledge(in_ticks(comm_, k_), map_.cell_count(), n, sc.seed, options.knowledge);
     bodies_.resize(static_cast<std::size_t>(n));
+    cells_.resize(static_cast<std::size_t>(n));
     selves_.resize(static_cast<std::size_t>(n));
     for (RobotId r = 0; r < n; ++r) {
       bodies_[r].cell = starts_[r];
@@ -79,6 +50,16 @@ class Mission final : public Sensors {
     times_explored_.assign(static_cast<std::size_t>(map_.cell_count()), 0);
     explorer_on_.assign(static_cast<std::size_t>(map_.cell_count()), kNoRobot);
     strategy_.reset({map_, starts_, k_, sc.comm.range});
+    observers_ = {&network_, &strays_};
+    if (options.frames) {
+      frame_observer_ = std::make_unique<FrameObserver>(*options.frames, sc_, locomotion_, tasks_);
+      observers_.push_back(frame_observer_.get());
+    }
+    if (options.progress) {
+      progress_observer_ = std::make_unique<ProgressObserver>(options.progress);
+      observers_.push_back(progress_observer_.get());
+    }
+    for (MissionObserver* o : options.observers) observers_.push_back(o);
   }
 
   bool cell_taken_by_other(RobotId self) const override {
@@ -100,76 +81,39 @@ class Mission final : public Sensors {
     res.lower_bound = lower_bound(map_, times_, starts_);
     const long long max_steps = sc_.max_ticks > 0 ? sc_.max_ticks : default_max_ticks(sc_);
     const Tick max_ticks = static_cast<Tick>(std::min<long long>(max_steps * k_, 2000000000LL));
-    const int n = static_cast<int>(bodies_.size());
-    std::vector<CellId> cells(static_cast<std::size_t>(n));
-    long long connected_ticks = 0;
-    double share_sum = 0;
-    res.coverage.push_back({0, 0.0, 0, 0.0});
+    const auto began = Clock::now();
+    for (MissionObserver* o : observers_) o->start(world());
     Tick t = 0;
     for (;; ++t) {
-      if (explored_total_ == map_.passable_count() && tasks_.finished()) {
-        // A task that can never be solved (a needed type absent or lost) leaves the mission incomplete.
-        res.completed = !tasks_.any_unsolvable();
-        res.status = res.completed ? "completed" : "unsolvable_tasks";
-        break;
-      }
-      if (t >= max_ticks) {
-        res.status = "tick_limit";
-        break;
-      }
-      fail_robots(t);
-      res.robots_failed = failed_;
-      if (failed_ == n) {
+      if (ended(t, max_ticks, res)) break;
+      timed(profile_.failures_s, [&] { fail_robots(t); });
+      if (failed_ == static_cast<int>(bodies_.size())) {
         res.status = "all_failed";
         break;
       }
-      // Sense and hear: who is in range (failed robots transmit nothing), then the radio round.
-      for (RobotId r = 0; r < n; ++r) cells[r] = alive_[r] ? bodies_[r].cell : kNoCell;
-      topology_.rebuild(cells, comm_.range);
-      for (RobotId r = 0; r < n; ++r) selves_[r].heard = t;
-      knowledge_->exchange(t, topology_, selves_);
-      track_strays(t, res);
-      track_reconnections(t, res);
-      // Hire for tasks, decide in robot id order (a hired robot follows its task, the others the
-      // strategy), then act: one thing per robot per tick; then crews on site work.
-      if (!tasks_.empty()) plan_tasks(t, cells);
-      for (RobotId r = 0; r < n; ++r) {
-        if (tasks_.directed(r)) {
-          if (needs_task_command(r)) apply(r, t, tasks_.command(r, bodies_[r].cell));
-        } else if (needs_decision(r) || released_[r]) {
-          apply(r, t, strategy_.decide({r, bodies_[r].cell, in_transit(r), knowledge_->view(r), *this}));
-        }
-      }
-      locomotion_.advance(t);
-      for (RobotId r = 0; r < n; ++r) act(r, t);
-      if (!tasks_.empty()) work_on_tasks(t);
-
-      const int largest = topology_.largest_component_size();
-      connected_ticks += topology_.component_count() == 1;
-      const double share = static_cast<double>(largest) / topology_.live_count();  // of the live robots
-      share_sum += share;
-      res.max_belief_objects = std::max(res.max_belief_objects, knowledge_->belief_objects());
-      res.coverage.push_back(
-          {t + 1, static_cast<double>(explored_total_) / map_.passable_count(), topology_.component_count(), share});
-      if (frames_ && t % locomotion_.frame_interval(sc_.render.every) == 0) emit_frame(t, res.coverage.back());
-      if (progress_) progress_(t + 1, res.coverage.back().explored_fraction);
+      timed(profile_.radio_s, [&] { radio_round(t); });
+      timed(profile_.decide_s, [&] { decide(t); });
+      timed(profile_.act_s, [&] { act(t); });
+      timed(profile_.observe_s, [&] {
+        for (MissionObserver* o : observers_) o->after_tick(t, world());
+      });
     }
-    if (frames_) emit_frame(t, res.coverage.back());  // the final state
+    for (MissionObserver* o : observers_) o->finish(t, world(), res);
     res.ticks_per_step = k_;
     res.completion_time = (t + k_ - 1) / k_;
     res.cells_explored = explored_total_;
-    res.connected_fraction = t > 0 ? static_cast<double>(connected_ticks) / t : 1.0;
-    res.largest_network_share = t > 0 ? share_sum / t : 1.0;
+    res.robots_failed = failed_;
     res.overlap_cells = overlap_cells_;
     res.messages = knowledge_->messages();
     res.delistings = knowledge_->delistings();
     res.network_splits = knowledge_->splits();
     res.false_delistings = knowledge_->false_delistings();
     res.explorations_interrupted = interrupted_;
-    res.never_reconnected = static_cast<int>(cut_off_.size());
     res.strategy_counters = strategy_.counters();
     tasks_.report(res);
     locomotion_.finish(t, res);
+    profile_.total_s = std::chrono::duration<double>(Clock::now() - began).count();
+    res.profile = profile_;
     return res;
   }
 
@@ -186,71 +130,61 @@ class Mission final : public Sensors {
     return c;
   }
 
-  // The world as it is after tick t's actions (radio links as they were heard during tick t).
-  void emit_frame(Tick t, const CoverageSample& sample) {
-    Frame f;
-    f.time = t / k_;
-    f.width = map_.width();
-    f.height = map_.height();
-    f.cells.resize(static_cast<std::size_t>(map_.cell_count()));
-    for (CellId c = 0; c < map_.cell_count(); ++c)
-      f.cells[c] = map_.blocked(c)               ? CellState::Blocked
-                   : explorer_on_[c] != kNoRobot ? CellState::Exploring
-                   : times_explored_[c] > 0      ? CellState::Explored
-                                                 : CellState::Unknown;
-    for (RobotId r = 0; r < static_cast<RobotId>(bodies_.size()); ++r) {
-      f.robots.push_back({bodies_[r].cell, bodies_[r].activity, alive_[r] == 0});
-      f.robots.back().group = sc_.robot_group(r);
-      if (!tasks_.empty()) f.robots.back().period = tasks_.period(r);
-      locomotion_.place(r, f.robots.back());
-    }
-    locomotion_.decorate(t, f);
-    std::vector<CellId> cells;
-    for (const Body& b : bodies_) cells.push_back(b.cell);
-    f.tasks = tasks_.marks(t, cells);
-    for (const RobotGroup& g : sc_.groups) f.groups.push_back(g.type);
-    for (RobotId r = 0; r < topology_.robot_count(); ++r)
-      for (const RobotId* o = topology_.neighbours_begin(r); o != topology_.neighbours_end(r); ++o)
-        if (*o > r) f.links.emplace_back(r, *o);
-    f.explored_fraction = sample.explored_fraction;
-    f.networks = sample.networks;
-    frames_->frame(f);
-  }
-
   bool in_transit(RobotId r) const { return bodies_[r].activity == Activity::Moving; }
 
-  void track_strays(Tick t, RunResult& res) {
-    const int largest = topology_.largest_component();
-    if (t == 0) {
-      for (RobotId r = 0; r < static_cast<RobotId>(bodies_.size()); ++r)
-        if (topology_.component(r) != largest) stray_.push_back(r);
-      res.strays = static_cast<int>(stray_.size());
+  using Clock = std::chrono::steady_clock;
+  template <class Phase>
+  static void timed(double& seconds, Phase&& phase) {
+    const auto start = Clock::now();
+    phase();
+    seconds += std::chrono::duration<double>(Clock::now() - start).count();
+  }
+
+  WorldState world() const {
+    return {map_, k_, bodies_, alive_, topology_, *knowledge_, times_explored_, explorer_on_, explored_total_};
+  }
+
+  // Whether the run is over before tick t: every cell explored and every task done, or the tick limit.
+  bool ended(Tick t, Tick max_ticks, RunResult& res) const {
+    if (explored_total_ == map_.passable_count() && tasks_.finished()) {
+      // A task that can never be solved (a needed type absent or lost) leaves the mission incomplete.
+      res.completed = !tasks_.any_unsolvable();
+      res.status = res.completed ? "completed" : "unsolvable_tasks";
+      return true;
     }
-    for (auto it = stray_.begin(); it != stray_.end();) {
-      if (topology_.component(*it) != largest || largest < 0) {
-        ++it;
-        continue;
+    if (t >= max_ticks) {
+      res.status = "tick_limit";
+      return true;
+    }
+    return false;
+  }
+
+  // Sense and hear: who is in range (failed robots transmit nothing), then the radio round.
+  void radio_round(Tick t) {
+    const int n = static_cast<int>(bodies_.size());
+    for (RobotId r = 0; r < n; ++r) cells_[r] = alive_[r] ? bodies_[r].cell : kNoCell;
+    topology_.rebuild(cells_, comm_.range);
+    for (RobotId r = 0; r < n; ++r) selves_[r].heard = t;
+    knowledge_->exchange(t, topology_, selves_);
+  }
+
+  // Hire for tasks, then decide in robot id order: a hired robot follows its task, the others the strategy.
+  void decide(Tick t) {
+    if (!tasks_.empty()) plan_tasks(t, cells_);
+    for (RobotId r = 0; r < static_cast<RobotId>(bodies_.size()); ++r) {
+      if (tasks_.directed(r)) {
+        if (needs_task_command(r)) apply(r, t, tasks_.command(r, bodies_[r].cell));
+      } else if (needs_decision(r) || released_[r]) {
+        apply(r, t, strategy_.decide({r, bodies_[r].cell, in_transit(r), knowledge_->view(r), *this}));
       }
-      res.stray_join_times.push_back(t / k_);  // in grid steps
-      ++res.strays_joined;
-      it = stray_.erase(it);
     }
   }
 
-  void track_reconnections(Tick t, RunResult& res) {
-    for (auto it = cut_off_.begin(); it != cut_off_.end();) {
-      auto& [since, neighbours] = *it;
-      std::erase_if(neighbours, [&](RobotId n) { return !alive_[n]; });
-      const bool together = std::all_of(neighbours.begin(), neighbours.end(), [&](RobotId n) {
-        return topology_.component(n) == topology_.component(neighbours.front());
-      });
-      if (!together) {
-        ++it;
-        continue;
-      }
-      res.reconnect_times.push_back((t - since) / k_);  // in grid steps
-      it = cut_off_.erase(it);
-    }
+  // One thing per robot per tick, carried by the locomotion; then crews on site work.
+  void act(Tick t) {
+    locomotion_.advance(t);
+    for (RobotId r = 0; r < static_cast<RobotId>(bodies_.size()); ++r) act(r, t);
+    if (!tasks_.empty()) work_on_tasks(t);
   }
 
   // Failures at the start of tick t: scheduled ones, then the random rate from each robot's own stream
@@ -264,13 +198,11 @@ class Mission final : public Sensors {
   }
 
   void fail(RobotId r, Tick t) {
-    // Its neighbours as they were heard last (the topology of the previous tick).
-    if (r < topology_.robot_count())
-      cut_off_.push_back({t, std::vector<RobotId>(topology_.neighbours_begin(r), topology_.neighbours_end(r))});
+    for (MissionObserver* o : observers_) o->failed(r, t, world());
     alive_[r] = 0;
     ++failed_;
     locomotion_.freeze(r);
-    Body& b = bodies_[r];
+    RobotState& b = bodies_[r];
     if (b.activity == Activity::Exploring) {
       explorer_on_[b.cell] = kNoRobot;  // the work done in the cell is lost with the robot
       ++interrupted_;
@@ -281,7 +213,7 @@ class Mission final : public Sensors {
   // A directed robot is told its command unless it is exploring (it finishes the cell first) or
   // already on its way to its slot.
   bool needs_task_command(RobotId r) const {
-    const Body& b = bodies_[r];
+    const RobotState& b = bodies_[r];
     if (!alive_[r] || b.activity == Activity::Exploring) return false;
     if (b.activity == Activity::Moving && b.target == tasks_.slot(r)) return false;
     return !(b.activity == Activity::Waiting && b.target == tasks_.slot(r) && b.cell == b.target);
@@ -317,7 +249,7 @@ class Mission final : public Sensors {
   }
 
   bool needs_decision(RobotId r) const {
-    const Body& b = bodies_[r];
+    const RobotState& b = bodies_[r];
     if (!alive_[r]) return false;
     if (b.activity == Activity::Exploring) return false;
     if (b.activity != Activity::Moving) return true;
@@ -327,7 +259,7 @@ class Mission final : public Sensors {
   }
 
   void update_self(RobotId r, Tick t) {
-    const Body& b = bodies_[r];
+    const RobotState& b = bodies_[r];
     TableEntry e = selves_[r];
     e.cell = b.cell;
     e.target = b.target;
@@ -345,7 +277,7 @@ class Mission final : public Sensors {
   }
 
   void apply(RobotId r, Tick t, Command cmd) {
-    Body& b = bodies_[r];
+    RobotState& b = bodies_[r];
     switch (cmd.kind) {
       case Command::Kind::Explore:
         if (cmd.target != b.cell) reject(r, "was told to explore a cell it is not on");
@@ -380,7 +312,7 @@ class Mission final : public Sensors {
   }
 
   void act(RobotId r, Tick t) {
-    Body& b = bodies_[r];
+    RobotState& b = bodies_[r];
     if (!alive_[r]) return;
     if (b.activity == Activity::Exploring) {
       if (!locomotion_.settled(r) || ++b.progress < times_[b.cell] * k_) return;
@@ -407,8 +339,6 @@ class Mission final : public Sensors {
   const Scenario& sc_;
   Strategy& strategy_;
   Locomotion& locomotion_;
-  FrameSink* frames_;
-  std::function<void(Tick, double)> progress_;
   const HexMap& map_;
   std::vector<int> times_;
   std::vector<CellId> starts_;
@@ -417,7 +347,8 @@ class Mission final : public Sensors {
   const int k_;  // ticks per grid step
   TaskBoard tasks_;
   std::unique_ptr<Knowledge> knowledge_;
-  std::vector<Body> bodies_;
+  std::vector<RobotState> bodies_;
+  std::vector<CellId> cells_;  // per robot: its cell, kNoCell once failed; as of the radio round
   std::vector<TableEntry> selves_;
   std::vector<int> times_explored_;
   std::vector<RobotId> explorer_on_;
@@ -430,8 +361,12 @@ class Mission final : public Sensors {
   // failures.rate is a chance per grid step; per tick, it is the chance that compounds to it over k ticks.
   const double failure_chance_ = k_ == 1 ? sc_.failures.rate : 1 - std::pow(1 - sc_.failures.rate, 1.0 / k_);
   int interrupted_ = 0;
-  std::vector<RobotId> stray_;                                  // strays that have not joined yet
-  std::vector<std::pair<Tick, std::vector<RobotId>>> cut_off_;  // failures whose neighbours are apart
+  RunProfile profile_;
+  NetworkObserver network_;
+  StrayObserver strays_;
+  std::unique_ptr<FrameObserver> frame_observer_;
+  std::unique_ptr<ProgressObserver> progress_observer_;
+  std::vector<MissionObserver*> observers_;  // the run's own, then RunOptions::observers
 };
 
 }  // namespace hexswarm

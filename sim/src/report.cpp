@@ -200,6 +200,9 @@ nlohmann::ordered_json summary_json(const RunResult& r) {
     j["faults"] = m.fault_count;
     j["motion"] = motion_json(m);
   }
+  const RunProfile& p = r.profile;
+  j["profile"] = {{"failures_s", p.failures_s}, {"radio_s", p.radio_s},     {"decide_s", p.decide_s},
+                  {"act_s", p.act_s},           {"observe_s", p.observe_s}, {"total_s", p.total_s}};
   return j;
 }
 

@@ -9,6 +9,7 @@
 
 #include "hexswarm/sim/frame.hpp"
 #include "hexswarm/sim/knowledge.hpp"
+#include "hexswarm/sim/observer.hpp"
 #include "hexswarm/sim/scenario.hpp"
 #include "hexswarm/sim/strategy.hpp"
 #include "hexswarm/sim/tasks.hpp"
@@ -65,6 +66,18 @@ struct TaskResult {
   std::map<std::string, std::uint64_t> counters;
 };
 
+// Wall time of each phase of the mission loop, summed over the ticks, and of the whole loop (b2Profile
+// is the model). Not part of a run's results: it differs from run to run, and byte-identity checks
+// leave it out.
+struct RunProfile {
+  double failures_s = 0;
+  double radio_s = 0;    // who hears whom, hellos, relays, merges, de-listings
+  double decide_s = 0;   // task hiring and the strategy's decisions
+  double act_s = 0;      // moving (at the motion level: sensing, steering, physics), exploring, task work
+  double observe_s = 0;  // the observers: coverage, connectivity, strays, frames
+  double total_s = 0;
+};
+
 struct RunResult {
   std::string scenario;
   std::string strategy;
@@ -101,6 +114,7 @@ struct RunResult {
   int ticks_per_step = 1;                // coverage times are ticks; a grid step is this many
   std::optional<MotionResult> motion;    // at the motion level
   std::optional<TaskResult> tasks;       // when the scenario has tasks
+  RunProfile profile;
 };
 
 // Per-cell explore times, from the stream that depends only on the seed and the cell id: every strategy
@@ -127,6 +141,8 @@ struct RunOptions {
   int threads = 1;
   // Who hires robots for tasks; required when the scenario has tasks.
   TaskAllocator* allocator = nullptr;
+  // More observers of the loop, told after the run's own.
+  std::vector<MissionObserver*> observers;
 };
 
 RunResult run_grid(const Scenario& scenario, Strategy& strategy, const RunOptions& options = {});
