@@ -37,8 +37,8 @@ TEST(EndToEnd, EveryShippedScenarioCompletesWithEveryConsult) {
 }
 
 TEST(EndToEnd, NoCellLostAcrossSeedsAndRadios) {
-  // A property over seeds, loss and latency: the mission always ends with every cell explored, and the
-  // coverage curve never goes down.
+  // A property over seeds, loss and latency: the mission always ends with every passable cell explored,
+  // with one coverage sample per tick that reaches 1 exactly at the end.
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     for (const char* loss : {"0", "0.3"}) {
       for (const char* latency : {"0", "2"}) {
@@ -46,8 +46,10 @@ TEST(EndToEnd, NoCellLostAcrossSeedsAndRadios) {
         s.seed = seed;
         const RunResult r = testing::run(s, "gebea");
         ASSERT_TRUE(r.completed) << seed << " " << loss << " " << latency;
-        for (std::size_t i = 1; i < r.coverage.size(); ++i)
-          ASSERT_GE(r.coverage[i].explored_fraction, r.coverage[i - 1].explored_fraction);
+        EXPECT_EQ(r.cells_explored, r.cells_total);
+        ASSERT_EQ(r.coverage.size(), static_cast<std::size_t>(r.completion_time) + 1);
+        EXPECT_EQ(r.coverage.back().explored_fraction, 1.0);
+        EXPECT_LT(r.coverage[r.coverage.size() - 2].explored_fraction, 1.0);
       }
     }
   }
@@ -60,6 +62,22 @@ TEST(EndToEnd, FrontierAndGlobalSharingNeverOverlap) {
     EXPECT_EQ(testing::run(s, "frontier").overlap_cells, 0);
     EXPECT_EQ(testing::run(s, "gebea").overlap_cells, 0);
   }
+}
+
+// FNV-1a over bytes.
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
+  return h;
+}
+
+TEST(EndToEnd, TheShippedPaperRunHasOneFixedHash) {
+  // As Box2D's determinism test asserts one hash: the paper scenario's results (summary.json without its
+  // wall-time profile, and coverage.csv) for gebea on seed 1. A change that alters any result, anywhere,
+  // changes this number; if the change is meant, say so in its commit and put the new value here.
+  const RunResult r = testing::run(testing::shipped("paper_fig4.yaml"), "gebea");
+  const std::uint64_t hash = fnv1a(testing::results_json(r) + coverage_csv(r));
+  EXPECT_EQ(hash, 0x327cf872aac0883ULL) << std::hex << "0x" << hash;
 }
 
 }  // namespace

@@ -159,9 +159,10 @@ TEST(Failures, EveryRobotLostEndsTheRunClearly) {
 
 TEST(Failures, DeterministicWithFailuresAndLoss) {
   const Scenario s = testing::shipped("lossy_radio.yaml", {{"failures", "[{rate: 0.001}, ]"}});
-  const auto a = testing::results_json(testing::run(s, "gebea"));
-  const auto b = testing::results_json(testing::run(s, "gebea"));
-  EXPECT_EQ(a, b);
+  const RunResult first = testing::run(s, "gebea");
+  ASSERT_GT(first.robots_failed, 0) << "no robot failed: the test would not tell";
+  ASSERT_GT(first.false_delistings, 0U) << "no hello was lost: the test would not tell";
+  EXPECT_EQ(testing::results_json(first), testing::results_json(testing::run(s, "gebea")));
 }
 
 TEST(Failures, FalseDelistingsComeFromLossNotFromDistance) {

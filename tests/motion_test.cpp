@@ -203,17 +203,19 @@ class PoseHash final : public FrameSink {
 TEST(MotionLevel, TheSameSeedGivesTheSameTrajectories) {
   Scenario s = shipped("motion_demo.yaml");
   s.render.every = 1;
-  auto trajectory = [&](std::uint64_t seed) {
+  auto trajectory = [&](std::uint64_t seed, int threads) {
     s.seed = seed;
     PoseHash h;
     RunOptions o;
     o.frames = &h;
+    o.threads = threads;
     const RunResult r = run_motion_of(s, "gebea", o);
-    return std::pair{h.hash, testing::results_json(r)};
+    return std::tuple{h.hash, testing::results_json(r), coverage_csv(r)};
   };
-  const auto a = trajectory(1), b = trajectory(1), c = trajectory(2);
+  // Sensing and steering are split over the threads; the trajectories and outputs must not notice.
+  const auto a = trajectory(1, 1), b = trajectory(1, 2), c = trajectory(2, 2);
   EXPECT_EQ(a, b);
-  EXPECT_NE(a.first, c.first);
+  EXPECT_NE(std::get<0>(a), std::get<0>(c));
 }
 
 TEST(MotionLevel, SeesTheGridLevelsMapAndBoundAndTimesItsMoves) {

@@ -284,9 +284,9 @@ TEST(Roaming, EveryPeriodChangeIsOneTheRuleTableAllows) {
       {P::Exploring, P::Arriving},   {P::Exploring, P::Approaching}, {P::Exploring, P::Solving},
       {P::Arriving, P::Planning},    {P::Planning, P::Solving},      {P::Solving, P::Planning},
       {P::Approaching, P::Solving},  {P::Approaching, P::Exploring}, {P::Solving, P::Exploring},
-      {P::Planning, P::Exploring},   {P::Arriving, P::Exploring},    {P::Approaching, P::Approaching},
-      {P::Solving, P::Approaching},  {P::Planning, P::Approaching},  {P::Arriving, P::Approaching},
-      {P::Approaching, P::Arriving}, {P::Solving, P::Arriving}};
+      {P::Planning, P::Exploring},   {P::Arriving, P::Exploring},    {P::Solving, P::Approaching},
+      {P::Planning, P::Approaching}, {P::Arriving, P::Approaching},  {P::Approaching, P::Arriving},
+      {P::Solving, P::Arriving}};
   for (const auto& t : watch.seen)
     EXPECT_TRUE(allowed.count(t)) << period_name(t.first) << " -> " << period_name(t.second);
   // The paper's own path through the periods is taken: found, arrived, planned, solved; hired, approached.
