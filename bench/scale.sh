@@ -4,6 +4,7 @@
 # Usage: [SHARE=global] bench/scale.sh [BUILD_DIR] [SIZES...]   where a size is ROBOTSxWIDTH (square
 # maps), e.g. 1000x300; SHARE sets comm.share (default network).
 # Prints CSV: robots,width,cells,wall_s,peak_rss_mib,completion_time,lower_bound,max_belief_objects
+# (the columns of bench/results/<machine>/scale_*.csv).
 set -euo pipefail
 build=${1:-build}
 shift || true
@@ -22,8 +23,7 @@ for size in "${sizes[@]}"; do
     --set robots.count="$robots" --set robots.start=corner --set map.width="$width" --set map.height="$width" \
     --set comm.share="${SHARE:-network}" --out "$out/run" >/dev/null
   read -r wall rss <"$out/time"
-  ct=$(grep -o '"completion_time": [0-9]*' "$out/run/summary.json" | grep -o '[0-9]*$')
-  lb=$(grep -o '"lower_bound": [0-9]*' "$out/run/summary.json" | grep -o '[0-9]*$')
-  bo=$(grep -o '"max_belief_objects": [0-9]*' "$out/run/summary.json" | grep -o '[0-9]*$')
-  echo "$robots,$width,$((width * width)),$wall,$((rss / 1024)),$ct,$lb,$bo"
+  fields=$(python3 -c 'import json, sys; j = json.load(open(sys.argv[1]))
+print(",".join(str(j[k]) for k in ("completion_time", "lower_bound", "max_belief_objects")))' "$out/run/summary.json")
+  echo "$robots,$width,$((width * width)),$wall,$((rss / 1024)),$fields"
 done
