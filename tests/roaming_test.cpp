@@ -280,13 +280,21 @@ TEST(Roaming, EveryPeriodChangeIsOneTheRuleTableAllows) {
   const RunResult r = testing::run(s, "gebea", options);
   ASSERT_TRUE(r.completed) << r.status;
   using P = Period;
+  // The header's rules, one change each; the watch sees one period per tick, and a tick may apply two
+  // rules, so the composites it can see are listed too, each with the rules that make it.
   const std::set<std::pair<P, P>> allowed = {
-      {P::Exploring, P::Arriving},   {P::Exploring, P::Approaching}, {P::Exploring, P::Solving},
-      {P::Arriving, P::Planning},    {P::Planning, P::Solving},      {P::Solving, P::Planning},
-      {P::Approaching, P::Solving},  {P::Approaching, P::Exploring}, {P::Solving, P::Exploring},
-      {P::Planning, P::Exploring},   {P::Arriving, P::Exploring},    {P::Solving, P::Approaching},
-      {P::Planning, P::Approaching}, {P::Arriving, P::Approaching},  {P::Approaching, P::Arriving},
-      {P::Solving, P::Arriving}};
+      // found a task it can lead, or accepted a Lead / a Hire
+      {P::Exploring, P::Arriving}, {P::Exploring, P::Approaching},
+      {P::Exploring, P::Solving},  // a Hire accepted while already standing on the slot (join)
+      {P::Arriving, P::Planning}, {P::Planning, P::Solving}, {P::Solving, P::Planning}, {P::Approaching, P::Solving},
+      // committed -> exploring: Cancel, solved, called off, withdrawn, dissolved
+      {P::Arriving, P::Exploring}, {P::Planning, P::Exploring}, {P::Approaching, P::Exploring},
+      {P::Solving, P::Exploring},
+      // committed -> approaching: wound-wait, a Hire for an older task
+      {P::Arriving, P::Approaching}, {P::Planning, P::Approaching}, {P::Solving, P::Approaching},
+      // committed -> exploring -> arriving in one tick: released (or its group dissolved), then free again
+      // it leads a task it was holding for hand-over (tend_handovers)
+      {P::Approaching, P::Arriving}, {P::Solving, P::Arriving}, {P::Planning, P::Arriving}};
   for (const auto& t : watch.seen)
     EXPECT_TRUE(allowed.count(t)) << period_name(t.first) << " -> " << period_name(t.second);
   // The paper's own path through the periods is taken: found, arrived, planned, solved; hired, approached.
