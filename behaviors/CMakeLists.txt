@@ -10,4 +10,4 @@ add_library(hexswarm_behaviors
   src/roaming_allocation.cpp)
 add_library(hexswarm::behaviors ALIAS hexswarm_behaviors)
 target_include_directories(hexswarm_behaviors PUBLIC include)
-target_link_libraries(hexswarm_behaviors PUBLIC hexswarm::sim PRIVATE hexswarm_warnings)
+target_link_libraries(hexswarm_behaviors PUBLIC hexswarm::model PRIVATE hexswarm_warnings)

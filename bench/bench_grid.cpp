@@ -7,6 +7,8 @@
 
 #include "hexswarm/behaviors/components.hpp"
 #include "hexswarm/sim/batch.hpp"
+#include "hexswarm/sim/grid_run.hpp"
+#include "hexswarm/sim/scenario_reader.hpp"
 
 namespace hs = hexswarm;
 

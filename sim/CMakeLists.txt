@@ -1,20 +1,51 @@
-add_library(hexswarm_sim
-  src/hex.cpp
-  src/options.cpp
-  src/registry.cpp
-  src/scenario.cpp
-  src/topology.cpp
-  src/knowledge.cpp
-  src/grid_run.cpp
-  src/motion_world.cpp
-  src/motion_run.cpp
-  src/report.cpp
-  src/batch.cpp
-  src/tasks.cpp
-  src/courier.cpp)
-add_library(hexswarm::sim ALIAS hexswarm_sim)
-target_include_directories(hexswarm_sim PUBLIC include)
-target_link_libraries(hexswarm_sim
-  PUBLIC hexswarm::robots nlohmann_json::nlohmann_json Threads::Threads box2d::box2d
-  PRIVATE OpenMP::OpenMP_CXX
-  PRIVATE yaml-cpp Boost::headers hexswarm_warnings)
+# sim/ is split by concern, bottom to top; each library's public headers are in its own include/ and
+# its dependencies on other libraries are PRIVATE unless its headers need them. No library includes one
+# above it (tests/check_layers.py checks the includes, as the test Layering.NoLibraryIncludesOneAboveIt).
+#
+#   hex          hex geometry, seeded random streams
+#   model        options and the registry, the scenario as typed data, radio topology, knowledge,
+#                tasks: the interfaces behaviors/ implement (Strategy, Sensors, Pilot, TaskAllocator)
+#   mission      the loop both levels share, its observers, the grid level
+#   motion       the motion level: Box2D bodies (PRIVATE), OpenMP for sensing and steering
+#   scenario_io  reading scenario files: yaml-cpp (PRIVATE)
+#   report       summary.json, coverage.csv, compare.json and batches: nlohmann_json, Boost.Math (PRIVATE)
+
+add_library(hexswarm_hex hex/src/hex.cpp)
+add_library(hexswarm::hex ALIAS hexswarm_hex)
+target_include_directories(hexswarm_hex PUBLIC hex/include)
+target_link_libraries(hexswarm_hex PUBLIC hexswarm::robots PRIVATE hexswarm_warnings)
+
+add_library(hexswarm_model
+  model/src/options.cpp
+  model/src/registry.cpp
+  model/src/scenario.cpp
+  model/src/topology.cpp
+  model/src/knowledge.cpp
+  model/src/courier.cpp
+  model/src/tasks.cpp)
+add_library(hexswarm::model ALIAS hexswarm_model)
+target_include_directories(hexswarm_model PUBLIC model/include)
+target_link_libraries(hexswarm_model PUBLIC hexswarm::hex PRIVATE hexswarm_warnings)
+
+add_library(hexswarm_mission mission/src/grid_run.cpp)
+add_library(hexswarm::mission ALIAS hexswarm_mission)
+target_include_directories(hexswarm_mission PUBLIC mission/include)
+target_link_libraries(hexswarm_mission PUBLIC hexswarm::model PRIVATE hexswarm_warnings)
+
+add_library(hexswarm_motion motion/src/motion_world.cpp motion/src/motion_run.cpp)
+add_library(hexswarm::motion ALIAS hexswarm_motion)
+target_include_directories(hexswarm_motion PUBLIC motion/include)
+target_link_libraries(hexswarm_motion PUBLIC hexswarm::mission PRIVATE box2d::box2d OpenMP::OpenMP_CXX hexswarm_warnings)
+
+add_library(hexswarm_scenario_io scenario_io/src/scenario_reader.cpp)
+add_library(hexswarm::scenario_io ALIAS hexswarm_scenario_io)
+target_include_directories(hexswarm_scenario_io PUBLIC scenario_io/include)
+target_link_libraries(hexswarm_scenario_io PUBLIC hexswarm::model PRIVATE yaml-cpp hexswarm_warnings)
+
+add_library(hexswarm_report report/src/report.cpp report/src/batch.cpp)
+add_library(hexswarm::report ALIAS hexswarm_report)
+target_include_directories(hexswarm_report PUBLIC report/include)
+target_link_libraries(hexswarm_report PUBLIC hexswarm::mission
+                      PRIVATE nlohmann_json::nlohmann_json Boost::headers Threads::Threads hexswarm_warnings)
+# A JSON value must never turn into a string unasked (summary_json's text once came out as a conversion).
+target_compile_definitions(hexswarm_report PRIVATE JSON_USE_IMPLICIT_CONVERSIONS=0)

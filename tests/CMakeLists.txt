@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 add_executable(hexswarm_tests
   task_test.cpp
   roaming_test.cpp motion_test.cpp hex_test.cpp belief_test.cpp topology_test.cpp knowledge_test.cpp gebea_test.cpp parallel_alignment_test.cpp scenario_test.cpp cli_test.cpp end_to_end_test.cpp render_test.cpp failure_test.cpp report_test.cpp registry_test.cpp observer_test.cpp mutant_test.cpp)
-target_link_libraries(hexswarm_tests PRIVATE hexswarm::sim hexswarm::behaviors hexswarm::render GTest::gtest_main
+target_link_libraries(hexswarm_tests PRIVATE hexswarm::motion hexswarm::scenario_io hexswarm::report hexswarm::behaviors
+                      hexswarm::render nlohmann_json::nlohmann_json GTest::gtest_main
                       ${STB_LIBRARIES} hexswarm_warnings)
 target_include_directories(hexswarm_tests SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
 target_compile_definitions(hexswarm_tests PRIVATE HEXSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -10,3 +11,8 @@ target_compile_definitions(hexswarm_tests PRIVATE HEXSWARM_SOURCE_DIR="${PROJECT
 add_dependencies(hexswarm_tests hexswarm)
 include(GoogleTest)
 gtest_discover_tests(hexswarm_tests DISCOVERY_TIMEOUT 60)
+
+# The layering of the libraries, checked on the sources (no library includes one above it).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME Layering.NoLibraryIncludesOneAboveIt COMMAND Python3::Interpreter
+         "${PROJECT_SOURCE_DIR}/tests/check_layers.py" "${PROJECT_SOURCE_DIR}")

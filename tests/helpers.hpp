@@ -3,13 +3,14 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "hexswarm/behaviors/components.hpp"
 #include "hexswarm/sim/grid_run.hpp"
 #include "hexswarm/sim/knowledge.hpp"
 #include "hexswarm/sim/report.hpp"
-#include "hexswarm/sim/scenario.hpp"
+#include "hexswarm/sim/scenario_reader.hpp"
 
 namespace hexswarm::testing {
 
@@ -57,10 +58,13 @@ inline RunResult run(const Scenario& s, const std::string& strategy, RunOptions 
 // summary.json without its profile (wall times, which differ from run to run): what must be identical
 // for the same scenario and seed.
 inline std::string results_json(const RunResult& r) {
-  auto j = summary_json(r);
+  auto j = nlohmann::ordered_json::parse(summary_json(r));
   j.erase("profile");
   return j.dump();
 }
+
+// summary.json, parsed.
+inline nlohmann::ordered_json summary(const RunResult& r) { return nlohmann::ordered_json::parse(summary_json(r)); }
 
 // What an allocator is given, for robots standing still on `cells`: a topology of range 1, beliefs that
 // have heard everyone in range, and a lossless courier.

@@ -284,17 +284,27 @@ TEST(Roaming, EveryPeriodChangeIsOneTheRuleTableAllows) {
   // rules, so the composites it can see are listed too, each with the rules that make it.
   const std::set<std::pair<P, P>> allowed = {
       // found a task it can lead, or accepted a Lead / a Hire
-      {P::Exploring, P::Arriving}, {P::Exploring, P::Approaching},
+      {P::Exploring, P::Arriving},
+      {P::Exploring, P::Approaching},
       {P::Exploring, P::Solving},  // a Hire accepted while already standing on the slot (join)
-      {P::Arriving, P::Planning}, {P::Planning, P::Solving}, {P::Solving, P::Planning}, {P::Approaching, P::Solving},
+      {P::Arriving, P::Planning},
+      {P::Planning, P::Solving},
+      {P::Solving, P::Planning},
+      {P::Approaching, P::Solving},
       // committed -> exploring: Cancel, solved, called off, withdrawn, dissolved
-      {P::Arriving, P::Exploring}, {P::Planning, P::Exploring}, {P::Approaching, P::Exploring},
+      {P::Arriving, P::Exploring},
+      {P::Planning, P::Exploring},
+      {P::Approaching, P::Exploring},
       {P::Solving, P::Exploring},
       // committed -> approaching: wound-wait, a Hire for an older task
-      {P::Arriving, P::Approaching}, {P::Planning, P::Approaching}, {P::Solving, P::Approaching},
+      {P::Arriving, P::Approaching},
+      {P::Planning, P::Approaching},
+      {P::Solving, P::Approaching},
       // committed -> exploring -> arriving in one tick: released (or its group dissolved), then free again
       // it leads a task it was holding for hand-over (tend_handovers)
-      {P::Approaching, P::Arriving}, {P::Solving, P::Arriving}, {P::Planning, P::Arriving}};
+      {P::Approaching, P::Arriving},
+      {P::Solving, P::Arriving},
+      {P::Planning, P::Arriving}};
   for (const auto& t : watch.seen)
     EXPECT_TRUE(allowed.count(t)) << period_name(t.first) << " -> " << period_name(t.second);
   // The paper's own path through the periods is taken: found, arrived, planned, solved; hired, approached.
@@ -347,7 +357,7 @@ TEST(Roaming, EarthquakeSolvesEveryTaskWithLateAndLostMessages) {
   const Scenario s = testing::shipped("earthquake.yaml", {{"comm.hop_latency", "1"}, {"comm.loss", "0.2"}});
   const RunResult r = testing::run(s, "gebea");
   ASSERT_TRUE(r.completed) << r.status;
-  EXPECT_EQ(summary_json(r)["tasks_solved"], 12);
+  EXPECT_EQ(testing::summary(r)["tasks_solved"], 12);
   EXPECT_GT(r.tasks->messages.lost, 0U);
   EXPECT_GT(r.tasks->counters.at("sent_again"), 0U);
   EXPECT_EQ(testing::results_json(r), testing::results_json(testing::run(s, "gebea")));

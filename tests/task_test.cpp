@@ -39,7 +39,7 @@ TEST(Tasks, AreFoundByExploringTheirCellAndSolvedByTheirCrewOnSite) {
   EXPECT_GE(t.solved_at - t.found_at, 7);
   EXPECT_GE(r.completion_time, t.solved_at);
   EXPECT_EQ(r.tasks->allocator, "oracle");
-  const auto j = summary_json(r);
+  const auto j = testing::summary(r);
   EXPECT_EQ(j["tasks_total"], 1);
   EXPECT_EQ(j["tasks_solved"], 1);
   EXPECT_EQ(j["task_latency"]["max"].get<double>(), t.solved_at - t.found_at);
@@ -53,7 +53,7 @@ TEST(Tasks, ATaskNoRobotCanSolveIsReportedAndTheRunStillEnds) {
   EXPECT_EQ(r.cells_explored, r.cells_total);
   ASSERT_TRUE(r.tasks.has_value());
   EXPECT_TRUE(r.tasks->tasks[0].unsolvable);
-  EXPECT_EQ(summary_json(r)["tasks_unsolvable"], 1);
+  EXPECT_EQ(testing::summary(r)["tasks_unsolvable"], 1);
 }
 
 TEST(Tasks, ACrewMemberThatFailsIsReplaced) {
@@ -117,7 +117,7 @@ TEST(Tasks, ATaskThatAppearsInASearchedCellIsFoundByARobotThatComesBack) {
     EXPECT_GE(t.found_at, 150) << allocation;
     EXPECT_GE(t.solved_at - t.found_at, 5) << allocation;
     EXPECT_GT(r.tasks->counters.at("patrols"), 0U) << allocation;
-    const auto j = summary_json(r);
+    const auto j = testing::summary(r);
     EXPECT_EQ(j["task_detection"]["mean"].get<double>(), t.found_at - 150) << allocation;
     EXPECT_EQ(j["tasks"][0]["appears"], 150);
   }
@@ -163,7 +163,7 @@ TEST(Tasks, EarthquakeSolvesEveryTaskTheSameWayTwice) {
   const Scenario s = testing::shipped("earthquake.yaml");
   const RunResult a = testing::run(s, "gebea"), b = testing::run(s, "gebea");
   EXPECT_TRUE(a.completed) << a.status;
-  EXPECT_EQ(summary_json(a)["tasks_solved"], 12);
+  EXPECT_EQ(testing::summary(a)["tasks_solved"], 12);
   EXPECT_EQ(testing::results_json(a), testing::results_json(b));
 }
 

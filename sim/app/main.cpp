@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
@@ -17,8 +18,10 @@
 #include "hexswarm/render/chart.hpp"
 #include "hexswarm/render/scene.hpp"
 #include "hexswarm/sim/batch.hpp"
+#include "hexswarm/sim/grid_run.hpp"
 #include "hexswarm/sim/motion_run.hpp"
 #include "hexswarm/sim/report.hpp"
+#include "hexswarm/sim/scenario_reader.hpp"
 
 namespace hs = hexswarm;
 
@@ -170,7 +173,7 @@ int cmd_run(const Common& c, const std::string& strategy_name, const std::vector
     written = record_frames(out, c.level, sc, r);
   else
     r = run_at(c.level, sc, sc.strategy, long_run_options());
-  hs::write_outputs(out, {{"summary.json", hs::summary_json(r).dump(2) + "\n"}, {"coverage.csv", hs::coverage_csv(r)}});
+  hs::write_outputs(out, {{"summary.json", hs::summary_json(r)}, {"coverage.csv", hs::coverage_csv(r)}});
   print_run(r);
   std::cout << "wrote " << out << "/summary.json and " << out << "/coverage.csv\n";
   if (written > 0) std::cout << "wrote " << written << " frames to " << out << "/frames/\n";
@@ -219,11 +222,11 @@ int cmd_compare(const Common& c, const std::vector<std::string>& strategy_names,
   };
   auto run_variant = [](const hs::Scenario& s, const hs::Variant& v) { return run_at(v.level, s, v.strategy); };
   const auto results = hs::run_paired(sc, variants, runs, run_variant, threads, progress);
-  const auto j = hs::compare_json(sc.name, strategies, results);
+  const std::string text = hs::compare_json(sc.name, strategies, results);
+  const auto j = nlohmann::ordered_json::parse(text);  // for the lines printed below
   const std::string out = c.out.empty() ? default_out(c, "-compare") : c.out;
   const auto bands = hs::coverage_bands(results);
-  hs::write_outputs(
-      out, {{"compare.json", j.dump(2) + "\n"}, {"coverage_mean.csv", hs::compare_coverage_csv(strategies, bands)}});
+  hs::write_outputs(out, {{"compare.json", text}, {"coverage_mean.csv", hs::compare_coverage_csv(strategies, bands)}});
   hs::render::write_coverage_chart(out + "/coverage.png", chart_series(variants, bands),
                                    sc.name + ": coverage over " + std::to_string(runs) + " paired runs");
   bool all_completed = true;

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "hexswarm/sim/locomotion.hpp"
 #include "hexswarm/sim/motion_world.hpp"
-#include "mission.hpp"
 
 namespace hexswarm {
 
@@ -278,7 +278,7 @@ RunResult run_motion(const Scenario& scenario, Strategy& strategy, const Pilot& 
   const std::vector<CellId> starts = start_cells(scenario, map);
   check_reachable(scenario, map, starts);
   MotionLocomotion locomotion(scenario, map, starts, pilot, options.threads);
-  return Mission(scenario, map, starts, strategy, locomotion, options).run();
+  return run_mission(scenario, map, starts, strategy, locomotion, options);
 }
 
 }  // namespace hexswarm

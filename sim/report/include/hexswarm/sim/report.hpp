@@ -3,11 +3,10 @@
 // batch of paired runs. Everything is rendered to text first and written only once all of it exists, so
 // a failure never leaves half an output behind.
 #include <map>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "hexswarm/sim/grid_run.hpp"
+#include "hexswarm/sim/run_result.hpp"
 #include "hexswarm/sim/series.hpp"
 
 namespace hexswarm {
@@ -20,15 +19,17 @@ struct Stat {
 };
 Stat describe(const std::vector<double>& values);
 
-nlohmann::ordered_json summary_json(const RunResult& r);
+// summary.json's text (indented, with a final newline).
+std::string summary_json(const RunResult& r);
 // Completion in grid steps: completion_time at the grid level, completion_seconds / seconds_per_step at the
 // motion level (what the grid model's one step per move predicts it to be).
 double completion_steps(const RunResult& r);
 std::string coverage_csv(const RunResult& r);
 
 // runs[s][i] is variant s (named strategies[s]) on seed base + i: pairs share an index.
-nlohmann::ordered_json compare_json(const std::string& scenario, const std::vector<std::string>& strategies,
-                                    const std::vector<std::vector<RunResult>>& runs);
+// compare.json's text (indented, with a final newline).
+std::string compare_json(const std::string& scenario, const std::vector<std::string>& strategies,
+                         const std::vector<std::vector<RunResult>>& runs);
 // Coverage per grid step over each strategy's runs. All bands of one comparison run to its longest run's
 // end (a finished run stays at its final coverage).
 std::vector<CoverageBand> coverage_bands(const std::vector<std::vector<RunResult>>& runs);

@@ -1,7 +1,5 @@
 #pragma once
-// A scenario file (YAML) turned into a validated, typed Scenario. Every rejection names the file, line
-// and column (or, for a --set override, the key path) and the key, and suggests the nearest valid key
-// when a key is unknown.
+// A scenario as the simulation uses it: validated and typed (scenario_reader.hpp reads it from YAML).
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -133,36 +131,12 @@ struct Scenario {
   const std::string& robot_type(RobotId r) const { return groups[robot_group(r)].type; }
 };
 
-// A --set override: "key.path=value", the value parsed as YAML.
-struct Override {
-  std::string path;
-  std::string value;
-};
-
+// A bad scenario or a bad name on the command line; the message is the whole error line
+// (`FILE:LINE:COL: error: ...`, or `--set key: error: ...`).
 class ScenarioError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-
-// Component names (strategy, task_allocation, motion.avoidance) and component sections are validated
-// against `registry`.
-Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides, const Registry& registry);
-Scenario parse_scenario(const std::string& text, const std::string& source, const std::vector<Override>& overrides,
-                        const Registry& registry);
-Override parse_override(const std::string& arg);
-
-// The keys a scenario may hold: one schema per section, "" for the top level, "robots[]" for each item
-// of a list; the registered components' sections last.
-struct SchemaSection {
-  std::string path;
-  OptionSchema schema;
-};
-std::vector<SchemaSection> scenario_schema(const Registry& registry);
-// `hexswarm keys [SECTION]`: one line per key, "key.path  type  default  range-or-choices  doc", columns
-// aligned; every key, or those of one section. Throws ScenarioError for a section that does not exist.
-std::string keys_listing(const Registry& registry, const std::string& section = "");
-// The same keys as a Markdown page (docs/scenario-keys.md is this text).
-std::string keys_markdown(const Registry& registry);
 
 // The registered strategy `name`, made with the scenario's options for it. Throws ScenarioError for a
 // name the registry does not have.

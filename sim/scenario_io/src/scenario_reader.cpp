@@ -1,4 +1,4 @@
-#include "hexswarm/sim/scenario.hpp"
+#include "hexswarm/sim/scenario_reader.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -408,28 +408,6 @@ void read_motion(const Reader& rd, const YAML::Node& m, Scenario& s) {
 
 }  // namespace
 
-double MotionConfig::step_seconds() const {
-  return seconds_per_step > 0 ? seconds_per_step : std::sqrt(3.0) * cell_radius / max_speed;
-}
-
-int TaskSpec::size() const {
-  int n = 0;
-  for (const auto& [type, count] : needs) n += count;
-  return n;
-}
-
-int Scenario::robot_group(RobotId r) const {
-  int g = 0;
-  for (; g + 1 < static_cast<int>(groups.size()) && r >= groups[g].count; ++g) r -= groups[g].count;
-  return g;
-}
-
-int Scenario::robot_count() const {
-  int n = 0;
-  for (const auto& g : groups) n += g.count;
-  return n;
-}
-
 Override parse_override(const std::string& arg) {
   const auto eq = arg.find('=');
   if (eq == std::string::npos || eq == 0) throw ScenarioError("--set " + arg + ": error: expected key.path=value");
@@ -437,34 +415,6 @@ Override parse_override(const std::string& arg) {
   if (o.path.front() == '.' || o.path.back() == '.' || o.path.find("..") != std::string::npos)
     throw ScenarioError("--set " + o.path + ": error: malformed key path");
   return o;
-}
-
-std::string nearest_word(const std::string& word, const std::vector<std::string>& candidates) {
-  auto distance = [](const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-      std::size_t diag = row[0];
-      row[0] = i;
-      for (std::size_t j = 1; j <= b.size(); ++j) {
-        const std::size_t up = row[j];
-        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-        diag = up;
-      }
-    }
-    return row[b.size()];
-  };
-  std::string best;
-  std::size_t best_d = std::numeric_limits<std::size_t>::max();
-  for (const auto& c : candidates) {
-    const std::size_t d = distance(word, c);
-    if (d < best_d) {
-      best_d = d;
-      best = c;
-    }
-  }
-  // Accept a suggestion only when fewer than half the letters need changing.
-  return best_d * 2 <= std::max<std::size_t>(word.size(), 2) ? best : std::string{};
 }
 
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides, const Registry& registry) {
@@ -680,49 +630,6 @@ std::string keys_markdown(const Registry& registry) {
     out += "| `" + r.path + "` | " + cell(r.type) + " | " + cell(r.fallback) + " | " + cell(r.range) + " | " +
            cell(r.doc) + " |\n";
   return out;
-}
-
-namespace {
-template <class Info>
-Options options_for(const Scenario& s, const Info& info) {
-  return info.options.empty() ? Options() : s.options(info.name);
-}
-}  // namespace
-
-std::unique_ptr<Strategy> make_strategy(const Registry& registry, const Scenario& s, const std::string& name) {
-  const StrategyInfo* info = registry.strategy(name);
-  if (!info) {
-    const std::string near = nearest_word(name, registry.strategy_names());
-    throw ScenarioError("error: unknown strategy '" + name + "'" +
-                        (near.empty() ? "" : "; did you mean '" + near + "'?"));
-  }
-  return info->make(options_for(s, *info));
-}
-
-std::unique_ptr<TaskAllocator> make_allocator(const Registry& registry, const Scenario& s) {
-  if (s.tasks.empty() && s.random_tasks.count == 0) return nullptr;
-  const AllocatorInfo* info = registry.allocator(s.task_allocation);
-  if (!info) throw ScenarioError(s.source + ": error: task_allocation: unknown allocator '" + s.task_allocation + "'");
-  return info->make(options_for(s, *info));
-}
-
-const Options& Scenario::options(const std::string& component) const {
-  const auto it = components.find(component);
-  if (it == components.end()) throw std::logic_error("no options for component '" + component + "'");
-  return it->second;
-}
-
-HexMap build_map(const Scenario& s) {
-  HexMap m(s.width, s.height);
-  for (const Offset& b : s.blocked) m.set_blocked(m.id(b), true);
-  return m;
-}
-
-int default_max_ticks(const Scenario& s) {
-  // Generous: one robot exploring every cell at the slowest time, walking the whole map between cells.
-  const long long cells = static_cast<long long>(s.width) * s.height;
-  const long long bound = cells * (s.explore_max + s.width + s.height) + 1000;
-  return static_cast<int>(std::min<long long>(bound, 2000000000LL));
 }
 
 }  // namespace hexswarm

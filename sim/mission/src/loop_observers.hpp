@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "hexswarm/sim/grid_run.hpp"
+#include "hexswarm/sim/locomotion.hpp"
 #include "hexswarm/sim/observer.hpp"
-#include "locomotion.hpp"
 #include "task_board.hpp"
 
 namespace hexswarm {

@@ -1,5 +1,5 @@
 #pragma once
-// The grid-level executor: the paper's own model in integer ticks.
+// What a run reports (summary.json is made of it), and how it is asked for (RunOptions), at both levels.
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -10,8 +10,6 @@
 #include "hexswarm/sim/frame.hpp"
 #include "hexswarm/sim/knowledge.hpp"
 #include "hexswarm/sim/observer.hpp"
-#include "hexswarm/sim/scenario.hpp"
-#include "hexswarm/sim/strategy.hpp"
 #include "hexswarm/sim/tasks.hpp"
 
 namespace hexswarm {
@@ -97,16 +95,16 @@ struct RunResult {
   std::uint64_t delistings = 0;
   std::uint64_t false_delistings = 0;
   int robots_failed = 0;
-  int explorations_interrupted = 0;
-  // Per failure: ticks until the failed robot's former radio neighbours that still live are in one
+  int explorations_interrupted = 0;  // cells whose exploration a failure cut short: they are explored again
+  // Per failure: grid steps until the failed robot's former radio neighbours that still live are in one
   // network again (0 when fewer than two remain); failures whose neighbours never met again count apart.
   std::vector<Tick> reconnect_times;
   int never_reconnected = 0;
   // Strays: robots outside the largest network at tick 0. A stray has joined once it is in the largest
-  // network of some tick; join times are ticks from the start.
+  // network of some tick; join times are grid steps from the start.
   int strays = 0;
   int strays_joined = 0;
-  std::vector<Tick> stray_join_times;  // cells whose exploration a failure cut short: they are explored again
+  std::vector<Tick> stray_join_times;
   int max_belief_objects = 0;
   std::uint64_t network_splits = 0;
   std::map<std::string, std::int64_t> strategy_counters;
@@ -116,20 +114,6 @@ struct RunResult {
   std::optional<TaskResult> tasks;       // when the scenario has tasks
   RunProfile profile;
 };
-
-// Per-cell explore times, from the stream that depends only on the seed and the cell id: every strategy
-// sees the same map for the same seed. Blocked cells get 0.
-std::vector<int> explore_times(const Scenario& s, const HexMap& map);
-// Start cells in robot id order, per robots.start.
-std::vector<CellId> start_cells(const Scenario& s, const HexMap& map);
-// max(ceil((sum of explore times + cells not occupied at start) / n),
-//     max over cells of (distance from the nearest start cell + explore time)).
-Tick lower_bound(const HexMap& map, const std::vector<int>& times, const std::vector<CellId>& starts);
-
-// Throws ScenarioError when no run of the scenario could finish (passable cells no start reaches).
-void check_runnable(const Scenario& s);
-// The same, for a map and start cells already built.
-void check_reachable(const Scenario& s, const HexMap& map, const std::vector<CellId>& starts);
 
 struct RunOptions {
   KnowledgeModel knowledge = KnowledgeModel::Automatic;
@@ -144,7 +128,5 @@ struct RunOptions {
   // More observers of the loop, told after the run's own.
   std::vector<MissionObserver*> observers;
 };
-
-RunResult run_grid(const Scenario& scenario, Strategy& strategy, const RunOptions& options = {});
 
 }  // namespace hexswarm

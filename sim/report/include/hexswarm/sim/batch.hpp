@@ -6,7 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "hexswarm/sim/grid_run.hpp"
+#include "hexswarm/sim/run_result.hpp"
+#include "hexswarm/sim/scenario.hpp"
 
 namespace hexswarm {
 

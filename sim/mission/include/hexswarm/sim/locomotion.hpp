@@ -1,10 +1,12 @@
 #pragma once
 // How a robot gets from cell to cell: one cell per tick at the grid level, Box2D bodies at the motion
-// level. The mission loop (mission.hpp) drives either through this interface. Private to sim/.
+// level (hexswarm::motion). The mission loop drives either through this interface.
 #include <vector>
 
 #include "hexswarm/sim/frame.hpp"
-#include "hexswarm/sim/grid_run.hpp"
+#include "hexswarm/sim/run_result.hpp"
+#include "hexswarm/sim/scenario.hpp"
+#include "hexswarm/sim/strategy.hpp"
 
 namespace hexswarm {
 
@@ -33,5 +35,9 @@ class Locomotion {
   // The level's own results, after the last tick.
   virtual void finish(Tick, RunResult&) {}
 };
+
+// Runs the mission loop with `locomotion` moving the robots: the body of run_grid and run_motion.
+RunResult run_mission(const Scenario& scenario, const HexMap& map, const std::vector<CellId>& starts,
+                      Strategy& strategy, Locomotion& locomotion, const RunOptions& options);
 
 }  // namespace hexswarm

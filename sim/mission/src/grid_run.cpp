@@ -130,6 +130,11 @@ RunResult run_grid(const Scenario& scenario, Strategy& strategy, const RunOption
   const std::vector<CellId> starts = start_cells(scenario, map);
   check_reachable(scenario, map, starts);
   GridLocomotion locomotion(starts);
+  return run_mission(scenario, map, starts, strategy, locomotion, options);
+}
+
+RunResult run_mission(const Scenario& scenario, const HexMap& map, const std::vector<CellId>& starts,
+                      Strategy& strategy, Locomotion& locomotion, const RunOptions& options) {
   return Mission(scenario, map, starts, strategy, locomotion, options).run();
 }
 

@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <iterator>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -156,7 +157,7 @@ Stat describe(const std::vector<double>& values) {
   return s;
 }
 
-nlohmann::ordered_json summary_json(const RunResult& r) {
+std::string summary_json(const RunResult& r) {
   nlohmann::ordered_json j;
   j["scenario"] = r.scenario;
   j["strategy"] = r.strategy;
@@ -203,7 +204,7 @@ nlohmann::ordered_json summary_json(const RunResult& r) {
   const RunProfile& p = r.profile;
   j["profile"] = {{"failures_s", p.failures_s}, {"radio_s", p.radio_s},     {"decide_s", p.decide_s},
                   {"act_s", p.act_s},           {"observe_s", p.observe_s}, {"total_s", p.total_s}};
-  return j;
+  return j.dump(2) + "\n";
 }
 
 double completion_steps(const RunResult& r) {
@@ -224,8 +225,8 @@ std::string coverage_csv(const RunResult& r) {
   return out;
 }
 
-nlohmann::ordered_json compare_json(const std::string& scenario, const std::vector<std::string>& strategies,
-                                    const std::vector<std::vector<RunResult>>& runs) {
+std::string compare_json(const std::string& scenario, const std::vector<std::string>& strategies,
+                         const std::vector<std::vector<RunResult>>& runs) {
   nlohmann::ordered_json j;
   j["scenario"] = scenario;
   j["runs"] = runs.empty() ? 0 : runs.front().size();
@@ -303,7 +304,7 @@ nlohmann::ordered_json compare_json(const std::string& scenario, const std::vect
     }
   }
   j["ratios"] = ratios;
-  return j;
+  return j.dump(2) + "\n";
 }
 
 std::vector<CoverageBand> coverage_bands(const std::vector<std::vector<RunResult>>& runs) {

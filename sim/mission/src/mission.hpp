@@ -12,10 +12,10 @@
 
 #include "hexswarm/sim/grid_run.hpp"
 #include "hexswarm/sim/knowledge.hpp"
+#include "hexswarm/sim/locomotion.hpp"
 #include "hexswarm/sim/observer.hpp"
 #include "hexswarm/sim/rng.hpp"
 #include "hexswarm/sim/topology.hpp"
-#include "locomotion.hpp"
 #include "loop_observers.hpp"
 #include "task_board.hpp"
 

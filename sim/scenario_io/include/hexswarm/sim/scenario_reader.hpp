@@ -1,0 +1,39 @@
+#pragma once
+// A scenario file (YAML) turned into a validated, typed Scenario. Every rejection names the file, line
+// and column (or, for a --set override, the key path) and the key, and suggests the nearest valid key
+// when a key is unknown. yaml-cpp stays inside this library.
+#include <string>
+#include <vector>
+
+#include "hexswarm/sim/options.hpp"
+#include "hexswarm/sim/scenario.hpp"
+
+namespace hexswarm {
+
+// A --set override: "key.path=value", the value parsed as YAML.
+struct Override {
+  std::string path;
+  std::string value;
+};
+
+// Component names (strategy, task_allocation, motion.avoidance) and component sections are validated
+// against `registry`.
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides, const Registry& registry);
+Scenario parse_scenario(const std::string& text, const std::string& source, const std::vector<Override>& overrides,
+                        const Registry& registry);
+Override parse_override(const std::string& arg);
+
+// The keys a scenario may hold: one schema per section, "" for the top level, "robots[]" for each item
+// of a list; the registered components' sections last.
+struct SchemaSection {
+  std::string path;
+  OptionSchema schema;
+};
+std::vector<SchemaSection> scenario_schema(const Registry& registry);
+// `hexswarm keys [SECTION]`: one line per key, "key.path  type  default  range-or-choices  doc", columns
+// aligned; every key, or those of one section. Throws ScenarioError for a section that does not exist.
+std::string keys_listing(const Registry& registry, const std::string& section = "");
+// The same keys as a Markdown page (docs/scenario-keys.md is this text).
+std::string keys_markdown(const Registry& registry);
+
+}  // namespace hexswarm
