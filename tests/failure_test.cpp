@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
+#include "hexswarm/sim/observer.hpp"
 #include "hexswarm/behaviors/gebea.hpp"
 #include "hexswarm/sim/knowledge.hpp"
 #include "hexswarm/sim/report.hpp"
@@ -88,14 +89,33 @@ TEST(Strays, AsteriskRaysGoOutAndBackAlongTheSixDirections) {
   EXPECT_NE(map.distance(origin, g.decide({0, origin, false, b, sensors}).target), 4);
 }
 
+// The first tick at which a robot is in the largest network: a stray's join time by its definition.
+class JoinWatch final : public MissionObserver {
+ public:
+  explicit JoinWatch(RobotId robot) : robot_(robot) {}
+  Tick joined = -1;
+  void after_tick(Tick t, const WorldState& w) override {
+    if (joined < 0 && w.topology.component(robot_) == w.topology.largest_component()) joined = t;
+  }
+
+ private:
+  RobotId robot_;
+};
+
 TEST(Strays, AStrayFindsTheGroup) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     Scenario s = testing::shipped("strays.yaml");
     s.seed = seed;
-    const RunResult r = testing::run(s, "gebea");
+    JoinWatch watch(9);  // strays.yaml: robot 9 is deployed far to the east
+    RunOptions options;
+    options.observers = {&watch};
+    const RunResult r = testing::run(s, "gebea", options);
     EXPECT_TRUE(r.completed) << seed;
     EXPECT_EQ(r.strays, 1) << seed;
     EXPECT_EQ(r.strays_joined, 1) << seed;
+    ASSERT_EQ(r.stray_join_times.size(), 1U) << seed;
+    EXPECT_GT(watch.joined, 0) << seed;
+    EXPECT_EQ(r.stray_join_times[0], watch.joined) << seed;  // grid steps: one tick each
     EXPECT_GT(r.strategy_counters.at("asterisk_moves"), 0) << seed;
   }
   // Without strays nothing is counted.
