@@ -117,6 +117,20 @@ TEST(Cli, BadScenarioExitsTwoAndWritesNothing) {
   const Outcome level = sh("run " + kScenarios + "paper_fig4.yaml --level motoin");
   EXPECT_EQ(level.code, 2);
   EXPECT_NE(level.err.find("did you mean 'motion'?"), std::string::npos) << level.err;
+  // Names get the nearest valid one whatever their case; a negative seed and a name given twice are errors.
+  const Outcome upper = sh("run " + kScenarios + "paper_fig4.yaml --strategy GEBEA");
+  EXPECT_EQ(upper.code, 2);
+  EXPECT_NE(upper.err.find("--strategy: error: unknown strategy 'GEBEA'; did you mean 'gebea'?"), std::string::npos)
+      << upper.err;
+  const Outcome negative = sh("run " + kScenarios + "paper_fig4.yaml --seed -1");
+  EXPECT_EQ(negative.code, 2);
+  EXPECT_NE(negative.err.find("--seed"), std::string::npos) << negative.err;
+  const Outcome twice = sh("compare " + kScenarios + "paper_fig4.yaml --levels grid,motion,grid --runs 1");
+  EXPECT_EQ(twice.code, 2);
+  EXPECT_NE(twice.err.find("--levels: error: 'grid' is named twice"), std::string::npos) << twice.err;
+  const Outcome same = sh("compare " + kScenarios + "paper_fig4.yaml --strategies gebea,frontier,gebea --runs 1");
+  EXPECT_EQ(same.code, 2);
+  EXPECT_NE(same.err.find("--strategies: error: 'gebea' is named twice"), std::string::npos) << same.err;
   EXPECT_EQ(sh("run").code, 2);
   EXPECT_EQ(sh("fly").code, 2);
   EXPECT_FALSE(fs::exists(out));

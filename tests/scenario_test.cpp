@@ -15,6 +15,7 @@ std::string error_of(const std::string& yaml, const std::vector<Override>& overr
 }
 
 const char* kGood = "map: {width: 8, height: 6}\nrobots: {count: 3}\n";
+const char* kTyped = "map: {width: 8, height: 6}\nrobots: [{type: digger, count: 7}, {type: medic, count: 1}]\n";
 
 TEST(Scenario, ReadsTheContractKeys) {
   const Scenario s = testing::shipped("paper_fig4.yaml");
@@ -47,6 +48,35 @@ TEST(Scenario, KeyInTheWrongSectionSuggestsTheSectionThatHasIt) {
             "test.yaml:3:8: error: comm.zzzzzz: unknown key 'zzzzzz'");
 }
 
+TEST(Scenario, AKeyGivenTwiceIsAnErrorNamingBothLines) {
+  EXPECT_EQ(error_of("map: {width: 8, height: 6}\nrobots: {count: 3}\nmap: {width: 9, height: 6}\n"),
+            "test.yaml:3:1: error: map: given twice, here and on line 1");
+  EXPECT_EQ(error_of("map:\n  width: 8\n  height: 6\n  width: 9\nrobots: {count: 3}\n"),
+            "test.yaml:4:3: error: map.width: given twice, here and on line 2");
+  EXPECT_EQ(error_of("map: {width: 8, height: 6}\nrobots: [{type: digger, count: 3}]\n"
+                     "tasks: [{cell: [1, 1], needs: {digger: 1, digger: 2}}]\n"),
+            "test.yaml:3:43: error: tasks.needs.digger: given twice, here and on line 3");
+  EXPECT_EQ(error_of(std::string(kGood) + "? [a, b]\n: 1\n"), "test.yaml:3:3: error: a key must be a single word");
+}
+
+TEST(Scenario, ATaskThatNoTeamCouldSolveIsRefusedAtLoad) {
+  const std::string team = "map: {width: 8, height: 6}\nrobots: [{type: digger, count: 1}, {type: medic, count: 2}]\n";
+  // A type no group declares is a typo: the nearest declared type is suggested.
+  EXPECT_EQ(error_of(team + "tasks: [{cell: [1, 1], needs: {diger: 1}}]\n"),
+            "test.yaml:3:32: error: tasks.needs: no robot group has the type 'diger'; did you mean 'digger'?");
+  EXPECT_EQ(error_of(team + "tasks: [{cell: [1, 1], needs: {wizard: 1}}]\n"),
+            "test.yaml:3:32: error: tasks.needs: no robot group has the type 'wizard'; the team's types: digger, "
+            "medic");
+  // More robots of a type than the whole team has.
+  EXPECT_EQ(error_of(team + "tasks: [{cell: [1, 1], needs: {digger: 2}}]\n"),
+            "test.yaml:3:40: error: tasks.needs: needs 2 robots of type 'digger', but the team has 1: the task "
+            "could never be solved");
+  EXPECT_EQ(error_of(team + "random_tasks: {count: 2, needs: {medic: 3}}\n"),
+            "test.yaml:3:41: error: random_tasks.needs: needs 3 robots of type 'medic', but the team has 2: the "
+            "task could never be solved");
+  EXPECT_EQ(error_of(team + "tasks: [{cell: [1, 1], needs: {digger: 1, medic: 2}}]\n"), "");
+}
+
 TEST(Scenario, BadValuesAreNamed) {
   EXPECT_EQ(error_of("map: {width: -3, height: 6}\nrobots: {count: 3}\n"),
             "test.yaml:1:14: error: map.width: must be between 1 and 4096, got -3");
@@ -75,30 +105,31 @@ TEST(Scenario, SyntaxErrorHasLineAndColumn) {
 }
 
 TEST(Scenario, TasksAreReadAndBadOnesNamed) {
-  const Scenario s = testing::scenario_from(std::string(kGood) +
+  const Scenario s = testing::scenario_from(std::string(kTyped) +
                                             "tasks: [{cell: [3, 2], needs: {digger: 2, medic: 1}, duration: 5}]\n");
   ASSERT_EQ(s.tasks.size(), 1U);
   EXPECT_EQ(s.tasks[0].cell, (Offset{3, 2}));
   EXPECT_EQ(s.tasks[0].size(), 3);
   EXPECT_EQ(s.tasks[0].duration, 5);
   EXPECT_EQ(s.tasks[0].appears, 0);  // there from the start unless told
-  EXPECT_EQ(testing::scenario_from(std::string(kGood) + "tasks: [{cell: [3, 2], needs: {digger: 1}, appears: 40}]\n")
+  EXPECT_EQ(testing::scenario_from(std::string(kTyped) + "tasks: [{cell: [3, 2], needs: {digger: 1}, appears: 40}]\n")
                 .tasks[0]
                 .appears,
             40);
-  EXPECT_NE(
-      error_of(std::string(kGood) + "tasks: [{cell: [3, 2], needs: {digger: 1}, appears: -1}]\n").find("tasks.appears"),
-      std::string::npos);
-  EXPECT_NE(error_of(std::string(kGood) + "random_tasks: {count: 2, needs: {digger: 1}, appears: [50, 10]}\n")
+  EXPECT_NE(error_of(std::string(kTyped) + "tasks: [{cell: [3, 2], needs: {digger: 1}, appears: -1}]\n")
+                .find("tasks.appears"),
+            std::string::npos);
+  EXPECT_NE(error_of(std::string(kTyped) + "random_tasks: {count: 2, needs: {digger: 1}, appears: [50, 10]}\n")
                 .find("random_tasks.appears"),
             std::string::npos);
-  EXPECT_NE(error_of(std::string(kGood) + "tasks: [{cell: [1, 1], duration: 5}]\n").find("a task needs cell and needs"),
-            std::string::npos);
-  EXPECT_NE(error_of(std::string(kGood) + "tasks: [{cell: [1, 1], needs: {digger: 2}, durations: 5}]\n")
+  EXPECT_NE(
+      error_of(std::string(kTyped) + "tasks: [{cell: [1, 1], duration: 5}]\n").find("a task needs cell and needs"),
+      std::string::npos);
+  EXPECT_NE(error_of(std::string(kTyped) + "tasks: [{cell: [1, 1], needs: {digger: 2}, durations: 5}]\n")
                 .find("did you mean 'duration'?"),
             std::string::npos);
   // A corner cell's site holds the cell and its 2 or 3 neighbours: 7 robots cannot work there.
-  EXPECT_NE(error_of(std::string(kGood) + "tasks: [{cell: [0, 0], needs: {digger: 7}}]\n")
+  EXPECT_NE(error_of(std::string(kTyped) + "tasks: [{cell: [0, 0], needs: {digger: 7}}]\n")
                 .find("tasks.needs: needs 7 robots, but the site of this cell"),
             std::string::npos);
 }

@@ -46,7 +46,11 @@ TEST(Tasks, AreFoundByExploringTheirCellAndSolvedByTheirCrewOnSite) {
 }
 
 TEST(Tasks, ATaskNoRobotCanSolveIsReportedAndTheRunStillEnds) {
-  const Scenario s = scenario_from(std::string(kTeam) + "tasks: [{cell: [2, 2], needs: {medic: 1}, duration: 3}]\n");
+  // The team's only medic fails at the start: the task can no longer be solved, and the run says so.
+  const Scenario s = scenario_from(
+      "seed: 3\nmap: {width: 6, height: 4, explore_time: [2, 6]}\n"
+      "robots: [{type: digger, count: 2}, {type: scout, count: 1}, {type: medic, count: 1}]\n"
+      "failures: [{robot: 3, at: 0}]\ntasks: [{cell: [2, 2], needs: {medic: 1}, duration: 3}]\n");
   const RunResult r = testing::run(s, "gebea");
   EXPECT_FALSE(r.completed);
   EXPECT_EQ(r.status, "unsolvable_tasks");

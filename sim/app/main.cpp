@@ -62,6 +62,14 @@ hs::Scenario load(const Common& c) {
 // One run uses every core for the motion level's sensing and steering; compare runs one run per core.
 int all_cores() { return static_cast<int>(std::max(1U, std::thread::hardware_concurrency())); }
 
+// Throws a usage error naming `flag` when a list names something twice (a comparison of a strategy with
+// itself would run it twice and report a ratio of 1).
+void check_distinct(const std::string& flag, const std::vector<std::string>& names) {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (names[i] == names[j]) throw hs::ScenarioError(flag + ": error: '" + names[i] + "' is named twice");
+}
+
 // Throws a usage error naming `flag` (and the nearest valid name) when `name` is not one of `names`.
 void check_name(const std::string& flag, const char* what, const std::string& name,
                 const std::vector<std::string>& names) {
@@ -153,7 +161,7 @@ int record_frames(const std::string& out, const std::string& level, const hs::Sc
   return written;
 }
 
-int cmd_run(const Common& c, const std::string& strategy_name, const std::vector<std::uint64_t>& seed, bool frames,
+int cmd_run(const Common& c, const std::string& strategy_name, const std::vector<long long>& seed, bool frames,
             const std::string& video) {
   check_name("--level", "level", c.level, kLevels);
   if (!video.empty() && !on_path("ffmpeg"))
@@ -165,7 +173,7 @@ int cmd_run(const Common& c, const std::string& strategy_name, const std::vector
     check_name("--strategy", "strategy", strategy_name, registry().strategy_names());
     sc.strategy = strategy_name;
   }
-  if (!seed.empty()) sc.seed = seed.front();
+  if (!seed.empty()) sc.seed = static_cast<std::uint64_t>(seed.front());
   const std::string out = c.out.empty() ? default_out(c, "") : c.out;
   hs::RunResult r;
   int written = 0;
@@ -201,9 +209,11 @@ int cmd_compare(const Common& c, const std::vector<std::string>& strategy_names,
                 const std::vector<std::string>& level_names, int runs, unsigned threads) {
   if (level_names.empty()) throw hs::ScenarioError("--levels: error: name at least one level");
   for (const auto& level : level_names) check_name("--levels", "level", level, kLevels);
+  check_distinct("--levels", level_names);
   const hs::Scenario sc = load(c);
   if (strategy_names.empty()) throw hs::ScenarioError("--strategies: error: name at least one strategy");
   for (const auto& s : strategy_names) check_name("--strategies", "strategy", s, registry().strategy_names());
+  check_distinct("--strategies", strategy_names);
   std::vector<hs::Variant> variants;
   std::vector<std::string> strategies;  // the variants' labels
   for (const auto& s : strategy_names)
@@ -277,7 +287,7 @@ int main(int argc, char** argv) {
 
   Common run_opts;
   std::string run_strategy;
-  std::vector<std::uint64_t> run_seed;
+  std::vector<long long> run_seed;
   bool frames = false;
   std::string video;
   CLI::App* run = app.add_subcommand("run", "run one scenario; writes DIR/summary.json and DIR/coverage.csv");
@@ -285,7 +295,11 @@ int main(int argc, char** argv) {
   run->add_option("--level", run_opts.level, "grid (the paper's model) or motion (Box2D bodies)")
       ->capture_default_str();
   run->add_option("--strategy", run_strategy, "strategy, overriding the scenario's (hexswarm list)");
-  run->add_option("--seed", run_seed, "seed, overriding the scenario's")->expected(1);
+  // Signed, so that a negative seed is an error rather than a wrapped-around 18446744073709551615; the
+  // same range as the scenario's seed key.
+  run->add_option("--seed", run_seed, "seed, overriding the scenario's")
+      ->expected(1)
+      ->check(CLI::Range(0LL, 1LL << 62));
   run->add_flag("--frames", frames, "write DIR/frames/frame_NNNNNN.png every render.every grid steps");
   run->add_option("--video", video, "also make an MP4 of the frames (needs ffmpeg)")->type_name("FILE.mp4");
 

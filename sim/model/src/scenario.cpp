@@ -1,6 +1,7 @@
 #include "hexswarm/sim/scenario.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -46,10 +47,16 @@ std::string nearest_word(const std::string& word, const std::vector<std::string>
     }
     return row[b.size()];
   };
+  // Letters' case does not count: GEBEA is gebea, mistyped.
+  auto lower = [](std::string text) {
+    for (char& ch : text) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return text;
+  };
+  const std::string w = lower(word);
   std::string best;
   std::size_t best_d = std::numeric_limits<std::size_t>::max();
   for (const auto& c : candidates) {
-    const std::size_t d = distance(word, c);
+    const std::size_t d = distance(w, lower(c));
     if (d < best_d) {
       best_d = d;
       best = c;

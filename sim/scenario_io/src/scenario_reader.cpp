@@ -150,11 +150,30 @@ class Reader {
     return *s;
   }
 
+  // A mapping's key as text; a key that is itself a list or a mapping is an error.
+  std::string key_text(const YAML::Node& key, const std::string& path) const {
+    if (!key.IsScalar()) fail(key, path, "a key must be a single word");
+    return key.Scalar();
+  }
+
+  // Every key of a mapping given once: YAML parsers keep the first of two and drop the other silently.
+  void check_unique(const YAML::Node& map, const std::string& path) const {
+    std::map<std::string, int> first_line;
+    for (const auto& kv : map) {
+      const std::string key = key_text(kv.first, path);
+      const auto [it, inserted] = first_line.emplace(key, kv.first.Mark().line + 1);
+      if (!inserted)
+        fail(kv.first, path.empty() ? key : path + "." + key,
+             "given twice, here and on line " + std::to_string(it->second));
+    }
+  }
+
   void check_keys(const YAML::Node& map, const std::string& path, const std::string& schema_key) const {
     if (!map.IsMap()) fail(map, path, "expected a mapping of keys");
+    check_unique(map, path);
     const auto allowed = schema(schema_key).keys();
     for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = kv.first.Scalar();
       const std::string full = path.empty() ? key : path + "." + key;
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
         std::string msg = "unknown key '" + key + "'";
@@ -310,13 +329,34 @@ void apply_override(YAML::Node& root, const Override& o) {
 // A site is the task's cell and its six neighbours: at most 7 robots can work on a task.
 constexpr int kSiteCells = 7;
 
-std::vector<std::pair<std::string, int>> read_needs(const Reader& rd, const YAML::Node& n, const std::string& key) {
+// A task's needs: robot types the team declares, each at most as many as the team has.
+std::vector<std::pair<std::string, int>> read_needs(const Reader& rd, const YAML::Node& n, const std::string& key,
+                                                    const Scenario& s) {
   if (!n || !n.IsMap() || n.size() == 0) rd.fail(n, key, "expected a mapping of robot type to count, e.g. {digger: 2}");
+  rd.check_unique(n, key);
+  std::map<std::string, int> team;
+  std::vector<std::string> types;
+  for (const RobotGroup& g : s.groups) {
+    if (team[g.type] == 0) types.push_back(g.type);
+    team[g.type] += g.count;
+  }
   std::vector<std::pair<std::string, int>> out;
   int total = 0;
   for (const auto& kv : n) {
-    out.emplace_back(kv.first.as<std::string>(), rd.integer32(kv.second, key, 1, kSiteCells));
-    total += out.back().second;
+    const std::string type = kv.first.Scalar();
+    const int count = rd.integer32(kv.second, key, 1, kSiteCells);
+    if (team.count(type) == 0) {
+      const std::string near = nearest_word(type, types);
+      rd.fail(kv.first, key,
+              "no robot group has the type '" + type + "'" +
+                  (near.empty() ? "; the team's types: " + Reader::join(types) : "; did you mean '" + near + "'?"));
+    }
+    if (count > team[type])
+      rd.fail(kv.second, key,
+              "needs " + std::to_string(count) + " robots of type '" + type + "', but the team has " +
+                  std::to_string(team[type]) + ": the task could never be solved");
+    out.emplace_back(type, count);
+    total += count;
   }
   if (total > kSiteCells)
     rd.fail(n, key,
@@ -335,7 +375,7 @@ void read_tasks(const Reader& rd, const YAML::Node& root, Scenario& s, const Hex
       TaskSpec task;
       task.cell = rd.cell(item["cell"], "tasks.cell", s.width, s.height);
       if (m.blocked(m.id(task.cell))) rd.fail(item["cell"], "tasks.cell", "the task's cell is blocked");
-      task.needs = read_needs(rd, item["needs"], "tasks.needs");
+      task.needs = read_needs(rd, item["needs"], "tasks.needs", s);
       std::array<CellId, 6> nb{};
       const int k = m.neighbours(m.id(task.cell), nb);
       const int site =
@@ -357,7 +397,7 @@ void read_tasks(const Reader& rd, const YAML::Node& root, Scenario& s, const Hex
     RandomTasks& g = s.random_tasks;
     if (!r["count"] || !r["needs"]) rd.fail(r, "random_tasks", "needs count and needs");
     g.count = rd.integer32(r["count"], "random_tasks.count", 0, m.passable_count());
-    g.needs = read_needs(rd, r["needs"], "random_tasks.needs");
+    g.needs = read_needs(rd, r["needs"], "random_tasks.needs", s);
     if (const YAML::Node d = r["duration"]) {
       if (!d.IsSequence() || d.size() != 2) rd.fail(d, "random_tasks.duration", "expected [min, max]");
       g.duration_min = rd.integer32(d[0], "random_tasks.duration", 1, 1000000);
