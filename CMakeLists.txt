@@ -10,6 +10,7 @@ endif()
 
 option(HEXSWARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HEXSWARM_BENCH "Build the benchmarks under bench/" ON)
+option(HEXSWARM_FUZZ "Build only the libFuzzer target of the scenario reader (needs clang)" OFF)
 
 find_package(absl REQUIRED)
 find_package(Boost 1.74 REQUIRED)
@@ -27,13 +28,27 @@ pkg_check_modules(STB REQUIRED stb)
 
 # Warnings are errors on our own targets only (PRIVATE), never on the dependencies' headers.
 # -Wno-restrict: GCC 12 reports impossible overlaps inside std::string concatenation at -O3 (GCC bug
-# 105329), which would otherwise fail the build on correct code.
+# 105329), which would otherwise fail the build on correct code. Clang has no such warning.
 add_library(hexswarm_warnings INTERFACE)
 target_compile_options(hexswarm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                       -Wno-sign-conversion -Wno-restrict -Werror)
+                       -Wno-sign-conversion $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict> -Werror)
 if(HEXSWARM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(HEXSWARM_FUZZ)
+  # Our code instrumented for coverage and checked by ASan and UBSan; the fuzzer links its own main.
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HEXSWARM_FUZZ needs clang: cmake -DCMAKE_CXX_COMPILER=clang++ -DHEXSWARM_FUZZ=ON")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(robots)
+  add_subdirectory(sim)
+  add_subdirectory(behaviors)
+  add_subdirectory(tests/fuzz)
+  return()
 endif()
 
 add_subdirectory(robots)

@@ -82,7 +82,8 @@ class StrayObserver final : public MissionObserver {
 
   void track_reconnections(Tick t, const WorldState& w) {
     for (auto it = cut_off_.begin(); it != cut_off_.end();) {
-      auto& [since, neighbours] = *it;
+      const Tick since = it->first;
+      std::vector<RobotId>& neighbours = it->second;  // not a structured binding: clang 14 cannot capture one
       std::erase_if(neighbours, [&](RobotId n) { return !w.alive[n]; });
       const bool together = std::all_of(neighbours.begin(), neighbours.end(), [&](RobotId n) {
         return w.topology.component(n) == w.topology.component(neighbours.front());
