@@ -2,20 +2,27 @@
 
 #include <png.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 namespace hexswarm::render {
 
 void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, int width, int height) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) throw std::runtime_error("cannot write " + path);
+  // Written under a temporary name and renamed when complete: a failure (a full disk) leaves no half a
+  // picture under the final name, and removes its temporary.
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info || setjmp(png_jmpbuf(png))) {
+    const int error = errno;
     png_destroy_write_struct(&png, &info);
     std::fclose(f);
-    throw std::runtime_error("cannot encode PNG " + path);
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path + ": " + std::strerror(error));
   }
   png_init_io(png, f);
   // Fast settings: frames are many and big; their size matters less than the time to write them.
@@ -28,7 +35,11 @@ void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, i
     png_write_row(png, const_cast<png_bytep>(rgba.data() + static_cast<std::size_t>(y) * width * 4));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fclose(f) != 0) throw std::runtime_error("cannot write " + path);
+  if (std::fclose(f) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path + ": " + std::strerror(error));
+  }
 }
 
 PngSequence::PngSequence(std::string dir, std::size_t queue)

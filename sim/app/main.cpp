@@ -3,14 +3,18 @@
 // collisions and broken invariants), list (the registered components), keys (every scenario key).
 // Exit codes: 0 success, 1 a run that did not complete or a validation that found a fault, 2 bad usage or
 // a bad scenario.
+#include <signal.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -28,6 +32,48 @@ namespace hs = hexswarm;
 namespace {
 
 const hs::Registry& registry() { return hs::shipped_components(); }
+
+// SIGINT and SIGTERM ask the run to stop at its next tick (RunOptions::stop); the verb then removes its
+// temporary files, writes nothing, and exits 128 + the signal's number. Lock-free atomics are safe to
+// set from a signal handler.
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
+extern "C" void on_signal(int signal) {
+  g_signal.store(signal);
+  g_stop.store(true);
+}
+
+void catch_stop_signals() {
+  struct sigaction action {};
+  action.sa_handler = on_signal;
+  sigemptyset(&action.sa_mask);
+  for (const int signal : {SIGINT, SIGTERM}) sigaction(signal, &action, nullptr);
+}
+
+// A temporary directory that is removed when it goes out of scope, unless it was moved into place.
+class TempDir {
+ public:
+  explicit TempDir(std::filesystem::path path) : path_(std::move(path)) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    if (!path_.empty()) std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  // Replaces `final_dir` with this directory.
+  void move_to(const std::filesystem::path& final_dir) {
+    std::filesystem::remove_all(final_dir);
+    std::filesystem::rename(path_, final_dir);
+    path_.clear();
+  }
+
+ private:
+  std::filesystem::path path_;
+};
 
 const std::vector<std::string> kLevels = {"grid", "motion"};
 
@@ -133,32 +179,25 @@ std::function<void(hs::Tick, double)> progress_line() {
   };
 }
 
-// A run the user waits for: a progress line, and every core for the motion level's sensing and steering.
+// A run the user waits for: a progress line, every core for the motion level's sensing and steering,
+// and a stop on SIGINT or SIGTERM.
 hs::RunOptions long_run_options() {
   hs::RunOptions options;
   options.progress = progress_line();
   options.threads = all_cores();
+  options.stop = &g_stop;
   return options;
 }
 
-// Frames go to DIR/.frames.tmp while the run lasts and become DIR/frames only when it has finished.
-int record_frames(const std::string& out, const std::string& level, const hs::Scenario& sc, hs::RunResult& result) {
-  namespace fs = std::filesystem;
-  const fs::path tmp = fs::path(out) / ".frames.tmp", final_dir = fs::path(out) / "frames";
-  fs::remove_all(tmp);
-  fs::create_directories(tmp);
-  int written = 0;
-  {
-    hs::render::PngFrameRecorder recorder(tmp.string(), sc.render.width, sc.render.height,
-                                          sc.name + " / " + sc.strategy, sc.render.cell_ids);
-    hs::RunOptions options = long_run_options();
-    options.frames = &recorder;
-    result = run_at(level, sc, sc.strategy, options);
-    written = recorder.finish();
-  }
-  fs::remove_all(final_dir);
-  fs::rename(tmp, final_dir);
-  return written;
+// Frames go to `frames`, a temporary directory, while the run lasts; the caller moves it into place
+// once every other output is written.
+int record_frames(const TempDir& frames, const std::string& level, const hs::Scenario& sc, hs::RunResult& result) {
+  hs::render::PngFrameRecorder recorder(frames.path().string(), sc.render.width, sc.render.height,
+                                        sc.name + " / " + sc.strategy, sc.render.cell_ids);
+  hs::RunOptions options = long_run_options();
+  options.frames = &recorder;
+  result = run_at(level, sc, sc.strategy, options);
+  return recorder.finish();
 }
 
 int cmd_run(const Common& c, const std::string& strategy_name, const std::vector<long long>& seed, bool frames,
@@ -177,11 +216,15 @@ int cmd_run(const Common& c, const std::string& strategy_name, const std::vector
   const std::string out = c.out.empty() ? default_out(c, "") : c.out;
   hs::RunResult r;
   int written = 0;
-  if (frames || !video.empty())
-    written = record_frames(out, c.level, sc, r);
-  else
+  std::optional<TempDir> frames_dir;
+  if (frames || !video.empty()) {
+    frames_dir.emplace(std::filesystem::path(out) / ".frames.tmp");
+    written = record_frames(*frames_dir, c.level, sc, r);
+  } else {
     r = run_at(c.level, sc, sc.strategy, long_run_options());
+  }
   hs::write_outputs(out, {{"summary.json", hs::summary_json(r)}, {"coverage.csv", hs::coverage_csv(r)}});
+  if (frames_dir) frames_dir->move_to(std::filesystem::path(out) / "frames");
   print_run(r);
   std::cout << "wrote " << out << "/summary.json and " << out << "/coverage.csv\n";
   if (written > 0) std::cout << "wrote " << written << " frames to " << out << "/frames/\n";
@@ -230,15 +273,32 @@ int cmd_compare(const Common& c, const std::vector<std::string>& strategy_names,
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cerr << "compare: " << done << "/" << total << " runs, " << s << " s\n";
   };
-  auto run_variant = [](const hs::Scenario& s, const hs::Variant& v) { return run_at(v.level, s, v.strategy); };
+  auto run_variant = [](const hs::Scenario& s, const hs::Variant& v) {
+    hs::RunOptions options;
+    options.stop = &g_stop;
+    return run_at(v.level, s, v.strategy, options);
+  };
   const auto results = hs::run_paired(sc, variants, runs, run_variant, threads, progress);
   const std::string text = hs::compare_json(sc.name, strategies, results);
   const auto j = nlohmann::ordered_json::parse(text);  // for the lines printed below
   const std::string out = c.out.empty() ? default_out(c, "-compare") : c.out;
   const auto bands = hs::coverage_bands(results);
-  hs::write_outputs(out, {{"compare.json", text}, {"coverage_mean.csv", hs::compare_coverage_csv(strategies, bands)}});
-  hs::render::write_coverage_chart(out + "/coverage.png", chart_series(variants, bands),
+  // The chart first, beside the others' place, so that a failure to write any of them leaves DIR as it was.
+  {
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+  }
+  const std::string chart = out + "/.coverage.png.new";
+  hs::render::write_coverage_chart(chart, chart_series(variants, bands),
                                    sc.name + ": coverage over " + std::to_string(runs) + " paired runs");
+  try {
+    hs::write_outputs(out,
+                      {{"compare.json", text}, {"coverage_mean.csv", hs::compare_coverage_csv(strategies, bands)}});
+  } catch (...) {
+    std::filesystem::remove(chart);
+    throw;
+  }
+  std::filesystem::rename(chart, out + "/coverage.png");
   bool all_completed = true;
   for (std::size_t s = 0; s < strategies.size(); ++s) {
     const auto& e = j["strategies"][strategies[s]];
@@ -341,6 +401,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  catch_stop_signals();
   try {
     if (*run) return cmd_run(run_opts, run_strategy, run_seed, frames, video);
     if (*val) return cmd_validate(val_opts, val_strategy);
@@ -350,6 +411,11 @@ int main(int argc, char** argv) {
     }
     if (*keys) return cmd_keys(keys_section, markdown);
     return cmd_compare(cmp_opts, strategies, levels, runs, threads);
+  } catch (const hs::RunStopped&) {
+    const int signal = g_signal.load();
+    std::cerr << "hexswarm: " << app.get_subcommands().front()->get_name() << " stopped by "
+              << (signal == SIGTERM ? "SIGTERM" : "SIGINT") << "; temporary files removed, nothing written\n";
+    return 128 + signal;
   } catch (const hs::ScenarioError& e) {
     std::cerr << e.what() << "\n";
     return 2;

@@ -60,6 +60,7 @@ class Mission final : public Sensors {
       observers_.push_back(progress_observer_.get());
     }
     for (MissionObserver* o : options.observers) observers_.push_back(o);
+    stop_ = options.stop;
   }
 
   bool cell_taken_by_other(RobotId self) const override {
@@ -85,6 +86,7 @@ class Mission final : public Sensors {
     for (MissionObserver* o : observers_) o->start(world());
     Tick t = 0;
     for (;; ++t) {
+      if (stop_ && stop_->load(std::memory_order_relaxed)) throw RunStopped();
       if (ended(t, max_ticks, res)) break;
       timed(profile_.failures_s, [&] { fail_robots(t); });
       if (failed_ == static_cast<int>(bodies_.size())) {
@@ -367,6 +369,7 @@ class Mission final : public Sensors {
   std::unique_ptr<FrameObserver> frame_observer_;
   std::unique_ptr<ProgressObserver> progress_observer_;
   std::vector<MissionObserver*> observers_;  // the run's own, then RunOptions::observers
+  const std::atomic<bool>* stop_ = nullptr;
 };
 
 }  // namespace hexswarm

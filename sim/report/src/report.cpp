@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <boost/math/distributions/students_t.hpp>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -350,16 +352,29 @@ void write_outputs(const std::string& dir, const std::map<std::string, std::stri
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create the output directory " + dir + ": " + ec.message());
+  // Every file to a temporary name first; only when all are complete are they renamed into place, so a
+  // failure (a full disk, say) leaves the previous outputs as they were and no temporary behind.
+  std::vector<fs::path> written;
+  auto discard = [&] {
+    for (const fs::path& p : written) fs::remove(p, ec);
+  };
   for (const auto& [name, text] : files) {
-    const fs::path final_path = fs::path(dir) / name;
     const fs::path tmp = fs::path(dir) / ("." + name + ".tmp");
-    {
-      std::ofstream out(tmp, std::ios::binary);
-      out << text;
-      if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    written.push_back(tmp);
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) {
+      discard();
+      throw std::runtime_error("cannot write " + (fs::path(dir) / name).string() + ": " + std::strerror(errno));
     }
-    fs::rename(tmp, final_path, ec);
-    if (ec) throw std::runtime_error("cannot write " + final_path.string() + ": " + ec.message());
+  }
+  for (const auto& [name, text] : files) {
+    fs::rename(fs::path(dir) / ("." + name + ".tmp"), fs::path(dir) / name, ec);
+    if (ec) {
+      discard();
+      throw std::runtime_error("cannot write " + (fs::path(dir) / name).string() + ": " + ec.message());
+    }
   }
 }
 

@@ -1,9 +1,11 @@
 #pragma once
 // What a run reports (summary.json is made of it), and how it is asked for (RunOptions), at both levels.
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -115,6 +117,12 @@ struct RunResult {
   RunProfile profile;
 };
 
+// Thrown out of a run whose RunOptions::stop was set (a signal, say): the run has no result.
+class RunStopped : public std::runtime_error {
+ public:
+  RunStopped() : std::runtime_error("the run was stopped") {}
+};
+
 struct RunOptions {
   KnowledgeModel knowledge = KnowledgeModel::Automatic;
   // When set, receives a Frame at tick 0, every scenario.render.every ticks, and at the end.
@@ -127,6 +135,8 @@ struct RunOptions {
   TaskAllocator* allocator = nullptr;
   // More observers of the loop, told after the run's own.
   std::vector<MissionObserver*> observers;
+  // When set and true at the start of a tick, the run throws RunStopped.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 }  // namespace hexswarm
