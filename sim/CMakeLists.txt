@@ -27,7 +27,7 @@ add_library(hexswarm::model ALIAS hexswarm_model)
 target_include_directories(hexswarm_model PUBLIC model/include)
 target_link_libraries(hexswarm_model PUBLIC hexswarm::hex PRIVATE hexswarm_warnings)
 
-add_library(hexswarm_mission mission/src/grid_run.cpp)
+add_library(hexswarm_mission mission/src/grid_run.cpp mission/src/memory_estimate.cpp)
 add_library(hexswarm::mission ALIAS hexswarm_mission)
 target_include_directories(hexswarm_mission PUBLIC mission/include)
 target_link_libraries(hexswarm_mission PUBLIC hexswarm::model PRIVATE hexswarm_warnings)

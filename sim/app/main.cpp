@@ -23,6 +23,7 @@
 #include "hexswarm/render/scene.hpp"
 #include "hexswarm/sim/batch.hpp"
 #include "hexswarm/sim/grid_run.hpp"
+#include "hexswarm/sim/memory_estimate.hpp"
 #include "hexswarm/sim/motion_run.hpp"
 #include "hexswarm/sim/report.hpp"
 #include "hexswarm/sim/scenario_reader.hpp"
@@ -88,6 +89,7 @@ struct Common {
   std::vector<std::string> sets;
   std::string out;
   std::string level = "grid";
+  bool force = false;
 };
 
 void add_common(CLI::App* cmd, Common& c) {
@@ -95,6 +97,19 @@ void add_common(CLI::App* cmd, Common& c) {
   cmd->add_option("--set", c.sets, "override a scenario key, e.g. --set robots.count=50 (repeatable)")
       ->type_name("KEY.PATH=VALUE");
   cmd->add_option("--out", c.out, "output directory (default: out/<scenario file name>)");
+  cmd->add_flag("--force", c.force, "run even when the memory estimate exceeds the memory available");
+}
+
+// Refuses, before anything runs, work whose estimated peak memory exceeds what the machine has free.
+void check_memory(const Common& c, const hs::Scenario& sc, const std::string& level, bool frames, int runs_at_once) {
+  if (c.force) return;
+  const hs::MemoryEstimate need = hs::estimate_peak_memory(sc, level, frames, runs_at_once);
+  const std::uint64_t free = hs::available_memory();
+  if (free == 0 || need.bytes <= free) return;
+  constexpr std::uint64_t kMiB = 1024 * 1024;
+  throw hs::ScenarioError(c.file + ": error: this needs about " + std::to_string(need.bytes / kMiB) + " MiB (" +
+                          need.breakdown + ") and the machine has " + std::to_string(free / kMiB) +
+                          " MiB available; --force runs it anyway");
 }
 
 hs::Scenario load(const Common& c) {
@@ -213,6 +228,7 @@ int cmd_run(const Common& c, const std::string& strategy_name, const std::vector
     sc.strategy = strategy_name;
   }
   if (!seed.empty()) sc.seed = static_cast<std::uint64_t>(seed.front());
+  check_memory(c, sc, c.level, frames || !video.empty(), 1);
   const std::string out = c.out.empty() ? default_out(c, "") : c.out;
   hs::RunResult r;
   int written = 0;
@@ -257,6 +273,10 @@ int cmd_compare(const Common& c, const std::vector<std::string>& strategy_names,
   if (strategy_names.empty()) throw hs::ScenarioError("--strategies: error: name at least one strategy");
   for (const auto& s : strategy_names) check_name("--strategies", "strategy", s, registry().strategy_names());
   check_distinct("--strategies", strategy_names);
+  const bool motion = std::find(level_names.begin(), level_names.end(), "motion") != level_names.end();
+  const int at_once =
+      static_cast<int>(std::min<std::size_t>(threads, strategy_names.size() * level_names.size() * runs));
+  check_memory(c, sc, motion ? "motion" : "grid", false, at_once);
   std::vector<hs::Variant> variants;
   std::vector<std::string> strategies;  // the variants' labels
   for (const auto& s : strategy_names)
@@ -320,6 +340,7 @@ int cmd_validate(const Common& c, const std::string& strategy_name) {
     check_name("--strategy", "strategy", strategy_name, registry().strategy_names());
     sc.strategy = strategy_name;
   }
+  check_memory(c, sc, "motion", false, 1);
   const hs::RunResult r = run_at("motion", sc, sc.strategy, long_run_options());
   print_run(r);
   const hs::MotionResult& m = *r.motion;
@@ -386,6 +407,7 @@ int main(int argc, char** argv) {
   val->add_option("FILE", val_opts.file, "scenario file (YAML)")->required();
   val->add_option("--set", val_opts.sets, "override a scenario key (repeatable)")->type_name("KEY.PATH=VALUE");
   val->add_option("--strategy", val_strategy, "strategy, overriding the scenario's");
+  val->add_flag("--force", val_opts.force, "run even when the memory estimate exceeds the memory available");
 
   CLI::App* list = app.add_subcommand("list", "print the registered strategies, task allocators and pilots");
 
