@@ -18,3 +18,6 @@ gtest_discover_tests(hexswarm_tests DISCOVERY_TIMEOUT 60)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME Layering.NoLibraryIncludesOneAboveIt COMMAND Python3::Interpreter
          "${PROJECT_SOURCE_DIR}/tests/check_layers.py" "${PROJECT_SOURCE_DIR}")
+# The docs' benchmark tables are made from bench/results/ (scripts/bench_tables.py).
+add_test(NAME Docs.BenchmarkTablesAreTheResultsData COMMAND Python3::Interpreter
+         "${PROJECT_SOURCE_DIR}/scripts/bench_tables.py" --check "${PROJECT_SOURCE_DIR}/docs/benchmarks.md")
