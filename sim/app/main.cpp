@@ -1,8 +1,9 @@
 // hexswarm: the command line, the one place that knows every library. Verbs: run (one scenario, one
 // seed), compare (paired seeds, several strategies and levels), validate (the motion level, looking for
 // collisions and broken invariants), list (the registered components), keys (every scenario key).
-// Exit codes: 0 success, 1 a run that did not complete or a validation that found a fault, 2 bad usage or
-// a bad scenario.
+// Exit codes: 0 success; 1 a run that did not complete, a validation that found a fault, or an output that
+// could not be written; 2 bad usage, a bad scenario or work that cannot fit in memory; 130 and 143
+// stopped by SIGINT and SIGTERM (docs/usage.md).
 #include <signal.h>
 #include <unistd.h>
 
