@@ -83,12 +83,30 @@ TEST(Cli, CompareReportsPairedStatistics) {
                 .code,
             0);
   const auto j = nlohmann::json::parse(slurp(out / "compare.json"));
+  EXPECT_EQ(j["seeds"]["first"], 1);
+  EXPECT_EQ(j["seeds"]["last"], 5);
+  std::vector<double> gebea_times, pa_times;
   for (const char* s : {"gebea", "parallel_alignment"}) {
     const auto& e = j["strategies"][s];
     EXPECT_EQ(e["runs"], 5);
     EXPECT_GT(e["completion_time"]["ci95"].get<double>(), 0.0);
     EXPECT_EQ(e["runs_below_lower_bound"], 0);
+    // Every run's own values, in seed order: their mean is the reported mean.
+    const auto& p = e["per_seed"];
+    EXPECT_EQ(p["seed"], nlohmann::json::parse("[1, 2, 3, 4, 5]"));
+    ASSERT_EQ(p["completion_time"].size(), 5U);
+    double sum = 0;
+    for (const auto& v : p["completion_time"]) sum += v.get<double>();
+    EXPECT_DOUBLE_EQ(sum / 5, e["completion_time"]["mean"].get<double>());
+    for (const char* column : {"completed", "lower_bound", "completion_over_lower_bound", "overlap_cells",
+                               "connected_fraction", "largest_network_share", "messages", "robots_failed"})
+      EXPECT_EQ(p[column].size(), 5U) << column;
+    (std::string(s) == "gebea" ? gebea_times : pa_times) = p["completion_time"].get<std::vector<double>>();
   }
+  // The paired ratio is the mean of the per-seed ratios.
+  double ratio_sum = 0;
+  for (int i = 0; i < 5; ++i) ratio_sum += gebea_times[i] / pa_times[i];
+  EXPECT_NEAR(j["ratios"]["gebea/parallel_alignment"]["mean"].get<double>(), ratio_sum / 5, 1e-12);
   EXPECT_TRUE(j["strategies"]["parallel_alignment"].contains("note"));  // labelled a reconstruction
   const double r = j["ratios"]["gebea/parallel_alignment"]["mean"].get<double>();
   EXPECT_GT(r, 0.0);

@@ -324,13 +324,14 @@ int cmd_compare(const Common& c, const std::vector<std::string>& strategy_names,
   for (std::size_t s = 0; s < strategies.size(); ++s) {
     const auto& e = j["strategies"][strategies[s]];
     std::cout << strategies[s] << ": completion " << e["completion_time"]["mean"].get<double>() << " +- "
-              << e["completion_time"]["ci95"].get<double>() << " steps over " << runs << " runs, /lower bound "
+              << e["completion_time"]["ci95"].get<double>() << " (95% CI) grid steps over " << runs
+              << " runs, /lower bound "
               << e["completion_over_lower_bound"]["mean"].get<double>() << ", connected "
               << e["connected_fraction"]["mean"].get<double>() * 100 << "%\n";
     all_completed = all_completed && e["completed"].get<int>() == runs;
   }
   for (const auto& [name, r] : j["ratios"].items())
-    std::cout << name << ": " << r["mean"].get<double>() << " +- " << r["ci95"].get<double>() << " (paired)\n";
+    std::cout << name << ": " << r["mean"].get<double>() << " +- " << r["ci95"].get<double>() << " (95% CI, paired)\n";
   std::cout << "wrote " << out << "/compare.json, " << out << "/coverage_mean.csv and " << out << "/coverage.png\n";
   return all_completed ? 0 : 1;
 }

@@ -142,6 +142,28 @@ void add_motion_stats(const std::vector<RunResult>& rs, nlohmann::ordered_json& 
   e["seconds_per_step"] = rs.front().motion->seconds_per_step;
 }
 
+// Every run's own values, in seed order, so that users can run their own tests or plots.
+nlohmann::ordered_json per_seed_json(const std::vector<RunResult>& rs) {
+  nlohmann::ordered_json p;
+  auto column = [&](const char* name, auto get) {
+    nlohmann::ordered_json values = nlohmann::ordered_json::array();
+    for (const RunResult& r : rs) values.push_back(get(r));
+    p[name] = values;
+  };
+  column("seed", [](const RunResult& r) { return r.seed; });
+  column("completed", [](const RunResult& r) { return r.completed; });
+  column("completion_time", [](const RunResult& r) { return completion_steps(r); });
+  column("lower_bound", [](const RunResult& r) { return r.lower_bound; });
+  column("completion_over_lower_bound", ratio_to_bound);
+  column("overlap_cells", [](const RunResult& r) { return r.overlap_cells; });
+  column("connected_fraction", [](const RunResult& r) { return r.connected_fraction; });
+  column("largest_network_share", [](const RunResult& r) { return r.largest_network_share; });
+  column("messages", [](const RunResult& r) { return r.messages; });
+  column("robots_failed", [](const RunResult& r) { return r.robots_failed; });
+  if (!rs.empty() && rs.front().tasks) column("tasks_solved", tasks_solved);
+  return p;
+}
+
 }  // namespace
 
 Stat describe(const std::vector<double>& values) {
@@ -232,9 +254,9 @@ std::string compare_json(const std::string& scenario, const std::vector<std::str
   nlohmann::ordered_json j;
   j["scenario"] = scenario;
   j["runs"] = runs.empty() ? 0 : runs.front().size();
-  j["seeds"] = runs.empty() || runs.front().empty()
-                   ? nlohmann::ordered_json::array()
-                   : nlohmann::ordered_json::array({runs.front().front().seed, runs.front().back().seed});
+  // The paired seeds, every one from first to last.
+  if (!runs.empty() && !runs.front().empty())
+    j["seeds"] = {{"first", runs.front().front().seed}, {"last", runs.front().back().seed}};
   nlohmann::ordered_json per;
   for (std::size_t s = 0; s < strategies.size(); ++s) {
     const auto& rs = runs[s];
@@ -274,6 +296,7 @@ std::string compare_json(const std::string& scenario, const std::vector<std::str
       for (const auto& [k, v] : r.strategy_counters) counters[k].push_back(double(v));
     for (const auto& [k, v] : counters) e["strategy_counters"][k] = stat_json(describe(v));
     if (!rs.empty() && rs.front().motion) add_motion_stats(rs, e);
+    e["per_seed"] = per_seed_json(rs);
     if (!rs.empty() && rs.front().tasks) {
       e["tasks_solved"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(tasks_solved(r)); })));
       std::vector<double> latency;
