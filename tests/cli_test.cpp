@@ -202,6 +202,25 @@ TEST(Cli, HelpForEveryVerb) {
   const Outcome validate = sh("validate --help");
   EXPECT_EQ(validate.code, 0);
   EXPECT_NE(validate.out.find("exit 1 on any contact"), std::string::npos) << validate.out;
+  EXPECT_NE(validate.out.find("--seed"), std::string::npos) << validate.out;
+  // run --help names every registered strategy.
+  const Outcome run = sh("run --help");
+  for (const auto& name : hexswarm::testing::components().strategy_names())
+    EXPECT_NE(run.out.find(name), std::string::npos) << name;
+}
+
+TEST(Cli, TheDefaultOutputDirectoriesAreTheOnesTheHelpNames) {
+  const fs::path cwd = scratch("default_out");
+  fs::create_directories(cwd);
+  auto in_cwd = [&](const std::string& args) {
+    return std::system(("cd " + cwd.string() + " && " + kBinary + " " + args + " >/dev/null 2>&1").c_str());
+  };
+  EXPECT_NE(sh("run --help").out.find("(default: out/<scenario file stem>)"), std::string::npos);
+  EXPECT_EQ(in_cwd("run " + kScenarios + "paper_fig4.yaml"), 0);
+  EXPECT_TRUE(fs::exists(cwd / "out/paper_fig4/summary.json"));
+  EXPECT_NE(sh("compare --help").out.find("(default: out/<scenario file stem>-compare)"), std::string::npos);
+  EXPECT_EQ(in_cwd("compare " + kScenarios + "paper_fig4.yaml --runs 1 --strategies frontier"), 0);
+  EXPECT_TRUE(fs::exists(cwd / "out/paper_fig4-compare/compare.json"));
 }
 
 }  // namespace

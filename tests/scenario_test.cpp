@@ -77,6 +77,17 @@ TEST(Scenario, ATaskThatNoTeamCouldSolveIsRefusedAtLoad) {
   EXPECT_EQ(error_of(team + "tasks: [{cell: [1, 1], needs: {digger: 1, medic: 2}}]\n"), "");
 }
 
+TEST(Scenario, AReversedRangeAndAnUnclosedBracketAreSaidAsSuch) {
+  EXPECT_EQ(error_of("map: {width: 8, height: 6, explore_time: [20, 1]}\nrobots: {count: 3}\n"),
+            "test.yaml:1:47: error: map.explore_time: the max, 1, is below the min, 20: write [min, max]");
+  // yaml-cpp notices the missing brace on the next line; the message says where it was opened.
+  EXPECT_EQ(error_of("map: {width: 8, height: 6}\nrobots: {count: 3\ncomm: {range: 2}\n"),
+            "test.yaml:3:5: error: end of map flow not found; the '{' opened at line 2, column 9 is not closed");
+  // Brackets inside quotes and comments do not count.
+  EXPECT_EQ(error_of("name: \"a {b\"  # [c\nmap: {width: 8, height: 6}\nrobots: {count: 3\ncomm: {range: 2}\n"),
+            "test.yaml:4:5: error: end of map flow not found; the '{' opened at line 3, column 9 is not closed");
+}
+
 TEST(Scenario, BadValuesAreNamed) {
   EXPECT_EQ(error_of("map: {width: -3, height: 6}\nrobots: {count: 3}\n"),
             "test.yaml:1:14: error: map.width: must be between 1 and 4096, got -3");

@@ -78,6 +78,8 @@ class TempDir {
 };
 
 const std::vector<std::string> kLevels = {"grid", "motion"};
+// Default output directories: out/<scenario file stem> for run, out/<stem>-compare for compare.
+const std::string kRunSuffix, kCompareSuffix = "-compare";
 
 std::string join(const std::vector<std::string>& words) {
   std::string out;
@@ -93,11 +95,12 @@ struct Common {
   bool force = false;
 };
 
-void add_common(CLI::App* cmd, Common& c) {
+// `suffix`: what default_out adds to the scenario file's stem for this verb's output directory.
+void add_common(CLI::App* cmd, Common& c, const std::string& suffix) {
   cmd->add_option("FILE", c.file, "scenario file (YAML)")->required();
   cmd->add_option("--set", c.sets, "override a scenario key, e.g. --set robots.count=50 (repeatable)")
       ->type_name("KEY.PATH=VALUE");
-  cmd->add_option("--out", c.out, "output directory (default: out/<scenario file name>)");
+  cmd->add_option("--out", c.out, "output directory (default: out/<scenario file stem>" + suffix + ")");
   cmd->add_flag("--force", c.force, "run even when the memory estimate exceeds the memory available");
 }
 
@@ -230,7 +233,7 @@ int cmd_run(const Common& c, const std::string& strategy_name, const std::vector
   }
   if (!seed.empty()) sc.seed = static_cast<std::uint64_t>(seed.front());
   check_memory(c, sc, c.level, frames || !video.empty(), 1);
-  const std::string out = c.out.empty() ? default_out(c, "") : c.out;
+  const std::string out = c.out.empty() ? default_out(c, kRunSuffix) : c.out;
   hs::RunResult r;
   int written = 0;
   std::optional<TempDir> frames_dir;
@@ -302,7 +305,7 @@ int cmd_compare(const Common& c, const std::vector<std::string>& strategy_names,
   const auto results = hs::run_paired(sc, variants, runs, run_variant, threads, progress);
   const std::string text = hs::compare_json(sc.name, strategies, results);
   const auto j = nlohmann::ordered_json::parse(text);  // for the lines printed below
-  const std::string out = c.out.empty() ? default_out(c, "-compare") : c.out;
+  const std::string out = c.out.empty() ? default_out(c, kCompareSuffix) : c.out;
   const auto bands = hs::coverage_bands(results);
   // The chart first, beside the others' place, so that a failure to write any of them leaves DIR as it was.
   {
@@ -325,8 +328,7 @@ int cmd_compare(const Common& c, const std::vector<std::string>& strategy_names,
     const auto& e = j["strategies"][strategies[s]];
     std::cout << strategies[s] << ": completion " << e["completion_time"]["mean"].get<double>() << " +- "
               << e["completion_time"]["ci95"].get<double>() << " (95% CI) grid steps over " << runs
-              << " runs, /lower bound "
-              << e["completion_over_lower_bound"]["mean"].get<double>() << ", connected "
+              << " runs, /lower bound " << e["completion_over_lower_bound"]["mean"].get<double>() << ", connected "
               << e["connected_fraction"]["mean"].get<double>() * 100 << "%\n";
     all_completed = all_completed && e["completed"].get<int>() == runs;
   }
@@ -336,12 +338,13 @@ int cmd_compare(const Common& c, const std::vector<std::string>& strategy_names,
   return all_completed ? 0 : 1;
 }
 
-int cmd_validate(const Common& c, const std::string& strategy_name) {
+int cmd_validate(const Common& c, const std::string& strategy_name, const std::vector<long long>& seed) {
   hs::Scenario sc = load(c);
   if (!strategy_name.empty()) {
     check_name("--strategy", "strategy", strategy_name, registry().strategy_names());
     sc.strategy = strategy_name;
   }
+  if (!seed.empty()) sc.seed = static_cast<std::uint64_t>(seed.front());
   check_memory(c, sc, "motion", false, 1);
   const hs::RunResult r = run_at("motion", sc, sc.strategy, long_run_options());
   print_run(r);
@@ -374,10 +377,11 @@ int main(int argc, char** argv) {
   bool frames = false;
   std::string video;
   CLI::App* run = app.add_subcommand("run", "run one scenario; writes DIR/summary.json and DIR/coverage.csv");
-  add_common(run, run_opts);
+  add_common(run, run_opts, kRunSuffix);
   run->add_option("--level", run_opts.level, "grid (the paper's model) or motion (Box2D bodies)")
       ->capture_default_str();
-  run->add_option("--strategy", run_strategy, "strategy, overriding the scenario's (hexswarm list)");
+  const std::string strategy_help = "strategy, overriding the scenario's: " + join(registry().strategy_names());
+  run->add_option("--strategy", run_strategy, strategy_help);
   // Signed, so that a negative seed is an error rather than a wrapped-around 18446744073709551615; the
   // same range as the scenario's seed key.
   run->add_option("--seed", run_seed, "seed, overriding the scenario's")
@@ -392,8 +396,8 @@ int main(int argc, char** argv) {
   int runs = 30;
   unsigned threads = std::max(1U, std::thread::hardware_concurrency());
   CLI::App* cmp = app.add_subcommand("compare", "paired seeds across strategies; writes DIR/compare.json");
-  add_common(cmp, cmp_opts);
-  cmp->add_option("--strategies", strategies, "comma-separated strategies (hexswarm list)")
+  add_common(cmp, cmp_opts, kCompareSuffix);
+  cmp->add_option("--strategies", strategies, "comma-separated strategies: " + join(registry().strategy_names()))
       ->delimiter(',')
       ->capture_default_str();
   cmp->add_option("--levels", levels, "comma-separated levels: grid, motion")->delimiter(',')->capture_default_str();
@@ -408,7 +412,11 @@ int main(int argc, char** argv) {
       "validate", "run the motion level; exit 1 on any contact or broken invariant (which robots, where, when)");
   val->add_option("FILE", val_opts.file, "scenario file (YAML)")->required();
   val->add_option("--set", val_opts.sets, "override a scenario key (repeatable)")->type_name("KEY.PATH=VALUE");
-  val->add_option("--strategy", val_strategy, "strategy, overriding the scenario's");
+  val->add_option("--strategy", val_strategy, strategy_help);
+  std::vector<long long> val_seed;
+  val->add_option("--seed", val_seed, "seed, overriding the scenario's")
+      ->expected(1)
+      ->check(CLI::Range(0LL, 1LL << 62));
   val->add_flag("--force", val_opts.force, "run even when the memory estimate exceeds the memory available");
 
   CLI::App* list = app.add_subcommand("list", "print the registered strategies, task allocators and pilots");
@@ -428,7 +436,7 @@ int main(int argc, char** argv) {
   catch_stop_signals();
   try {
     if (*run) return cmd_run(run_opts, run_strategy, run_seed, frames, video);
-    if (*val) return cmd_validate(val_opts, val_strategy);
+    if (*val) return cmd_validate(val_opts, val_strategy, val_seed);
     if (*list) {
       std::cout << registry().listing();
       return 0;

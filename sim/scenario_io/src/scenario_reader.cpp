@@ -114,6 +114,44 @@ std::vector<SchemaSection> core_schema(const Registry& registry) {
   return out;
 }
 
+// yaml-cpp notices an unclosed { or [ only where the flow should have ended, often a line later: name
+// where the innermost bracket still open at that point was opened. Quotes and comments are skipped.
+std::string unclosed_bracket(const std::string& text, const YAML::Mark& at) {
+  struct Open {
+    char bracket;
+    int line, column;
+  };
+  std::vector<Open> open;
+  int line = 0, column = 0;
+  char quote = 0;
+  bool comment = false;
+  for (std::size_t i = 0; i < text.size() && (line < at.line || (line == at.line && column < at.column)); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      column = 0;
+      comment = false;
+      continue;
+    }
+    if (quote) {
+      if (c == quote) quote = 0;
+    } else if (!comment) {
+      if (c == '#' && (column == 0 || text[i - 1] == ' '))
+        comment = true;
+      else if (c == '"' || c == '\'')
+        quote = c;
+      else if (c == '{' || c == '[')
+        open.push_back({c, line, column});
+      else if ((c == '}' || c == ']') && !open.empty())
+        open.pop_back();
+    }
+    ++column;
+  }
+  if (open.empty()) return "";
+  return std::string("; the '") + open.back().bracket + "' opened at line " + std::to_string(open.back().line + 1) +
+         ", column " + std::to_string(open.back().column + 1) + " is not closed";
+}
+
 // The schema of one item of a list ("tasks[]"), not of a section's mapping.
 bool item_schema(const std::string& schema_key) { return !schema_key.empty() && schema_key.back() == ']'; }
 
@@ -237,6 +275,15 @@ class Reader {
 
   int integer32(const YAML::Node& n, const std::string& key, int lo, int hi) const {
     return static_cast<int>(integer(n, key, lo, hi));
+  }
+
+  // The max of a [min, max] pair: at most `hi`, and not below the min, which is said as such.
+  int ordered_max(const YAML::Node& n, const std::string& key, int min, int hi) const {
+    const long long v = integer(n, key, std::numeric_limits<int>::min(), hi);
+    if (v < min)
+      fail(n, key,
+           "the max, " + std::to_string(v) + ", is below the min, " + std::to_string(min) + ": write [min, max]");
+    return static_cast<int>(v);
   }
 
   double real(const YAML::Node& n, const std::string& key, double lo, double hi, bool inclusive) const {
@@ -401,12 +448,12 @@ void read_tasks(const Reader& rd, const YAML::Node& root, Scenario& s, const Hex
     if (const YAML::Node d = r["duration"]) {
       if (!d.IsSequence() || d.size() != 2) rd.fail(d, "random_tasks.duration", "expected [min, max]");
       g.duration_min = rd.integer32(d[0], "random_tasks.duration", 1, 1000000);
-      g.duration_max = rd.integer32(d[1], "random_tasks.duration", g.duration_min, 1000000);
+      g.duration_max = rd.ordered_max(d[1], "random_tasks.duration", g.duration_min, 1000000);
     }
     if (const YAML::Node a = r["appears"]) {
       if (!a.IsSequence() || a.size() != 2) rd.fail(a, "random_tasks.appears", "expected [min, max] in steps");
       g.appears_min = rd.integer32(a[0], "random_tasks.appears", 0, 100000000);
-      g.appears_max = rd.integer32(a[1], "random_tasks.appears", g.appears_min, 100000000);
+      g.appears_max = rd.ordered_max(a[1], "random_tasks.appears", g.appears_min, 100000000);
     }
     if (g.count + static_cast<int>(s.tasks.size()) > m.passable_count())
       rd.fail(r["count"], "random_tasks.count", "more tasks than passable cells");
@@ -484,7 +531,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source, cons
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                        ": error: " + e.msg);
+                        ": error: " + e.msg + unclosed_bracket(text, e.mark));
   }
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   std::set<std::string> overridden;
@@ -511,7 +558,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source, cons
   if (const YAML::Node et = map["explore_time"]) {
     if (!et.IsSequence() || et.size() != 2) rd.fail(et, "map.explore_time", "expected [min, max]");
     s.explore_min = rd.integer32(et[0], "map.explore_time", 1, 1000000);
-    s.explore_max = rd.integer32(et[1], "map.explore_time", s.explore_min, 1000000);
+    s.explore_max = rd.ordered_max(et[1], "map.explore_time", s.explore_min, 1000000);
   }
   if (const YAML::Node bl = map["blocked"]) {
     if (!bl.IsSequence()) rd.fail(bl, "map.blocked", "expected a list of [col, row] cells");
