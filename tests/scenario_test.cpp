@@ -178,5 +178,42 @@ TEST(Scenario, StartModes) {
   EXPECT_EQ(start_cells(center, m), (std::vector<CellId>{m.id({2, 1})}));
 }
 
+TEST(Scenario, ATypedTeamChoosesItsStartForTheTeamOrPerGroup) {
+  // The whole team's start, with its groups listed under it.
+  const Scenario team = testing::scenario_from(
+      "map: {width: 5, height: 3}\nrobots: {start: line, groups: [{type: scout, count: 2}, {type: medic, count: "
+      "2}]}\n");
+  const HexMap m = build_map(team);
+  EXPECT_EQ(team.robot_type(3), "medic");
+  EXPECT_EQ(start_cells(team, m), (std::vector<CellId>{0, 5, 10, 1}));  // as one line
+  // A start per group: the scouts in the centre, the medics in the corner, the diggers in a line.
+  const Scenario own = testing::scenario_from(
+      "map: {width: 5, height: 3}\nrobots: [{type: scout, count: 1, start: center}, {type: medic, count: 2},\n"
+      "  {type: digger, count: 2, start: line}]\n");
+  const auto cells = start_cells(own, m);
+  ASSERT_EQ(cells.size(), 5U);
+  EXPECT_EQ(cells[0], m.id({2, 1}));
+  EXPECT_EQ(cells[1], 0);   // the corner, for the team's default start
+  EXPECT_EQ(cells[3], 5);   // the line, without cell 0 (taken) and
+  EXPECT_EQ(cells[4], 10);  // the corner's second cell
+  EXPECT_NE(cells[2], 5);
+  // Listed cells, one per robot of the group.
+  const Scenario listed = testing::scenario_from(
+      "map: {width: 5, height: 3}\nrobots: [{type: scout, count: 2, start: [[4, 2], [3, 2]]}, {type: medic, count: "
+      "1}]\n");
+  EXPECT_EQ(start_cells(listed, m), (std::vector<CellId>{m.id({4, 2}), m.id({3, 2}), 0}));
+  EXPECT_EQ(error_of("map: {width: 5, height: 3}\nrobots: [{type: scout, count: 2, start: [[4, 2]]}]\n"),
+            "test.yaml:2:41: error: robots.start: lists 1 cells for 2 robots");
+  EXPECT_EQ(error_of("map: {width: 5, height: 3}\nrobots: {count: 2, groups: [{type: scout, count: 1}]}\n"),
+            "test.yaml:2:9: error: robots: give either count and type, or groups, not both");
+  // --set on a list of groups says how a typed team gives its start.
+  EXPECT_EQ(error_of("map: {width: 5, height: 3}\nrobots: [{type: scout, count: 2}]\n", {{"robots.start", "line"}}),
+            "--set robots.start: error: robots is a list, so it has no key 'start'; a typed team gives its start as "
+            "robots: {start: line, groups: [...]}, or a start in each group");
+  const Scenario set = testing::scenario_from(
+      "map: {width: 5, height: 3}\nrobots: {groups: [{type: scout, count: 2}]}\n", {{"robots.start", "line"}});
+  EXPECT_EQ(set.start, StartMode::Line);
+}
+
 }  // namespace
 }  // namespace hexswarm

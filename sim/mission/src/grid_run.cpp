@@ -40,30 +40,57 @@ std::vector<CellId> cells_nearest_to(const HexMap& map, CellId origin) {
 
 }  // namespace
 
-std::vector<CellId> start_cells(const Scenario& s, const HexMap& map) {
-  const int n = s.robot_count();
+namespace {
+
+// The cells a start prefers, best first: the listed cells; down the west edge column by column
+// (consecutive rows of one column are always neighbours); or nearest to the corner or the centre.
+std::vector<CellId> preferred_cells(const HexMap& map, StartMode mode, const std::vector<Offset>& listed) {
   std::vector<CellId> out;
-  switch (s.start) {
+  switch (mode) {
     case StartMode::Cells:
-      for (const Offset& o : s.start_cells) out.push_back(map.id(o));
+      for (const Offset& o : listed) out.push_back(map.id(o));
       break;
     case StartMode::Line:
-      // Down the west edge, column by column: consecutive rows of one column are always neighbours.
-      for (int col = 0; col < map.width() && static_cast<int>(out.size()) < n; ++col)
-        for (int row = 0; row < map.height() && static_cast<int>(out.size()) < n; ++row)
+      for (int col = 0; col < map.width(); ++col)
+        for (int row = 0; row < map.height(); ++row)
           if (map.passable(map.id({col, row}))) out.push_back(map.id({col, row}));
       break;
     case StartMode::Corner:
-    case StartMode::Center: {
-      const CellId origin = s.start == StartMode::Corner ? 0 : map.id({map.width() / 2, map.height() / 2});
-      const auto cells = cells_nearest_to(map, origin);
-      out.assign(cells.begin(), cells.begin() + std::min<std::ptrdiff_t>(n, static_cast<std::ptrdiff_t>(cells.size())));
+    case StartMode::Center:
+      out = cells_nearest_to(map, mode == StartMode::Corner ? 0 : map.id({map.width() / 2, map.height() / 2}));
       break;
-    }
   }
-  if (static_cast<int>(out.size()) < n)
-    throw ScenarioError(s.source + ": error: robots.count: only " + std::to_string(out.size()) +
-                        " start cells are free for " + std::to_string(n) + " robots");
+  return out;
+}
+
+}  // namespace
+
+std::vector<CellId> start_cells(const Scenario& s, const HexMap& map) {
+  // Groups are placed in the order listed, each taking the first cells its start prefers that no group
+  // before it took: groups that start as the team does fill the team's cells one after the other. Listed
+  // cells are taken as listed (robots may share a cell, as they may pass through one).
+  const std::vector<CellId> team = preferred_cells(map, s.start, s.start_cells);
+  std::vector<char> taken(static_cast<std::size_t>(map.cell_count()), 0);
+  std::vector<CellId> out;
+  std::size_t team_next = 0;  // the team's cells are handed out in order, across its groups
+  for (const RobotGroup& g : s.groups) {
+    const std::vector<CellId> own = g.own_start ? preferred_cells(map, g.start, g.start_cells) : std::vector<CellId>{};
+    const std::vector<CellId>& cells = g.own_start ? own : team;
+    std::size_t own_next = 0;
+    std::size_t& next = g.own_start ? own_next : team_next;
+    const bool listed = (g.own_start ? g.start : s.start) == StartMode::Cells;
+    int placed = 0;
+    for (; next < cells.size() && placed < g.count; ++next) {
+      if (taken[cells[next]] && !listed) continue;
+      taken[cells[next]] = 1;
+      out.push_back(cells[next]);
+      ++placed;
+    }
+    if (placed < g.count)
+      throw ScenarioError(s.source + ": error: robots.count: only " + std::to_string(placed) +
+                          " start cells are free for the " + std::to_string(g.count) + " robots of the " + g.type +
+                          " group");
+  }
   return out;
 }
 

@@ -51,7 +51,9 @@ std::vector<SchemaSection> core_schema(const Registry& registry) {
                  "impassable cells; not counted for coverage");
   out.push_back({"map", std::move(map)});
   OptionSchema robots;
-  robots.integer("count", 1, 1, 1000000, "robots in the team").required();
+  robots.integer("count", 1, 1, 1000000, "robots in the team (required unless groups is given)");
+  robots.structured("groups", "list of {type, count, start}", "", "",
+                    "a typed team: its groups, with start giving the whole team's start");
   robots.structured("start", "line|corner|center|list of [col, row]", "corner", "one cell per robot for a list",
                     "where the robots start: a line at the west edge, a cluster in a corner or the centre, or cells");
   robots.text("type", "robot", "the robots' type, as tasks' needs name it");
@@ -60,6 +62,8 @@ std::vector<SchemaSection> core_schema(const Registry& registry) {
   group.text("type", "robot", "the group's robot type, as tasks' needs name it")
       .integer("count", 1, 1, 1000000, "robots in the group")
       .required();
+  group.structured("start", "line|corner|center|list of [col, row]", "the team's", "one cell per robot for a list",
+                   "where this group starts, after the groups listed before it have taken their cells");
   out.push_back({"robots[]", std::move(group)});
   OptionSchema comm;
   comm.integer("range", 1, 1, 64, "hex distance within which two robots hear each other (1: the six neighbours)")
@@ -359,9 +363,19 @@ void apply_override(YAML::Node& root, const Override& o) {
   std::string part;
   std::vector<std::string> keys;
   while (std::getline(parts, part, '.')) keys.push_back(part);
+  // A key under a list cannot be named by a path; say which part is a list, and for the robots how a
+  // typed team gives its start.
+  auto not_a_mapping = [&](std::size_t depth) {
+    std::string parent;
+    for (std::size_t k = 0; k < depth; ++k) parent += (k ? "." : "") + keys[k];
+    std::string msg = "--set " + o.path + ": error: " + parent + " is " +
+                      (node.IsSequence() ? "a list" : "a single value") + ", so it has no key '" + keys[depth] + "'";
+    if (parent == "robots" && node.IsSequence())
+      msg += "; a typed team gives its start as robots: {start: line, groups: [...]}, or a start in each group";
+    return ScenarioError(msg);
+  };
   for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
-    if (node.IsDefined() && !node.IsNull() && !node.IsMap())
-      throw ScenarioError("--set " + o.path + ": error: a key on this path is not a mapping");
+    if (node.IsDefined() && !node.IsNull() && !node.IsMap()) throw not_a_mapping(i);
     YAML::Node child = node[keys[i]];
     if (!child.IsDefined() || child.IsNull()) {
       node[keys[i]] = YAML::Node(YAML::NodeType::Map);
@@ -369,7 +383,7 @@ void apply_override(YAML::Node& root, const Override& o) {
     }
     node.reset(child);
   }
-  if (!node.IsMap()) throw ScenarioError("--set " + o.path + ": error: the parent of this key is not a mapping");
+  if (!node.IsMap()) throw not_a_mapping(keys.size() - 1);
   node[keys.back()] = value;
 }
 
@@ -567,37 +581,64 @@ Scenario parse_scenario(const std::string& text, const std::string& source, cons
 
   if (!root["robots"]) rd.fail(root, "robots", "missing required key 'robots'");
   const YAML::Node robots = root["robots"];
-  YAML::Node start;
-  bool has_start = false;
-  auto read_group = [&](const YAML::Node& g, const std::string& schema_key) {
-    const Options group = rd.section(g, "robots", schema_key);
-    s.groups.push_back({group.word("type"), static_cast<int>(group.integer("count"))});
-  };
+  // Three forms: one untyped or typed group {count, type, start}; a list of groups, each with its own
+  // start or none; or {groups: [...], start: ...}, a list of groups with the whole team's start.
+  std::vector<YAML::Node> group_nodes;
+  YAML::Node team_start;  // a default Node is a null one, which tests true: has_team_start says
+  bool has_team_start = false;
   if (robots.IsSequence()) {
-    for (const auto& g : robots) read_group(g, "robots[]");
-    if (s.groups.empty()) rd.fail(robots, "robots", "needs at least one robot group");
+    for (const auto& g : robots) group_nodes.push_back(g);
   } else {
-    read_group(robots, "robots");
+    rd.check_keys(robots, "robots", "robots");
+    if (robots["groups"]) {
+      if (robots["count"] || robots["type"])
+        rd.fail(robots, "robots", "give either count and type, or groups, not both");
+      const YAML::Node groups = robots["groups"];
+      if (!groups.IsSequence()) rd.fail(groups, "robots.groups", "expected a list of {type, count} groups");
+      for (const auto& g : groups) group_nodes.push_back(g);
+    } else {
+      if (!robots["count"]) rd.fail(robots, "robots.count", "missing required key");
+      group_nodes.push_back(robots);
+    }
     // reset, not operator=: yaml-cpp's = would write into the tree; and reset refuses a missing key.
-    has_start = static_cast<bool>(robots["start"]);
-    if (has_start) start.reset(robots["start"]);
+    has_team_start = static_cast<bool>(robots["start"]);
+    if (has_team_start) team_start.reset(robots["start"]);
+  }
+  if (group_nodes.empty()) rd.fail(robots, "robots", "needs at least one robot group");
+  const bool single = !robots.IsSequence() && !robots["groups"];
+  for (const YAML::Node& g : group_nodes) {
+    const Options group = rd.section(g, "robots", single ? "robots" : "robots[]");
+    RobotGroup read;
+    read.type = group.word("type");
+    read.count = static_cast<int>(group.integer("count"));
+    s.groups.push_back(std::move(read));
   }
   const HexMap m = build_map(s);
-  if (has_start && start.IsSequence()) {
-    s.start = StartMode::Cells;
-    for (const auto& c : start) {
-      const Offset o = rd.cell(c, "robots.start", s.width, s.height);
-      if (m.blocked(m.id(o))) rd.fail(c, "robots.start", "start cell is blocked");
-      s.start_cells.push_back(o);
+  // A start: a mode, or one cell per robot it places.
+  auto read_start = [&](const YAML::Node& node, int robots_placed, StartMode& mode, std::vector<Offset>& cells) {
+    if (node.IsSequence()) {
+      mode = StartMode::Cells;
+      for (const auto& c : node) {
+        const Offset o = rd.cell(c, "robots.start", s.width, s.height);
+        if (m.blocked(m.id(o))) rd.fail(c, "robots.start", "start cell is blocked");
+        cells.push_back(o);
+      }
+      if (static_cast<int>(cells.size()) != robots_placed)
+        rd.fail(node, "robots.start",
+                "lists " + std::to_string(cells.size()) + " cells for " + std::to_string(robots_placed) + " robots");
+      return;
     }
-    if (static_cast<int>(s.start_cells.size()) != s.robot_count())
-      rd.fail(start, "robots.start",
-              "lists " + std::to_string(s.start_cells.size()) + " cells for " + std::to_string(s.robot_count()) +
-                  " robots");
-  } else if (has_start) {
-    const std::string w = rd.word(start, "robots.start", {"line", "corner", "center"});
-    s.start = w == "line" ? StartMode::Line : w == "center" ? StartMode::Center : StartMode::Corner;
-  }
+    const std::string w = rd.word(node, "robots.start", {"line", "corner", "center"});
+    mode = w == "line" ? StartMode::Line : w == "center" ? StartMode::Center : StartMode::Corner;
+  };
+  if (has_team_start) read_start(team_start, s.robot_count(), s.start, s.start_cells);
+  if (!single)
+    for (std::size_t i = 0; i < group_nodes.size(); ++i)
+      if (const YAML::Node own = group_nodes[i]["start"]) {
+        RobotGroup& g = s.groups[i];
+        g.own_start = true;
+        read_start(own, g.count, g.start, g.start_cells);
+      }
   if (s.robot_count() > m.passable_count())
     rd.fail(robots, "robots.count",
             std::to_string(s.robot_count()) + " robots do not fit on " + std::to_string(m.passable_count()) +

@@ -73,6 +73,10 @@ struct MotionConfig {
 struct RobotGroup {
   std::string type;
   int count = 0;
+  // A group may choose where it starts; otherwise it starts as the team does (Scenario::start).
+  bool own_start = false;
+  StartMode start = StartMode::Corner;
+  std::vector<Offset> start_cells = {};  // with StartMode::Cells, one per robot of the group
 };
 
 // A task (paper 4.4): found only by exploring its cell; solved when robots of the needed types stand on
