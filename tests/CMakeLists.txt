@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 add_executable(hexswarm_tests
   task_test.cpp
   roaming_test.cpp motion_test.cpp hex_test.cpp belief_test.cpp topology_test.cpp knowledge_test.cpp gebea_test.cpp parallel_alignment_test.cpp scenario_test.cpp cli_test.cpp end_to_end_test.cpp render_test.cpp failure_test.cpp report_test.cpp registry_test.cpp observer_test.cpp mutant_test.cpp
-  fuzz_regression_test.cpp fuzz/scenario_input.cpp signal_test.cpp memory_test.cpp)
+  fuzz_regression_test.cpp fuzz/scenario_input.cpp signal_test.cpp memory_test.cpp guide_test.cpp)
 target_link_libraries(hexswarm_tests PRIVATE hexswarm::motion hexswarm::scenario_io hexswarm::report hexswarm::behaviors
                       hexswarm::render nlohmann_json::nlohmann_json GTest::gtest_main
                       ${STB_LIBRARIES} hexswarm_warnings)
@@ -15,7 +15,6 @@ include(GoogleTest)
 gtest_discover_tests(hexswarm_tests DISCOVERY_TIMEOUT 60)
 
 # The layering of the libraries, checked on the sources (no library includes one above it).
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME Layering.NoLibraryIncludesOneAboveIt COMMAND Python3::Interpreter
          "${PROJECT_SOURCE_DIR}/tests/check_layers.py" "${PROJECT_SOURCE_DIR}")
 # The docs' benchmark tables are made from bench/results/ (scripts/bench_tables.py).
@@ -24,3 +23,14 @@ add_test(NAME Docs.BenchmarkTablesAreTheResultsData COMMAND Python3::Interpreter
 # Every field the program writes is in docs/outputs.md.
 add_test(NAME Docs.OutputsAreAllDocumented COMMAND Python3::Interpreter
          "${PROJECT_SOURCE_DIR}/tests/check_outputs_doc.py" "$<TARGET_FILE:hexswarm>" "${PROJECT_SOURCE_DIR}")
+
+# The own-strategy guide's code, compiled as it stands on the page (docs/guide-own-strategy.md): every
+# ```cpp block whose first line is `// file: behaviors/src/NAME.cpp` becomes a source of the tests.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(guide "${PROJECT_SOURCE_DIR}/docs/guide-own-strategy.md")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${guide}")
+execute_process(COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/extract_guide_code.py" "${guide}"
+                        "${CMAKE_CURRENT_BINARY_DIR}/guide"
+                OUTPUT_VARIABLE guide_sources OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+string(REPLACE "\n" ";" guide_sources "${guide_sources}")
+target_sources(hexswarm_tests PRIVATE ${guide_sources})

@@ -25,7 +25,9 @@ class NearestWithin final : public Strategy {
   Command decide(const RobotView& v) override {
     if (!v.belief.explored(v.cell) && !v.sensors.cell_taken_by_other(v.self)) return Command::explore(v.cell);
     const CellId target = paths_->nearest(
-        v.cell, [&](CellId c, int) { return !v.belief.explored(c) && !v.belief.claimed_by_other(c, v.self); }, reach_);
+        v.cell,
+        [&](CellId c, int) { return c != v.cell && !v.belief.explored(c) && !v.belief.claimed_by_other(c, v.self); },
+        reach_);
     if (target == kNoCell) return Command::wait();
     return Command::move(target, paths_->path(v.cell, target));
   }
