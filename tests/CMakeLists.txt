@@ -34,3 +34,6 @@ execute_process(COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/ext
                 OUTPUT_VARIABLE guide_sources OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
 string(REPLACE "\n" ";" guide_sources "${guide_sources}")
 target_sources(hexswarm_tests PRIVATE ${guide_sources})
+# The first-scenario guide, run as a reader would (docs/guide-first-scenario.md).
+add_test(NAME Docs.FirstScenarioGuideRuns COMMAND Python3::Interpreter
+         "${PROJECT_SOURCE_DIR}/tests/check_guide_first.py" "$<TARGET_FILE:hexswarm>" "${PROJECT_SOURCE_DIR}")
