@@ -5,6 +5,9 @@
 #include <array>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
 
 #include "helpers.hpp"
 #include "hexswarm/render/chart.hpp"
@@ -158,6 +161,57 @@ TEST(Render, ColoursAtRobotsAndCells) {
     }
 }
 
+TEST(Render, ReexplorationFailuresAndCrowdsAreShownAsSuch) {
+  Frame f = small_frame();
+  f.cells[2 * 5 + 0] = CellState::Reexploring;
+  f.robots.push_back({3 * 5 + 1, Activity::Idle, true});       // failed
+  const std::vector<std::uint8_t> rgba = drawn(f, 1280, 720);  // the default size: the legend fits
+  const Layout layout(1280, 720, 5, 4);
+  EXPECT_EQ(pixel_at(rgba, 1280, layout.centre(0, 2)), palette::reexploring);
+  // A failed robot: a black square with a light outline, so that it shows on any cell.
+  const Vec2 failed = layout.centre(1, 3);
+  const float body = layout.cell_radius() * 0.5f;
+  EXPECT_EQ(pixel_at(rgba, 1280, failed), palette::failed);
+  // Squares stand on a corner at 45 degrees: half-widths 0.71 and 0.88 of their radii.
+  EXPECT_EQ(pixel_at(rgba, 1280, {failed.x + body * 0.8f, failed.y}), palette::failed_outline);
+  // The legend has a swatch of every cell colour, failed robots included.
+  std::set<std::uint32_t> legend;
+  for (int y = 26; y < 40; ++y)
+    for (int x = 0; x < 1280; ++x) {
+      const Rgb c = pixel_at(rgba, 1280, {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f});
+      legend.insert(static_cast<std::uint32_t>(c.r) << 16 | static_cast<std::uint32_t>(c.g) << 8 | c.b);
+    }
+  for (const Rgb c : {palette::unknown, palette::exploring, palette::explored, palette::reexploring})
+    EXPECT_TRUE(legend.count(static_cast<std::uint32_t>(c.r) << 16 | static_cast<std::uint32_t>(c.g) << 8 | c.b))
+        << int(c.r) << "," << int(c.g) << "," << int(c.b);
+}
+
+// Keeps the last frame a run emits.
+class LastFrame final : public FrameSink {
+ public:
+  void frame(const Frame& f) override {
+    last = f;
+    ++count;
+  }
+  Frame last;
+  int count = 0;
+};
+
+TEST(Render, TheLastFrameOfACompleteRunShowsCellsExploredAgainAsSuch) {
+  // blocked.yaml ends with robots exploring cells they had not heard were explored: every cell is
+  // explored, so none of them may show as merely "exploring".
+  LastFrame sink;
+  RunOptions options;
+  options.frames = &sink;
+  const RunResult r = testing::run(testing::shipped("blocked.yaml"), "gebea", options);
+  ASSERT_TRUE(r.completed);
+  EXPECT_EQ(sink.last.explored_fraction, 1.0);
+  EXPECT_EQ(sink.last.time, r.completion_time);
+  const auto cells = sink.last.cells;
+  EXPECT_EQ(std::count(cells.begin(), cells.end(), CellState::Exploring), 0);
+  EXPECT_GT(std::count(cells.begin(), cells.end(), CellState::Reexploring), 0);
+}
+
 TEST(Render, FramesAreValidPngsOfTheRequestedSize) {
   const fs::path dir = testing::scratch("frames");
   fs::create_directories(dir);
@@ -190,14 +244,28 @@ TEST(Render, RunWritesFramesOnlyWhenAsked) {
   EXPECT_FALSE(fs::exists(with / ".frames.tmp"));
   int count = 0;
   for (const auto& e : fs::directory_iterator(with / "frames")) {
+    if (e.path().filename() == "frames.csv") continue;
     int w = 0, h = 0, comp = 0;
     ASSERT_EQ(stbi_info(e.path().c_str(), &w, &h, &comp), 1);
     EXPECT_EQ(w, 320);
     EXPECT_EQ(h, 200);
     ++count;
   }
-  // Ticks 0, 100, ... before the end, and the final state: the paper run takes over 600 ticks.
+  // Steps 0 (the start, as coverage.csv's row 0), 100, 200, ... and the final state: the paper run
+  // takes over 600 steps. frames.csv says each frame's step.
   EXPECT_GE(count, 7);
+  std::ifstream times(with / "frames" / "frames.csv");
+  std::string line;
+  std::getline(times, line);
+  EXPECT_EQ(line, "frame,time");
+  std::vector<std::string> rows;
+  while (std::getline(times, line)) rows.push_back(line);
+  ASSERT_EQ(static_cast<int>(rows.size()), count);
+  EXPECT_EQ(rows[0], "0,0");
+  EXPECT_EQ(rows[1], "1,100");
+  EXPECT_EQ(rows[2], "2,200");
+  const auto summary = nlohmann::json::parse(std::ifstream(with / "summary.json"));
+  EXPECT_EQ(rows.back(), std::to_string(count - 1) + "," + std::to_string(summary["completion_time"].get<int>()));
 }
 
 TEST(Render, CoverageChartShowsEachStrategy) {

@@ -1,8 +1,12 @@
 #include "hexswarm/render/scene.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <map>
+#include <stdexcept>
 
 namespace hexswarm::render {
 namespace {
@@ -20,6 +24,8 @@ Rgb cell_colour(CellState s) {
       return palette::explored;
     case CellState::Blocked:
       return palette::blocked;
+    case CellState::Reexploring:
+      return palette::reexploring;
   }
   return palette::unknown;
 }
@@ -160,14 +166,19 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
 
   v.clear();
   cs.clear();
-  const float body = f.robot_radius > 0 ? r * f.robot_radius : r * 0.5f;
+  // At the motion level bodies are drawn to scale, but never below 4 pixels, so that their state reads;
+  // an enlarged body gets a ring at its true size.
+  const float true_body = f.robot_radius > 0 ? r * f.robot_radius : 0;
+  const float body = f.robot_radius > 0 ? std::max(true_body, 4.0f) : r * 0.5f;
   // Several robot types: a ring in the type's colour under each robot's body.
   if (f.groups.size() > 1)
     for (const RobotMark& m : f.robots)
       if (!m.failed) polygon(v, cs, robot_at(m), body * 1.35f, 12, 0.785f, palette::group(m.group));
-  for (const RobotMark& m : f.robots)
+  for (const RobotMark& m : f.robots) {
+    if (m.failed) polygon(v, cs, robot_at(m), body * 1.25f, 4, 0.785f, palette::failed_outline);
     polygon(v, cs, robot_at(m), body, m.failed ? 4 : 12, 0.785f,
             m.failed ? palette::failed : palette::robot(m.activity));
+  }
   // A robot busy with a task: its period as a dot in a dark rim, so that it reads on any body colour.
   for (const RobotMark& m : f.robots) {
     if (m.failed || m.period == Period::Exploring) continue;
@@ -186,14 +197,38 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
     cs.insert(cs.end(), 2, palette::background);
   }
   if (!v.empty()) canvas.lines(v, cs, std::max(1.0f, body * 0.25f));
+  if (true_body > 0 && true_body < body) {  // the true size, where the drawing enlarged it
+    v.clear();
+    cs.clear();
+    for (const RobotMark& m : f.robots) {
+      const Vec2 c = robot_at(m);
+      for (int i = 0; i < 12; ++i) {
+        const float a0 = 2 * kPi * static_cast<float>(i) / 12, a1 = 2 * kPi * static_cast<float>(i + 1) / 12;
+        v.push_back({c.x + true_body * std::cos(a0), c.y + true_body * std::sin(a0)});
+        v.push_back({c.x + true_body * std::cos(a1), c.y + true_body * std::sin(a1)});
+        cs.insert(cs.end(), 2, palette::background);
+      }
+    }
+    canvas.lines(v, cs, 1.0f);
+  }
+  // At the grid level robots on one cell are drawn on top of each other: the cell says how many.
+  if (f.robot_radius <= 0) {
+    std::map<CellId, int> on_cell;
+    for (const RobotMark& m : f.robots) ++on_cell[m.cell];
+    for (const auto& [cell, count] : on_cell) {
+      if (count < 2) continue;
+      const Vec2 c = centre_of(cell);
+      canvas.text(c.x + 0.35f * r, c.y - 0.9f * r, std::to_string(count), std::max(1.0f, r / 10), palette::text);
+    }
+  }
 
   if (cell_ids) {
-    // stb_easy_font letters are about 6 x 7 units: the longest id fits into 1.2 cell radii (a cell is
-    // 1.73 wide), and every id is drawn at that size.
-    const std::size_t digits = std::to_string(f.cells.size() - 1).size();
-    const float scale = std::max(0.5f, 1.2f * r / (6.0f * static_cast<float>(digits)));
+    // Each cell as "col,row", the way scenarios name cells. stb_easy_font letters are about 6 x 7 units:
+    // the longest label fits into 1.4 cell radii (a cell is 1.73 wide), and every label is drawn at that size.
+    const std::size_t longest = std::to_string(f.width - 1).size() + 1 + std::to_string(f.height - 1).size();
+    const float scale = std::max(0.5f, 1.4f * r / (6.0f * static_cast<float>(longest)));
     for (CellId c = 0; c < static_cast<CellId>(f.cells.size()); ++c) {
-      const std::string id = std::to_string(c);
+      const std::string id = std::to_string(c % f.width) + "," + std::to_string(c / f.width);
       const Vec2 p = centre_of(c);
       canvas.text(p.x - 3.0f * scale * static_cast<float>(id.size()), p.y - 3.5f * scale, id, scale, palette::text);
     }
@@ -209,46 +244,62 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
   std::snprintf(line, sizeof line, "%s   %s   explored %.1f%%   networks %d   robots %zu   failed %td", title.c_str(),
                 when, f.explored_fraction * 100, f.networks, f.robots.size(), failed);
   canvas.text(10, 6, line, 2.0f, palette::text);
+  // The legend: a swatch of each colour and mark, then its name in light text, legible on the background.
+  std::vector<Vec2> sv;
+  std::vector<Rgb> scs;
+  auto entry = [&](float& at, float y, const std::string& label, Rgb colour, bool robot, bool outlined = false) {
+    const Vec2 c{at + 6, y + 6};
+    if (outlined) polygon(sv, scs, c, 7.5f, robot ? 12 : 4, 0.785f, palette::failed_outline);
+    polygon(sv, scs, c, 6, robot ? 12 : 4, 0.785f, colour);
+    canvas.text(at + 16, y, label, 1.5f, palette::text);
+    at += 16 + 9.5f * static_cast<float>(label.size()) + 14;
+  };
   float x = 10;
-  for (const auto& [label, colour] : {std::pair{"unknown", palette::unknown},
-                                      {"exploring", palette::exploring},
-                                      {"explored", palette::explored},
-                                      {"blocked", palette::blocked},
-                                      {"robot: idle", palette::robot(Activity::Idle)},
-                                      {"moving", palette::robot(Activity::Moving)},
-                                      {"exploring", palette::robot(Activity::Exploring)},
-                                      {"waiting", palette::robot(Activity::Waiting)}}) {
-    canvas.text(x, 26, label, 1.5f, colour == palette::unknown ? Rgb{150, 155, 170} : colour);
-    x += 9.5f * static_cast<float>(std::string(label).size()) + 14;
-  }
+  entry(x, 26, "unknown", palette::unknown, false, true);
+  entry(x, 26, "exploring", palette::exploring, false);
+  entry(x, 26, "explored", palette::explored, false);
+  entry(x, 26, "exploring again", palette::reexploring, false);
+  entry(x, 26, "blocked", palette::blocked, false);
+  entry(x, 26, "robot idle", palette::robot(Activity::Idle), true);
+  entry(x, 26, "moving", palette::robot(Activity::Moving), true);
+  entry(x, 26, "exploring", palette::robot(Activity::Exploring), true);
+  entry(x, 26, "waiting", palette::robot(Activity::Waiting), true);
+  entry(x, 26, "failed", palette::failed, false, true);
   // The third line: the robot types, then the tasks' states and the sub-task periods.
   x = 10;
   if (f.groups.size() > 1)
-    for (std::size_t g = 0; g < f.groups.size(); ++g) {
-      const std::string& label = f.groups[g];
-      canvas.text(x, 44, label, 1.5f, palette::group(static_cast<int>(g)));
-      x += 9.5f * static_cast<float>(label.size()) + 14;
+    for (std::size_t g = 0; g < f.groups.size(); ++g)
+      entry(x, 44, "type " + f.groups[g], palette::group(static_cast<int>(g)), true);
+  if (!f.tasks.empty()) {
+    for (const auto& [label, state] : {std::pair{"task hidden", TaskState::Hidden},
+                                       {"found", TaskState::Found},
+                                       {"solved", TaskState::Solved},
+                                       {"unsolvable", TaskState::Unsolvable}})
+      entry(x, 44, label, palette::task(state), false, state == TaskState::Unsolvable);
+    for (int i = 1; i < kPeriods; ++i) {  // every period but exploring, which robots show by their activity
+      const auto p = static_cast<Period>(i);
+      entry(x, 44, (p == Period::Arriving ? "period " : "") + std::string(period_name(p)), palette::period(p), true);
     }
-  if (f.tasks.empty()) return;
-  for (const auto& [label, state] : {std::pair{"task: hidden", TaskState::Hidden},
-                                     {"found", TaskState::Found},
-                                     {"solved", TaskState::Solved},
-                                     {"unsolvable", TaskState::Unsolvable}}) {
-    canvas.text(x, 44, label, 1.5f, state == TaskState::Unsolvable ? Rgb{150, 155, 170} : palette::task(state));
-    x += 9.5f * static_cast<float>(std::string(label).size()) + 14;
   }
-  for (int i = 1; i < kPeriods; ++i) {  // every period but exploring, which robots show by their activity
-    const auto p = static_cast<Period>(i);
-    const std::string label = (p == Period::Arriving ? "period: " : "") + std::string(period_name(p));
-    canvas.text(x, 44, label, 1.5f, palette::period(p));
-    x += 9.5f * static_cast<float>(label.size()) + 14;
-  }
+  canvas.triangles(sv, scs);
 }
 
 PngFrameRecorder::PngFrameRecorder(const std::string& dir, int width, int height, std::string title, bool cell_ids)
-    : canvas_(make_offscreen_canvas(width, height)), sequence_(dir), title_(std::move(title)), cell_ids_(cell_ids) {}
+    : canvas_(make_offscreen_canvas(width, height)),
+      sequence_(dir),
+      title_(std::move(title)),
+      cell_ids_(cell_ids),
+      dir_(dir) {}
 
 void PngFrameRecorder::frame(const Frame& f) {
+  if (times_.empty()) times_ = f.seconds >= 0 ? "frame,time,seconds\n" : "frame,time\n";
+  times_ += std::to_string(sequence_.written()) + "," + std::to_string(f.time);
+  if (f.seconds >= 0) {
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, ",%.3f", f.seconds);
+    times_ += seconds;
+  }
+  times_ += "\n";
   draw_frame(*canvas_, f, title_, cell_ids_);
   canvas_->read(pixels_);
   sequence_.push(pixels_, canvas_->width(), canvas_->height());
@@ -256,6 +307,11 @@ void PngFrameRecorder::frame(const Frame& f) {
 
 int PngFrameRecorder::finish() {
   sequence_.finish();
+  const std::string path = dir_ + "/frames.csv";
+  std::FILE* out = std::fopen(path.c_str(), "wb");
+  if (!out) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  const bool written = std::fwrite(times_.data(), 1, times_.size(), out) == times_.size();
+  if (std::fclose(out) != 0 || !written) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
   return sequence_.written();
 }
 

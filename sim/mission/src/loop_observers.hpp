@@ -104,7 +104,8 @@ class StrayObserver final : public MissionObserver {
   std::vector<std::pair<Tick, std::vector<RobotId>>> cut_off_;  // failures whose neighbours are apart
 };
 
-// A Frame at tick 0, every render.every (in the level's unit), and of the final state.
+// A Frame of the start (nothing explored, as coverage.csv's row 0), then after every render.every (in the
+// level's unit), and of the final state; each frame's time is the ticks done, in grid steps.
 class FrameObserver final : public MissionObserver {
  public:
   FrameObserver(FrameSink& sink, const Scenario& sc, const Locomotion& locomotion, const TaskBoard& tasks)
@@ -113,25 +114,33 @@ class FrameObserver final : public MissionObserver {
         locomotion_(locomotion),
         tasks_(tasks),
         every_(locomotion.frame_interval(sc.render.every)) {}
+  void start(const WorldState& w) override { emit(0, w); }
   void after_tick(Tick t, const WorldState& w) override {
-    if (t % every_ == 0) emit(t, w);
+    if ((t + 1) % every_ == 0) emit(t + 1, w);
   }
-  void finish(Tick t, const WorldState& w, RunResult&) override { emit(t, w); }
+  void finish(Tick t, const WorldState& w, RunResult&) override {
+    if (t != last_) emit(t, w);  // the final state, unless the last frame showed it
+  }
 
  private:
-  // The world as it is after tick t's actions (radio links as they were heard during tick t).
-  void emit(Tick t, const WorldState& w) {
+  // The world after `ticks` ticks (radio links as they were heard during the last of them).
+  void emit(Tick ticks, const WorldState& w) {
+    last_ = ticks;
+    const Tick t = ticks;
     const HexMap& map = w.map;
     Frame f;
     f.time = t / w.ticks_per_step;
     f.width = map.width();
     f.height = map.height();
     f.cells.resize(static_cast<std::size_t>(map.cell_count()));
-    for (CellId c = 0; c < map.cell_count(); ++c)
-      f.cells[c] = map.blocked(c)                 ? CellState::Blocked
-                   : w.explorer_on[c] != kNoRobot ? CellState::Exploring
-                   : w.times_explored[c] > 0      ? CellState::Explored
-                                                  : CellState::Unknown;
+    for (CellId c = 0; c < map.cell_count(); ++c) {
+      if (map.blocked(c))
+        f.cells[c] = CellState::Blocked;
+      else if (w.explorer_on[c] != kNoRobot)  // explored before: a robot that did not hear of it
+        f.cells[c] = w.times_explored[c] > 0 ? CellState::Reexploring : CellState::Exploring;
+      else
+        f.cells[c] = w.times_explored[c] > 0 ? CellState::Explored : CellState::Unknown;
+    }
     std::vector<CellId> cells;
     for (RobotId r = 0; r < static_cast<RobotId>(w.robots.size()); ++r) {
       f.robots.push_back({w.robots[r].cell, w.robots[r].activity, w.alive[r] == 0});
@@ -157,6 +166,7 @@ class FrameObserver final : public MissionObserver {
   const Locomotion& locomotion_;
   const TaskBoard& tasks_;
   const Tick every_;
+  Tick last_ = -1;
 };
 
 // Calls RunOptions::progress after every tick.

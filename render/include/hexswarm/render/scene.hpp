@@ -16,12 +16,14 @@ inline constexpr Rgb unknown{58, 62, 72};
 inline constexpr Rgb exploring{230, 170, 40};
 inline constexpr Rgb explored{60, 140, 90};
 inline constexpr Rgb blocked{110, 80, 50};
+inline constexpr Rgb reexploring{150, 70, 210};  // explored before, explored again by a robot that did not hear of it
 inline constexpr Rgb rubble{150, 120, 90};
 Rgb task(TaskState s);
 Rgb group(int g);  // a robot type's colour, drawn as a ring round the robot when there are several
 inline constexpr Rgb link{140, 200, 255};
 inline constexpr Rgb text{235, 235, 235};
-inline constexpr Rgb failed{20, 20, 20};  // a black square where a robot failed
+inline constexpr Rgb failed{20, 20, 20};  // a black square, outlined, where a robot failed
+inline constexpr Rgb failed_outline{200, 200, 200};
 Rgb robot(Activity a);
 // A dot at the centre of a robot busy with a task, in its sub-task period's colour (none while exploring).
 Rgb period(Period p);
@@ -50,7 +52,8 @@ class PngFrameRecorder final : public FrameSink {
  public:
   PngFrameRecorder(const std::string& dir, int width, int height, std::string title, bool cell_ids = false);
   void frame(const Frame& f) override;
-  // Waits for the encoder; returns how many frames were written.
+  // Waits for the encoder, writes DIR/frames.csv (each frame's number and time), and returns how many
+  // frames were written.
   int finish();
 
  private:
@@ -59,6 +62,8 @@ class PngFrameRecorder final : public FrameSink {
   std::string title_;
   bool cell_ids_;
   std::vector<std::uint8_t> pixels_;
+  std::string dir_;
+  std::string times_;  // frames.csv: each frame's time in grid steps (and seconds at the motion level)
 };
 
 }  // namespace hexswarm::render

@@ -9,7 +9,8 @@
 
 namespace hexswarm {
 
-enum class CellState : std::uint8_t { Unknown, Exploring, Explored, Blocked };
+// Reexploring: explored already, and a robot that did not hear of it explores it again (overlap).
+enum class CellState : std::uint8_t { Unknown, Exploring, Explored, Blocked, Reexploring };
 
 struct RobotMark {
   CellId cell;
