@@ -3,7 +3,7 @@
 // cells already searched, and nobody knows whether more will ("no one can predict ... the time the tasks
 // will appear", paper 4.4), so a free robot that believes every cell explored keeps walking: to a passable
 // cell drawn from its own stream "patrol", and on reaching it, to the next one. A task that appears in a
-// searched cell is found by the first robot on that cell (sim/src/task_board.hpp).
+// searched cell is found by the first robot on that cell (sim/mission/src/task_board.hpp).
 #include <cstdint>
 #include <map>
 
