@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "helpers.hpp"
@@ -16,16 +15,22 @@ StrategyInfo nearest_unexplored_info();  // from the guide
 
 namespace {
 
-// The ```yaml block of a guide whose first line is "# file: NAME".
+// The ```yaml block of a guide whose first line is "# file: NAME". (Plain finds, not std::regex: GCC 12
+// warns inside <regex> under the sanitizer build's -O1.)
 std::string guide_file(const std::string& guide, const std::string& name) {
   std::ifstream in(std::string(HEXSWARM_SOURCE_DIR) + "/docs/" + guide);
   std::stringstream text;
   text << in.rdbuf();
-  const std::regex block("```yaml\n# file: " + name + "\n([^`]*)```");
-  std::smatch m;
-  const std::string page = text.str();
-  if (!std::regex_search(page, m, block)) return "";
-  return "# file: " + name + "\n" + m[1].str();
+  const std::string page = text.str(), opening = "```yaml\n";
+  const std::size_t start = page.find(opening + "# file: " + name + "\n");
+  if (start == std::string::npos) return "";
+  const std::size_t end = page.find("```", start + opening.size());
+  return page.substr(start + opening.size(), end - start - opening.size());
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
 }
 
 TEST(Guides, OwnStrategyGuideBuildsRunsAndValidates) {
@@ -58,7 +63,7 @@ TEST(Guides, OwnStrategyGuideBuildsRunsAndValidates) {
     EXPECT_NE(std::string(e.what()).find("nearest_unexplored: given twice"), std::string::npos) << e.what();
   }
   try {
-    parse_scenario(std::regex_replace(yaml, std::regex("reach: 12"), "reach: 0"), "mine.yaml", {}, registry);
+    parse_scenario(replaced(yaml, "reach: 12", "reach: 0"), "mine.yaml", {}, registry);
     FAIL() << "reach 0 accepted";
   } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("nearest_unexplored.reach: must be between 1 and 4096, got 0"),
