@@ -168,7 +168,7 @@ std::string default_out(const Common& c, const std::string& suffix) {
 
 void print_run(const hs::RunResult& r) {
   std::cout << r.strategy << " on " << r.scenario << " (seed " << r.seed << ", comm.share " << r.share
-            << "): " << r.status << " at tick " << r.completion_time << ", lower bound " << r.lower_bound << ", "
+            << "): " << r.status << " at step " << r.completion_time << ", lower bound " << r.lower_bound << ", "
             << r.cells_explored << "/" << r.cells_total << " cells, connected " << r.connected_fraction * 100
             << "% of ticks, overlap " << r.overlap_cells << " cells\n";
   if (!r.motion) return;
