@@ -368,6 +368,7 @@ int cmd_keys(const std::string& section, bool markdown) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  catch_stop_signals();  // first: a signal that comes early must still leave nothing behind
   CLI::App app{"hexswarm: a swarm of robots with local radio searching a hexagonal map (Cui et al. 2004)"};
   app.require_subcommand(1);
 
@@ -433,7 +434,6 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-  catch_stop_signals();
   try {
     if (*run) return cmd_run(run_opts, run_strategy, run_seed, frames, video);
     if (*val) return cmd_validate(val_opts, val_strategy, val_seed);
