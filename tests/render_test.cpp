@@ -212,6 +212,26 @@ TEST(Render, TheLastFrameOfACompleteRunShowsCellsExploredAgainAsSuch) {
   EXPECT_GT(std::count(cells.begin(), cells.end(), CellState::Reexploring), 0);
 }
 
+TEST(Render, CellIdsAreColRowInDigitsThatTellEightFromNine) {
+  // A row of 10 cells: labels "8,0" and "9,0". In seven segments 8 has its bottom-left stroke, 9 not.
+  Frame f;
+  f.width = 10;
+  f.height = 1;
+  f.cells.assign(10, CellState::Unknown);
+  auto canvas = make_offscreen_canvas(1280, 720);
+  draw_frame(*canvas, f, "ids", true);
+  std::vector<std::uint8_t> rgba;
+  canvas->read(rgba);
+  const Layout layout(1280, 720, 10, 1);
+  const float height = std::max(5.0f, 1.5f * layout.cell_radius() / (0.7f * 3));  // as draw_frame sizes labels
+  auto bottom_left = [&](int col) {
+    const Vec2 c = layout.centre(col, 0);
+    return pixel_at(rgba, 1280, {c.x - 0.35f * height * 3, c.y + 0.25f * height});
+  };
+  EXPECT_EQ(bottom_left(8), palette::text);
+  EXPECT_EQ(bottom_left(9), palette::unknown);
+}
+
 TEST(Render, FramesAreValidPngsOfTheRequestedSize) {
   const fs::path dir = testing::scratch("frames");
   fs::create_directories(dir);

@@ -42,6 +42,36 @@ void polygon(std::vector<Vec2>& v, std::vector<Rgb>& cs, Vec2 c, float radius, i
   }
 }
 
+// Digits (and commas) drawn as seven-segment glyphs of `height` pixels, each 0.7 of it wide with the
+// gap, top-left corner at `at`, as line segments.
+void segment_digits(std::vector<Vec2>& v, std::vector<Rgb>& cs, Vec2 at, const std::string& text, float height,
+                    Rgb colour) {
+  // Segments a (top), b (top right), c (bottom right), d (bottom), e (bottom left), f (top left), g (middle).
+  static const std::uint8_t kDigits[10] = {0x3f, 0x06, 0x5b, 0x4f, 0x66, 0x6d, 0x7d, 0x07, 0x7f, 0x6f};
+  const float w = 0.5f * height, h = height, half = height / 2;
+  float x = at.x;
+  for (const char ch : text) {
+    auto line = [&](float x0, float y0, float x1, float y1) {
+      v.push_back({x + x0, at.y + y0});
+      v.push_back({x + x1, at.y + y1});
+      cs.insert(cs.end(), 2, colour);
+    };
+    if (ch >= '0' && ch <= '9') {
+      const std::uint8_t m = kDigits[ch - '0'];
+      if (m & 0x01) line(0, 0, w, 0);
+      if (m & 0x02) line(w, 0, w, half);
+      if (m & 0x04) line(w, half, w, h);
+      if (m & 0x08) line(0, h, w, h);
+      if (m & 0x10) line(0, half, 0, h);
+      if (m & 0x20) line(0, 0, 0, half);
+      if (m & 0x40) line(0, half, w, half);
+    } else if (ch == ',') {
+      line(0.1f * w, 0.85f * h, 0, 1.1f * h);
+    }
+    x += 0.7f * height;
+  }
+}
+
 }  // namespace
 
 Rgb palette::task(TaskState s) {
@@ -223,15 +253,20 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
   }
 
   if (cell_ids) {
-    // Each cell as "col,row", the way scenarios name cells. stb_easy_font letters are about 6 x 7 units:
-    // the longest label fits into 1.4 cell radii (a cell is 1.73 wide), and every label is drawn at that size.
+    // Each cell as "col,row", the way scenarios name cells, in seven-segment digits: stb_easy_font's
+    // small 8 and 9 look alike, these do not. The longest label fits into 1.5 cell radii (a cell is 1.73
+    // wide); every label is drawn at that size.
     const std::size_t longest = std::to_string(f.width - 1).size() + 1 + std::to_string(f.height - 1).size();
-    const float scale = std::max(0.5f, 1.4f * r / (6.0f * static_cast<float>(longest)));
+    const float height = std::max(5.0f, 1.5f * r / (0.7f * static_cast<float>(longest)));
+    v.clear();
+    cs.clear();
     for (CellId c = 0; c < static_cast<CellId>(f.cells.size()); ++c) {
       const std::string id = std::to_string(c % f.width) + "," + std::to_string(c / f.width);
       const Vec2 p = centre_of(c);
-      canvas.text(p.x - 3.0f * scale * static_cast<float>(id.size()), p.y - 3.5f * scale, id, scale, palette::text);
+      segment_digits(v, cs, {p.x - 0.35f * height * static_cast<float>(id.size()), p.y - height / 2}, id, height,
+                     palette::text);
     }
+    canvas.lines(v, cs, std::max(1.0f, height / 9));
   }
 
   const auto failed = std::count_if(f.robots.begin(), f.robots.end(), [](const RobotMark& m) { return m.failed; });
