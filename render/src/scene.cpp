@@ -280,42 +280,59 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
                 when, f.explored_fraction * 100, f.networks, f.robots.size(), failed);
   canvas.text(10, 6, line, 2.0f, palette::text);
   // The legend: a swatch of each colour and mark, then its name in light text, legible on the background.
+  // A line that would not fit the canvas is drawn smaller, down to two thirds of its size.
+  struct Entry {
+    std::string label;
+    Rgb colour;
+    bool robot, outlined;
+  };
   std::vector<Vec2> sv;
   std::vector<Rgb> scs;
-  auto entry = [&](float& at, float y, const std::string& label, Rgb colour, bool robot, bool outlined = false) {
-    const Vec2 c{at + 6, y + 6};
-    if (outlined) polygon(sv, scs, c, 7.5f, robot ? 12 : 4, 0.785f, palette::failed_outline);
-    polygon(sv, scs, c, 6, robot ? 12 : 4, 0.785f, colour);
-    canvas.text(at + 16, y, label, 1.5f, palette::text);
-    at += 16 + 9.5f * static_cast<float>(label.size()) + 14;
+  auto legend_line = [&](float y, const std::vector<Entry>& entries) {
+    // An entry is a swatch and gaps of 30 pixels at full size, and 6.3 pixels a letter per unit of scale;
+    // all of it is proportional to the scale, so the full-size width says what scale fits.
+    float full = 0;
+    for (const Entry& e : entries) full += 30 + 6.3f * 1.5f * static_cast<float>(e.label.size());
+    const float room = static_cast<float>(canvas.width()) - 20;
+    const float scale = full > 0 ? std::max(1.0f, std::min(1.5f, 1.5f * room / full)) : 1.5f;
+    const float k = scale / 1.5f;  // swatches and gaps shrink with the text
+    float at = 10;
+    for (const Entry& e : entries) {
+      const Vec2 c{at + 6 * k, y + 6 * k};
+      if (e.outlined) polygon(sv, scs, c, 7.5f * k, e.robot ? 12 : 4, 0.785f, palette::failed_outline);
+      polygon(sv, scs, c, 6 * k, e.robot ? 12 : 4, 0.785f, e.colour);
+      canvas.text(at + 16 * k, y, e.label, scale, palette::text);
+      at += (16 + 14) * k + 6.3f * scale * static_cast<float>(e.label.size());
+    }
   };
-  float x = 10;
-  entry(x, 26, "unknown", palette::unknown, false, true);
-  entry(x, 26, "exploring", palette::exploring, false);
-  entry(x, 26, "explored", palette::explored, false);
-  entry(x, 26, "exploring again", palette::reexploring, false);
-  entry(x, 26, "blocked", palette::blocked, false);
-  entry(x, 26, "robot idle", palette::robot(Activity::Idle), true);
-  entry(x, 26, "moving", palette::robot(Activity::Moving), true);
-  entry(x, 26, "exploring", palette::robot(Activity::Exploring), true);
-  entry(x, 26, "waiting", palette::robot(Activity::Waiting), true);
-  entry(x, 26, "failed", palette::failed, false, true);
+  legend_line(26, {{"unknown", palette::unknown, false, true},
+                   {"exploring", palette::exploring, false, false},
+                   {"explored", palette::explored, false, false},
+                   {"exploring again", palette::reexploring, false, false},
+                   {"blocked", palette::blocked, false, false},
+                   {"robot idle", palette::robot(Activity::Idle), true, false},
+                   {"moving", palette::robot(Activity::Moving), true, false},
+                   {"exploring", palette::robot(Activity::Exploring), true, false},
+                   {"waiting", palette::robot(Activity::Waiting), true, false},
+                   {"failed", palette::failed, false, true}});
   // The third line: the robot types, then the tasks' states and the sub-task periods.
-  x = 10;
+  std::vector<Entry> third;
   if (f.groups.size() > 1)
     for (std::size_t g = 0; g < f.groups.size(); ++g)
-      entry(x, 44, "type " + f.groups[g], palette::group(static_cast<int>(g)), true);
+      third.push_back({"type " + f.groups[g], palette::group(static_cast<int>(g)), true, false});
   if (!f.tasks.empty()) {
     for (const auto& [label, state] : {std::pair{"task hidden", TaskState::Hidden},
                                        {"found", TaskState::Found},
                                        {"solved", TaskState::Solved},
                                        {"unsolvable", TaskState::Unsolvable}})
-      entry(x, 44, label, palette::task(state), false, state == TaskState::Unsolvable);
+      third.push_back({label, palette::task(state), false, state == TaskState::Unsolvable});
     for (int i = 1; i < kPeriods; ++i) {  // every period but exploring, which robots show by their activity
       const auto p = static_cast<Period>(i);
-      entry(x, 44, (p == Period::Arriving ? "period " : "") + std::string(period_name(p)), palette::period(p), true);
+      third.push_back(
+          {(p == Period::Arriving ? "period " : "") + std::string(period_name(p)), palette::period(p), true, false});
     }
   }
+  legend_line(44, third);
   canvas.triangles(sv, scs);
 }
 
