@@ -81,12 +81,6 @@ const std::vector<std::string> kLevels = {"grid", "motion"};
 // Default output directories: out/<scenario file stem> for run, out/<stem>-compare for compare.
 const std::string kRunSuffix, kCompareSuffix = "-compare";
 
-std::string join(const std::vector<std::string>& words) {
-  std::string out;
-  for (const auto& w : words) out += (out.empty() ? "" : ", ") + w;
-  return out;
-}
-
 struct Common {
   std::string file;
   std::vector<std::string> sets;
@@ -139,9 +133,8 @@ void check_distinct(const std::string& flag, const std::vector<std::string>& nam
 void check_name(const std::string& flag, const char* what, const std::string& name,
                 const std::vector<std::string>& names) {
   if (std::find(names.begin(), names.end(), name) != names.end()) return;
-  const auto near = hs::nearest_word(name, names);
   throw hs::ScenarioError(flag + ": error: unknown " + what + " '" + name + "'" +
-                          (near.empty() ? "; expected one of: " + join(names) : "; did you mean '" + near + "'?"));
+                          hs::suggestion(name, names, "; expected one of: " + hs::join(names)));
 }
 
 // One run of the scenario's strategy `name` at a level: the motion level's bodies are steered by the
@@ -381,7 +374,7 @@ int main(int argc, char** argv) {
   add_common(run, run_opts, kRunSuffix);
   run->add_option("--level", run_opts.level, "grid (the paper's model) or motion (Box2D bodies)")
       ->capture_default_str();
-  const std::string strategy_help = "strategy, overriding the scenario's: " + join(registry().strategy_names());
+  const std::string strategy_help = "strategy, overriding the scenario's: " + hs::join(registry().strategy_names());
   run->add_option("--strategy", run_strategy, strategy_help);
   // Signed, so that a negative seed is an error rather than a wrapped-around 18446744073709551615; the
   // same range as the scenario's seed key.
@@ -398,7 +391,7 @@ int main(int argc, char** argv) {
   unsigned threads = std::max(1U, std::thread::hardware_concurrency());
   CLI::App* cmp = app.add_subcommand("compare", "paired seeds across strategies; writes DIR/compare.json");
   add_common(cmp, cmp_opts, kCompareSuffix);
-  cmp->add_option("--strategies", strategies, "comma-separated strategies: " + join(registry().strategy_names()))
+  cmp->add_option("--strategies", strategies, "comma-separated strategies: " + hs::join(registry().strategy_names()))
       ->delimiter(',')
       ->capture_default_str();
   cmp->add_option("--levels", levels, "comma-separated levels: grid, motion")->delimiter(',')->capture_default_str();

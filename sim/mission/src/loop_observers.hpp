@@ -123,10 +123,9 @@ class FrameObserver final : public MissionObserver {
   }
 
  private:
-  // The world after `ticks` ticks (radio links as they were heard during the last of them).
-  void emit(Tick ticks, const WorldState& w) {
-    last_ = ticks;
-    const Tick t = ticks;
+  // The world after t ticks (radio links as they were heard during the last of them).
+  void emit(Tick t, const WorldState& w) {
+    last_ = t;
     const HexMap& map = w.map;
     Frame f;
     f.time = t / w.ticks_per_step;

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "hexswarm/sim/scenario.hpp"  // join
+
 namespace hexswarm {
 namespace {
 
@@ -11,12 +13,6 @@ std::string shortest(double v) {
   std::ostringstream os;
   os << v;
   return os.str();
-}
-
-std::string join(const std::vector<std::string>& words, const char* separator) {
-  std::string out;
-  for (const auto& w : words) out += (out.empty() ? "" : separator) + w;
-  return out;
 }
 
 OptionSpec spec_of(std::string key, OptionType type, OptionValue fallback) {

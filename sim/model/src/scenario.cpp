@@ -66,6 +66,18 @@ std::string nearest_word(const std::string& word, const std::vector<std::string>
   return best_d * 2 <= std::max<std::size_t>(word.size(), 2) ? best : std::string{};
 }
 
+std::string suggestion(const std::string& word, const std::vector<std::string>& candidates,
+                       const std::string& otherwise) {
+  const std::string near = nearest_word(word, candidates);
+  return near.empty() ? otherwise : "; did you mean '" + near + "'?";
+}
+
+std::string join(const std::vector<std::string>& words, const std::string& separator) {
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : separator) + w;
+  return out;
+}
+
 namespace {
 template <class Info>
 Options options_for(const Scenario& s, const Info& info) {
@@ -76,9 +88,7 @@ Options options_for(const Scenario& s, const Info& info) {
 std::unique_ptr<Strategy> make_strategy(const Registry& registry, const Scenario& s, const std::string& name) {
   const StrategyInfo* info = registry.strategy(name);
   if (!info) {
-    const std::string near = nearest_word(name, registry.strategy_names());
-    throw ScenarioError("error: unknown strategy '" + name + "'" +
-                        (near.empty() ? "" : "; did you mean '" + near + "'?"));
+    throw ScenarioError("error: unknown strategy '" + name + "'" + suggestion(name, registry.strategy_names()));
   }
   return info->make(options_for(s, *info));
 }

@@ -186,12 +186,6 @@ class Reader {
     throw std::logic_error("no schema for '" + schema_key + "'");
   }
 
-  const OptionSpec& spec(const std::string& schema_key, const std::string& key) const {
-    const OptionSpec* s = schema(schema_key).find(key);
-    if (!s) throw std::logic_error("no key '" + key + "' in the schema of '" + schema_key + "'");
-    return *s;
-  }
-
   // A mapping's key as text; a key that is itself a list or a mapping is an error.
   std::string key_text(const YAML::Node& key, const std::string& path) const {
     if (!key.IsScalar()) fail(key, path, "a key must be a single word");
@@ -304,10 +298,7 @@ class Reader {
     if (!n.IsScalar()) fail(n, key, "expected one of: " + join(choices));
     const std::string v = n.as<std::string>();
     if (std::find(choices.begin(), choices.end(), v) != choices.end()) return v;
-    std::string msg = "unknown value '" + v + "'";
-    const std::string near = nearest_word(v, choices);
-    msg += near.empty() ? "; expected one of: " + join(choices) : "; did you mean '" + near + "'?";
-    fail(n, key, msg);
+    fail(n, key, "unknown value '" + v + "'" + suggestion(v, choices, "; expected one of: " + join(choices)));
   }
 
   std::string text(const YAML::Node& n, const std::string& key) const {
@@ -324,12 +315,6 @@ class Reader {
     std::ostringstream os;
     os << v;
     return os.str();
-  }
-
-  static std::string join(const std::vector<std::string>& v) {
-    std::string out;
-    for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
-    return out;
   }
 
  private:
@@ -407,10 +392,9 @@ std::vector<std::pair<std::string, int>> read_needs(const Reader& rd, const YAML
     const std::string type = kv.first.Scalar();
     const int count = rd.integer32(kv.second, key, 1, kSiteCells);
     if (team.count(type) == 0) {
-      const std::string near = nearest_word(type, types);
-      rd.fail(kv.first, key,
-              "no robot group has the type '" + type + "'" +
-                  (near.empty() ? "; the team's types: " + Reader::join(types) : "; did you mean '" + near + "'?"));
+      rd.fail(
+          kv.first, key,
+          "no robot group has the type '" + type + "'" + suggestion(type, types, "; the team's types: " + join(types)));
     }
     if (count > team[type])
       rd.fail(kv.second, key,
@@ -715,9 +699,7 @@ std::vector<KeyRow> key_rows(const Registry& registry, const std::string& only) 
     std::vector<std::string> names;
     for (const SchemaSection& sec : scenario_schema(registry))
       if (!sec.path.empty() && !item_schema(sec.path)) names.push_back(sec.path);
-    const std::string near = nearest_word(only, names);
-    throw ScenarioError("keys: error: no section '" + only + "'" +
-                        (near.empty() ? "" : "; did you mean '" + near + "'?"));
+    throw ScenarioError("keys: error: no section '" + only + "'" + suggestion(only, names));
   }
   return rows;
 }
