@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "hexswarm/sim/registry.hpp"
+#include "yaml_reader.hpp"
 
 namespace hexswarm {
 namespace {
@@ -118,229 +119,16 @@ std::vector<SchemaSection> core_schema(const Registry& registry) {
   return out;
 }
 
-// yaml-cpp notices an unclosed { or [ only where the flow should have ended, often a line later: name
-// where the innermost bracket still open at that point was opened. Quotes and comments are skipped.
-std::string unclosed_bracket(const std::string& text, const YAML::Mark& at) {
-  struct Open {
-    char bracket;
-    int line, column;
-  };
-  std::vector<Open> open;
-  int line = 0, column = 0;
-  char quote = 0;
-  bool comment = false;
-  for (std::size_t i = 0; i < text.size() && (line < at.line || (line == at.line && column < at.column)); ++i) {
-    const char c = text[i];
-    if (c == '\n') {
-      ++line;
-      column = 0;
-      comment = false;
-      continue;
-    }
-    if (quote) {
-      if (c == quote) quote = 0;
-    } else if (!comment) {
-      if (c == '#' && (column == 0 || text[i - 1] == ' '))
-        comment = true;
-      else if (c == '"' || c == '\'')
-        quote = c;
-      else if (c == '{' || c == '[')
-        open.push_back({c, line, column});
-      else if ((c == '}' || c == ']') && !open.empty())
-        open.pop_back();
-    }
-    ++column;
-  }
-  if (open.empty()) return "";
-  return std::string("; the '") + open.back().bracket + "' opened at line " + std::to_string(open.back().line + 1) +
-         ", column " + std::to_string(open.back().column + 1) + " is not closed";
-}
+}  // namespace
 
-// The schema of one item of a list ("tasks[]"), not of a section's mapping.
-bool item_schema(const std::string& schema_key) { return !schema_key.empty() && schema_key.back() == ']'; }
-
-class Reader {
- public:
-  Reader(std::string source, std::set<std::string> overridden, std::vector<SchemaSection> schema)
-      : source_(std::move(source)), overridden_(std::move(overridden)), schema_(std::move(schema)) {}
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& msg) const {
-    std::ostringstream os;
-    // A key an override wrote, or the first key of a path an override created, is the override's fault.
-    const bool by_override = std::any_of(overridden_.begin(), overridden_.end(), [&](const std::string& o) {
-      return o == key || (!key.empty() && o.rfind(key + ".", 0) == 0) || key.rfind(o + ".", 0) == 0;
-    });
-    if (by_override) {
-      os << "--set " << key << ": error: " << msg;
-    } else {
-      os << source_;
-      if (node.IsDefined() && node.Mark().line >= 0) os << ':' << node.Mark().line + 1 << ':' << node.Mark().column + 1;
-      os << ": error: " << (key.empty() ? "" : key + ": ") << msg;
-    }
-    throw ScenarioError(os.str());
-  }
-
-  const OptionSchema& schema(const std::string& schema_key) const {
-    for (const auto& s : schema_)
-      if (s.path == schema_key) return s.schema;
-    throw std::logic_error("no schema for '" + schema_key + "'");
-  }
-
-  // A mapping's key as text; a key that is itself a list or a mapping is an error.
-  std::string key_text(const YAML::Node& key, const std::string& path) const {
-    if (!key.IsScalar()) fail(key, path, "a key must be a single word");
-    return key.Scalar();
-  }
-
-  // Every key of a mapping given once: YAML parsers keep the first of two and drop the other silently.
-  void check_unique(const YAML::Node& map, const std::string& path) const {
-    std::map<std::string, int> first_line;
-    for (const auto& kv : map) {
-      const std::string key = key_text(kv.first, path);
-      const auto [it, inserted] = first_line.emplace(key, kv.first.Mark().line + 1);
-      if (!inserted)
-        fail(kv.first, path.empty() ? key : path + "." + key,
-             "given twice, here and on line " + std::to_string(it->second));
-    }
-  }
-
-  void check_keys(const YAML::Node& map, const std::string& path, const std::string& schema_key) const {
-    if (!map.IsMap()) fail(map, path, "expected a mapping of keys");
-    check_unique(map, path);
-    const auto allowed = schema(schema_key).keys();
-    for (const auto& kv : map) {
-      const std::string key = kv.first.Scalar();
-      const std::string full = path.empty() ? key : path + "." + key;
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        std::string msg = "unknown key '" + key + "'";
-        const std::string near = nearest_word(key, allowed);
-        // Within a list item a key of some section is more likely a wrong item than a wrong place.
-        const std::string elsewhere = near.empty() && !item_schema(schema_key) ? section_with(key) : "";
-        if (!near.empty()) msg += "; did you mean '" + near + "'?";
-        if (!elsewhere.empty()) msg += "; did you mean '" + elsewhere + "." + key + "'?";
-        fail(kv.first, full, msg);
-      }
-    }
-  }
-
-  // One scalar key of a mapping, read and checked as its spec says.
-  OptionValue value(const YAML::Node& n, const std::string& key, const OptionSpec& spec) const {
-    switch (spec.type) {
-      case OptionType::Integer:
-        return integer(n, key, static_cast<long long>(spec.min), static_cast<long long>(spec.max));
-      case OptionType::Real:
-        return real(n, key, spec.min, spec.max, spec.max_inclusive);
-      case OptionType::Boolean: {
-        bool v = false;
-        if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) fail(n, key, "expected true or false");
-        return v;
-      }
-      case OptionType::Choice:
-        return word(n, key, spec.choices);
-      case OptionType::Text:
-        return text(n, key);
-      case OptionType::Structured:
-      case OptionType::Section:
-        break;
-    }
-    throw std::logic_error("key '" + key + "' is read by hand");
-  }
-
-  // A section's scalar keys, checked against its schema; defaults for what the section leaves out (and
-  // for the whole section when `node` is absent). Structured keys are the caller's to read.
-  Options section(const YAML::Node& node, const std::string& path, const std::string& schema_key) const {
-    const OptionSchema& sch = schema(schema_key);
-    Options out(sch);
-    if (!node) return out;
-    check_keys(node, path, schema_key);
-    for (const OptionSpec& spec : sch.specs()) {
-      const std::string full = path.empty() ? spec.key : path + "." + spec.key;
-      if (spec.required && !node[spec.key]) fail(node, full, "missing required key");
-      if (spec.type == OptionType::Structured || spec.type == OptionType::Section || !node[spec.key]) continue;
-      out.set(spec.key, value(node[spec.key], full, spec));
-    }
-    return out;
-  }
-
-  long long integer(const YAML::Node& n, const std::string& key, long long lo, long long hi) const {
-    long long v = 0;
-    if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) fail(n, key, "expected an integer");
-    if (v < lo || v > hi)
-      fail(n, key,
-           "must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " + std::to_string(v));
-    return v;
-  }
-
-  int integer32(const YAML::Node& n, const std::string& key, int lo, int hi) const {
-    return static_cast<int>(integer(n, key, lo, hi));
-  }
-
-  // The max of a [min, max] pair: at most `hi`, and not below the min, which is said as such.
-  int ordered_max(const YAML::Node& n, const std::string& key, int min, int hi) const {
-    const long long v = integer(n, key, std::numeric_limits<int>::min(), hi);
-    if (v < min)
-      fail(n, key,
-           "the max, " + std::to_string(v) + ", is below the min, " + std::to_string(min) + ": write [min, max]");
-    return static_cast<int>(v);
-  }
-
-  double real(const YAML::Node& n, const std::string& key, double lo, double hi, bool inclusive) const {
-    double v = 0;
-    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) fail(n, key, "expected a number");
-    if (inclusive && !(v >= lo && v <= hi))
-      fail(n, key, "must be between " + shortest(lo) + " and " + shortest(hi) + ", got " + shortest(v));
-    if (!inclusive && !(v >= lo && v < hi))
-      fail(n, key, "must be at least " + shortest(lo) + " and below " + shortest(hi) + ", got " + shortest(v));
-    return v;
-  }
-
-  std::string word(const YAML::Node& n, const std::string& key, const std::vector<std::string>& choices) const {
-    if (!n.IsScalar()) fail(n, key, "expected one of: " + join(choices));
-    const std::string v = n.as<std::string>();
-    if (std::find(choices.begin(), choices.end(), v) != choices.end()) return v;
-    fail(n, key, "unknown value '" + v + "'" + suggestion(v, choices, "; expected one of: " + join(choices)));
-  }
-
-  std::string text(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "expected a single word or number");
-    return n.as<std::string>();
-  }
-
-  Offset cell(const YAML::Node& n, const std::string& key, int width, int height) const {
-    if (!n.IsSequence() || n.size() != 2) fail(n, key, "expected a cell as [col, row]");
-    return {integer32(n[0], key, 0, width - 1), integer32(n[1], key, 0, height - 1)};
-  }
-
-  static std::string shortest(double v) {
-    std::ostringstream os;
-    os << v;
-    return os.str();
-  }
-
- private:
-  // The section (a top-level key) whose mapping allows `key`, for a key written in the wrong place; empty
-  // when none or several do. Schemas of list items are left out: their keys are not a path.
-  std::string section_with(const std::string& key) const {
-    std::string found;
-    for (const auto& [section, sch] : schema_) {
-      if (section.empty() || item_schema(section) || !sch.find(key)) continue;
-      if (!found.empty()) return "";
-      found = section;
-    }
-    return found;
-  }
-
-  std::string source_;
-  std::set<std::string> overridden_;
-  std::vector<SchemaSection> schema_;
-};
+namespace reading {
 
 void apply_override(YAML::Node& root, const Override& o) {
   YAML::Node value;
   try {
     value = YAML::Load(o.value);
   } catch (const YAML::Exception& e) {
-    throw ScenarioError("--set " + o.path + ": error: value is not valid YAML: " + e.msg);
+    throw ScenarioError(o.error(o.path, "value is not valid YAML: " + e.msg));
   }
   YAML::Node node;
   node.reset(root);
@@ -353,11 +141,11 @@ void apply_override(YAML::Node& root, const Override& o) {
   auto not_a_mapping = [&](std::size_t depth) {
     std::string parent;
     for (std::size_t k = 0; k < depth; ++k) parent += (k ? "." : "") + keys[k];
-    std::string msg = "--set " + o.path + ": error: " + parent + " is " +
-                      (node.IsSequence() ? "a list" : "a single value") + ", so it has no key '" + keys[depth] + "'";
+    std::string msg = parent + " is " + (node.IsSequence() ? "a list" : "a single value") + ", so it has no key '" +
+                      keys[depth] + "'";
     if (parent == "robots" && node.IsSequence())
       msg += "; a typed team gives its start as robots: {start: line, groups: [...]}, or a start in each group";
-    return ScenarioError(msg);
+    return ScenarioError(o.error(o.path, msg));
   };
   for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
     if (node.IsDefined() && !node.IsNull() && !node.IsMap()) throw not_a_mapping(i);
@@ -371,6 +159,13 @@ void apply_override(YAML::Node& root, const Override& o) {
   if (!node.IsMap()) throw not_a_mapping(keys.size() - 1);
   node[keys.back()] = value;
 }
+
+}  // namespace reading
+
+namespace {
+
+using reading::item_schema;
+using reading::Reader;
 
 // A site is the task's cell and its six neighbours: at most 7 robots can work on a task.
 constexpr int kSiteCells = 7;
@@ -493,6 +288,10 @@ void read_motion(const Reader& rd, const YAML::Node& m, Scenario& s) {
 
 }  // namespace
 
+std::string Override::error(const std::string& key, const std::string& msg) const {
+  return where.empty() ? "--set " + key + ": error: " + msg : where + ": error: " + key + ": " + msg;
+}
+
 Override parse_override(const std::string& arg) {
   const auto eq = arg.find('=');
   if (eq == std::string::npos || eq == 0) throw ScenarioError("--set " + arg + ": error: expected key.path=value");
@@ -524,20 +323,14 @@ std::vector<SchemaSection> scenario_schema(const Registry& registry) {
 
 Scenario parse_scenario(const std::string& text, const std::string& source, const std::vector<Override>& overrides,
                         const Registry& registry) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                        ": error: " + e.msg + unclosed_bracket(text, e.mark));
-  }
+  return reading::read_scenario(reading::load_yaml(text, source), source, overrides, registry);
+}
+
+Scenario reading::read_scenario(YAML::Node root, const std::string& source, const std::vector<Override>& overrides,
+                                const Registry& registry) {
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  std::set<std::string> overridden;
-  for (const auto& o : overrides) {
-    apply_override(root, o);
-    overridden.insert(o.path);
-  }
-  const Reader rd(source, overridden, scenario_schema(registry));
+  for (const auto& o : overrides) reading::apply_override(root, o);
+  const Reader rd(source, overrides, scenario_schema(registry));
   const Options top = rd.section(root, "", "");
 
   Scenario s;

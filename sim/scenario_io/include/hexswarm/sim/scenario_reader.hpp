@@ -14,6 +14,11 @@ namespace hexswarm {
 struct Override {
   std::string path;
   std::string value;
+  // FILE:LINE:COL of the value when a file gave it (a sweep's axis or set); empty for --set.
+  std::string where = {};
+  // The error line for `msg` about `key`, which this override wrote: "--set KEY: error: MSG", or
+  // "FILE:LINE:COL: error: KEY: MSG".
+  std::string error(const std::string& key, const std::string& msg) const;
 };
 
 // Component names (strategy, task_allocation, motion.avoidance) and component sections are validated
