@@ -7,8 +7,9 @@
 #                tasks: the interfaces behaviors/ implement (Strategy, Sensors, Pilot, TaskAllocator)
 #   mission      the loop both levels share, its observers, the grid level
 #   motion       the motion level: Box2D bodies (PRIVATE), OpenMP for sensing and steering
-#   scenario_io  reading scenario files: yaml-cpp (PRIVATE)
+#   scenario_io  reading scenario and sweep files: yaml-cpp (PRIVATE)
 #   report       summary.json, coverage.csv, compare.json and batches: nlohmann_json, Boost.Math (PRIVATE)
+#   sweep        a sweep's plan, its jobs and their results, gather's tables: nlohmann_json (PRIVATE)
 
 add_library(hexswarm_hex hex/src/hex.cpp)
 add_library(hexswarm::hex ALIAS hexswarm_hex)
@@ -37,7 +38,7 @@ add_library(hexswarm::motion ALIAS hexswarm_motion)
 target_include_directories(hexswarm_motion PUBLIC motion/include)
 target_link_libraries(hexswarm_motion PUBLIC hexswarm::mission PRIVATE box2d::box2d OpenMP::OpenMP_CXX hexswarm_warnings)
 
-add_library(hexswarm_scenario_io scenario_io/src/scenario_reader.cpp)
+add_library(hexswarm_scenario_io scenario_io/src/scenario_reader.cpp scenario_io/src/sweep_reader.cpp)
 add_library(hexswarm::scenario_io ALIAS hexswarm_scenario_io)
 target_include_directories(hexswarm_scenario_io PUBLIC scenario_io/include)
 target_link_libraries(hexswarm_scenario_io PUBLIC hexswarm::model PRIVATE yaml-cpp hexswarm_warnings)
@@ -49,3 +50,10 @@ target_link_libraries(hexswarm_report PUBLIC hexswarm::mission
                       PRIVATE nlohmann_json::nlohmann_json Boost::headers Threads::Threads hexswarm_warnings)
 # A JSON value must never turn into a string unasked (summary_json's text once came out as a conversion).
 target_compile_definitions(hexswarm_report PRIVATE JSON_USE_IMPLICIT_CONVERSIONS=0)
+
+add_library(hexswarm_sweep sweep/src/plan.cpp sweep/src/gather.cpp)
+add_library(hexswarm::sweep ALIAS hexswarm_sweep)
+target_include_directories(hexswarm_sweep PUBLIC sweep/include)
+target_link_libraries(hexswarm_sweep PUBLIC hexswarm::scenario_io hexswarm::report
+                      PRIVATE nlohmann_json::nlohmann_json hexswarm_warnings)
+target_compile_definitions(hexswarm_sweep PRIVATE JSON_USE_IMPLICIT_CONVERSIONS=0)

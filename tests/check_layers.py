@@ -16,11 +16,12 @@ libraries = {
     "motion": ("sim/motion", ["mission"]),
     "scenario_io": ("sim/scenario_io", ["model"]),
     "report": ("sim/report", ["mission"]),
+    "sweep": ("sim/sweep", ["scenario_io", "report"]),
     "behaviors": ("behaviors", ["model"]),
     "render": ("render", ["model"]),
 }
 # Third-party headers allowed only in these libraries (the command line, tests and benchmarks aside).
-private = {"box2d/": {"motion"}, "yaml-cpp/": {"scenario_io"}, "nlohmann/": {"report"}}
+private = {"box2d/": {"motion"}, "yaml-cpp/": {"scenario_io"}, "nlohmann/": {"report", "sweep"}}
 
 
 def below(lib, seen=None):

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "hexswarm/render/png.hpp"
 
@@ -106,13 +107,185 @@ void draw_coverage_chart(Canvas& canvas, const std::vector<CoverageSeries>& seri
   }
 }
 
-void write_coverage_chart(const std::string& path, const std::vector<CoverageSeries>& series,
-                          const std::string& title) {
+namespace {
+
+template <class Draw>
+void write_chart(const std::string& path, Draw draw) {
   auto canvas = make_offscreen_canvas(1280, 720);
-  draw_coverage_chart(*canvas, series, title);
+  draw(*canvas);
   std::vector<std::uint8_t> rgba;
   canvas->read(rgba);
   write_png(path, rgba, canvas->width(), canvas->height());
+}
+
+std::string short_number(double v) {
+  char label[32];
+  std::snprintf(label, sizeof label, "%.3g", v);
+  return label;
+}
+
+// Legend entries from the top right of the plot, each a colour swatch and a name.
+void legend(Canvas& canvas, const std::vector<std::string>& names, float right, float top) {
+  std::size_t longest = 0;
+  for (const auto& n : names) longest = std::max(longest, n.size());
+  const float x = right - 12.0f * static_cast<float>(longest) - 70;
+  float y = top + 14;
+  for (std::size_t i = 0; i < names.size(); ++i, y += 30) {
+    std::vector<Vec2> sw{{x, y + 6}, {x + 30, y + 6}};
+    canvas.lines(sw, {series_colour(i), series_colour(i)}, 5);
+    canvas.text(x + 40, y - 2, names[i], 1.8f, {30, 30, 30});
+  }
+}
+
+}  // namespace
+
+void write_coverage_chart(const std::string& path, const std::vector<CoverageSeries>& series,
+                          const std::string& title) {
+  write_chart(path, [&](Canvas& c) { draw_coverage_chart(c, series, title); });
+}
+
+void draw_axis_chart(Canvas& canvas, const AxisChart& chart) {
+  const Rgb ink{30, 30, 30}, grid{225, 225, 225};
+  canvas.clear({255, 255, 255});
+  const float left = 100, right = static_cast<float>(canvas.width()) - 40, top = 80,
+              bottom = static_cast<float>(canvas.height()) - 80;
+  // The y range: every mean and band, from 0 unless the values lie far above it.
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& s : chart.series)
+    for (std::size_t i = 0; i < s.mean.size(); ++i)
+      if (!std::isnan(s.mean[i])) {
+        lo = std::min(lo, s.mean[i] - s.ci95[i]);
+        hi = std::max(hi, s.mean[i] + s.ci95[i]);
+      }
+  if (!std::isfinite(lo)) lo = 0, hi = 1;
+  lo = lo > 0 && lo < 0.5 * hi ? 0 : lo;
+  if (hi - lo < 1e-9) hi = lo + 1;
+  const double step = nice_step(hi - lo, 8);
+  lo = std::floor(lo / step) * step;
+  hi = std::ceil(hi / step) * step;
+  const std::size_t n = chart.values.size();
+  auto px = [&](double i, double v) {
+    const float x = n < 2 ? (left + right) / 2 : left + static_cast<float>(i / double(n - 1)) * (right - left);
+    return Vec2{x, bottom - static_cast<float>((v - lo) / (hi - lo)) * (bottom - top)};
+  };
+  std::vector<Vec2> v;
+  std::vector<Rgb> cs;
+  auto segment = [&](Vec2 a, Vec2 b, Rgb c) {
+    v.push_back(a);
+    v.push_back(b);
+    cs.insert(cs.end(), 2, c);
+  };
+  for (double y = lo; y <= hi + 1e-9 * step; y += step) {
+    segment(px(0, y), px(double(n ? n - 1 : 0), y), grid);
+    canvas.text(left - 70, px(0, y).y - 5, short_number(y), 1.5f, ink);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    segment(px(double(i), lo), px(double(i), hi), grid);
+    canvas.text(px(double(i), lo).x - 6.0f * static_cast<float>(chart.values[i].size()), bottom + 10, chart.values[i],
+                1.5f, ink);
+  }
+  canvas.lines(v, cs, 1);
+  // CI bands, then the mean lines and their points; a value no run gave breaks the line.
+  v.clear();
+  cs.clear();
+  for (std::size_t s = 0; s < chart.series.size(); ++s) {
+    const auto& m = chart.series[s].mean;
+    const auto& ci = chart.series[s].ci95;
+    const Rgb band = lighten(series_colour(s));
+    for (std::size_t i = 0; i + 1 < m.size(); ++i) {
+      if (std::isnan(m[i]) || std::isnan(m[i + 1])) continue;
+      const Vec2 a = px(double(i), m[i] - ci[i]), b = px(double(i + 1), m[i + 1] - ci[i + 1]);
+      const Vec2 c = px(double(i + 1), m[i + 1] + ci[i + 1]), d = px(double(i), m[i] + ci[i]);
+      for (const Vec2& p : {a, b, c, a, c, d}) {
+        v.push_back(p);
+        cs.push_back(band);
+      }
+    }
+  }
+  canvas.triangles(v, cs);
+  v.clear();
+  cs.clear();
+  segment(px(0, lo), px(double(n ? n - 1 : 0), lo), ink);
+  segment({left, bottom}, {left, top}, ink);
+  for (std::size_t s = 0; s < chart.series.size(); ++s) {
+    const auto& m = chart.series[s].mean;
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      if (std::isnan(m[i])) continue;
+      if (i + 1 < m.size() && !std::isnan(m[i + 1]))
+        segment(px(double(i), m[i]), px(double(i + 1), m[i + 1]), series_colour(s));
+      const Vec2 p = px(double(i), m[i]);
+      segment({p.x - 5, p.y}, {p.x + 5, p.y}, series_colour(s));
+      segment({p.x, p.y - 5}, {p.x, p.y + 5}, series_colour(s));
+    }
+  }
+  canvas.lines(v, cs, 2.5f);
+  canvas.text(left, 12, chart.title, 2.0f, ink);
+  canvas.text(left, 40, "lines: the mean over the runs that completed; bands: its 95% confidence interval", 1.5f, ink);
+  canvas.text((left + right) / 2 - 6.0f * static_cast<float>(chart.axis.size()), bottom + 40, chart.axis, 1.8f, ink);
+  canvas.text(10, top - 24, chart.metric, 1.5f, ink);
+  std::vector<std::string> names;
+  for (const auto& s : chart.series) names.push_back(s.name);
+  legend(canvas, names, right, top);
+}
+
+void draw_heat_map(Canvas& canvas, const HeatMap& map) {
+  const Rgb ink{30, 30, 30};
+  canvas.clear({255, 255, 255});
+  const float left = 160, right = static_cast<float>(canvas.width()) - 40, top = 80,
+              bottom = static_cast<float>(canvas.height()) - 80;
+  const std::size_t nx = std::max<std::size_t>(1, map.x_values.size()),
+                    ny = std::max<std::size_t>(1, map.y_values.size());
+  const float w = (right - left) / static_cast<float>(nx), h = (bottom - top) / static_cast<float>(ny);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& row : map.cells)
+    for (double c : row)
+      if (!std::isnan(c)) lo = std::min(lo, c), hi = std::max(hi, c);
+  // White at the lowest value to the first series colour at the highest; grey where no run gave a value.
+  const Rgb full = series_colour(0);
+  auto colour = [&](double c) {
+    if (std::isnan(c)) return Rgb{200, 200, 200};
+    const double f = hi > lo ? (c - lo) / (hi - lo) : 1.0;
+    auto mix = [&](std::uint8_t x) { return static_cast<std::uint8_t>(255 - f * (255 - x)); };
+    return Rgb{mix(full.r), mix(full.g), mix(full.b)};
+  };
+  std::vector<Vec2> v;
+  std::vector<Rgb> cs;
+  for (std::size_t y = 0; y < map.cells.size(); ++y)
+    for (std::size_t x = 0; x < map.cells[y].size(); ++x) {
+      // The first y value at the bottom, as on a chart's axis.
+      const float x0 = left + w * static_cast<float>(x), y0 = bottom - h * static_cast<float>(y + 1);
+      const Rgb c = colour(map.cells[y][x]);
+      for (const Vec2& p : {Vec2{x0, y0}, Vec2{x0 + w, y0}, Vec2{x0 + w, y0 + h}, Vec2{x0, y0}, Vec2{x0 + w, y0 + h},
+                            Vec2{x0, y0 + h}}) {
+        v.push_back(p);
+        cs.push_back(c);
+      }
+    }
+  canvas.triangles(v, cs);
+  for (std::size_t y = 0; y < map.cells.size(); ++y)
+    for (std::size_t x = 0; x < map.cells[y].size(); ++x) {
+      const std::string label = std::isnan(map.cells[y][x]) ? "no runs" : short_number(map.cells[y][x]);
+      canvas.text(left + w * (static_cast<float>(x) + 0.5f) - 7.0f * static_cast<float>(label.size()),
+                  bottom - h * (static_cast<float>(y) + 0.5f) - 8, label, 2.0f, ink);
+    }
+  for (std::size_t x = 0; x < map.x_values.size(); ++x)
+    canvas.text(left + w * (static_cast<float>(x) + 0.5f) - 6.0f * static_cast<float>(map.x_values[x].size()),
+                bottom + 10, map.x_values[x], 1.5f, ink);
+  for (std::size_t y = 0; y < map.y_values.size(); ++y)
+    canvas.text(left - 12.0f * static_cast<float>(map.y_values[y].size()) - 10,
+                bottom - h * (static_cast<float>(y) + 0.5f) - 5, map.y_values[y], 1.5f, ink);
+  canvas.text(left, 12, map.title, 2.0f, ink);
+  canvas.text(left, 40, "each cell: the mean over the point's runs", 1.5f, ink);
+  canvas.text((left + right) / 2 - 6.0f * static_cast<float>(map.x_axis.size()), bottom + 40, map.x_axis, 1.8f, ink);
+  canvas.text(10, top - 24, map.y_axis, 1.8f, ink);
+}
+
+void write_axis_chart(const std::string& path, const AxisChart& chart) {
+  write_chart(path, [&](Canvas& c) { draw_axis_chart(c, chart); });
+}
+
+void write_heat_map(const std::string& path, const HeatMap& map) {
+  write_chart(path, [&](Canvas& c) { draw_heat_map(c, map); });
 }
 
 }  // namespace hexswarm::render

@@ -19,6 +19,7 @@
 #include <sstream>
 #include <thread>
 
+#include "engines.hpp"
 #include "hexswarm/behaviors/components.hpp"
 #include "hexswarm/render/chart.hpp"
 #include "hexswarm/render/scene.hpp"
@@ -28,6 +29,7 @@
 #include "hexswarm/sim/motion_run.hpp"
 #include "hexswarm/sim/report.hpp"
 #include "hexswarm/sim/scenario_reader.hpp"
+#include "hexswarm/sim/sweep.hpp"
 
 namespace hs = hexswarm;
 
@@ -171,14 +173,6 @@ void print_run(const hs::RunResult& r) {
             << m.robot_obstacle << ", robot-wall " << m.robot_wall << "; min clearance " << m.min_clearance << " m\n";
 }
 
-bool on_path(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path ? path : "");
-  for (std::string dir; std::getline(dirs, dir, ':');)
-    if (!dir.empty() && access((std::filesystem::path(dir) / program).c_str(), X_OK) == 0) return true;
-  return false;
-}
-
 // A line on stderr every few seconds while a long run lasts.
 std::function<void(hs::Tick, double)> progress_line() {
   auto start = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
@@ -215,7 +209,7 @@ int record_frames(const TempDir& frames, const std::string& level, const hs::Sce
 int cmd_run(const Common& c, const std::string& strategy_name, const std::vector<long long>& seed, bool frames,
             const std::string& video) {
   check_name("--level", "level", c.level, kLevels);
-  if (!video.empty() && !on_path("ffmpeg"))
+  if (!video.empty() && !hs::app::on_path("ffmpeg"))
     throw hs::ScenarioError(
         "--video: error: ffmpeg is not installed (apt-get install ffmpeg); the frames alone "
         "need only --frames");
@@ -353,6 +347,126 @@ int cmd_validate(const Common& c, const std::string& strategy_name, const std::v
   return ok ? 0 : 1;
 }
 
+// What a sweep's engines run for each job: the job's strategy at its level, stopped by SIGINT/SIGTERM.
+hs::RunResult run_sweep_job(const hs::Scenario& sc, const hs::Variant& v) {
+  hs::RunOptions options;
+  options.stop = &g_stop;
+  return run_at(v.level, sc, v.strategy, options);
+}
+
+// A name fit for a file: letters, digits, '.', '-' and '_' kept, anything else '_'.
+std::string file_name(const std::string& text) {
+  std::string out;
+  for (char ch : text) out += std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' ? ch : '_';
+  return out;
+}
+
+// gather: the tables, then the charts into DIR/charts (replaced whole, once they are all drawn).
+int cmd_gather(const std::string& dir) {
+  const hs::sweep::Plan plan = hs::sweep::read_plan(dir);
+  const hs::sweep::Gathered g = hs::sweep::gather(plan);
+  TempDir charts(std::filesystem::path(dir) / ".charts.tmp");
+  for (const auto& c : g.charts)
+    hs::render::write_axis_chart((charts.path() / (file_name(c.axis) + ".png")).string(), c);
+  for (std::size_t i = 0; i < g.heat_maps.size(); ++i) {
+    const auto& h = g.heat_maps[i];
+    std::string name = "heat_" + file_name(h.x_axis) + "_" + file_name(h.y_axis);
+    if (g.heat_maps.size() > 1) name += "_" + std::to_string(i);
+    hs::render::write_heat_map((charts.path() / (name + ".png")).string(), h);
+  }
+  const std::size_t drawn = g.charts.size() + g.heat_maps.size();
+  if (drawn > 0) charts.move_to(std::filesystem::path(dir) / "charts");
+  std::cout << "gathered " << g.done << " of " << plan.jobs.size() << " runs (" << g.failed << " failed, " << g.pending
+            << " not run) into " << dir << "/runs.csv and " << dir << "/table.csv";
+  if (drawn > 0) std::cout << "; " << drawn << " charts in " << dir << "/charts/";
+  std::cout << "\n";
+  if (g.failed > 0)
+    std::cout << "failed jobs leave runs/<job>/error.json; hexswarm sweep FILE --retry-failed reruns them\n";
+  return g.failed == 0 && g.pending == 0 ? 0 : 1;
+}
+
+int cmd_job(const std::string& dir, const std::vector<std::string>& ids) {
+  const hs::sweep::Plan plan = hs::sweep::read_plan(dir);
+  std::vector<const hs::sweep::Job*> jobs;
+  std::vector<std::string> known;
+  for (const auto& job : plan.jobs) known.push_back(job.id);
+  for (const auto& id : ids) {
+    const auto it =
+        std::find_if(plan.jobs.begin(), plan.jobs.end(), [&](const hs::sweep::Job& j) { return j.id == id; });
+    if (it == plan.jobs.end())
+      throw hs::ScenarioError(dir + "/plan.jsonl: error: no job '" + id + "'" + hs::suggestion(id, known));
+    jobs.push_back(&*it);
+  }
+  bool all_ok = true;
+  for (const auto* job : jobs) {
+    if (hs::sweep::job_state(plan, *job) == hs::sweep::JobState::Done) {
+      std::cout << job->id << ": done already\n";
+      continue;
+    }
+    const bool ok = hs::sweep::run_job(plan, *job, registry(), run_sweep_job);
+    std::cout << job->id << (ok ? ": done\n" : ": failed, see " + hs::sweep::job_dir(plan, *job) + "/error.json\n");
+    all_ok = all_ok && ok;
+  }
+  return all_ok ? 0 : 1;
+}
+
+struct SweepArgs {
+  std::string file, out, engine = "local";
+  bool plan_only = false, retry_failed = false, dry_run = false, force = false, no_wait = false;
+  unsigned threads = 0;
+  hs::app::ParallelOptions parallel;
+  hs::app::SlurmOptions slurm;
+};
+
+// The largest estimated peak memory of one run over the plan's points and levels.
+std::uint64_t largest_run_memory(const hs::SweepSpec& spec) {
+  std::uint64_t peak = 0;
+  for (const auto& point : spec.points)
+    for (const auto& level : spec.levels)
+      peak = std::max(peak, hs::estimate_peak_memory(point.scenario, level, false, 1).bytes);
+  return peak;
+}
+
+int cmd_sweep(SweepArgs a) {
+  const hs::SweepSpec spec = hs::read_sweep(a.file, registry(), kLevels);
+  const std::string dir = !a.out.empty() ? a.out
+                          : !spec.out.empty()
+                              ? spec.out
+                              : (std::filesystem::path("out") / std::filesystem::path(a.file).stem()).string();
+  const hs::sweep::Plan plan = hs::sweep::make_plan(spec, dir);
+  hs::sweep::write_plan(plan);
+  const auto todo = hs::app::jobs_to_run(plan, a.retry_failed);
+  std::cout << plan.jobs.size() << " jobs: " << plan.points << " points x " << plan.strategies.size()
+            << " strategies x " << plan.levels.size() << " levels x " << plan.runs << " runs; " << todo.size()
+            << " to run; plan in " << dir << "/plan.jsonl\n";
+  if (a.plan_only) return 0;
+  const unsigned threads = a.threads > 0 ? a.threads : static_cast<unsigned>(all_cores());
+  const std::uint64_t peak = largest_run_memory(spec);
+  if (a.engine == "local") {
+    const std::uint64_t free = hs::available_memory();
+    const std::uint64_t need = peak * std::min<std::uint64_t>(threads, std::max<std::size_t>(1, todo.size()));
+    constexpr std::uint64_t kMiB = 1024 * 1024;
+    if (!a.force && free > 0 && need > free)
+      throw hs::ScenarioError(a.file + ": error: " + std::to_string(threads) + " runs at once need about " +
+                              std::to_string(need / kMiB) + " MiB and the machine has " + std::to_string(free / kMiB) +
+                              " MiB available; --threads 1, or --force");
+    if (a.dry_run) return 0;
+    hs::app::run_local(plan, todo, threads, registry(), run_sweep_job, g_stop);
+  } else if (a.engine == "parallel") {
+    a.parallel.dry_run = a.dry_run;
+    if (!todo.empty()) hs::app::run_parallel(plan, todo, a.parallel, g_stop);
+    if (a.dry_run) return 0;
+  } else {
+    a.slurm.dry_run = a.dry_run;
+    a.slurm.wait = !a.no_wait;
+    if (!hs::app::run_slurm(plan, todo, a.slurm, peak, g_stop)) {
+      if (!a.dry_run) std::cout << "submitted; once the array has run: hexswarm gather " << dir << "\n";
+      return 0;
+    }
+  }
+  return cmd_gather(dir);
+}
+
 int cmd_keys(const std::string& section, bool markdown) {
   std::cout << (markdown ? hs::keys_markdown(registry()) : hs::keys_listing(registry(), section));
   return 0;
@@ -421,6 +535,45 @@ int main(int argc, char** argv) {
   keys->add_option("SECTION", keys_section, "only the keys of this section (map, comm, gebea, ...)");
   keys->add_flag("--markdown", markdown, "as the Markdown table of docs/scenario-keys.md");
 
+  SweepArgs sw;
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep", "plan, run and gather a parameter sweep (docs/sweeps.md); writes DIR/runs.csv and DIR/table.csv");
+  sweep_cmd->add_option("FILE", sw.file, "sweep file (YAML)")->required();
+  sweep_cmd->add_option("--out", sw.out, "sweep directory (default: the file's out, or out/<sweep file stem>)");
+  sweep_cmd->add_option("--engine", sw.engine, "local (this machine), parallel (GNU parallel) or slurm (sbatch array)")
+      ->check(CLI::IsMember({"local", "parallel", "slurm"}))
+      ->capture_default_str();
+  sweep_cmd->add_flag("--plan", sw.plan_only, "only write DIR/plan.jsonl and print the number of jobs");
+  sweep_cmd->add_flag("--retry-failed", sw.retry_failed, "run the failed jobs again too");
+  sweep_cmd->add_flag("--dry-run", sw.dry_run, "print (parallel) or write (slurm) what would run, run nothing");
+  sweep_cmd->add_flag("--force", sw.force, "run even when the memory estimate exceeds the memory available");
+  sweep_cmd->add_option("--threads", sw.threads, "local: runs at once (default: every core)")
+      ->check(CLI::Range(1, 256));
+  sweep_cmd->add_option("--jobs", sw.parallel.jobs, "parallel: job slots per host (parallel's --jobs)")
+      ->check(CLI::Range(1, 100000));
+  sweep_cmd->add_option("--sshlogin", sw.parallel.sshlogins, "parallel: a host to run on, as parallel's --sshlogin");
+  sweep_cmd->add_option("--slf", sw.parallel.slf, "parallel: a file of hosts, as parallel's --sshloginfile");
+  sweep_cmd->add_option("--partition", sw.slurm.partition, "slurm: the partition (default: the cluster's)");
+  sweep_cmd->add_option("--time", sw.slurm.time, "slurm: time limit per array task")->capture_default_str();
+  sweep_cmd->add_option("--mem", sw.slurm.mem,
+                        "slurm: memory per array task (default: twice the largest run's estimate)");
+  sweep_cmd->add_option("--chunk", sw.slurm.chunk, "slurm: jobs per array task (default: at most 1000 tasks)")
+      ->check(CLI::Range(1, 1000000));
+  sweep_cmd->add_option("--max-running", sw.slurm.max_running, "slurm: array tasks at once, the array's %K")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  sweep_cmd->add_flag("--no-wait", sw.no_wait, "slurm: submit and return; gather later");
+
+  std::string job_dir;
+  std::vector<std::string> job_ids;
+  CLI::App* job = app.add_subcommand("job", "run jobs of a planned sweep (what the engines call)");
+  job->add_option("DIR", job_dir, "the sweep directory")->required();
+  job->add_option("ID", job_ids, "job ids from DIR/plan.jsonl")->required();
+
+  std::string gather_dir;
+  CLI::App* gather = app.add_subcommand("gather", "(re)write DIR/runs.csv, DIR/table.csv and DIR/charts/ of a sweep");
+  gather->add_option("DIR", gather_dir, "the sweep directory")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -435,6 +588,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*keys) return cmd_keys(keys_section, markdown);
+    if (*sweep_cmd) return cmd_sweep(sw);
+    if (*job) return cmd_job(job_dir, job_ids);
+    if (*gather) return cmd_gather(gather_dir);
     return cmd_compare(cmp_opts, strategies, levels, runs, threads);
   } catch (const hs::RunStopped&) {
     const int signal = g_signal.load();

@@ -181,7 +181,29 @@ Stat describe(const std::vector<double>& values) {
   return s;
 }
 
-std::string summary_json(const RunResult& r) {
+Stat describe_sums(int n, double sum, double sum_sq) {
+  Stat s;
+  s.n = n;
+  if (n == 0) return s;
+  s.mean = sum / n;
+  if (n < 2) return s;
+  s.std = std::sqrt(std::max(0.0, (sum_sq - sum * s.mean) / (n - 1)));
+  s.ci95 = t975(n - 1) * s.std / std::sqrt(static_cast<double>(n));
+  return s;
+}
+
+namespace {
+
+nlohmann::ordered_json profile_object(const RunProfile& p) {
+  return {{"failures_s", p.failures_s}, {"radio_s", p.radio_s},     {"decide_s", p.decide_s},
+          {"act_s", p.act_s},           {"observe_s", p.observe_s}, {"total_s", p.total_s}};
+}
+
+}  // namespace
+
+std::string profile_json(const RunResult& r) { return profile_object(r.profile).dump(2) + "\n"; }
+
+std::string summary_json(const RunResult& r, bool with_profile) {
   nlohmann::ordered_json j;
   j["scenario"] = r.scenario;
   j["strategy"] = r.strategy;
@@ -225,9 +247,7 @@ std::string summary_json(const RunResult& r) {
     j["faults"] = m.fault_count;
     j["motion"] = motion_json(m);
   }
-  const RunProfile& p = r.profile;
-  j["profile"] = {{"failures_s", p.failures_s}, {"radio_s", p.radio_s},     {"decide_s", p.decide_s},
-                  {"act_s", p.act_s},           {"observe_s", p.observe_s}, {"total_s", p.total_s}};
+  if (with_profile) j["profile"] = profile_object(r.profile);
   return j.dump(2) + "\n";
 }
 

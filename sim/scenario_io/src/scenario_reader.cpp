@@ -302,14 +302,7 @@ Override parse_override(const std::string& arg) {
 }
 
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides, const Registry& registry) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw ScenarioError(path + ": error: " + (std::filesystem::exists(path, ec) ? "not a file" : "no such file"));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path + ": error: cannot open the scenario file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), path, overrides, registry);
+  return parse_scenario(reading::read_file(path), path, overrides, registry);
 }
 
 std::vector<SchemaSection> scenario_schema(const Registry& registry) {

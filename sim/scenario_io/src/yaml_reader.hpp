@@ -4,6 +4,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <set>
@@ -230,6 +232,18 @@ class Reader {
   std::vector<Override> overrides_;
   std::vector<SchemaSection> schema_;
 };
+
+// A file's whole text, or a ScenarioError naming it.
+inline std::string read_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw ScenarioError(path + ": error: " + (std::filesystem::exists(path, ec) ? "not a file" : "no such file"));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path + ": error: cannot open the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 // `text` parsed, or a ScenarioError naming `source`, the line and column, and an unclosed bracket.
 inline YAML::Node load_yaml(const std::string& text, const std::string& source) {

@@ -1,6 +1,8 @@
 #pragma once
-// The coverage chart of a comparison (the paper's Figure 4 is the model): explored fraction against
-// time per strategy, the mean line over the runs and the band between the fastest and slowest run.
+// Charts. The coverage chart of a comparison (the paper's Figure 4 is the model): explored fraction
+// against time per strategy, the mean line over the runs and the band between the fastest and slowest
+// run. A sweep's charts (hexswarm gather): a metric against one axis, a line and a 95% CI band per
+// strategy; and a heat map of a metric over two axes, each cell labelled with its value.
 #include <string>
 #include <vector>
 
@@ -18,5 +20,11 @@ Rgb series_colour(std::size_t i);
 void draw_coverage_chart(Canvas& canvas, const std::vector<CoverageSeries>& series, const std::string& title);
 // Draws the chart at 1280 x 720 and writes it as a PNG.
 void write_coverage_chart(const std::string& path, const std::vector<CoverageSeries>& series, const std::string& title);
+
+void draw_axis_chart(Canvas& canvas, const AxisChart& chart);
+void draw_heat_map(Canvas& canvas, const HeatMap& map);
+// Each drawn at 1280 x 720 and written as a PNG.
+void write_axis_chart(const std::string& path, const AxisChart& chart);
+void write_heat_map(const std::string& path, const HeatMap& map);
 
 }  // namespace hexswarm::render

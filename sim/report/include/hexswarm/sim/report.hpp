@@ -18,9 +18,14 @@ struct Stat {
   double ci95 = 0;  // half-width of the 95% confidence interval of the mean (Student's t)
 };
 Stat describe(const std::vector<double>& values);
+// The same from running sums (n values, their sum and the sum of their squares), for streams.
+Stat describe_sums(int n, double sum, double sum_sq);
 
-// summary.json's text (indented, with a final newline).
-std::string summary_json(const RunResult& r);
+// summary.json's text (indented, with a final newline). Without its wall-time `profile`, it is the same
+// byte for byte for a scenario and seed wherever and however it runs (a sweep's jobs write it so).
+std::string summary_json(const RunResult& r, bool with_profile = true);
+// The wall time of each phase: summary.json's `profile`, on its own.
+std::string profile_json(const RunResult& r);
 // Completion in grid steps: completion_time at the grid level, completion_seconds / seconds_per_step at the
 // motion level (what the grid model's one step per move predicts it to be).
 double completion_steps(const RunResult& r);
