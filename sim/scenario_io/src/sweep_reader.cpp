@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 
 #include "yaml_reader.hpp"
 
@@ -147,24 +148,26 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path, const Re
   // The base scenario: a file beside this one, or inline (then its errors name this file's lines).
   const YAML::Node scn = sw["scenario"];
   if (!scn) rd.fail(sw, "sweep.scenario", "missing required key: a scenario file, or a scenario inline");
-  YAML::Node base;
+  // A fresh tree each time it is read (overrides write into it); YAML::Clone would lose the marks that
+  // errors name lines and columns by.
+  std::function<YAML::Node()> base;
   if (scn.IsScalar()) {
     spec.scenario_source = (std::filesystem::path(path).parent_path() / scn.Scalar()).lexically_normal().string();
     std::error_code ec;
     if (!std::filesystem::is_regular_file(spec.scenario_source, ec))
       rd.fail(scn, "sweep.scenario", "no scenario file " + spec.scenario_source);
     spec.scenario_text = reading::read_file(spec.scenario_source);
-    base = reading::load_yaml(spec.scenario_text, spec.scenario_source);
+    base = [&spec] { return reading::load_yaml(spec.scenario_text, spec.scenario_source); };
   } else if (scn.IsMap()) {
     spec.scenario_source = path;
-    base = YAML::Clone(scn);
     YAML::Emitter e;
-    e << base;
+    e << scn;
     spec.scenario_text = std::string(e.c_str()) + "\n";
+    base = [&text] { return YAML::Load(text)["sweep"]["scenario"]; };
   } else {
     rd.fail(scn, "sweep.scenario", "expected a scenario file's path, or a scenario inline");
   }
-  const Scenario base_scenario = reading::read_scenario(YAML::Clone(base), spec.scenario_source, {}, registry);
+  const Scenario base_scenario = reading::read_scenario(base(), spec.scenario_source, {}, registry);
 
   spec.strategies = sw["strategies"] ? names(rd, sw["strategies"], "sweep.strategies", registry.strategy_names())
                                      : std::vector<std::string>{base_scenario.strategy};
@@ -250,7 +253,7 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path, const Re
     point.overrides.insert(point.overrides.end(), chosen.begin(), chosen.end());
     for (const Override& c : chosen) point.axis_values.push_back(c.value);
     try {
-      point.scenario = reading::read_scenario(YAML::Clone(base), spec.scenario_source, point.overrides, registry);
+      point.scenario = reading::read_scenario(base(), spec.scenario_source, point.overrides, registry);
     } catch (const ScenarioError& e) {
       const std::string msg = e.what();
       // An error a value of this file caused names that value; any other is the combination's.
