@@ -8,6 +8,7 @@ packages=(
   libosmesa6-dev libstb-dev libpng-dev
   clang libclang-rt-14-dev
   libgtest-dev libbenchmark-dev
+  parallel
 )
 missing=()
 for p in "${packages[@]}"; do
