@@ -157,7 +157,7 @@ void run_parallel(const sweep::Plan& plan, const std::vector<sweep::Job>& jobs, 
   const fs::path ids = fs::path(dir) / "parallel-jobs.txt";
   write_ids(ids, jobs, 0, jobs.size());
   // A few jobs per call spread the program's start-up; parallel keeps every job slot busy regardless.
-  std::vector<std::string> argv = {"parallel", "--will-cite", "--halt", "never", "--max-args", "4"};
+  std::vector<std::string> argv = {"parallel", "--will-cite", "--halt", "never", "--max-args", "16"};
   if (options.jobs > 0) argv.insert(argv.end(), {"--jobs", std::to_string(options.jobs)});
   for (const auto& s : options.sshlogins) argv.insert(argv.end(), {"--sshlogin", s});
   if (!options.slf.empty()) argv.insert(argv.end(), {"--sshloginfile", options.slf});
