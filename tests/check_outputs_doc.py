@@ -71,5 +71,21 @@ with tempfile.TemporaryDirectory() as tmp:
         else:
             leaves(json.loads((out / "compare.json").read_text()), "", fields, True)
         missing |= {f for f in fields if f not in documented}
+    # A sweep: plan.jsonl's keys, and runs.csv's and table.csv's columns (axes as AXIS, other strategies as S).
+    out = pathlib.Path(tmp) / "sweep"
+    subprocess.run([binary, "sweep", str(root / "tests" / "sweeps" / "small.yaml"), "--out", str(out)],
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    meta = json.loads((out / "sweep.json").read_text())
+    fields = set(json.loads((out / "plan.jsonl").read_text().splitlines()[0]))
+    for name in ("runs.csv", "table.csv"):
+        for column in (out / name).read_text().splitlines()[0].split(","):
+            column = "AXIS" if column in meta["axes"] else column
+            for s in meta["strategies"]:
+                column = column.replace(f"completion_ratio_to_{s}_", "completion_ratio_to_S_")
+            for stat in ("_std", "_ci95", "_pairs"):
+                if column.endswith(stat) and column[: -len(stat)] + "_mean" in documented | {"completion_ratio_to_S_mean"}:
+                    column = column[: -len(stat)] + "_mean"
+            fields.add(column)
+    missing |= {f for f in fields if f not in documented}
 print("\n".join(f"docs/outputs.md lacks {f}" for f in sorted(missing)) or "outputs: every field documented")
 sys.exit(1 if missing else 0)

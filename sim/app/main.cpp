@@ -1,6 +1,7 @@
 // hexswarm: the command line, the one place that knows every library. Verbs: run (one scenario, one
 // seed), compare (paired seeds, several strategies and levels), validate (the motion level, looking for
-// collisions and broken invariants), list (the registered components), keys (every scenario key).
+// collisions and broken invariants), list (the registered components), keys (every scenario key),
+// sweep, job and gather (a parameter sweep's plan, jobs and tables; the engines are in engines.cpp).
 // Exit codes: 0 success; 1 a run that did not complete, a validation that found a fault, or an output that
 // could not be written; 2 bad usage, a bad scenario or work that cannot fit in memory; 130 and 143
 // stopped by SIGINT and SIGTERM (docs/usage.md).
@@ -436,9 +437,14 @@ int cmd_sweep(SweepArgs a) {
   const hs::sweep::Plan plan = hs::sweep::make_plan(spec, dir);
   hs::sweep::write_plan(plan);
   const auto todo = hs::app::jobs_to_run(plan, a.retry_failed);
-  std::cout << plan.jobs.size() << " jobs: " << plan.points << " points x " << plan.strategies.size()
-            << " strategies x " << plan.levels.size() << " levels x " << plan.runs << " runs; " << todo.size()
-            << " to run; plan in " << dir << "/plan.jsonl\n";
+  auto count = [](std::size_t n, const std::string& one, const std::string& many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+  };
+  std::cout << count(plan.jobs.size(), "job", "jobs") << ": " << count(plan.points, "point", "points") << " x "
+            << count(plan.strategies.size(), "strategy", "strategies") << " x "
+            << count(plan.levels.size(), "level", "levels") << " x "
+            << count(static_cast<std::size_t>(plan.runs), "run", "runs") << "; " << todo.size() << " to run; plan in "
+            << dir << "/plan.jsonl\n";
   if (a.plan_only) return 0;
   const unsigned threads = a.threads > 0 ? a.threads : static_cast<unsigned>(all_cores());
   const std::uint64_t peak = largest_run_memory(spec);
