@@ -1,39 +1,103 @@
 // Canvas on OSMesa with the compatibility profile: client-side vertex arrays, no shaders to compile.
-#define GL_GLEXT_PROTOTYPES
+//
+// libOSMesa is loaded with dlopen when the first canvas is made, not linked: it pulls in LLVM, whose
+// loading and static initialisation cost 62 ms at every start of the program (an empty program linked
+// with -lOSMesa starts in 66 ms, without it in 4 ms), and most starts draw nothing (a sweep's jobs,
+// `hexswarm keys`). The functions below are the only ones used.
 #include <GL/gl.h>
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 #include <stb/stb_easy_font.h>
 
 #include <cstring>
+#include <mutex>
 #include <stdexcept>
+#include <string>
 
 #include "hexswarm/render/canvas.hpp"
 
 namespace hexswarm::render {
 namespace {
 
+struct OsMesa {
+  decltype(&::OSMesaCreateContextAttribs) CreateContextAttribs;
+  decltype(&::OSMesaMakeCurrent) MakeCurrent;
+  decltype(&::OSMesaDestroyContext) DestroyContext;
+  decltype(&::glViewport) Viewport;
+  decltype(&::glMatrixMode) MatrixMode;
+  decltype(&::glLoadIdentity) LoadIdentity;
+  decltype(&::glOrtho) Ortho;
+  decltype(&::glDisable) Disable;
+  decltype(&::glEnableClientState) EnableClientState;
+  decltype(&::glDisableClientState) DisableClientState;
+  decltype(&::glClearColor) ClearColor;
+  decltype(&::glClear) Clear;
+  decltype(&::glLineWidth) LineWidth;
+  decltype(&::glFinish) Finish;
+  decltype(&::glVertexPointer) VertexPointer;
+  decltype(&::glColorPointer) ColorPointer;
+  decltype(&::glDrawArrays) DrawArrays;
+};
+
+// The library, loaded once for the process (it stays loaded: canvases come and go).
+const OsMesa& osmesa() {
+  static OsMesa gl;
+  static std::once_flag once;
+  static std::string error;
+  std::call_once(once, [] {
+    void* lib = dlopen(HEXSWARM_OSMESA_LIBRARY, RTLD_NOW | RTLD_LOCAL);
+    if (!lib) {
+      error = std::string("cannot load ") + HEXSWARM_OSMESA_LIBRARY + " (apt-get install libosmesa6): " + dlerror();
+      return;
+    }
+    auto get = [&](auto& fn, const char* name) {
+      fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(dlsym(lib, name));
+      if (!fn && error.empty()) error = std::string(HEXSWARM_OSMESA_LIBRARY) + " has no " + name;
+    };
+    get(gl.CreateContextAttribs, "OSMesaCreateContextAttribs");
+    get(gl.MakeCurrent, "OSMesaMakeCurrent");
+    get(gl.DestroyContext, "OSMesaDestroyContext");
+    get(gl.Viewport, "glViewport");
+    get(gl.MatrixMode, "glMatrixMode");
+    get(gl.LoadIdentity, "glLoadIdentity");
+    get(gl.Ortho, "glOrtho");
+    get(gl.Disable, "glDisable");
+    get(gl.EnableClientState, "glEnableClientState");
+    get(gl.DisableClientState, "glDisableClientState");
+    get(gl.ClearColor, "glClearColor");
+    get(gl.Clear, "glClear");
+    get(gl.LineWidth, "glLineWidth");
+    get(gl.Finish, "glFinish");
+    get(gl.VertexPointer, "glVertexPointer");
+    get(gl.ColorPointer, "glColorPointer");
+    get(gl.DrawArrays, "glDrawArrays");
+  });
+  if (!error.empty()) throw std::runtime_error(error);
+  return gl;
+}
+
 class OsMesaCanvas final : public Canvas {
  public:
   OsMesaCanvas(int width, int height)
-      : width_(width), height_(height), buffer_(static_cast<std::size_t>(width) * height * 4) {
+      : gl_(osmesa()), width_(width), height_(height), buffer_(static_cast<std::size_t>(width) * height * 4) {
     const int attributes[] = {
         OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
-    context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+    context_ = gl_.CreateContextAttribs(attributes, nullptr);
     if (!context_) throw std::runtime_error("cannot create an OSMesa context");
-    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
-      OSMesaDestroyContext(context_);
+    if (!gl_.MakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
+      gl_.DestroyContext(context_);
       throw std::runtime_error("cannot make the OSMesa context current");
     }
-    glViewport(0, 0, width, height);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, width, height, 0, -1, 1);  // pixel coordinates, y down
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glDisable(GL_DEPTH_TEST);
-    glEnableClientState(GL_VERTEX_ARRAY);
+    gl_.Viewport(0, 0, width, height);
+    gl_.MatrixMode(GL_PROJECTION);
+    gl_.LoadIdentity();
+    gl_.Ortho(0, width, height, 0, -1, 1);  // pixel coordinates, y down
+    gl_.MatrixMode(GL_MODELVIEW);
+    gl_.LoadIdentity();
+    gl_.Disable(GL_DEPTH_TEST);
+    gl_.EnableClientState(GL_VERTEX_ARRAY);
   }
-  ~OsMesaCanvas() override { OSMesaDestroyContext(context_); }
+  ~OsMesaCanvas() override { gl_.DestroyContext(context_); }
   OsMesaCanvas(const OsMesaCanvas&) = delete;
   OsMesaCanvas& operator=(const OsMesaCanvas&) = delete;
 
@@ -41,14 +105,14 @@ class OsMesaCanvas final : public Canvas {
   int height() const override { return height_; }
 
   void clear(Rgb c) override {
-    glClearColor(c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
+    gl_.ClearColor(c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, 1.0f);
+    gl_.Clear(GL_COLOR_BUFFER_BIT);
   }
 
   void triangles(const std::vector<Vec2>& v, const std::vector<Rgb>& c) override { draw(GL_TRIANGLES, v, c); }
 
   void lines(const std::vector<Vec2>& v, const std::vector<Rgb>& c, float width) override {
-    glLineWidth(width);
+    gl_.LineWidth(width);
     draw(GL_LINES, v, c);
   }
 
@@ -75,7 +139,7 @@ class OsMesaCanvas final : public Canvas {
   }
 
   void read(std::vector<std::uint8_t>& rgba) override {
-    glFinish();
+    gl_.Finish();
     rgba.resize(buffer_.size());
     // GL rows run bottom-up; ours top-down.
     const std::size_t row = static_cast<std::size_t>(width_) * 4;
@@ -85,13 +149,14 @@ class OsMesaCanvas final : public Canvas {
  private:
   void draw(GLenum mode, const std::vector<Vec2>& v, const std::vector<Rgb>& c) {
     if (v.empty()) return;
-    glEnableClientState(GL_COLOR_ARRAY);
-    glVertexPointer(2, GL_FLOAT, sizeof(Vec2), v.data());
-    glColorPointer(3, GL_UNSIGNED_BYTE, sizeof(Rgb), c.data());
-    glDrawArrays(mode, 0, static_cast<GLsizei>(v.size()));
-    glDisableClientState(GL_COLOR_ARRAY);
+    gl_.EnableClientState(GL_COLOR_ARRAY);
+    gl_.VertexPointer(2, GL_FLOAT, sizeof(Vec2), v.data());
+    gl_.ColorPointer(3, GL_UNSIGNED_BYTE, sizeof(Rgb), c.data());
+    gl_.DrawArrays(mode, 0, static_cast<GLsizei>(v.size()));
+    gl_.DisableClientState(GL_COLOR_ARRAY);
   }
 
+  const OsMesa& gl_;
   int width_;
   int height_;
   std::vector<std::uint8_t> buffer_;
