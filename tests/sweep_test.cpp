@@ -241,30 +241,55 @@ std::size_t finished_jobs(const fs::path& dir) {
   return n;
 }
 
-TEST(SweepCli, ASweepKilledPartWayResumesToTheSameRunsCsv) {
-  // Larger maps than small.yaml's, so that the kill lands among the jobs rather than after them.
-  const std::string set = " --out ";
-  const fs::path whole = scratch("sweep_whole"), killed = scratch("sweep_killed");
+// A sweep of larger maps than small.yaml's, so that a signal lands among the jobs rather than after them.
+fs::path slow_sweep() {
   const fs::path file = scratch("slow.yaml");
   std::ofstream(file) << "sweep:\n  scenario: " << kSource << "/scenarios/paper_fig4.yaml\n"
                       << "  axes: {robots.count: [4, 8], map.width: [30, 40]}\n"
                       << "  strategies: [gebea, parallel_alignment]\n  runs: 4\n  set: {map.height: 30}\n";
-  ASSERT_EQ(hexswarm_cli("sweep " + file.string() + " --out " + whole.string()).code, 0);
-  const std::size_t total = 2 * 2 * 2 * 4;
-  ASSERT_EQ(finished_jobs(whole), total);
+  return file;
+}
+constexpr std::size_t kSlowJobs = 2 * 2 * 2 * 4;
 
+// Starts `hexswarm sweep FILE --out DIR`, waits until `jobs` of its jobs have finished, sends `signal`
+// and returns the exit code (-1 when the signal killed it).
+int signal_sweep_after(const fs::path& file, const fs::path& dir, std::size_t jobs, int signal) {
   const pid_t pid = fork();
   if (pid == 0) {
     if (!freopen("/dev/null", "w", stdout) || !freopen("/dev/null", "w", stderr)) _exit(120);
-    execl(kBinary.c_str(), kBinary.c_str(), "sweep", file.c_str(), "--out", killed.c_str(), nullptr);
+    execl(kBinary.c_str(), kBinary.c_str(), "sweep", file.c_str(), "--out", dir.c_str(), nullptr);
     _exit(121);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (finished_jobs(killed) < 3 && std::chrono::steady_clock::now() < deadline)
+  while (finished_jobs(dir) < jobs && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  kill(pid, SIGKILL);
+  kill(pid, signal);
   int status = 0;
   waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(SweepCli, SigintStopsASweepWithItsFinishedJobsWholeAndNothingElse) {
+  const fs::path dir = scratch("sweep_sigint");
+  EXPECT_EQ(signal_sweep_after(slow_sweep(), dir, 3, SIGINT), 130);
+  const std::size_t done = finished_jobs(dir);
+  EXPECT_GE(done, 3U);
+  EXPECT_LT(done, kSlowJobs);
+  EXPECT_FALSE(fs::exists(dir / "runs.csv"));
+  for (const auto& e : fs::directory_iterator(dir / "runs")) {
+    EXPECT_NE(e.path().filename().string()[0], '.') << "a temporary is left: " << e.path();
+    for (const char* name : {"summary.json", "coverage.csv", "profile.json"})
+      EXPECT_TRUE(fs::is_regular_file(e.path() / name)) << e.path() << " lacks " << name;
+  }
+}
+
+TEST(SweepCli, ASweepKilledPartWayResumesToTheSameRunsCsv) {
+  const fs::path whole = scratch("sweep_whole"), killed = scratch("sweep_killed");
+  const fs::path file = slow_sweep();
+  ASSERT_EQ(hexswarm_cli("sweep " + file.string() + " --out " + whole.string()).code, 0);
+  const std::size_t total = kSlowJobs;
+  ASSERT_EQ(finished_jobs(whole), total);
+  EXPECT_EQ(signal_sweep_after(file, killed, 3, SIGKILL), -1);
   const std::size_t before = finished_jobs(killed);
   ASSERT_GE(before, 3U);
   ASSERT_LT(before, total) << "the sweep finished before it was killed: the test needs slower jobs";
