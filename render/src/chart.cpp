@@ -21,6 +21,14 @@ Rgb lighten(Rgb c) {
           static_cast<std::uint8_t>((c.b + 3 * 255) / 4)};
 }
 
+// Two triangles filling the quad a-b-c-d: a band's slice between two x positions, or a heat map's cell.
+void quad(std::vector<Vec2>& v, std::vector<Rgb>& cs, Vec2 a, Vec2 b, Vec2 c, Vec2 d, Rgb colour) {
+  for (const Vec2& p : {a, b, c, a, c, d}) {
+    v.push_back(p);
+    cs.push_back(colour);
+  }
+}
+
 // A round step for axis ticks: 1, 2 or 5 times a power of ten, giving about `count` ticks.
 double nice_step(double span, int count) {
   const double raw = span / count;
@@ -73,12 +81,8 @@ void draw_coverage_chart(Canvas& canvas, const std::vector<CoverageSeries>& seri
     const auto& s = series[i].band;
     const Rgb band = lighten(series_colour(i));
     for (std::size_t t = 0; t + 1 < s.mean.size(); ++t) {
-      const Vec2 a = px(double(t), s.low[t]), b = px(double(t + 1), s.low[t + 1]);
-      const Vec2 c = px(double(t + 1), s.high[t + 1]), d = px(double(t), s.high[t]);
-      for (const Vec2& p : {a, b, c, a, c, d}) {
-        v.push_back(p);
-        cs.push_back(band);
-      }
+      quad(v, cs, px(double(t), s.low[t]), px(double(t + 1), s.low[t + 1]), px(double(t + 1), s.high[t + 1]),
+           px(double(t), s.high[t]), band);
     }
   }
   canvas.triangles(v, cs);
@@ -194,12 +198,8 @@ void draw_axis_chart(Canvas& canvas, const AxisChart& chart) {
     const Rgb band = lighten(series_colour(s));
     for (std::size_t i = 0; i + 1 < m.size(); ++i) {
       if (std::isnan(m[i]) || std::isnan(m[i + 1])) continue;
-      const Vec2 a = px(double(i), m[i] - ci[i]), b = px(double(i + 1), m[i + 1] - ci[i + 1]);
-      const Vec2 c = px(double(i + 1), m[i + 1] + ci[i + 1]), d = px(double(i), m[i] + ci[i]);
-      for (const Vec2& p : {a, b, c, a, c, d}) {
-        v.push_back(p);
-        cs.push_back(band);
-      }
+      quad(v, cs, px(double(i), m[i] - ci[i]), px(double(i + 1), m[i + 1] - ci[i + 1]),
+           px(double(i + 1), m[i + 1] + ci[i + 1]), px(double(i), m[i] + ci[i]), band);
     }
   }
   canvas.triangles(v, cs);
@@ -254,12 +254,7 @@ void draw_heat_map(Canvas& canvas, const HeatMap& map) {
     for (std::size_t x = 0; x < map.cells[y].size(); ++x) {
       // The first y value at the bottom, as on a chart's axis.
       const float x0 = left + w * static_cast<float>(x), y0 = bottom - h * static_cast<float>(y + 1);
-      const Rgb c = colour(map.cells[y][x]);
-      for (const Vec2& p : {Vec2{x0, y0}, Vec2{x0 + w, y0}, Vec2{x0 + w, y0 + h}, Vec2{x0, y0}, Vec2{x0 + w, y0 + h},
-                            Vec2{x0, y0 + h}}) {
-        v.push_back(p);
-        cs.push_back(c);
-      }
+      quad(v, cs, {x0, y0}, {x0 + w, y0}, {x0 + w, y0 + h}, {x0, y0 + h}, colour(map.cells[y][x]));
     }
   canvas.triangles(v, cs);
   for (std::size_t y = 0; y < map.cells.size(); ++y)
@@ -275,7 +270,7 @@ void draw_heat_map(Canvas& canvas, const HeatMap& map) {
     canvas.text(left - 12.0f * static_cast<float>(map.y_values[y].size()) - 10,
                 bottom - h * (static_cast<float>(y) + 0.5f) - 5, map.y_values[y], 1.5f, ink);
   canvas.text(left, 12, map.title, 2.0f, ink);
-  canvas.text(left, 40, "each cell: the mean over the point's runs", 1.5f, ink);
+  canvas.text(left, 40, "each cell: the mean over the point's runs; the lowest white, the highest darkest, no runs grey", 1.5f, ink);
   canvas.text((left + right) / 2 - 6.0f * static_cast<float>(map.x_axis.size()), bottom + 40, map.x_axis, 1.8f, ink);
   canvas.text(10, top - 24, map.y_axis, 1.8f, ink);
 }
