@@ -57,7 +57,9 @@ TEST(MemoryEstimate, IsWithinAFactorOfTwoOfMeasuredPeaks) {
        "grid",
        false},
       {"large.yaml", {{"max_ticks", "100"}}, "grid", true},
-      {"large.yaml", {{"robots.count", "1000"}, {"max_ticks", "3"}}, "motion", false},
+      // Global sharing: three ticks are too few for the beliefs under network sharing to reach the
+      // peak the estimate is for (the grid cases above measure that term); this one measures the bodies.
+      {"large.yaml", {{"robots.count", "1000"}, {"max_ticks", "3"}, {"comm.share", "global"}}, "motion", false},
   };
   for (const Case& c : cases) {
     const Scenario s = testing::shipped(c.file, c.sets);

@@ -8,8 +8,9 @@ namespace {
 
 constexpr double kMiB = 1024.0 * 1024.0;
 
-// The process with its libraries (OSMesa and LLVM are loaded whether frames are drawn or not).
-constexpr double kProcess = 54 * kMiB;
+// The process with its libraries, OSMesa aside: it is loaded for the first frame (6.5 MiB measured for
+// paper_fig4 without frames).
+constexpr double kProcess = 6 * kMiB;
 // Per cell: explore times, exploration counts, explorers, the searches' stamps and parents, the
 // beliefs' explored maps: about a dozen 4-byte arrays.
 constexpr double kPerCell = 48;
@@ -21,8 +22,9 @@ constexpr double kBeliefObjectsPerRobot = 0.5;
 constexpr double kTableEntry = 24;
 // The motion level: a Box2D body, its fixture and contacts, and the robot's sensing state.
 constexpr double kPerBody = 4096;
-// Frames: llvmpipe's JIT and buffers, then the canvas and a few frames queued for the encoder.
-constexpr double kFramesFixed = 64 * kMiB;
+// Frames: libOSMesa and the LLVM it links (48 MiB resident once loaded), llvmpipe's JIT and buffers
+// (64 MiB), then the canvas and a few frames queued for the encoder.
+constexpr double kFramesFixed = (48 + 64) * kMiB;
 constexpr double kQueuedFrames = 4;
 
 std::string mib(double bytes) {
