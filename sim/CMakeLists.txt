@@ -9,6 +9,7 @@
 #   motion       the motion level: Box2D bodies (PRIVATE), OpenMP for sensing and steering
 #   scenario_io  reading scenario and sweep files: yaml-cpp (PRIVATE)
 #   report       summary.json, coverage.csv, compare.json and batches: nlohmann_json, Boost.Math (PRIVATE)
+#   runner       one run of a strategy at a level, with its pilot and allocator (the CLI's and Python's)
 #   sweep        a sweep's plan, its jobs and their results, gather's tables: nlohmann_json (PRIVATE)
 
 add_library(hexswarm_hex hex/src/hex.cpp)
@@ -20,6 +21,7 @@ add_library(hexswarm_model
   model/src/options.cpp
   model/src/registry.cpp
   model/src/scenario.cpp
+  model/src/strategy.cpp
   model/src/topology.cpp
   model/src/knowledge.cpp
   model/src/courier.cpp
@@ -50,6 +52,11 @@ target_link_libraries(hexswarm_report PUBLIC hexswarm::mission
                       PRIVATE nlohmann_json::nlohmann_json Boost::headers Threads::Threads hexswarm_warnings)
 # A JSON value must never turn into a string unasked (summary_json's text once came out as a conversion).
 target_compile_definitions(hexswarm_report PRIVATE JSON_USE_IMPLICIT_CONVERSIONS=0)
+
+add_library(hexswarm_runner runner/src/runner.cpp)
+add_library(hexswarm::runner ALIAS hexswarm_runner)
+target_include_directories(hexswarm_runner PUBLIC runner/include)
+target_link_libraries(hexswarm_runner PUBLIC hexswarm::motion PRIVATE hexswarm_warnings)
 
 add_library(hexswarm_sweep sweep/src/plan.cpp sweep/src/gather.cpp)
 add_library(hexswarm::sweep ALIAS hexswarm_sweep)

@@ -16,6 +16,7 @@ libraries = {
     "motion": ("sim/motion", ["mission"]),
     "scenario_io": ("sim/scenario_io", ["model"]),
     "report": ("sim/report", ["mission"]),
+    "runner": ("sim/runner", ["motion"]),
     "sweep": ("sim/sweep", ["scenario_io", "report"]),
     "behaviors": ("behaviors", ["model"]),
     "render": ("render", ["model"]),

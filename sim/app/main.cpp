@@ -29,6 +29,7 @@
 #include "hexswarm/sim/memory_estimate.hpp"
 #include "hexswarm/sim/motion_run.hpp"
 #include "hexswarm/sim/report.hpp"
+#include "hexswarm/sim/runner.hpp"
 #include "hexswarm/sim/scenario_reader.hpp"
 #include "hexswarm/sim/sweep.hpp"
 
@@ -80,7 +81,7 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-const std::vector<std::string> kLevels = {"grid", "motion"};
+const std::vector<std::string>& kLevels = hs::run_levels();
 // Default output directories: out/<scenario file stem> for run, out/<stem>-compare for compare.
 const std::string kRunSuffix, kCompareSuffix = "-compare";
 
@@ -140,22 +141,9 @@ void check_name(const std::string& flag, const char* what, const std::string& na
                           hs::suggestion(name, names, "; expected one of: " + hs::join(names)));
 }
 
-// One run of the scenario's strategy `name` at a level: the motion level's bodies are steered by the
-// pilot motion.avoidance names, and the scenario's tasks get their allocator.
 hs::RunResult run_at(const std::string& level, const hs::Scenario& sc, const std::string& name,
                      hs::RunOptions options = {}) {
-  const auto strategy = hs::make_strategy(registry(), sc, name);
-  const auto allocator = hs::make_allocator(registry(), sc);
-  options.allocator = allocator.get();
-  hs::RunResult r;
-  if (level == "grid") {
-    r = hs::run_grid(sc, *strategy, options);
-  } else {
-    const auto pilot = registry().pilot(sc.motion.avoidance)->make(hs::pilot_params(sc.motion));
-    r = hs::run_motion(sc, *strategy, *pilot, options);
-  }
-  r.strategy_note = registry().strategy(name)->description;
-  return r;
+  return hs::run_registered(registry(), level, sc, name, std::move(options));
 }
 
 std::string default_out(const Common& c, const std::string& suffix) {

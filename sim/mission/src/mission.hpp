@@ -177,8 +177,18 @@ class Mission final : public Sensors {
       if (tasks_.directed(r)) {
         if (needs_task_command(r)) apply(r, t, tasks_.command(r, bodies_[r].cell));
       } else if (needs_decision(r) || released_[r]) {
-        apply(r, t, strategy_.decide({r, bodies_[r].cell, in_transit(r), knowledge_->view(r), *this}));
+        apply(r, t, decision(r, t));
       }
+    }
+  }
+
+  // The strategy's command for r; a strategy that fails (one written in Python, say) is named with the
+  // robot and the tick.
+  Command decision(RobotId r, Tick t) {
+    try {
+      return strategy_.decide({r, bodies_[r].cell, in_transit(r), knowledge_->view(r), *this});
+    } catch (const StrategyError& e) {
+      reject(r, t, std::string("decided nothing: ") + e.what());
     }
   }
 
@@ -274,16 +284,18 @@ class Mission final : public Sensors {
     knowledge_->record_self(r, e);
   }
 
-  [[noreturn]] void reject(RobotId r, const std::string& what) const {
-    throw std::logic_error("strategy " + strategy_.name() + ": robot " + std::to_string(r) + " " + what);
+  [[noreturn]] void reject(RobotId r, Tick t, const std::string& what) const {
+    throw StrategyError("strategy " + strategy_.name() + ": robot " + std::to_string(r) + " at tick " +
+                        std::to_string(t) + " " + what);
   }
 
   void apply(RobotId r, Tick t, Command cmd) {
     RobotState& b = bodies_[r];
     switch (cmd.kind) {
       case Command::Kind::Explore:
-        if (cmd.target != b.cell) reject(r, "was told to explore a cell it is not on");
-        if (cell_taken_by_other(r)) reject(r, "would explore a cell another robot is exploring");
+        if (cmd.target != b.cell) reject(r, t, std::string("was told to explore a cell it is not on: ") + cmd.text());
+        if (cell_taken_by_other(r))
+          reject(r, t, std::string("would explore a cell another robot is exploring: ") + cmd.text());
         explorer_on_[b.cell] = r;
         b.activity = Activity::Exploring;
         b.progress = 0;
@@ -292,11 +304,11 @@ class Mission final : public Sensors {
         break;
       case Command::Kind::Move: {
         if (cmd.path.empty() || cmd.path.back() != cmd.target)
-          reject(r, "got a move whose path does not end at its target");
+          reject(r, t, std::string("got a move whose path does not end at its target: ") + cmd.text());
         CellId from = b.cell;
         for (CellId c : cmd.path) {
           if (!map_.passable(c) || map_.distance(from, c) != 1)
-            reject(r, "got a path through a non-adjacent or blocked cell");
+            reject(r, t, std::string("got a path through a non-adjacent or blocked cell: ") + cmd.text());
           from = c;
         }
         b.activity = Activity::Moving;

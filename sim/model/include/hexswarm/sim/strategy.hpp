@@ -5,6 +5,7 @@
 // turn the same path into waypoints.
 #include <cstdint>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,13 @@
 #include "hexswarm/sim/hex.hpp"
 
 namespace hexswarm {
+
+// A strategy's failure: a decision that threw, or a command the executor cannot carry out. The mission
+// loop names the strategy, the robot and the tick.
+class StrategyError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct Command {
   enum class Kind { Explore, Move, Wait };
@@ -22,6 +30,8 @@ struct Command {
   static Command explore(CellId here) { return {Kind::Explore, here, {}}; }
   static Command move(CellId to, std::vector<CellId> path) { return {Kind::Move, to, std::move(path)}; }
   static Command wait(CellId keep_claim = kNoCell) { return {Kind::Wait, keep_claim, {}}; }
+  // "explore 12", "move to 30 via 13 14 30", "wait keeping 5": for error messages.
+  std::string text() const;
 };
 
 // What a robot can sense here and now, besides its belief.
