@@ -37,3 +37,11 @@ target_sources(hexswarm_tests PRIVATE ${guide_sources})
 # The first-scenario guide, run as a reader would (docs/guide-first-scenario.md).
 add_test(NAME Docs.FirstScenarioGuideRuns COMMAND Python3::Interpreter
          "${PROJECT_SOURCE_DIR}/tests/check_guide_first.py" "$<TARGET_FILE:hexswarm>" "${PROJECT_SOURCE_DIR}")
+
+# The Python module (tests/python, pytest) against the command line.
+if(TARGET hexswarm_python)
+  add_test(NAME Python.Module COMMAND Python3::Interpreter -m pytest -q -p no:cacheprovider
+           "${PROJECT_SOURCE_DIR}/tests/python")
+  set_tests_properties(Python.Module PROPERTIES ENVIRONMENT
+                       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;HEXSWARM_BINARY=$<TARGET_FILE:hexswarm>")
+endif()
