@@ -29,6 +29,26 @@ class NearestFree(hexswarm.Strategy):
         return Command.wait()
 
 
+class NearestFreeNumPy(NearestFree):
+    """The same rule, batched: the belief's free cells and the path lengths from here as NumPy arrays,
+    one call each, instead of a breadth-first search cell by cell in Python."""
+
+    name = "nearest_free_numpy"
+
+    def decide(self, view):
+        import numpy as np
+
+        b, me = view.belief, view.robot
+        if not b.explored(view.cell) and not view.sensors.cell_taken() and not b.claimed_by_other(view.cell, me):
+            return Command.explore(view.cell)
+        lengths = self.map.path_lengths(view.cell)
+        cells = np.flatnonzero(b.free_mask(me) & (lengths > 0))
+        if cells.size == 0:
+            return Command.wait()
+        target = int(cells[np.lexsort((cells, lengths[cells]))[0]])  # nearest, then lowest id
+        return Command.move(target, b.path(view.cell, target))
+
+
 if __name__ == "__main__":
     import pathlib
     scenario = hexswarm.load(pathlib.Path(__file__).parents[2] / "scenarios" / "paper_fig4.yaml")

@@ -2,6 +2,7 @@
 // Runs release the GIL; a strategy written in Python takes it back for each decision, through a view of
 // the robot's own belief and sensors that copies nothing and is valid only during that decision.
 #include <pybind11/functional.h>
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -321,6 +322,15 @@ PYBIND11_MODULE(_core, m) {
              return v.map()->distance(a, b);
            })
       .def("path", &MapView::path, "shortest path over passable cells, a excluded, b last; None if unreachable")
+      .def(
+          "path_lengths",
+          [](const MapView& v, hs::CellId from) {
+            v.check(from);
+            const std::vector<int> d = v.paths->distances_from({from});
+            return py::array_t<std::int32_t>(static_cast<py::ssize_t>(d.size()), d.data());
+          },
+          "path length from `from` to every cell over passable cells (-1: unreachable), as a NumPy array: "
+          "one call instead of a search in Python")
       .def("offset", [](const MapView& v, hs::CellId c) {
         v.check(c);
         const auto o = v.map()->offset(c);
@@ -376,6 +386,17 @@ PYBIND11_MODULE(_core, m) {
             return out;
           },
           "the status table's listed robots")
+      .def(
+          "free_mask",
+          [](const BeliefView& b, hs::RobotId self) {
+            const hs::Belief& belief = b.belief.get();
+            py::array_t<bool> out(belief.cell_count());
+            auto cells = out.mutable_unchecked<1>();
+            for (hs::CellId c = 0; c < belief.cell_count(); ++c)
+              cells(c) = !belief.explored(c) && !belief.claimed_by_other(c, self) && belief.others_at(c, self) == 0;
+            return out;
+          },
+          "per cell, as a NumPy array: believed unexplored, claimed by no other robot, no other robot on it")
       .def("path", [](const BeliefView& b, hs::CellId a, hs::CellId c) {
         b.belief.get();
         return b.map.path(a, c);

@@ -19,7 +19,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 BINARY = os.environ.get("HEXSWARM_BINARY", str(ROOT / "build" / "hexswarm"))
 PAPER = ROOT / "scenarios" / "paper_fig4.yaml"
 sys.path.insert(0, str(ROOT / "examples" / "python"))
-from nearest_free import NearestFree  # noqa: E402  (the example is what is tested)
+from nearest_free import NearestFree, NearestFreeNumPy  # noqa: E402  (the examples are what is tested)
 
 
 def cli(*args):
@@ -64,9 +64,10 @@ def test_errors_are_the_command_lines():
 
 
 @pytest.mark.parametrize("level", ["grid", "motion"])
-def test_a_python_strategy_mirroring_frontier_gives_frontiers_summary(level):
+@pytest.mark.parametrize("mirror", [NearestFree, NearestFreeNumPy])
+def test_a_python_strategy_mirroring_frontier_gives_frontiers_summary(level, mirror):
     sc = hexswarm.load(PAPER)
-    python = hexswarm.run(sc, strategy=NearestFree(), level=level).summary
+    python = hexswarm.run(sc, strategy=mirror(), level=level).summary
     cpp = hexswarm.run(sc, strategy="frontier", level=level).summary
     for s in (python, cpp):
         for key in ("profile", "strategy", "strategy_note"):
@@ -174,3 +175,17 @@ def test_keys_and_strategies_come_from_the_registry():
     keys = {k[0]: k for k in hexswarm.keys()}
     assert keys["comm.range"][1:4] == ("integer", "1", "1..64")
     assert {"gebea", "parallel_alignment", "frontier"} <= set(hexswarm.strategies())
+
+
+def test_the_examples_run(tmp_path):
+    env = dict(os.environ, PYTHONPATH=str(pathlib.Path(hexswarm.__file__).parents[1]))
+    done = subprocess.run([sys.executable, ROOT / "examples" / "python" / "nearest_free.py"], capture_output=True,
+                          text=True, env=env)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith("grid: completed") and "motion: completed" in done.stdout
+    chart = tmp_path / "chart.png"
+    done = subprocess.run([sys.executable, ROOT / "examples" / "python" / "compare_chart.py", chart],
+                          capture_output=True, text=True, env=env)
+    assert done.returncode == 0, done.stderr
+    assert chart.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "gebea / parallel_alignment:" in done.stdout
