@@ -9,7 +9,7 @@ packages=(
   clang libclang-rt-14-dev
   libgtest-dev libbenchmark-dev
   parallel
-  pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-matplotlib
+  pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-matplotlib python3-distributed
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -137,10 +137,16 @@ def compare(scenario, strategies=("gebea", "parallel_alignment", "frontier"), le
     return CompareResult(*_core.compare(scenario, list(strategies), list(levels), runs, threads or os.cpu_count() or 1))
 
 
+def _run_job(directory, job):
+    """One job of a planned sweep; a module-level function, so that process pools can pickle it."""
+    return _core.run_job(directory, job)
+
+
 def sweep(path, out=None, executor=None, retry_failed=False):
     """Plans the sweep file at `path` into `out` (default out/<file stem>), runs every job without a
     result, gathers, and returns runs.csv as a pandas DataFrame. `executor`: a concurrent.futures or
-    Dask distributed executor to run the jobs (its map is called); default: a thread per core."""
+    Dask distributed executor to run the jobs (its map is called); default: a thread per core. Jobs in
+    other processes see only the shipped strategies, not those registered in this one."""
     import pandas
     path = os.fspath(path)
     out = os.fspath(out) if out else os.path.join("out", os.path.splitext(os.path.basename(path))[0])
@@ -150,9 +156,12 @@ def sweep(path, out=None, executor=None, retry_failed=False):
     if executor is None:
         from concurrent.futures import ThreadPoolExecutor
         with ThreadPoolExecutor(os.cpu_count() or 1) as pool:
-            list(pool.map(_core.run_job, [out] * len(todo), todo))
+            list(pool.map(_run_job, [out] * len(todo), todo))
     else:
-        list(executor.map(_core.run_job, [out] * len(todo), todo))
+        # concurrent.futures' map yields results; Dask's Client.map returns futures: wait for those too.
+        for r in list(executor.map(_run_job, [out] * len(todo), todo)):
+            if hasattr(r, "result"):
+                r.result()
     done, failed, pending = _core.gather(out)
     table = pandas.read_csv(os.path.join(out, "runs.csv"))
     table.attrs.update(directory=out, failed=failed, pending=pending)

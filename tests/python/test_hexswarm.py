@@ -8,7 +8,7 @@ import os
 import pathlib
 import subprocess
 import sys
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 
 import pandas
 import pytest
@@ -169,6 +169,20 @@ def test_a_sweep_from_python_is_the_command_lines(tmp_path):
     with ThreadPoolExecutor(2) as pool:
         again = hexswarm.sweep(small, out=tmp_path / "executor", executor=pool)
     pandas.testing.assert_frame_equal(again, table)
+    with ProcessPoolExecutor(2) as pool:
+        hexswarm.sweep(small, out=tmp_path / "processes", executor=pool)
+    assert (tmp_path / "processes" / "runs.csv").read_text() == (tmp_path / "cli" / "runs.csv").read_text()
+
+
+def test_a_sweep_on_a_dask_cluster_is_the_command_lines(tmp_path):
+    from dask.distributed import Client, LocalCluster
+
+    small = ROOT / "tests" / "sweeps" / "small.yaml"
+    assert cli("sweep", small, "--out", tmp_path / "cli").returncode == 0
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        hexswarm.sweep(small, out=tmp_path / "dask", executor=client)
+    assert (tmp_path / "dask" / "runs.csv").read_text() == (tmp_path / "cli" / "runs.csv").read_text()
 
 
 def test_keys_and_strategies_come_from_the_registry():
