@@ -21,13 +21,27 @@ Rgb lighten(Rgb c) {
           static_cast<std::uint8_t>((c.b + 3 * 255) / 4)};
 }
 
-// Two triangles filling the quad a-b-c-d: a band's slice between two x positions, or a heat map's cell.
-void quad(std::vector<Vec2>& v, std::vector<Rgb>& cs, Vec2 a, Vec2 b, Vec2 c, Vec2 d, Rgb colour) {
-  for (const Vec2& p : {a, b, c, a, c, d}) {
-    v.push_back(p);
-    cs.push_back(colour);
+// Vertices with their colours, gathered for one draw call.
+struct Strokes {
+  std::vector<Vec2> v;
+  std::vector<Rgb> cs;
+  void segment(Vec2 a, Vec2 b, Rgb c) {
+    v.push_back(a);
+    v.push_back(b);
+    cs.insert(cs.end(), 2, c);
   }
-}
+  // Two triangles filling the quad a-b-c-d: a band's slice between two x positions, or a heat map's cell.
+  void quad(Vec2 a, Vec2 b, Vec2 c, Vec2 d, Rgb colour) {
+    for (const Vec2& p : {a, b, c, a, c, d}) {
+      v.push_back(p);
+      cs.push_back(colour);
+    }
+  }
+  void clear() {
+    v.clear();
+    cs.clear();
+  }
+};
 
 // A round step for axis ticks: 1, 2 or 5 times a power of ten, giving about `count` ticks.
 double nice_step(double span, int count) {
@@ -52,48 +66,41 @@ void draw_coverage_chart(Canvas& canvas, const std::vector<CoverageSeries>& seri
     return Vec2{left + static_cast<float>(t / t_max) * (right - left), bottom - static_cast<float>(f) * (bottom - top)};
   };
 
-  std::vector<Vec2> v;
-  std::vector<Rgb> cs;
-  auto segment = [&](Vec2 a, Vec2 b, Rgb c) {
-    v.push_back(a);
-    v.push_back(b);
-    cs.insert(cs.end(), 2, c);
-  };
+  Strokes strokes;
   // Grid and tick labels.
   const double step = nice_step(t_max, 8);
   for (double t = 0; t <= t_max + 1e-9; t += step) {
-    segment(px(t, 0), px(t, 1), grid);
+    strokes.segment(px(t, 0), px(t, 1), grid);
     char label[32];
     std::snprintf(label, sizeof label, "%.0f", t);
     canvas.text(px(t, 0).x - 8, bottom + 8, label, 1.5f, ink);
   }
   for (int k = 0; k <= 10; ++k) {
-    segment(px(0, k / 10.0), px(t_max, k / 10.0), grid);
+    strokes.segment(px(0, k / 10.0), px(t_max, k / 10.0), grid);
     char label[32];
     std::snprintf(label, sizeof label, "%d%%", k * 10);
     canvas.text(left - 50, px(0, k / 10.0).y - 5, label, 1.5f, ink);
   }
-  canvas.lines(v, cs, 1);
+  canvas.lines(strokes.v, strokes.cs, 1);
   // Spread bands (fastest to slowest run) under the mean lines.
-  v.clear();
-  cs.clear();
+  strokes.clear();
   for (std::size_t i = 0; i < series.size(); ++i) {
     const auto& s = series[i].band;
     const Rgb band = lighten(series_colour(i));
     for (std::size_t t = 0; t + 1 < s.mean.size(); ++t) {
-      quad(v, cs, px(double(t), s.low[t]), px(double(t + 1), s.low[t + 1]), px(double(t + 1), s.high[t + 1]),
-           px(double(t), s.high[t]), band);
+      strokes.quad(px(double(t), s.low[t]), px(double(t + 1), s.low[t + 1]), px(double(t + 1), s.high[t + 1]),
+                   px(double(t), s.high[t]), band);
     }
   }
-  canvas.triangles(v, cs);
-  v.clear();
-  cs.clear();
-  segment(px(0, 0), px(t_max, 0), ink);
-  segment(px(0, 0), px(0, 1), ink);
+  canvas.triangles(strokes.v, strokes.cs);
+  strokes.clear();
+  strokes.segment(px(0, 0), px(t_max, 0), ink);
+  strokes.segment(px(0, 0), px(0, 1), ink);
   for (std::size_t i = 0; i < series.size(); ++i)
     for (std::size_t t = 0; t + 1 < series[i].band.mean.size(); ++t)
-      segment(px(double(t), series[i].band.mean[t]), px(double(t + 1), series[i].band.mean[t + 1]), series_colour(i));
-  canvas.lines(v, cs, 2.5f);
+      strokes.segment(px(double(t), series[i].band.mean[t]), px(double(t + 1), series[i].band.mean[t + 1]),
+                      series_colour(i));
+  canvas.lines(strokes.v, strokes.cs, 2.5f);
 
   canvas.text(left, 12, title, 2.2f, ink);
   canvas.text(left, 38, "lines: mean over the runs; bands: from the fastest to the slowest run", 1.5f, ink);
@@ -172,53 +179,45 @@ void draw_axis_chart(Canvas& canvas, const AxisChart& chart) {
     const float x = n < 2 ? (left + right) / 2 : left + static_cast<float>(i / double(n - 1)) * (right - left);
     return Vec2{x, bottom - static_cast<float>((v - lo) / (hi - lo)) * (bottom - top)};
   };
-  std::vector<Vec2> v;
-  std::vector<Rgb> cs;
-  auto segment = [&](Vec2 a, Vec2 b, Rgb c) {
-    v.push_back(a);
-    v.push_back(b);
-    cs.insert(cs.end(), 2, c);
-  };
+  Strokes strokes;
   for (double y = lo; y <= hi + 1e-9 * step; y += step) {
-    segment(px(0, y), px(double(n ? n - 1 : 0), y), grid);
+    strokes.segment(px(0, y), px(double(n ? n - 1 : 0), y), grid);
     canvas.text(left - 70, px(0, y).y - 5, short_number(y), 1.5f, ink);
   }
   for (std::size_t i = 0; i < n; ++i) {
-    segment(px(double(i), lo), px(double(i), hi), grid);
+    strokes.segment(px(double(i), lo), px(double(i), hi), grid);
     canvas.text(px(double(i), lo).x - 6.0f * static_cast<float>(chart.values[i].size()), bottom + 10, chart.values[i],
                 1.5f, ink);
   }
-  canvas.lines(v, cs, 1);
+  canvas.lines(strokes.v, strokes.cs, 1);
   // CI bands, then the mean lines and their points; a value no run gave breaks the line.
-  v.clear();
-  cs.clear();
+  strokes.clear();
   for (std::size_t s = 0; s < chart.series.size(); ++s) {
     const auto& m = chart.series[s].mean;
     const auto& ci = chart.series[s].ci95;
     const Rgb band = lighten(series_colour(s));
     for (std::size_t i = 0; i + 1 < m.size(); ++i) {
       if (std::isnan(m[i]) || std::isnan(m[i + 1])) continue;
-      quad(v, cs, px(double(i), m[i] - ci[i]), px(double(i + 1), m[i + 1] - ci[i + 1]),
-           px(double(i + 1), m[i + 1] + ci[i + 1]), px(double(i), m[i] + ci[i]), band);
+      strokes.quad(px(double(i), m[i] - ci[i]), px(double(i + 1), m[i + 1] - ci[i + 1]),
+                   px(double(i + 1), m[i + 1] + ci[i + 1]), px(double(i), m[i] + ci[i]), band);
     }
   }
-  canvas.triangles(v, cs);
-  v.clear();
-  cs.clear();
-  segment(px(0, lo), px(double(n ? n - 1 : 0), lo), ink);
-  segment({left, bottom}, {left, top}, ink);
+  canvas.triangles(strokes.v, strokes.cs);
+  strokes.clear();
+  strokes.segment(px(0, lo), px(double(n ? n - 1 : 0), lo), ink);
+  strokes.segment({left, bottom}, {left, top}, ink);
   for (std::size_t s = 0; s < chart.series.size(); ++s) {
     const auto& m = chart.series[s].mean;
     for (std::size_t i = 0; i < m.size(); ++i) {
       if (std::isnan(m[i])) continue;
       if (i + 1 < m.size() && !std::isnan(m[i + 1]))
-        segment(px(double(i), m[i]), px(double(i + 1), m[i + 1]), series_colour(s));
+        strokes.segment(px(double(i), m[i]), px(double(i + 1), m[i + 1]), series_colour(s));
       const Vec2 p = px(double(i), m[i]);
-      segment({p.x - 5, p.y}, {p.x + 5, p.y}, series_colour(s));
-      segment({p.x, p.y - 5}, {p.x, p.y + 5}, series_colour(s));
+      strokes.segment({p.x - 5, p.y}, {p.x + 5, p.y}, series_colour(s));
+      strokes.segment({p.x, p.y - 5}, {p.x, p.y + 5}, series_colour(s));
     }
   }
-  canvas.lines(v, cs, 2.5f);
+  canvas.lines(strokes.v, strokes.cs, 2.5f);
   canvas.text(left, 12, chart.title, 2.0f, ink);
   canvas.text(left, 40, "lines: the mean over the runs that completed; bands: its 95% confidence interval", 1.5f, ink);
   canvas.text((left + right) / 2 - 6.0f * static_cast<float>(chart.axis.size()), bottom + 40, chart.axis, 1.8f, ink);
@@ -248,15 +247,14 @@ void draw_heat_map(Canvas& canvas, const HeatMap& map) {
     auto mix = [&](std::uint8_t x) { return static_cast<std::uint8_t>(255 - f * (255 - x)); };
     return Rgb{mix(full.r), mix(full.g), mix(full.b)};
   };
-  std::vector<Vec2> v;
-  std::vector<Rgb> cs;
+  Strokes strokes;
   for (std::size_t y = 0; y < map.cells.size(); ++y)
     for (std::size_t x = 0; x < map.cells[y].size(); ++x) {
       // The first y value at the bottom, as on a chart's axis.
       const float x0 = left + w * static_cast<float>(x), y0 = bottom - h * static_cast<float>(y + 1);
-      quad(v, cs, {x0, y0}, {x0 + w, y0}, {x0 + w, y0 + h}, {x0, y0 + h}, colour(map.cells[y][x]));
+      strokes.quad({x0, y0}, {x0 + w, y0}, {x0 + w, y0 + h}, {x0, y0 + h}, colour(map.cells[y][x]));
     }
-  canvas.triangles(v, cs);
+  canvas.triangles(strokes.v, strokes.cs);
   for (std::size_t y = 0; y < map.cells.size(); ++y)
     for (std::size_t x = 0; x < map.cells[y].size(); ++x) {
       const std::string label = std::isnan(map.cells[y][x]) ? "no runs" : short_number(map.cells[y][x]);
@@ -270,7 +268,9 @@ void draw_heat_map(Canvas& canvas, const HeatMap& map) {
     canvas.text(left - 12.0f * static_cast<float>(map.y_values[y].size()) - 10,
                 bottom - h * (static_cast<float>(y) + 0.5f) - 5, map.y_values[y], 1.5f, ink);
   canvas.text(left, 12, map.title, 2.0f, ink);
-  canvas.text(left, 40, "each cell: the mean over the point's runs; the lowest white, the highest darkest, no runs grey", 1.5f, ink);
+  canvas.text(left, 40,
+              "each cell: the mean over the point's runs; the lowest white, the highest darkest, no runs grey", 1.5f,
+              ink);
   canvas.text((left + right) / 2 - 6.0f * static_cast<float>(map.x_axis.size()), bottom + 40, map.x_axis, 1.8f, ink);
   canvas.text(10, top - 24, map.y_axis, 1.8f, ink);
 }

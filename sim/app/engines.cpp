@@ -168,7 +168,13 @@ void run_parallel(const sweep::Plan& plan, const std::vector<sweep::Job>& jobs, 
     return;
   }
   std::cerr << "sweep: " << command_line(argv) << "\n";
-  const int status = run_child(argv, stop);
+  int status = 0;
+  try {
+    status = run_child(argv, stop);
+  } catch (...) {
+    fs::remove(ids);
+    throw;
+  }
   fs::remove(ids);
   // parallel exits with the number of failed calls: the jobs' own error.json say why; gather counts them.
   if (status > 101) throw std::runtime_error("GNU parallel failed (exit " + std::to_string(status) + ")");
