@@ -256,6 +256,11 @@ RunOutput run(const hs::Scenario& base, const py::object& strategy, const std::s
   return out;
 }
 
+// A comparison's or a sweep job's run: a registered strategy at a level.
+hs::RunResult run_variant(const hs::Scenario& s, const hs::Variant& v) {
+  return hs::run_registered(registry(), v.level, s, v.strategy);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
@@ -454,12 +459,7 @@ PYBIND11_MODULE(_core, m) {
         std::string compare_json, coverage_csv;
         {
           py::gil_scoped_release release;
-          const auto results = hs::run_paired(
-              sc, variants, runs,
-              [](const hs::Scenario& s, const hs::Variant& v) {
-                return hs::run_registered(registry(), v.level, s, v.strategy);
-              },
-              threads);
+          const auto results = hs::run_paired(sc, variants, runs, run_variant, threads);
           compare_json = hs::compare_json(sc.name, labels, results);
           coverage_csv = hs::compare_coverage_csv(labels, hs::coverage_bands(results));
         }
@@ -486,9 +486,7 @@ PYBIND11_MODULE(_core, m) {
         const auto it = std::find_if(plan.jobs.begin(), plan.jobs.end(), [&](const auto& j) { return j.id == id; });
         if (it == plan.jobs.end()) throw hs::ScenarioError(dir + "/plan.jsonl: error: no job '" + id + "'");
         py::gil_scoped_release release;
-        return hs::sweep::run_job(plan, *it, registry(), [](const hs::Scenario& s, const hs::Variant& v) {
-          return hs::run_registered(registry(), v.level, s, v.strategy);
-        });
+        return hs::sweep::run_job(plan, *it, registry(), run_variant);
       },
       py::arg("dir"), py::arg("id"), "runs one job of a planned sweep; False when it failed (see its error.json)");
   m.def(
