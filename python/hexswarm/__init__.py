@@ -150,9 +150,7 @@ def sweep(path, out=None, executor=None, retry_failed=False):
     import pandas
     path = os.fspath(path)
     out = os.fspath(out) if out else os.path.join("out", os.path.splitext(os.path.basename(path))[0])
-    todo = _core.plan_sweep(path, out)
-    if not retry_failed:
-        todo = [j for j in todo if not os.path.exists(os.path.join(out, "runs", j, "error.json"))]
+    todo = _core.plan_sweep(path, out, retry_failed)
     if executor is None:
         from concurrent.futures import ThreadPoolExecutor
         with ThreadPoolExecutor(os.cpu_count() or 1) as pool:

@@ -469,24 +469,23 @@ PYBIND11_MODULE(_core, m) {
 
   m.def(
       "plan_sweep",
-      [](const std::string& file, const std::string& out) {
+      [](const std::string& file, const std::string& out, bool retry_failed) {
         const hs::SweepSpec spec = hs::read_sweep(file, registry(), hs::run_levels());
         const hs::sweep::Plan plan = hs::sweep::make_plan(spec, out);
         hs::sweep::write_plan(plan);
         std::vector<std::string> todo;
-        for (const auto& job : plan.jobs)
-          if (hs::sweep::job_state(plan, job) != hs::sweep::JobState::Done) todo.push_back(job.id);
+        for (const auto& job : hs::sweep::jobs_to_run(plan, retry_failed)) todo.push_back(job.id);
         return todo;
       },
-      py::arg("file"), py::arg("out"), "writes DIR's plan; returns the ids of the jobs without a result");
+      py::arg("file"), py::arg("out"), py::arg("retry_failed"),
+      "writes DIR's plan; returns the ids of the jobs to run (as `hexswarm sweep` chooses them)");
   m.def(
       "run_job",
       [](const std::string& dir, const std::string& id) {
         const hs::sweep::Plan plan = hs::sweep::read_plan(dir);
-        const auto it = std::find_if(plan.jobs.begin(), plan.jobs.end(), [&](const auto& j) { return j.id == id; });
-        if (it == plan.jobs.end()) throw hs::ScenarioError(dir + "/plan.jsonl: error: no job '" + id + "'");
+        const hs::sweep::Job& job = hs::sweep::find_job(plan, id);
         py::gil_scoped_release release;
-        return hs::sweep::run_job(plan, *it, registry(), run_variant);
+        return hs::sweep::run_job(plan, job, registry(), run_variant);
       },
       py::arg("dir"), py::arg("id"), "runs one job of a planned sweep; False when it failed (see its error.json)");
   m.def(

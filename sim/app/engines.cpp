@@ -86,15 +86,6 @@ bool on_path(const std::string& program) {
   return false;
 }
 
-std::vector<sweep::Job> jobs_to_run(const sweep::Plan& plan, bool retry_failed) {
-  std::vector<sweep::Job> out;
-  for (const sweep::Job& job : plan.jobs) {
-    const sweep::JobState state = sweep::job_state(plan, job);
-    if (state == sweep::JobState::Pending || (retry_failed && state == sweep::JobState::Failed)) out.push_back(job);
-  }
-  return out;
-}
-
 void run_local(const sweep::Plan& plan, const std::vector<sweep::Job>& jobs, unsigned threads, const Registry& registry,
                const VariantRunner& run, const std::atomic<bool>& stop) {
   sweep::remove_stale_temporaries(plan);

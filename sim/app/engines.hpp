@@ -10,9 +10,6 @@
 
 namespace hexswarm::app {
 
-// The jobs a sweep still has to run: those with no result, and with `retry_failed` the failed ones.
-std::vector<sweep::Job> jobs_to_run(const sweep::Plan& plan, bool retry_failed);
-
 // Runs `jobs` in this process on `threads` threads, with a progress line (runs done, failed, ETA) on
 // stderr. Throws RunStopped when `stop` was set; the jobs that finished keep their results.
 void run_local(const sweep::Plan& plan, const std::vector<sweep::Job>& jobs, unsigned threads, const Registry& registry,

@@ -376,16 +376,8 @@ int cmd_gather(const std::string& dir) {
 
 int cmd_job(const std::string& dir, const std::vector<std::string>& ids) {
   const hs::sweep::Plan plan = hs::sweep::read_plan(dir);
-  std::vector<const hs::sweep::Job*> jobs;
-  std::vector<std::string> known;
-  for (const auto& job : plan.jobs) known.push_back(job.id);
-  for (const auto& id : ids) {
-    const auto it =
-        std::find_if(plan.jobs.begin(), plan.jobs.end(), [&](const hs::sweep::Job& j) { return j.id == id; });
-    if (it == plan.jobs.end())
-      throw hs::ScenarioError(dir + "/plan.jsonl: error: no job '" + id + "'" + hs::suggestion(id, known));
-    jobs.push_back(&*it);
-  }
+  std::vector<const hs::sweep::Job*> jobs;  // every id checked before any job runs
+  for (const auto& id : ids) jobs.push_back(&hs::sweep::find_job(plan, id));
   bool all_ok = true;
   for (const auto* job : jobs) {
     if (hs::sweep::job_state(plan, *job) == hs::sweep::JobState::Done) {
@@ -424,7 +416,7 @@ int cmd_sweep(SweepArgs a) {
                               : (std::filesystem::path("out") / std::filesystem::path(a.file).stem()).string();
   const hs::sweep::Plan plan = hs::sweep::make_plan(spec, dir);
   hs::sweep::write_plan(plan);
-  const auto todo = hs::app::jobs_to_run(plan, a.retry_failed);
+  const auto todo = hs::sweep::jobs_to_run(plan, a.retry_failed);
   auto count = [](std::size_t n, const std::string& one, const std::string& many) {
     return std::to_string(n) + " " + (n == 1 ? one : many);
   };

@@ -206,6 +206,24 @@ JobState job_state(const Plan& plan, const Job& job) {
   return JobState::Pending;
 }
 
+std::vector<Job> jobs_to_run(const Plan& plan, bool retry_failed) {
+  std::vector<Job> out;
+  for (const Job& job : plan.jobs) {
+    const JobState state = job_state(plan, job);
+    if (state == JobState::Pending || (retry_failed && state == JobState::Failed)) out.push_back(job);
+  }
+  return out;
+}
+
+const Job& find_job(const Plan& plan, const std::string& id) {
+  for (const Job& job : plan.jobs)
+    if (job.id == id) return job;
+  std::vector<std::string> known;
+  for (const Job& job : plan.jobs) known.push_back(job.id);
+  throw ScenarioError((fs::path(plan.dir) / "plan.jsonl").string() + ": error: no job '" + id + "'" +
+                      suggestion(id, known));
+}
+
 bool run_job(const Plan& plan, const Job& job, const Registry& registry, const VariantRunner& run) {
   int exit_code = 1;
   std::string error;

@@ -51,6 +51,10 @@ Plan read_plan(const std::string& dir);
 enum class JobState { Pending, Done, Failed };
 JobState job_state(const Plan& plan, const Job& job);
 std::string job_dir(const Plan& plan, const Job& job);
+// The jobs a sweep still has to run: those with no result, and with `retry_failed` the failed ones.
+std::vector<Job> jobs_to_run(const Plan& plan, bool retry_failed);
+// The job `id` of the plan; a ScenarioError naming plan.jsonl (and the nearest id) when there is none.
+const Job& find_job(const Plan& plan, const std::string& id);
 
 // Runs `job` through `run` and writes its directory; true when it succeeded. A job that throws leaves
 // error.json (exit_code 2 for a scenario's error, 1 for any other) in place of a result. RunStopped
