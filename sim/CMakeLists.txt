@@ -2,7 +2,7 @@
 # its dependencies on other libraries are PRIVATE unless its headers need them. No library includes one
 # above it (tests/check_layers.py checks the includes, as the test Layering.NoLibraryIncludesOneAboveIt).
 #
-#   hex          hex geometry, seeded random streams
+#   hex          hex geometry (in cells and in metres), seeded random streams
 #   model        options and the registry, the scenario as typed data, radio topology, knowledge,
 #                tasks: the interfaces behaviors/ implement (Strategy, Sensors, Pilot, TaskAllocator)
 #   mission      the loop both levels share, its observers, the grid level
@@ -11,8 +11,9 @@
 #   report       summary.json, coverage.csv, compare.json and batches: nlohmann_json, Boost.Math (PRIVATE)
 #   runner       one run of a strategy at a level, with its pilot and allocator (the CLI's and Python's)
 #   sweep        a sweep's plan, its jobs and their results, gather's tables: nlohmann_json (PRIVATE)
+#   rcrs         importing RoboCup Rescue maps and scenarios: pugixml, Boost.Geometry (PRIVATE)
 
-add_library(hexswarm_hex hex/src/hex.cpp)
+add_library(hexswarm_hex hex/src/hex.cpp hex/src/metric_layout.cpp)
 add_library(hexswarm::hex ALIAS hexswarm_hex)
 target_include_directories(hexswarm_hex PUBLIC hex/include)
 target_link_libraries(hexswarm_hex PUBLIC hexswarm::robots PRIVATE hexswarm_warnings)
@@ -64,3 +65,8 @@ target_include_directories(hexswarm_sweep PUBLIC sweep/include)
 target_link_libraries(hexswarm_sweep PUBLIC hexswarm::scenario_io hexswarm::report
                       PRIVATE nlohmann_json::nlohmann_json hexswarm_warnings)
 target_compile_definitions(hexswarm_sweep PRIVATE JSON_USE_IMPLICIT_CONVERSIONS=0)
+
+add_library(hexswarm_rcrs rcrs/src/rcrs_files.cpp rcrs/src/rcrs_import.cpp rcrs/src/scenario_text.cpp)
+add_library(hexswarm::rcrs ALIAS hexswarm_rcrs)
+target_include_directories(hexswarm_rcrs PUBLIC rcrs/include)
+target_link_libraries(hexswarm_rcrs PUBLIC hexswarm::hex PRIVATE pugixml::pugixml Boost::headers hexswarm_warnings)

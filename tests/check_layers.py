@@ -18,11 +18,13 @@ libraries = {
     "report": ("sim/report", ["mission"]),
     "runner": ("sim/runner", ["motion"]),
     "sweep": ("sim/sweep", ["scenario_io", "report"]),
+    "rcrs": ("sim/rcrs", ["hex"]),
     "behaviors": ("behaviors", ["model"]),
     "render": ("render", ["model"]),
 }
 # Third-party headers allowed only in these libraries (the command line, tests and benchmarks aside).
-private = {"box2d/": {"motion"}, "yaml-cpp/": {"scenario_io"}, "nlohmann/": {"report", "sweep"}}
+private = {"box2d/": {"motion"}, "yaml-cpp/": {"scenario_io"}, "nlohmann/": {"report", "sweep"},
+           "pugixml": {"rcrs"}, "boost/geometry": {"rcrs"}}
 
 
 def below(lib, seen=None):

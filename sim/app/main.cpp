@@ -1,7 +1,8 @@
 // hexswarm: the command line, the one place that knows every library. Verbs: run (one scenario, one
 // seed), compare (paired seeds, several strategies and levels), validate (the motion level, looking for
 // collisions and broken invariants), list (the registered components), keys (every scenario key),
-// sweep, job and gather (a parameter sweep's plan, jobs and tables; the engines are in engines.cpp).
+// sweep, job and gather (a parameter sweep's plan, jobs and tables; the engines are in engines.cpp), and
+// import rcrs (a RoboCup Rescue city as a scenario, import_verb.cpp).
 // Exit codes: 0 success; 1 a run that did not complete, a validation that found a fault, or an output that
 // could not be written; 2 bad usage, a bad scenario or work that cannot fit in memory; 130 and 143
 // stopped by SIGINT and SIGTERM (docs/usage.md).
@@ -21,6 +22,7 @@
 #include <thread>
 
 #include "engines.hpp"
+#include "import_verb.hpp"
 #include "hexswarm/behaviors/components.hpp"
 #include "hexswarm/render/chart.hpp"
 #include "hexswarm/render/scene.hpp"
@@ -560,6 +562,9 @@ int main(int argc, char** argv) {
   CLI::App* gather = app.add_subcommand("gather", "(re)write DIR/runs.csv, DIR/table.csv and DIR/charts/ of a sweep");
   gather->add_option("DIR", gather_dir, "the sweep directory")->required();
 
+  hs::app::ImportArgs import_args;
+  CLI::App* import_rcrs = hs::app::add_import(app, import_args);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -577,6 +582,7 @@ int main(int argc, char** argv) {
     if (*sweep_cmd) return cmd_sweep(sw);
     if (*job) return cmd_job(job_dir, job_ids);
     if (*gather) return cmd_gather(gather_dir);
+    if (*import_rcrs) return hs::app::run_import(import_args, argc, argv);
     return cmd_compare(cmp_opts, strategies, levels, runs, threads);
   } catch (const hs::RunStopped&) {
     const int signal = g_signal.load();
@@ -584,6 +590,9 @@ int main(int argc, char** argv) {
               << (signal == SIGTERM ? "SIGTERM" : "SIGINT") << "; temporary files removed, nothing written\n";
     return 128 + signal;
   } catch (const hs::ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const hs::ImportError& e) {
     std::cerr << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

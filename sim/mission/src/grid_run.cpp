@@ -13,7 +13,8 @@ std::vector<int> explore_times(const Scenario& s, const HexMap& map) {
   for (CellId c = 0; c < map.cell_count(); ++c) {
     if (map.blocked(c)) continue;
     RandomStream rng(s.seed, "explore_time", static_cast<std::uint64_t>(c));
-    t[c] = static_cast<int>(rng.uniform_int(s.explore_min, s.explore_max));
+    const ExploreRange range = s.explore_range(c);
+    t[c] = static_cast<int>(rng.uniform_int(range.min, range.max));
   }
   return t;
 }

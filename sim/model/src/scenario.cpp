@@ -106,6 +106,19 @@ const Options& Scenario::options(const std::string& component) const {
   return it->second;
 }
 
+ExploreRange Scenario::explore_range(CellId c) const {
+  return terrain.empty() ? ExploreRange{explore_min, explore_max} : terrain[c];
+}
+
+int Scenario::slowest_explore_time() const {
+  int slowest = explore_max;
+  if (!terrain.empty()) {
+    slowest = 0;
+    for (const ExploreRange& r : terrain) slowest = std::max(slowest, r.max);
+  }
+  return slowest;
+}
+
 HexMap build_map(const Scenario& s) {
   HexMap m(s.width, s.height);
   for (const Offset& b : s.blocked) m.set_blocked(m.id(b), true);
@@ -115,7 +128,7 @@ HexMap build_map(const Scenario& s) {
 int default_max_ticks(const Scenario& s) {
   // Generous: one robot exploring every cell at the slowest time, walking the whole map between cells.
   const long long cells = static_cast<long long>(s.width) * s.height;
-  const long long bound = cells * (s.explore_max + s.width + s.height) + 1000;
+  const long long bound = cells * (s.slowest_explore_time() + s.width + s.height) + 1000;
   return static_cast<int>(std::min<long long>(bound, 2000000000LL));
 }
 

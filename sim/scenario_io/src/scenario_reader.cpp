@@ -50,7 +50,16 @@ std::vector<SchemaSection> core_schema(const Registry& registry) {
                  "grid steps to explore a cell, drawn uniformly per cell from the seed and the cell id");
   map.structured("blocked", "list of [col, row]", "[]", "cells on the map",
                  "impassable cells; not counted for coverage");
+  map.structured("terrain", "{legend, rows}", "none", "-",
+                 "cells drawn as text, one character per cell: its explore time, or blocked (docs/scenarios.md)");
   out.push_back({"map", std::move(map)});
+  OptionSchema terrain;
+  terrain
+      .structured("legend", "{character: [min, max] | blocked}", "required", "single characters",
+                  "what each character of rows stands for")
+      .structured("rows", "list of text", "required", "height rows of width characters",
+                  "row 0 first, column 0 first; each character a cell");
+  out.push_back({"map.terrain", std::move(terrain)});
   OptionSchema robots;
   robots.integer("count", 1, 1, 1000000, "robots in the team (required unless groups is given)");
   robots.structured("groups", "list of {type, count, start}", "", "",
@@ -253,6 +262,59 @@ void read_tasks(const Reader& rd, const YAML::Node& root, Scenario& s, const Hex
   }
 }
 
+// map.terrain: a legend of characters and the map drawn with them, one character per cell. Cells drawn
+// blocked join map.blocked; every other cell takes its character's explore-time range.
+void read_terrain(const Reader& rd, const YAML::Node& t, Scenario& s) {
+  rd.check_keys(t, "map.terrain", "map.terrain");
+  if (!t["legend"] || !t["rows"]) rd.fail(t, "map.terrain", "needs legend and rows");
+  const YAML::Node legend = t["legend"];
+  if (!legend.IsMap() || legend.size() == 0)
+    rd.fail(legend, "map.terrain.legend", "expected a mapping of character to [min, max] or blocked, e.g. {'.': [1, 1]}");
+  rd.check_unique(legend, "map.terrain.legend");
+  constexpr ExploreRange kBlocked{0, 0};
+  std::map<char, ExploreRange> meaning;
+  for (const auto& kv : legend) {
+    const std::string ch = kv.first.Scalar();
+    if (ch.size() != 1 || ch[0] < '!' || ch[0] > '~')
+      rd.fail(kv.first, "map.terrain.legend", "'" + ch + "' is not one printable character");
+    const YAML::Node v = kv.second;
+    if (v.IsScalar()) {
+      rd.word(v, "map.terrain.legend", {"blocked"});
+      meaning[ch[0]] = kBlocked;
+      continue;
+    }
+    if (!v.IsSequence() || v.size() != 2) rd.fail(v, "map.terrain.legend", "expected [min, max] or blocked");
+    ExploreRange r;
+    r.min = rd.integer32(v[0], "map.terrain.legend", 1, 1000000);
+    r.max = rd.ordered_max(v[1], "map.terrain.legend", r.min, 1000000);
+    meaning[ch[0]] = r;
+  }
+  const YAML::Node rows = t["rows"];
+  if (!rows.IsSequence() || static_cast<int>(rows.size()) != s.height)
+    rd.fail(rows, "map.terrain.rows",
+            "expected a list of " + std::to_string(s.height) + " rows (map.height)" +
+                (rows.IsSequence() ? ", got " + std::to_string(rows.size()) : ""));
+  s.terrain.assign(static_cast<std::size_t>(s.width) * s.height, ExploreRange{});
+  for (int row = 0; row < s.height; ++row) {
+    const std::string line = rd.text(rows[row], "map.terrain.rows");
+    if (static_cast<int>(line.size()) != s.width)
+      rd.fail(rows[row], "map.terrain.rows",
+              "row " + std::to_string(row) + " has " + std::to_string(line.size()) + " characters, expected " +
+                  std::to_string(s.width) + " (map.width)");
+    for (int col = 0; col < s.width; ++col) {
+      const auto it = meaning.find(line[col]);
+      if (it == meaning.end())
+        rd.fail(rows[row], "map.terrain.rows",
+                "row " + std::to_string(row) + ", column " + std::to_string(col) + ": '" + line[col] +
+                    "' is not in the legend");
+      if (it->second.max == 0)
+        s.blocked.push_back({col, row});
+      else
+        s.terrain[static_cast<std::size_t>(row) * s.width + col] = it->second;
+    }
+  }
+}
+
 void read_motion(const Reader& rd, const YAML::Node& m, Scenario& s) {
   const Options o = rd.section(m, "motion", "motion");
   MotionConfig& c = s.motion;
@@ -347,6 +409,12 @@ Scenario reading::read_scenario(YAML::Node root, const std::string& source, cons
   if (const YAML::Node bl = map["blocked"]) {
     if (!bl.IsSequence()) rd.fail(bl, "map.blocked", "expected a list of [col, row] cells");
     for (const auto& c : bl) s.blocked.push_back(rd.cell(c, "map.blocked", s.width, s.height));
+  }
+  if (const YAML::Node t = map["terrain"]) {
+    if (map["explore_time"])
+      rd.fail(map["explore_time"], "map.explore_time",
+              "map.terrain's legend gives every cell its explore time; drop one of the two");
+    read_terrain(rd, t, s);
   }
 
   if (!root["robots"]) rd.fail(root, "robots", "missing required key 'robots'");

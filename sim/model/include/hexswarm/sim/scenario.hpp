@@ -103,14 +103,23 @@ struct RandomTasks {
   int appears_max = 0;
 };
 
+// The grid steps exploring a cell takes, drawn uniformly from [min, max] per cell.
+struct ExploreRange {
+  int min = 1;
+  int max = 30;
+};
+
 struct Scenario {
   std::string source;  // the file it came from
   std::string name;
   std::uint64_t seed = 1;
   int width = 20;
   int height = 20;
-  int explore_min = 1;
+  int explore_min = 1;  // map.explore_time: every cell's range, unless terrain gives the cell its own
   int explore_max = 30;
+  // map.terrain: one range per cell, indexed by cell id (row-major); empty without terrain. A terrain's
+  // blocked cells are in `blocked`, with the others.
+  std::vector<ExploreRange> terrain;
   std::vector<Offset> blocked;
   std::vector<RobotGroup> groups;
   StartMode start = StartMode::Corner;
@@ -130,6 +139,10 @@ struct Scenario {
   const Options& options(const std::string& component) const;
 
   int robot_count() const;
+  // Cell c's explore-time range: its terrain's, or map.explore_time's.
+  ExploreRange explore_range(CellId c) const;
+  // The slowest explore time any cell can draw.
+  int slowest_explore_time() const;
   // Robot r's group (ids run through the groups in the order they are listed) and that group's type.
   int robot_group(RobotId r) const;
   const std::string& robot_type(RobotId r) const { return groups[robot_group(r)].type; }

@@ -12,26 +12,12 @@
 
 #include "hexswarm/robots/diff_drive.hpp"
 #include "hexswarm/sim/hex.hpp"
+#include "hexswarm/sim/metric_layout.hpp"
 #include "hexswarm/sim/pilot.hpp"
 #include "hexswarm/sim/rng.hpp"
 #include "hexswarm/sim/scenario.hpp"
 
 namespace hexswarm {
-
-// Cell centres in metres: cell (0, 0) at the origin, x east along a row, y growing with the row number.
-class MetricLayout {
- public:
-  explicit MetricLayout(double cell_radius) : r_(cell_radius) {}
-  Eigen::Vector2d centre(Offset o) const;
-  // The hexagon a point lies in (the nearest centre); may be outside any map.
-  Offset cell_at(const Eigen::Vector2d& p) const;
-  // The six corners of a cell, counter-clockwise from the one pointing to +y.
-  std::array<Eigen::Vector2d, 6> corners(Offset o) const;
-  double cell_radius() const { return r_; }
-
- private:
-  double r_;
-};
 
 enum class ObstacleKind : std::uint8_t { Wall, Rubble, Blocked };
 

@@ -1,0 +1,102 @@
+#include "import_verb.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "hexswarm/behaviors/components.hpp"
+#include "hexswarm/sim/scenario_reader.hpp"
+
+namespace hexswarm::app {
+namespace {
+
+// The comment block's first lines: how the file was made, from which files, and under which licence.
+std::vector<std::string> provenance(const ImportArgs& a, int argc, char** argv) {
+  std::string command = "hexswarm";
+  for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+  auto file = [](const std::string& path) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    return std::filesystem::path(path).filename().string() + " (" + path + ", " +
+           (ec ? std::string("?") : std::to_string(size)) + " bytes)";
+  };
+  std::vector<std::string> lines = {
+      "A RoboCup Rescue city laid out as hex cells, made by:",
+      "  " + command,
+      "from the map " + file(a.map) + (a.scenario.empty() ? "" : " and the scenario " + file(a.scenario)) + ".",
+      "The RoboCup Rescue maps and scenarios (github.com/roborescue/rcrs-server) are Copyright (c) 2017-2021,",
+      "RoboCupRescue, under the BSD 3-Clause License: keep this notice and that licence with copies.",
+      "Rules of the import (cells, explore times, agents, tasks): docs/rcrs.md of hexswarm."};
+  return lines;
+}
+
+}  // namespace
+
+CLI::App* add_import(CLI::App& app, ImportArgs& a) {
+  CLI::App* import = app.add_subcommand("import", "make a scenario from another simulator's map");
+  import->require_subcommand(1);
+  CLI::App* rcrs = import->add_subcommand("rcrs", "a RoboCup Rescue map.gml (and scenario.xml) as a scenario file");
+  rcrs->add_option("MAP", a.map, "the city's map.gml")->required();
+  rcrs->add_option("--scenario", a.scenario, "its scenario.xml: agents become robots, civilians and fires tasks");
+  rcrs->add_option("--cell", a.options.cell, "metres between neighbouring cell centres")
+      ->check(CLI::Range(0.1, 10000.0))
+      ->capture_default_str();
+  rcrs->add_option("--floor-area-per-step", a.options.floor_area_per_step,
+                   "m^2 of building floor a robot searches per grid step")
+      ->check(CLI::Range(0.01, 1e9))
+      ->capture_default_str();
+  rcrs->add_option("--road-time", a.options.road_time, "grid steps to explore a road or open cell")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  rcrs->add_option("--start", a.start, "agents (where scenario.xml puts them) or refuges (all by the refuges)")
+      ->check(CLI::IsMember({"agents", "refuges"}))
+      ->capture_default_str();
+  rcrs->add_option("--civilian-time", a.options.civilian_time, "grid steps of work per civilian")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  rcrs->add_option("--rescuers", a.options.rescuers, "at most this many ambulance teams per building's civilians")
+      ->check(CLI::Range(1, 7))
+      ->capture_default_str();
+  rcrs->add_option("--fire-time", a.options.fire_time, "grid steps to put out a fire")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  rcrs->add_option("--fire-crew", a.options.fire_crew, "fire brigades a fire needs")
+      ->check(CLI::Range(1, 7))
+      ->capture_default_str();
+  rcrs->add_option("--out", a.out, "the scenario file to write (default: standard output)")->type_name("FILE.yaml");
+  return rcrs;
+}
+
+int run_import(const ImportArgs& args, int argc, char** argv) {
+  ImportArgs a = args;
+  a.options.start_at_refuges = a.start == "refuges";
+  const RcrsImport city = import_rcrs(a.map, a.scenario, a.options);
+  const std::string text = scenario_text(city, provenance(a, argc, argv));
+  // Loaded as any scenario would be, so that a file the reader would refuse is never written.
+  if (!city.groups.empty()) parse_scenario(text, a.out.empty() ? "<import>" : a.out, {}, shipped_components());
+  for (const std::string& note : city.notes) std::cerr << "import: " << note << "\n";
+  int robots = 0;
+  for (const ImportedGroup& g : city.groups) robots += static_cast<int>(g.start.size());
+  std::cerr << "import: " << city.name << ": " << city.width << " x " << city.height << " cells (" << city.road_cells
+            << " road, " << city.building_cells << " building, " << city.blocked_cells << " blocked), " << robots
+            << " robots in " << city.groups.size() << " groups, " << city.tasks.size() << " tasks\n";
+  if (a.out.empty()) {
+    std::cout << text;
+    return 0;
+  }
+  const std::filesystem::path out(a.out), tmp = a.out + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    if (!f.flush()) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw std::runtime_error("cannot write " + tmp.string());
+    }
+  }
+  std::filesystem::rename(tmp, out);
+  std::cerr << "wrote " << a.out << "\n";
+  return 0;
+}
+
+}  // namespace hexswarm::app
