@@ -16,20 +16,11 @@ namespace {
 const std::string kBinary = HEXSWARM_BINARY;
 const std::string kScenarios = std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/";
 
-struct Outcome {
-  int code;
-  std::string err;
-  std::string out;
-};
-
+using hexswarm::testing::hexswarm_cli;
+using hexswarm::testing::Outcome;
 using hexswarm::testing::scratch;
+using hexswarm::testing::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A summary.json's text without its profile (wall times), reformatted.
 std::string without_profile(const fs::path& summary) {
@@ -39,15 +30,10 @@ std::string without_profile(const fs::path& summary) {
   return j.dump(2);
 }
 
-Outcome sh(const std::string& args) {
-  const fs::path err = scratch("stderr.txt"), out = scratch("stdout.txt");
-  const int status = std::system((kBinary + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err), slurp(out)};
-}
 
 TEST(Cli, RunWritesSummaryAndCoverage) {
   const fs::path out = scratch("run");
-  ASSERT_EQ(sh("run " + kScenarios + "paper_fig4.yaml --out " + out.string()).code, 0);
+  ASSERT_EQ(hexswarm_cli("run " + kScenarios + "paper_fig4.yaml --out " + out.string()).code, 0);
   const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
   for (const char* key :
        {"scenario", "strategy", "level", "seed", "completed", "completion_time", "cells_total", "cells_explored",
@@ -64,21 +50,21 @@ TEST(Cli, RunWritesSummaryAndCoverage) {
 TEST(Cli, SameSeedSameBytes) {
   const fs::path a = scratch("det_a"), b = scratch("det_b");
   for (const fs::path& out : {a, b})
-    ASSERT_EQ(sh("run " + kScenarios + "lossy_radio.yaml --seed 4 --out " + out.string()).code, 0);
+    ASSERT_EQ(hexswarm_cli("run " + kScenarios + "lossy_radio.yaml --seed 4 --out " + out.string()).code, 0);
   EXPECT_EQ(without_profile(a / "summary.json"), without_profile(b / "summary.json"));
   EXPECT_EQ(slurp(a / "coverage.csv"), slurp(b / "coverage.csv"));
   // compare on two threads and on one: the same bytes.
-  ASSERT_EQ(sh("compare " + kScenarios + "paper_fig4.yaml --runs 6 --threads 2 --out " + a.string()).code, 0);
-  ASSERT_EQ(sh("compare " + kScenarios + "paper_fig4.yaml --runs 6 --threads 1 --out " + b.string()).code, 0);
+  ASSERT_EQ(hexswarm_cli("compare " + kScenarios + "paper_fig4.yaml --runs 6 --threads 2 --out " + a.string()).code, 0);
+  ASSERT_EQ(hexswarm_cli("compare " + kScenarios + "paper_fig4.yaml --runs 6 --threads 1 --out " + b.string()).code, 0);
   EXPECT_EQ(slurp(a / "compare.json"), slurp(b / "compare.json"));
   const fs::path c = scratch("det_c");
-  ASSERT_EQ(sh("run " + kScenarios + "lossy_radio.yaml --seed 5 --out " + c.string()).code, 0);
+  ASSERT_EQ(hexswarm_cli("run " + kScenarios + "lossy_radio.yaml --seed 5 --out " + c.string()).code, 0);
   EXPECT_NE(without_profile(a / "summary.json"), without_profile(c / "summary.json"));  // another seed differs
 }
 
 TEST(Cli, CompareReportsPairedStatistics) {
   const fs::path out = scratch("compare");
-  ASSERT_EQ(sh("compare " + kScenarios + "paper_fig4.yaml --strategies gebea,parallel_alignment --runs 5 --out " +
+  ASSERT_EQ(hexswarm_cli("compare " + kScenarios + "paper_fig4.yaml --strategies gebea,parallel_alignment --runs 5 --out " +
                out.string())
                 .code,
             0);
@@ -120,46 +106,46 @@ TEST(Cli, BadScenarioExitsTwoAndWritesNothing) {
   const fs::path file = dir / "bad.yaml";
   std::ofstream(file) << "map: {width: 10, height: 10}\nrobots: {count: 3, strat: line}\n";
   const fs::path out = dir / "out";
-  const Outcome o = sh("run " + file.string() + " --out " + out.string());
+  const Outcome o = hexswarm_cli("run " + file.string() + " --out " + out.string());
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find(file.string() + ":2:20: error: robots.strat: unknown key 'strat'; did you mean 'start'?"),
             std::string::npos)
       << o.err;
   EXPECT_FALSE(fs::exists(out));
-  const Outcome set = sh("compare " + kScenarios + "paper_fig4.yaml --set comm.rang=2 --out " + out.string());
+  const Outcome set = hexswarm_cli("compare " + kScenarios + "paper_fig4.yaml --set comm.rang=2 --out " + out.string());
   EXPECT_EQ(set.code, 2);
   EXPECT_NE(set.err.find("--set comm.rang: error: unknown key 'rang'; did you mean 'range'?"), std::string::npos)
       << set.err;
-  EXPECT_EQ(sh("run " + dir.string() + "/missing.yaml").code, 2);
-  EXPECT_EQ(sh("compare " + kScenarios + "paper_fig4.yaml --strategies gebea,frontiers").code, 2);
-  const Outcome level = sh("run " + kScenarios + "paper_fig4.yaml --level motoin");
+  EXPECT_EQ(hexswarm_cli("run " + dir.string() + "/missing.yaml").code, 2);
+  EXPECT_EQ(hexswarm_cli("compare " + kScenarios + "paper_fig4.yaml --strategies gebea,frontiers").code, 2);
+  const Outcome level = hexswarm_cli("run " + kScenarios + "paper_fig4.yaml --level motoin");
   EXPECT_EQ(level.code, 2);
   EXPECT_NE(level.err.find("did you mean 'motion'?"), std::string::npos) << level.err;
   // Names get the nearest valid one whatever their case; a negative seed and a name given twice are errors.
-  const Outcome upper = sh("run " + kScenarios + "paper_fig4.yaml --strategy GEBEA");
+  const Outcome upper = hexswarm_cli("run " + kScenarios + "paper_fig4.yaml --strategy GEBEA");
   EXPECT_EQ(upper.code, 2);
   EXPECT_NE(upper.err.find("--strategy: error: unknown strategy 'GEBEA'; did you mean 'gebea'?"), std::string::npos)
       << upper.err;
-  const Outcome negative = sh("run " + kScenarios + "paper_fig4.yaml --seed -1");
+  const Outcome negative = hexswarm_cli("run " + kScenarios + "paper_fig4.yaml --seed -1");
   EXPECT_EQ(negative.code, 2);
   EXPECT_NE(negative.err.find("--seed"), std::string::npos) << negative.err;
-  const Outcome twice = sh("compare " + kScenarios + "paper_fig4.yaml --levels grid,motion,grid --runs 1");
+  const Outcome twice = hexswarm_cli("compare " + kScenarios + "paper_fig4.yaml --levels grid,motion,grid --runs 1");
   EXPECT_EQ(twice.code, 2);
   EXPECT_NE(twice.err.find("--levels: error: 'grid' is named twice"), std::string::npos) << twice.err;
-  const Outcome same = sh("compare " + kScenarios + "paper_fig4.yaml --strategies gebea,frontier,gebea --runs 1");
+  const Outcome same = hexswarm_cli("compare " + kScenarios + "paper_fig4.yaml --strategies gebea,frontier,gebea --runs 1");
   EXPECT_EQ(same.code, 2);
   EXPECT_NE(same.err.find("--strategies: error: 'gebea' is named twice"), std::string::npos) << same.err;
-  EXPECT_EQ(sh("run").code, 2);
-  EXPECT_EQ(sh("fly").code, 2);
+  EXPECT_EQ(hexswarm_cli("run").code, 2);
+  EXPECT_EQ(hexswarm_cli("fly").code, 2);
   EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(Cli, ValidatePassesCleanMotionAndNamesTheRobotsOfADeliberateCollision) {
-  const Outcome clean = sh("validate " + kScenarios + "paper_fig4.yaml");
+  const Outcome clean = hexswarm_cli("validate " + kScenarios + "paper_fig4.yaml");
   EXPECT_EQ(clean.code, 0) << clean.out;
   EXPECT_NE(clean.out.find("valid: 0 faults"), std::string::npos) << clean.out;
   // Without avoidance, robots drive through each other.
-  const Outcome crash = sh("validate " + kScenarios + "paper_fig4.yaml --set motion.avoidance=none");
+  const Outcome crash = hexswarm_cli("validate " + kScenarios + "paper_fig4.yaml --set motion.avoidance=none");
   EXPECT_EQ(crash.code, 1);
   EXPECT_NE(crash.out.find("paper_fig4.yaml: fault: t="), std::string::npos) << crash.out;
   EXPECT_NE(crash.out.find(" touched robot "), std::string::npos) << crash.out;
@@ -169,7 +155,7 @@ TEST(Cli, ValidatePassesCleanMotionAndNamesTheRobotsOfADeliberateCollision) {
 TEST(Cli, CompareAcrossLevelsReportsMotionOverGrid) {
   const fs::path out = scratch("levels");
   const Outcome o =
-      sh("compare " + kScenarios + "paper_fig4.yaml --strategies parallel_alignment --levels grid,motion " +
+      hexswarm_cli("compare " + kScenarios + "paper_fig4.yaml --strategies parallel_alignment --levels grid,motion " +
          "--runs 3 --out " + out.string());
   ASSERT_EQ(o.code, 0) << o.err;
   const auto j = nlohmann::json::parse(slurp(out / "compare.json"));
@@ -196,15 +182,15 @@ TEST(Cli, VideoWithoutFfmpegSaysSoAndWritesNothing) {
 }
 
 TEST(Cli, HelpForEveryVerb) {
-  EXPECT_EQ(sh("--help").code, 0);
-  EXPECT_EQ(sh("run --help").code, 0);
-  EXPECT_EQ(sh("compare --help").code, 0);
-  const Outcome validate = sh("validate --help");
+  EXPECT_EQ(hexswarm_cli("--help").code, 0);
+  EXPECT_EQ(hexswarm_cli("run --help").code, 0);
+  EXPECT_EQ(hexswarm_cli("compare --help").code, 0);
+  const Outcome validate = hexswarm_cli("validate --help");
   EXPECT_EQ(validate.code, 0);
   EXPECT_NE(validate.out.find("exit 1 on any contact"), std::string::npos) << validate.out;
   EXPECT_NE(validate.out.find("--seed"), std::string::npos) << validate.out;
   // run --help names every registered strategy.
-  const Outcome run = sh("run --help");
+  const Outcome run = hexswarm_cli("run --help");
   for (const auto& name : hexswarm::testing::components().strategy_names())
     EXPECT_NE(run.out.find(name), std::string::npos) << name;
 }
@@ -215,10 +201,10 @@ TEST(Cli, TheDefaultOutputDirectoriesAreTheOnesTheHelpNames) {
   auto in_cwd = [&](const std::string& args) {
     return std::system(("cd " + cwd.string() + " && " + kBinary + " " + args + " >/dev/null 2>&1").c_str());
   };
-  EXPECT_NE(sh("run --help").out.find("(default: out/<scenario file stem>)"), std::string::npos);
+  EXPECT_NE(hexswarm_cli("run --help").out.find("(default: out/<scenario file stem>)"), std::string::npos);
   EXPECT_EQ(in_cwd("run " + kScenarios + "paper_fig4.yaml"), 0);
   EXPECT_TRUE(fs::exists(cwd / "out/paper_fig4/summary.json"));
-  EXPECT_NE(sh("compare --help").out.find("(default: out/<scenario file stem>-compare)"), std::string::npos);
+  EXPECT_NE(hexswarm_cli("compare --help").out.find("(default: out/<scenario file stem>-compare)"), std::string::npos);
   EXPECT_EQ(in_cwd("compare " + kScenarios + "paper_fig4.yaml --runs 1 --strategies frontier"), 0);
   EXPECT_TRUE(fs::exists(cwd / "out/paper_fig4-compare/compare.json"));
 }
@@ -228,15 +214,15 @@ TEST(Cli, TheDefaultOutputDirectoriesAreTheOnesTheHelpNames) {
 namespace {
 
 TEST(Cli, ListAndKeysPrintTheRegistryAndTheSchema) {
-  const Outcome list = sh("list");
+  const Outcome list = hexswarm_cli("list");
   EXPECT_EQ(list.code, 0) << list.err;
   EXPECT_EQ(list.out.rfind("strategy  gebea ", 0), 0U) << list.out;
   EXPECT_NE(list.out.find("\nstrategy  parallel_alignment  reconstruction:"), std::string::npos) << list.out;
-  const Outcome keys = sh("keys comm");
+  const Outcome keys = hexswarm_cli("keys comm");
   EXPECT_EQ(keys.code, 0) << keys.err;
   EXPECT_EQ(keys.out.rfind("comm.range ", 0), 0U) << keys.out;
   EXPECT_NE(keys.out.find("\ncomm.share          choice   network  network|global"), std::string::npos) << keys.out;
-  const Outcome bad = sh("keys comn");
+  const Outcome bad = hexswarm_cli("keys comn");
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("keys: error: no section 'comn'; did you mean 'comm'?"), std::string::npos) << bad.err;
 }

@@ -1,9 +1,13 @@
 #pragma once
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "hexswarm/behaviors/components.hpp"
@@ -45,6 +49,27 @@ inline std::filesystem::path scratch(const std::string& name) {
   const auto p = std::filesystem::path(::testing::TempDir()) / ("hexswarm_" + std::to_string(getpid()) + "_" + name);
   std::filesystem::remove_all(p);
   return p;
+}
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Outcome {
+  int code;  // the exit code; -1 when killed by a signal
+  std::string out;
+  std::string err;
+};
+
+// The hexswarm binary run through the shell with `args`, as a user types them.
+inline Outcome hexswarm_cli(const std::string& args) {
+  const auto out = scratch("cli_stdout.txt"), err = scratch("cli_stderr.txt");
+  const int status =
+      std::system((std::string(HEXSWARM_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
 // A grid run; the scenario's tasks, if any, get the allocator the command line would give them.

@@ -215,5 +215,73 @@ TEST(Scenario, ATypedTeamChoosesItsStartForTheTeamOrPerGroup) {
   EXPECT_EQ(set.start, StartMode::Line);
 }
 
+// map.terrain: each character a cell, the legend its explore time or blocked.
+const char* const kTerrain = R"(map:
+  width: 4
+  height: 3
+  terrain:
+    legend: {'.': [1, 1], '#': blocked, b: [40, 50]}
+    rows:
+      - "..bb"
+      - ".#b."
+      - "...."
+robots: {count: 2}
+)";
+
+TEST(Scenario, TerrainGivesEachCellItsExploreTimeOrBlocksIt) {
+  const Scenario s = testing::scenario_from(kTerrain);
+  const HexMap map = build_map(s);
+  EXPECT_EQ(map.passable_count(), 11);
+  EXPECT_TRUE(map.blocked(map.id({1, 1})));
+  const std::vector<int> times = explore_times(s, map);
+  for (CellId c = 0; c < map.cell_count(); ++c) {
+    if (map.blocked(c)) continue;
+    const Offset o = map.offset(c);
+    const bool b = (o.row == 0 && o.col >= 2) || (o.row == 1 && o.col == 2);
+    if (b) {
+      EXPECT_GE(times[c], 40) << o.col << "," << o.row;
+      EXPECT_LE(times[c], 50) << o.col << "," << o.row;
+    } else {
+      EXPECT_EQ(times[c], 1) << o.col << "," << o.row;
+    }
+  }
+  // The generous tick bound counts the slowest cell the terrain allows, not map.explore_time's default.
+  EXPECT_EQ(default_max_ticks(s), 12 * (50 + 4 + 3) + 1000);
+}
+
+TEST(Scenario, ATerrainOfOneRangeDrawsWhatMapExploreTimeDraws) {
+  // The same stream per cell: a terrain of one class is map.explore_time written cell by cell.
+  const Scenario plain = testing::scenario_from("map: {width: 4, height: 3, explore_time: [3, 30]}\nrobots: {count: 2}\n");
+  const Scenario drawn = testing::scenario_from(
+      "map:\n  width: 4\n  height: 3\n  terrain:\n    legend: {x: [3, 30]}\n    rows: [xxxx, xxxx, xxxx]\n"
+      "robots: {count: 2}\n");
+  EXPECT_EQ(explore_times(plain, build_map(plain)), explore_times(drawn, build_map(drawn)));
+}
+
+TEST(Scenario, BadTerrainIsNamed) {
+  auto with_rows = [](const std::string& legend, const std::string& rows) {
+    return "map:\n  width: 4\n  height: 2\n  terrain:\n    legend: " + legend + "\n    rows: " + rows +
+           "\nrobots: {count: 2}\n";
+  };
+  EXPECT_EQ(error_of(with_rows("{'.': [1, 1]}", "[\"....\", \"..x.\"]")),
+            "test.yaml:6:20: error: map.terrain.rows: row 1, column 2: 'x' is not in the legend");
+  EXPECT_EQ(error_of(with_rows("{'.': [1, 1]}", "[\"....\", \"...\"]")),
+            "test.yaml:6:20: error: map.terrain.rows: row 1 has 3 characters, expected 4 (map.width)");
+  EXPECT_EQ(error_of(with_rows("{'.': [1, 1]}", "[\"....\"]")),
+            "test.yaml:6:11: error: map.terrain.rows: expected a list of 2 rows (map.height), got 1");
+  EXPECT_EQ(error_of(with_rows("{'..': [1, 1]}", "[\"....\", \"....\"]")),
+            "test.yaml:5:14: error: map.terrain.legend: '..' is not one printable character");
+  EXPECT_EQ(error_of(with_rows("{'.': [5, 1]}", "[\"....\", \"....\"]")),
+            "test.yaml:5:23: error: map.terrain.legend: the max, 1, is below the min, 5: write [min, max]");
+  EXPECT_EQ(error_of(with_rows("{'.': wall}", "[\"....\", \"....\"]")),
+            "test.yaml:5:19: error: map.terrain.legend: unknown value 'wall'; expected one of: blocked");
+  EXPECT_EQ(error_of("map:\n  width: 4\n  height: 1\n  explore_time: [1, 2]\n  terrain: {legend: {a: [1, 1]}, rows: [aaaa]}\n"
+                     "robots: {count: 2}\n"),
+            "test.yaml:4:17: error: map.explore_time: map.terrain's legend gives every cell its explore time; drop "
+            "one of the two");
+  EXPECT_EQ(error_of("map:\n  width: 4\n  height: 1\n  terrain: {legend: {a: [1, 1]}, row: [aaaa]}\nrobots: {count: 2}\n"),
+            "test.yaml:4:34: error: map.terrain.row: unknown key 'row'; did you mean 'rows'?");
+}
+
 }  // namespace
 }  // namespace hexswarm

@@ -16,7 +16,10 @@
 #include "hexswarm/sim/sweep_reader.hpp"
 
 namespace fs = std::filesystem;
+using hexswarm::testing::hexswarm_cli;
+using hexswarm::testing::Outcome;
 using hexswarm::testing::scratch;
+using hexswarm::testing::slurp;
 
 namespace hexswarm {
 namespace {
@@ -124,23 +127,7 @@ TEST(SweepFile, BadFilesAreNamedWithLineColumnAndKey) {
 
 // ---- the binary ----
 
-struct Outcome {
-  int code;
-  std::string out, err;
-};
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Outcome hexswarm_cli(const std::string& args) {
-  const fs::path out = scratch("sweep_stdout.txt"), err = scratch("sweep_stderr.txt");
-  const int status = std::system((kBinary + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
 
 const std::string kSmall = kSource + "/tests/sweeps/small.yaml";
 

@@ -63,6 +63,7 @@ CLI::App* add_import(CLI::App& app, ImportArgs& a) {
   rcrs->add_option("--fire-crew", a.options.fire_crew, "fire brigades a fire needs")
       ->check(CLI::Range(1, 7))
       ->capture_default_str();
+  rcrs->add_option("--name", a.name, "the scenario's name (default: the city's folder, maps/<city>/map/map.gml)");
   rcrs->add_option("--out", a.out, "the scenario file to write (default: standard output)")->type_name("FILE.yaml");
   return rcrs;
 }
@@ -70,7 +71,8 @@ CLI::App* add_import(CLI::App& app, ImportArgs& a) {
 int run_import(const ImportArgs& args, int argc, char** argv) {
   ImportArgs a = args;
   a.options.start_at_refuges = a.start == "refuges";
-  const RcrsImport city = import_rcrs(a.map, a.scenario, a.options);
+  RcrsImport city = import_rcrs(a.map, a.scenario, a.options);
+  if (!a.name.empty()) city.name = a.name;
   const std::string text = scenario_text(city, provenance(a, argc, argv));
   // Loaded as any scenario would be, so that a file the reader would refuse is never written.
   if (!city.groups.empty()) parse_scenario(text, a.out.empty() ? "<import>" : a.out, {}, shipped_components());

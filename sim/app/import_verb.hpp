@@ -12,6 +12,7 @@ struct ImportArgs {
   std::string scenario;
   std::string out;  // empty: standard output
   std::string start = "agents";
+  std::string name;  // empty: the city's folder name
   RcrsOptions options;
 };
 

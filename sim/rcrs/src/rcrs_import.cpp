@@ -31,8 +31,9 @@ using rcrs::AreaKind;
 // A site holds the task's cell and its six neighbours.
 constexpr int kSiteCells = 7;
 
-// The grid over the map: cell (0, 0)'s centre on the map's north-west corner, row 0 along the north edge
-// (the map's y points north; a row number grows southwards).
+// The grid over the map: cell (0, 0)'s centre half a cell in from the map's north-west corner (so that
+// no centre falls on the outline of the map's outermost areas), row 0 along the north edge (the map's y
+// points north; a row number grows southwards), enough columns and rows to cover the whole map.
 class Overlay {
  public:
   Overlay(const rcrs::City& city, double cell) : layout_(cell / std::numbers::sqrt3) {
@@ -43,14 +44,13 @@ class Overlay {
         min_x_ = std::min(min_x_, p.x), max_x_ = std::max(max_x_, p.x);
         min_y_ = std::min(min_y_, p.y), max_y_ = std::max(max_y_, p.y);
       }
-    width_ = static_cast<int>(std::ceil((max_x_ - min_x_) / cell)) + 1;
-    height_ = static_cast<int>(std::ceil((max_y_ - min_y_) / (1.5 * layout_.cell_radius()))) + 1;
+    inset_ = cell / 2;
+    width_ = std::max(1, static_cast<int>(std::ceil((max_x_ - min_x_ - inset_) / cell)) + 1);
+    height_ = std::max(1, static_cast<int>(std::ceil((max_y_ - min_y_ - inset_) / (1.5 * layout_.cell_radius()))) + 1);
   }
   int width() const { return width_; }
   int height() const { return height_; }
-  double extent_x() const { return max_x_ - min_x_; }
-  double extent_y() const { return max_y_ - min_y_; }
-  P to_map(const Eigen::Vector2d& v) const { return {min_x_ + v.x(), max_y_ - v.y()}; }
+  P to_map(const Eigen::Vector2d& v) const { return {min_x_ + inset_ + v.x(), max_y_ - inset_ - v.y()}; }
   P centre(Offset o) const { return to_map(layout_.centre(o)); }
   Polygon hexagon(Offset o) const {
     Polygon h;
@@ -62,7 +62,7 @@ class Overlay {
 
  private:
   MetricLayout layout_;
-  double min_x_, max_x_, min_y_, max_y_;
+  double min_x_, max_x_, min_y_, max_y_, inset_;
   int width_ = 0, height_ = 0;
 };
 
@@ -337,8 +337,8 @@ class Importer {
       if (!g.start.empty()) out_.groups.push_back(std::move(g));
     }
     if (moved > 0)
-      out_.notes.push_back(plural(moved, "agent stands", "agents stand") +
-                           " in a dropped part and starts on the nearest kept cell");
+      out_.notes.push_back(plural(moved, "agent", "agents") +
+                           " placed in a dropped part start on the nearest kept cell instead");
   }
 
   int team(const std::string& type) const {

@@ -20,9 +20,9 @@ std::string scenario_text(const RcrsImport& city, const std::vector<std::string>
   os << "#\n# What the import noted:\n";
   if (city.notes.empty()) os << "#   nothing\n";
   for (const std::string& note : city.notes) os << "#   " << note << "\n";
-  os << "# " << city.buildings << " buildings, " << city.roads << " roads, " << city.spaces << " spaces; "
-     << city.road_cells << " road cells, " << city.building_cells << " building cells, " << city.blocked_cells
-     << " blocked (" << city.dropped_cells << " of them cut off).\n";
+  os << "# Areas: " << city.buildings << " buildings, " << city.roads << " roads, " << city.spaces << " spaces. Cells: "
+     << city.road_cells << " road, " << city.building_cells << " building, " << city.blocked_cells << " blocked ("
+     << city.dropped_cells << " of them cut off).\n";
   os << "name: " << city.name << "\n";
   os << "map:\n  width: " << city.width << "\n  height: " << city.height << "\n  terrain:\n    legend:\n";
   for (const TerrainClass& t : city.legend) {

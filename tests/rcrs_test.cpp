@@ -1,0 +1,237 @@
+// Importing RoboCup Rescue cities: a small city written for the test (tests/rcrs/small: a road, three
+// buildings, a refuge, civilians, a fire, two kinds hexswarm has no counterpart for) gives exactly the
+// cells, explore-time classes, robots and tasks worked out by hand below; the scenario it writes loads and
+// runs; malformed files are named with their line; cut-off parts are dropped and said.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "helpers.hpp"
+#include "hexswarm/sim/rcrs_import.hpp"
+
+namespace fs = std::filesystem;
+
+namespace hexswarm {
+namespace {
+
+using testing::hexswarm_cli;
+using testing::scratch;
+using testing::slurp;
+
+const std::string kSmall = std::string(HEXSWARM_SOURCE_DIR) + "/tests/rcrs/small/";
+
+fs::path write(const std::string& name, const std::string& text) {
+  const fs::path p = scratch(name);
+  std::ofstream(p) << text;
+  return p;
+}
+
+bool has_note(const RcrsImport& city, const std::string& part) {
+  for (const std::string& n : city.notes)
+    if (n.find(part) != std::string::npos) return true;
+  return false;
+}
+
+// The small city at 10 m cells: cell (0, 0)'s centre is half a cell in from the north-west corner, at
+// (5, 25) m; a row is 8.66 m further south, odd rows 5 m further east. Row 0's centres at x = 5, 15, 25
+// lie in building 200 (x 0-30), x = 35, 45, 55 in building 201 (x 30-58, two floors), x = 65 outside;
+// row 1's at x = 10 ... 50 on the road (x 0-58), x = 60 outside; row 2's at x = 5, 15 in building 202;
+// row 3 is south of every area. Floor area in a cell: a hexagon is 86.60 m^2; row 0's lose 1.04 m^2 at
+// each of their tips (outside y 20-30), 84.53 m^2: at 5 m^2 a step, 17 steps (class h, [16, 22]) on one
+// floor and 34 (j, [32, 44]) on two; (5, 0) also loses the strip x 58-60 (13.86 m^2): 2 x 70.67 m^2, 28
+// steps (i, [23, 31]); row 2's lose 20.13 m^2 north of y = 10: 66.47 m^2, 13 steps (g, [11, 15]).
+TEST(RcrsImport, SmallCityGivesTheCellsWorkedOutByHand) {
+  const RcrsImport city = import_rcrs(kSmall + "map.gml", kSmall + "scenario.xml", RcrsOptions{});
+  EXPECT_EQ(city.name, "small");
+  ASSERT_EQ(city.width, 7);
+  ASSERT_EQ(city.height, 4);
+  EXPECT_EQ(city.rows, (std::vector<std::string>{"hhhjji#", ".....##", "gg#####", "#######"}));
+  std::map<char, std::pair<int, int>> legend;
+  for (const TerrainClass& t : city.legend) legend[t.symbol] = t.blocked ? std::pair{0, 0} : std::pair{t.min, t.max};
+  EXPECT_EQ(legend, (std::map<char, std::pair<int, int>>{
+                        {'.', {1, 1}}, {'#', {0, 0}}, {'g', {11, 15}}, {'h', {16, 22}}, {'i', {23, 31}}, {'j', {32, 44}}}));
+  EXPECT_EQ(city.road_cells, 5);
+  EXPECT_EQ(city.building_cells, 8);
+  EXPECT_EQ(city.blocked_cells, 15);
+  EXPECT_EQ(city.dropped_cells, 0);
+}
+
+// Agents start where scenario.xml puts them, on distinct cells: the road's centroid (29, 15) is nearest
+// (2, 1); the second fire brigade and the police force take the nearest free cells from there (lowest id
+// first among equals); the ambulance team starts in building 202 (its two cells equally near its
+// centroid: the lower id). Tasks, one per area in the order the file first names it: building 200's two
+// civilians (one ambulance team, the whole team; 2 x 10 steps), the road's civilian, building 201's fire
+// (two fire brigades, 30 steps).
+TEST(RcrsImport, SmallCityGivesTheRobotsAndTasksWorkedOutByHand) {
+  const RcrsImport city = import_rcrs(kSmall + "map.gml", kSmall + "scenario.xml", RcrsOptions{});
+  ASSERT_EQ(city.groups.size(), 3U);
+  EXPECT_EQ(city.groups[0].type, "fire_brigade");
+  EXPECT_EQ(city.groups[0].start, (std::vector<Offset>{{2, 1}, {2, 0}}));
+  EXPECT_EQ(city.groups[1].type, "police_force");
+  EXPECT_EQ(city.groups[1].start, (std::vector<Offset>{{3, 0}}));
+  EXPECT_EQ(city.groups[2].type, "ambulance_team");
+  EXPECT_EQ(city.groups[2].start, (std::vector<Offset>{{0, 2}}));
+  ASSERT_EQ(city.tasks.size(), 3U);
+  using Needs = std::vector<std::pair<std::string, int>>;
+  EXPECT_EQ(city.tasks[0].cell, (Offset{1, 0}));
+  EXPECT_EQ(city.tasks[0].needs, (Needs{{"ambulance_team", 1}}));
+  EXPECT_EQ(city.tasks[0].duration, 20);
+  EXPECT_EQ(city.tasks[1].cell, (Offset{2, 1}));
+  EXPECT_EQ(city.tasks[1].duration, 10);
+  EXPECT_EQ(city.tasks[2].cell, (Offset{4, 0}));
+  EXPECT_EQ(city.tasks[2].needs, (Needs{{"fire_brigade", 2}}));
+  EXPECT_EQ(city.tasks[2].duration, 30);
+  // The fire station and the hydrant have no counterpart: listed, not dropped silently.
+  EXPECT_TRUE(has_note(city, "not imported, no counterpart in hexswarm: 1 firestation, 1 hydrant"));
+}
+
+TEST(RcrsImport, RefugesCanBeTheStart) {
+  RcrsOptions o;
+  o.start_at_refuges = true;
+  const RcrsImport city = import_rcrs(kSmall + "map.gml", kSmall + "scenario.xml", o);
+  // Building 202, the refuge, stands for (0, 2); then the nearest free cells, nearest first and lowest
+  // id among equals: (0, 1) and (1, 2) one step away, (0, 0) of the three two steps away.
+  std::vector<Offset> starts;
+  for (const ImportedGroup& g : city.groups) starts.insert(starts.end(), g.start.begin(), g.start.end());
+  EXPECT_EQ(starts, (std::vector<Offset>{{0, 2}, {0, 1}, {1, 2}, {0, 0}}));
+}
+
+// The scenario file loads with the ordinary reader: its terrain gives each cell its class's explore
+// time, its blocked cells are blocked, and a run finishes with every task solved.
+TEST(RcrsImport, TheScenarioLoadsAndRuns) {
+  const RcrsImport city = import_rcrs(kSmall + "map.gml", kSmall + "scenario.xml", RcrsOptions{});
+  const Scenario s = testing::scenario_from(scenario_text(city, {"made by the test"}));
+  EXPECT_EQ(s.robot_count(), 4);
+  EXPECT_EQ(s.tasks.size(), 3U);
+  const HexMap map = build_map(s);
+  EXPECT_EQ(map.passable_count(), 13);
+  const std::vector<int> times = explore_times(s, map);
+  EXPECT_EQ(times[map.id({0, 1})], 1);
+  EXPECT_GE(times[map.id({3, 0})], 32);
+  EXPECT_LE(times[map.id({3, 0})], 44);
+  EXPECT_GE(times[map.id({0, 2})], 11);
+  EXPECT_LE(times[map.id({0, 2})], 15);
+  const RunResult r = testing::run(s, "gebea");
+  EXPECT_TRUE(r.completed);
+  const auto j = testing::summary(r);
+  EXPECT_EQ(j["tasks_solved"].get<int>(), 3) << j["tasks"].dump();
+}
+
+// Two buildings 30 m apart: at 10 m cells the smaller one's cells are cut off, dropped and said.
+TEST(RcrsImport, CutOffPartsAreDroppedAndSaid) {
+  const std::string gml = R"(<?xml version="1.0"?>
+<rcr:map xmlns:rcr="urn:roborescue:map:gml" xmlns:gml="http://www.opengis.net/gml" xmlns:xlink="http://www.w3.org/1999/xlink">
+  <rcr:nodelist>
+    <gml:Node gml:id="1"><gml:pointProperty><gml:Point><gml:coordinates>0,0</gml:coordinates></gml:Point></gml:pointProperty></gml:Node>
+    <gml:Node gml:id="2"><gml:pointProperty><gml:Point><gml:coordinates>40,0</gml:coordinates></gml:Point></gml:pointProperty></gml:Node>
+    <gml:Node gml:id="3"><gml:pointProperty><gml:Point><gml:coordinates>40,30</gml:coordinates></gml:Point></gml:pointProperty></gml:Node>
+    <gml:Node gml:id="4"><gml:pointProperty><gml:Point><gml:coordinates>0,30</gml:coordinates></gml:Point></gml:pointProperty></gml:Node>
+    <gml:Node gml:id="5"><gml:pointProperty><gml:Point><gml:coordinates>70,0</gml:coordinates></gml:Point></gml:pointProperty></gml:Node>
+    <gml:Node gml:id="6"><gml:pointProperty><gml:Point><gml:coordinates>80,0</gml:coordinates></gml:Point></gml:pointProperty></gml:Node>
+    <gml:Node gml:id="7"><gml:pointProperty><gml:Point><gml:coordinates>80,10</gml:coordinates></gml:Point></gml:pointProperty></gml:Node>
+    <gml:Node gml:id="8"><gml:pointProperty><gml:Point><gml:coordinates>70,10</gml:coordinates></gml:Point></gml:pointProperty></gml:Node>
+  </rcr:nodelist>
+  <rcr:edgelist>
+    <gml:Edge gml:id="11"><gml:directedNode orientation="-" xlink:href="#1"/><gml:directedNode orientation="+" xlink:href="#2"/></gml:Edge>
+    <gml:Edge gml:id="12"><gml:directedNode orientation="-" xlink:href="#2"/><gml:directedNode orientation="+" xlink:href="#3"/></gml:Edge>
+    <gml:Edge gml:id="13"><gml:directedNode orientation="-" xlink:href="#3"/><gml:directedNode orientation="+" xlink:href="#4"/></gml:Edge>
+    <gml:Edge gml:id="14"><gml:directedNode orientation="-" xlink:href="#4"/><gml:directedNode orientation="+" xlink:href="#1"/></gml:Edge>
+    <gml:Edge gml:id="15"><gml:directedNode orientation="-" xlink:href="#5"/><gml:directedNode orientation="+" xlink:href="#6"/></gml:Edge>
+    <gml:Edge gml:id="16"><gml:directedNode orientation="-" xlink:href="#6"/><gml:directedNode orientation="+" xlink:href="#7"/></gml:Edge>
+    <gml:Edge gml:id="17"><gml:directedNode orientation="-" xlink:href="#7"/><gml:directedNode orientation="+" xlink:href="#8"/></gml:Edge>
+    <gml:Edge gml:id="18"><gml:directedNode orientation="-" xlink:href="#8"/><gml:directedNode orientation="+" xlink:href="#5"/></gml:Edge>
+  </rcr:edgelist>
+  <rcr:buildinglist>
+    <rcr:building gml:id="100"><gml:Face rcr:floors="1">
+      <gml:directedEdge orientation="+" xlink:href="#11"/><gml:directedEdge orientation="+" xlink:href="#12"/>
+      <gml:directedEdge orientation="+" xlink:href="#13"/><gml:directedEdge orientation="+" xlink:href="#14"/>
+    </gml:Face></rcr:building>
+    <rcr:building gml:id="101"><gml:Face rcr:floors="1">
+      <gml:directedEdge orientation="-" xlink:href="#18"/><gml:directedEdge orientation="-" xlink:href="#17"/>
+      <gml:directedEdge orientation="-" xlink:href="#16"/><gml:directedEdge orientation="-" xlink:href="#15"/>
+    </gml:Face></rcr:building>
+  </rcr:buildinglist>
+  <rcr:roadlist/>
+</rcr:map>
+)";
+  const RcrsImport city = import_rcrs(write("cut.gml", gml).string(), "", RcrsOptions{});
+  EXPECT_GT(city.dropped_cells, 0);
+  EXPECT_TRUE(has_note(city, "dropped 1 part cut off from the largest")) << city.notes.front();
+  // Every kept cell is in building 100 (x 0-40), none east of it.
+  int kept = 0;
+  for (const std::string& row : city.rows)
+    for (std::size_t col = 0; col < row.size(); ++col)
+      if (row[col] != '#') {
+        ++kept;
+        EXPECT_LT(col, 5U) << row;
+      }
+  EXPECT_EQ(kept, city.building_cells);
+  EXPECT_TRUE(has_note(city, "no agents were placed"));
+}
+
+// A malformed file is named with the line of the fault.
+std::string import_error(const std::string& gml, const std::string& scenario = "") {
+  const fs::path map = write("bad.gml", gml);
+  const fs::path placement = scenario.empty() ? fs::path() : write("bad.xml", scenario);
+  try {
+    import_rcrs(map.string(), placement.string(), RcrsOptions{});
+  } catch (const ImportError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(RcrsImport, MalformedFilesAreNamedWithTheirLine) {
+  const std::string small = slurp(kSmall + "map.gml");
+  const std::string bad = scratch("bad.gml").string();
+  EXPECT_EQ(import_error("<?xml version=\"1.0\"?>\n<rcr:map>\n  <rcr:nodelist>\n</rcr:map>\n"),
+            bad + ":4: error: not well-formed XML: Start-end tags mismatch");
+  EXPECT_EQ(import_error("<?xml version=\"1.0\"?>\n<Topology>\n</Topology>\n"),
+            bad + ":2: error: this is the RCRSGML 1.0 layout of 2010 (root <Topology>); hexswarm reads the <rcr:map> "
+                  "layout of rcrs-server's maps/<city>/map/map.gml");
+  // An outline whose edges do not join: building 200's second edge replaced by one elsewhere.
+  std::string broken = small;
+  const std::string second = "<gml:directedEdge orientation=\"+\" xlink:href=\"#1001\"/>";
+  const std::size_t at = broken.find(second);
+  ASSERT_NE(at, std::string::npos);
+  broken.replace(at, second.size(), "<gml:directedEdge orientation=\"+\" xlink:href=\"#1008\"/>");
+  const int line = 1 + static_cast<int>(std::count(broken.begin(), broken.begin() + static_cast<long>(at), '\n'));
+  const std::string message = import_error(broken);
+  EXPECT_EQ(message.rfind(bad + ":" + std::to_string(line) + ": error: the outline is broken: edge 1008", 0), 0U)
+      << message;
+  // A scenario entity on an id the map does not have.
+  const std::string scenario =
+      "<?xml version=\"1.0\"?>\n<scenario:scenario xmlns:scenario=\"urn:roborescue:map:scenario\">\n"
+      "  <scenario:civilian scenario:location=\"200\"/>\n  <scenario:civilian scenario:location=\"999\"/>\n"
+      "</scenario:scenario>\n";
+  EXPECT_EQ(import_error(small, scenario), scratch("bad.xml").string() +
+                                               ":4: error: civilian at 999: no building, road or space of " + bad +
+                                               " has that id");
+}
+
+// The binary: a scenario file written whole, and for a bad input exit 2 with nothing written.
+TEST(RcrsImport, CommandLineWritesTheScenarioOrNothing) {
+  const fs::path out = scratch("small.yaml");
+  const auto ok = hexswarm_cli("import rcrs " + kSmall + "map.gml --scenario " + kSmall + "scenario.xml --out " +
+                               out.string());
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  EXPECT_NE(ok.err.find("import: not imported, no counterpart in hexswarm: 1 firestation, 1 hydrant"),
+            std::string::npos)
+      << ok.err;
+  const std::string text = slurp(out);
+  EXPECT_NE(text.find("BSD 3-Clause License"), std::string::npos);
+  EXPECT_NE(text.find("# What the import noted:"), std::string::npos);
+  const auto run = hexswarm_cli("run " + out.string() + " --out " + scratch("small-run").string());
+  EXPECT_EQ(run.code, 0) << run.err;
+
+  const fs::path bad_out = scratch("bad.yaml");
+  const fs::path bad = write("bad.gml", "<?xml version=\"1.0\"?>\n<rcr:map>\n");
+  const auto refused = hexswarm_cli("import rcrs " + bad.string() + " --out " + bad_out.string());
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_EQ(refused.err.rfind(bad.string() + ":", 0), 0U) << refused.err;
+  EXPECT_FALSE(fs::exists(bad_out));
+  EXPECT_FALSE(fs::exists(bad_out.string() + ".tmp"));
+}
+
+}  // namespace
+}  // namespace hexswarm
