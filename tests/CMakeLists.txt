@@ -20,6 +20,9 @@ add_test(NAME Layering.NoLibraryIncludesOneAboveIt COMMAND Python3::Interpreter
 # The docs' benchmark tables are made from bench/results/ (scripts/bench_tables.py).
 add_test(NAME Docs.BenchmarkTablesAreTheResultsData COMMAND Python3::Interpreter
          "${PROJECT_SOURCE_DIR}/scripts/bench_tables.py" --check "${PROJECT_SOURCE_DIR}/docs/benchmarks.md")
+# The shipped RoboCup Rescue cities are what the importer makes of their sources (scenarios/rcrs/).
+add_test(NAME Rcrs.ShippedCitiesAreTheImportOfTheirSources
+         COMMAND "${PROJECT_SOURCE_DIR}/scenarios/rcrs/convert.sh" "$<TARGET_FILE:hexswarm>" --check)
 # Every field the program writes is in docs/outputs.md.
 add_test(NAME Docs.OutputsAreAllDocumented COMMAND Python3::Interpreter
          "${PROJECT_SOURCE_DIR}/tests/check_outputs_doc.py" "$<TARGET_FILE:hexswarm>" "${PROJECT_SOURCE_DIR}")

@@ -87,13 +87,24 @@ TEST(RcrsImport, SmallCityGivesTheRobotsAndTasksWorkedOutByHand) {
 
 TEST(RcrsImport, RefugesCanBeTheStart) {
   RcrsOptions o;
-  o.start_at_refuges = true;
+  o.start = RcrsStart::Refuges;
   const RcrsImport city = import_rcrs(kSmall + "map.gml", kSmall + "scenario.xml", o);
   // Building 202, the refuge, stands for (0, 2); then the nearest free cells, nearest first and lowest
   // id among equals: (0, 1) and (1, 2) one step away, (0, 0) of the three two steps away.
   std::vector<Offset> starts;
   for (const ImportedGroup& g : city.groups) starts.insert(starts.end(), g.start.begin(), g.start.end());
   EXPECT_EQ(starts, (std::vector<Offset>{{0, 2}, {0, 1}, {1, 2}, {0, 0}}));
+}
+
+TEST(RcrsImport, TheTeamCanStartInALineForParallelAlignment) {
+  RcrsOptions o;
+  o.start = RcrsStart::Line;
+  const RcrsImport city = import_rcrs(kSmall + "map.gml", kSmall + "scenario.xml", o);
+  const Scenario s = testing::scenario_from(scenario_text(city, {}));
+  EXPECT_EQ(s.start, StartMode::Line);
+  ASSERT_EQ(s.groups.size(), 3U);
+  EXPECT_EQ(s.groups[0].count, 2);
+  EXPECT_FALSE(s.groups[0].own_start);
 }
 
 // The scenario file loads with the ordinary reader: its terrain gives each cell its class's explore
@@ -207,6 +218,22 @@ TEST(RcrsImport, MalformedFilesAreNamedWithTheirLine) {
   EXPECT_EQ(import_error(small, scenario), scratch("bad.xml").string() +
                                                ":4: error: civilian at 999: no building, road or space of " + bad +
                                                " has that id");
+}
+
+// The shipped cities run to the end with every strategy: every cell explored, every task solved.
+TEST(RcrsImport, ShippedCitiesCompleteWithEveryStrategy) {
+  for (const char* city : {"rcrs/test.yaml", "rcrs/sakae.yaml"}) {
+    for (const auto& strategy : testing::components().strategy_names()) {
+      const Scenario s = testing::shipped(city);
+      check_runnable(s);
+      const RunResult r = testing::run(s, strategy);
+      EXPECT_TRUE(r.completed) << city << " " << strategy << ": " << r.status;
+      EXPECT_EQ(r.cells_explored, r.cells_total) << city << " " << strategy;
+      EXPECT_GE(r.completion_time, r.lower_bound) << city << " " << strategy;
+      const auto j = testing::summary(r);
+      EXPECT_EQ(j["tasks_solved"], j["tasks_total"]) << city << " " << strategy;
+    }
+  }
 }
 
 // The binary: a scenario file written whole, and for a bad input exit 2 with nothing written.

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 
 #include "hexswarm/behaviors/components.hpp"
 #include "hexswarm/sim/scenario_reader.hpp"
@@ -48,9 +49,16 @@ CLI::App* add_import(CLI::App& app, ImportArgs& a) {
   rcrs->add_option("--road-time", a.options.road_time, "grid steps to explore a road or open cell")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
-  rcrs->add_option("--start", a.start, "agents (where scenario.xml puts them) or refuges (all by the refuges)")
-      ->check(CLI::IsMember({"agents", "refuges"}))
-      ->capture_default_str();
+  const std::map<std::string, RcrsStart> starts = {{"agents", RcrsStart::Agents},
+                                                   {"refuges", RcrsStart::Refuges},
+                                                   {"line", RcrsStart::Line},
+                                                   {"corner", RcrsStart::Corner},
+                                                   {"center", RcrsStart::Center}};
+  rcrs->add_option("--start", a.options.start,
+                   "agents (where scenario.xml puts them), refuges (all by the refuges), or the whole team's "
+                   "line, corner or center")
+      ->transform(CLI::CheckedTransformer(starts))
+      ->default_str("agents");
   rcrs->add_option("--civilian-time", a.options.civilian_time, "grid steps of work per civilian")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
@@ -68,9 +76,7 @@ CLI::App* add_import(CLI::App& app, ImportArgs& a) {
   return rcrs;
 }
 
-int run_import(const ImportArgs& args, int argc, char** argv) {
-  ImportArgs a = args;
-  a.options.start_at_refuges = a.start == "refuges";
+int run_import(const ImportArgs& a, int argc, char** argv) {
   RcrsImport city = import_rcrs(a.map, a.scenario, a.options);
   if (!a.name.empty()) city.name = a.name;
   const std::string text = scenario_text(city, provenance(a, argc, argv));
@@ -78,7 +84,7 @@ int run_import(const ImportArgs& args, int argc, char** argv) {
   if (!city.groups.empty()) parse_scenario(text, a.out.empty() ? "<import>" : a.out, {}, shipped_components());
   for (const std::string& note : city.notes) std::cerr << "import: " << note << "\n";
   int robots = 0;
-  for (const ImportedGroup& g : city.groups) robots += static_cast<int>(g.start.size());
+  for (const ImportedGroup& g : city.groups) robots += g.count;
   std::cerr << "import: " << city.name << ": " << city.width << " x " << city.height << " cells (" << city.road_cells
             << " road, " << city.building_cells << " building, " << city.blocked_cells << " blocked), " << robots
             << " robots in " << city.groups.size() << " groups, " << city.tasks.size() << " tasks\n";

@@ -11,7 +11,6 @@ struct ImportArgs {
   std::string map;
   std::string scenario;
   std::string out;  // empty: standard output
-  std::string start = "agents";
   std::string name;  // empty: the city's folder name
   RcrsOptions options;
 };
@@ -20,6 +19,6 @@ struct ImportArgs {
 CLI::App* add_import(CLI::App& app, ImportArgs& args);
 // Writes the scenario (to a temporary file renamed into place), having loaded it with the ordinary
 // reader; prints what the import noted on stderr. Throws ImportError or ScenarioError.
-int run_import(const ImportArgs& args, int argc, char** argv);
+int run_import(const ImportArgs& a, int argc, char** argv);
 
 }  // namespace hexswarm::app

@@ -177,8 +177,8 @@ class Importer {
       }
     }
     if (invalid > 0)
-      out_.notes.push_back(plural(invalid, "cell lies", "cells lie") +
-                           " in buildings with a self-crossing outline; each counts its whole hexagon as floor");
+      out_.notes.push_back("cells in buildings with a self-crossing outline, each counting its whole hexagon as floor: " +
+                           std::to_string(invalid));
   }
 
   bool passable(CellId c) const { return area_of_[c] >= 0; }
@@ -312,15 +312,25 @@ class Importer {
     std::vector<long long> refuges;
     for (const rcrs::Entity& e : p.entities)
       if (e.kind == "refuge") refuges.push_back(e.location);
-    if (o_.start_at_refuges && refuges.empty())
+    const bool at_refuges = o_.start == RcrsStart::Refuges;
+    if (at_refuges && refuges.empty())
       throw ImportError(p.path + ": error: --start refuges, but the scenario has no refuge");
+    if (o_.start == RcrsStart::Line || o_.start == RcrsStart::Corner || o_.start == RcrsStart::Center) {
+      // The reader places the team; only the groups' sizes come from the file.
+      out_.team_start = o_.start == RcrsStart::Line ? "line" : o_.start == RcrsStart::Corner ? "corner" : "center";
+      for (const auto& [kind, type] : agent_kinds()) {
+        const auto n = std::count_if(p.entities.begin(), p.entities.end(), [&](const auto& e) { return e.kind == kind; });
+        if (n > 0) out_.groups.push_back({type, static_cast<int>(n), {}});
+      }
+      return;
+    }
     std::vector<char> taken(map_.cell_count(), 0);
     int moved = 0, agent = 0;
     for (const auto& [kind, type] : agent_kinds()) {
-      ImportedGroup g{type, {}};
+      ImportedGroup g{type, 0, {}};
       for (const rcrs::Entity& e : p.entities) {
         if (e.kind != kind) continue;
-        const long long where = o_.start_at_refuges ? refuges[agent % refuges.size()] : e.location;
+        const long long where = at_refuges ? refuges[agent % refuges.size()] : e.location;
         ++agent;
         CellId from = anchor(where);
         if (from == kNoCell) {
@@ -333,17 +343,18 @@ class Importer {
           throw ImportError(p.path + ":" + std::to_string(e.line) + ": error: no free cell is left for this " + kind);
         taken[c] = 1;
         g.start.push_back(map_.offset(c));
+        ++g.count;
       }
       if (!g.start.empty()) out_.groups.push_back(std::move(g));
     }
     if (moved > 0)
-      out_.notes.push_back(plural(moved, "agent", "agents") +
-                           " placed in a dropped part start on the nearest kept cell instead");
+      out_.notes.push_back("agents placed in a dropped part, started on the nearest kept cell instead: " +
+                           std::to_string(moved));
   }
 
   int team(const std::string& type) const {
     for (const ImportedGroup& g : out_.groups)
-      if (g.type == type) return static_cast<int>(g.start.size());
+      if (g.type == type) return g.count;
     return 0;
   }
 
@@ -413,7 +424,7 @@ class Importer {
     if (unsolvable_fires > 0)
       out_.notes.push_back(plural(unsolvable_fires, "fire", "fires") + " not imported: the team has no fire brigade");
     if (cut_off > 0)
-      out_.notes.push_back(plural(cut_off, "task", "tasks") + " not imported: their area lies in a dropped part");
+      out_.notes.push_back("tasks not imported, their area lying in a dropped part: " + std::to_string(cut_off));
   }
 
   // Entities that are not agents, civilians, fires or refuges: centres (which do not move), hydrants and

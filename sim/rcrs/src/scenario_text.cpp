@@ -37,8 +37,11 @@ std::string scenario_text(const RcrsImport& city, const std::vector<std::string>
   for (const std::string& row : city.rows) os << "      - \"" << row << "\"\n";
   if (!city.groups.empty()) {
     os << "robots:\n";
+    if (!city.team_start.empty()) os << "  start: " << city.team_start << "\n  groups:\n";
     for (const ImportedGroup& g : city.groups) {
-      os << "  - type: " << g.type << "\n    count: " << g.start.size() << "\n    start: [";
+      os << "  - type: " << g.type << "\n    count: " << g.count << "\n";
+      if (g.start.empty()) continue;
+      os << "    start: [";
       for (std::size_t i = 0; i < g.start.size(); ++i) os << (i ? ", " : "") << cell(g.start[i]);
       os << "]\n";
     }

@@ -13,11 +13,15 @@
 
 namespace hexswarm {
 
+// Where the robots start: where scenario.xml puts the agents, by its refuges, or one of the reader's
+// start modes for the whole team (parallel alignment's line, a corner, the centre).
+enum class RcrsStart { Agents, Refuges, Line, Corner, Center };
+
 struct RcrsOptions {
   double cell = 10.0;                  // m between neighbouring cell centres
   double floor_area_per_step = 5.0;    // m^2 of floor one robot searches in a grid step
   int road_time = 1;                   // grid steps to explore a road or open cell
-  bool start_at_refuges = false;       // every robot starts by a refuge, not where scenario.xml puts it
+  RcrsStart start = RcrsStart::Agents;
   int civilian_time = 10;              // grid steps of work per civilian in a building
   int rescuers = 2;                    // at most this many ambulance teams per civilian task
   int fire_time = 30;                  // grid steps to put out a fire
@@ -35,7 +39,8 @@ struct TerrainClass {
 
 struct ImportedGroup {
   std::string type;            // fire_brigade, police_force, ambulance_team
-  std::vector<Offset> start;   // one distinct cell per robot
+  int count = 0;
+  std::vector<Offset> start;   // one distinct cell per robot; empty with a team start mode
 };
 
 struct ImportedTask {
@@ -52,6 +57,7 @@ struct RcrsImport {
   std::vector<TerrainClass> legend;
   std::vector<std::string> rows;  // row 0 (north) first, one character per cell
   std::vector<ImportedGroup> groups;
+  std::string team_start;  // line, corner or center: the whole team's start; empty: the groups' cells
   std::vector<ImportedTask> tasks;
   // What the import changed, dropped or did not understand, one line each (also written to the file).
   std::vector<std::string> notes;
