@@ -306,6 +306,20 @@ TEST(SweepCli, GnuParallelGivesTheLocalEnginesRunsCsv) {
   EXPECT_EQ(slurp(parallel / "table.csv"), slurp(local / "table.csv"));
 }
 
+TEST(SweepCli, AnAxisTheSummaryAlsoReportsHasOneColumn) {
+  // task_allocation is both an axis and a summary field: runs.csv names it once, as the axis.
+  const fs::path dir = scratch("sweep_allocation"), file = scratch("allocation.yaml");
+  std::ofstream(file) << "sweep:\n  scenario: " << kSource << "/scenarios/earthquake.yaml\n"
+                      << "  axes: {task_allocation: [roaming, oracle]}\n  strategies: [gebea]\n  runs: 1\n";
+  const Outcome o = hexswarm_cli("sweep " + file.string() + " --out " + dir.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto rows = csv_rows(slurp(dir / "runs.csv"));
+  ASSERT_EQ(rows.size(), 3U);
+  EXPECT_EQ(std::count(rows[0].begin(), rows[0].end(), "task_allocation"), 1);
+  EXPECT_EQ(rows[1][4], "roaming");
+  EXPECT_EQ(rows[2][4], "oracle");
+}
+
 TEST(SweepCli, AFailedJobLeavesItsErrorAndIsRetriedOnlyWhenAsked) {
   const fs::path dir = scratch("sweep_failing");
   ASSERT_EQ(hexswarm_cli("sweep " + kSmall + " --plan --out " + dir.string()).code, 0);

@@ -9,32 +9,34 @@ here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# city, then the import's options: Sakae at the importer's defaults (10 m cells); the small test city at
-# 5 m, where 10 m cells would leave little of its narrow streets.
-cities=(
-  "sakae"
-  "test --cell 5"
+# The scenario, its city, then the import's options: Sakae at the importer's defaults (10 m cells), and
+# with the team in parallel alignment's line at the west edge; the small test city at 5 m, where 10 m
+# cells would leave little of its narrow streets.
+scenarios=(
+  "sakae sakae"
+  "sakae_line sakae --start line"
+  "test test --cell 5"
 )
 status=0
-for entry in "${cities[@]}"; do
-  read -r city options <<<"$entry"
+for entry in "${scenarios[@]}"; do
+  read -r name city options <<<"$entry"
   mkdir -p "$work/$city/map"
   gunzip -c "$here/sources/$city/map.gml.gz" >"$work/$city/map/map.gml"
   cp "$here/sources/$city/scenario.xml" "$work/$city/map/scenario.xml"
   # Relative paths, so that the file's comment names the files as rcrs-server lays them out.
   # shellcheck disable=SC2086
   (cd "$work" && "$bin" import rcrs "$city/map/map.gml" --scenario "$city/map/scenario.xml" $options \
-     --out "$city.yaml" 2>"$work/$city.log") || { cat "$work/$city.log" >&2; exit 1; }
+     --name "$name" --out "$name.yaml" 2>"$work/$name.log") || { cat "$work/$name.log" >&2; exit 1; }
   if [[ "$check" == --check ]]; then
-    if ! cmp -s "$work/$city.yaml" "$here/$city.yaml"; then
-      echo "convert: $here/$city.yaml is not what the importer makes now (run $0 $1 to remake it):" >&2
-      diff "$here/$city.yaml" "$work/$city.yaml" | head -20 >&2 || true
+    if ! cmp -s "$work/$name.yaml" "$here/$name.yaml"; then
+      echo "convert: $here/$name.yaml is not what the importer makes now (run $0 $1 to remake it):" >&2
+      diff "$here/$name.yaml" "$work/$name.yaml" | head -20 >&2 || true
       status=1
     fi
   else
-    mv "$work/$city.yaml" "$here/$city.yaml"
-    echo "wrote $here/$city.yaml: $(grep "^import: $city:" "$work/$city.log" | sed "s/^import: $city: //")"
+    mv "$work/$name.yaml" "$here/$name.yaml"
+    echo "wrote $here/$name.yaml: $(grep "^import: $name:" "$work/$name.log" | sed "s/^import: $name: //")"
   fi
 done
-[[ "$check" == --check && $status == 0 ]] && echo "convert: every shipped city is what the importer makes"
+[[ "$check" == --check && $status == 0 ]] && echo "convert: every shipped city scenario is what the importer makes"
 exit $status

@@ -1,5 +1,5 @@
 # A RoboCup Rescue city laid out as hex cells, made by:
-#   hexswarm import rcrs sakae/map/map.gml --scenario sakae/map/scenario.xml --out sakae.yaml
+#   hexswarm import rcrs sakae/map/map.gml --scenario sakae/map/scenario.xml --name sakae --out sakae.yaml
 # from the map map.gml (sakae/map/map.gml, 3964882 bytes) and the scenario scenario.xml (sakae/map/scenario.xml, 23033 bytes).
 # The RoboCup Rescue maps and scenarios (github.com/roborescue/rcrs-server) are Copyright (c) 2017-2021,
 # RoboCupRescue, under the BSD 3-Clause License: keep this notice and that licence with copies.

@@ -1,5 +1,5 @@
 # A RoboCup Rescue city laid out as hex cells, made by:
-#   hexswarm import rcrs test/map/map.gml --scenario test/map/scenario.xml --cell 5 --out test.yaml
+#   hexswarm import rcrs test/map/map.gml --scenario test/map/scenario.xml --cell 5 --name test --out test.yaml
 # from the map map.gml (test/map/map.gml, 175891 bytes) and the scenario scenario.xml (test/map/scenario.xml, 663 bytes).
 # The RoboCup Rescue maps and scenarios (github.com/roborescue/rcrs-server) are Copyright (c) 2017-2021,
 # RoboCupRescue, under the BSD 3-Clause License: keep this notice and that licence with copies.

@@ -87,7 +87,8 @@ int run_import(const ImportArgs& a, int argc, char** argv) {
   for (const ImportedGroup& g : city.groups) robots += g.count;
   std::cerr << "import: " << city.name << ": " << city.width << " x " << city.height << " cells (" << city.road_cells
             << " road, " << city.building_cells << " building, " << city.blocked_cells << " blocked), " << robots
-            << " robots in " << city.groups.size() << " groups, " << city.tasks.size() << " tasks\n";
+            << " robots in " << city.groups.size() << " groups, " << city.tasks.size()
+            << (city.tasks.size() == 1 ? " task\n" : " tasks\n");
   if (a.out.empty()) {
     std::cout << text;
     return 0;

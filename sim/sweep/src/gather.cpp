@@ -145,8 +145,10 @@ Gathered gather(const Plan& plan) {
     if (state != JobState::Done) continue;
     Flat flat;
     flatten(read_summary(plan, job), "", flat);
+    // A summary scalar an axis sets (task_allocation) has the axis's column already.
     for (const auto& [key, value] : flat)
-      if (seen.insert(key).second) columns.push_back(key);
+      if (std::find(plan.axes.begin(), plan.axes.end(), key) == plan.axes.end() && seen.insert(key).second)
+        columns.push_back(key);
   }
 
   // The axes' distinct values, in order, for the charts.

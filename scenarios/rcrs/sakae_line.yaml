@@ -1,0 +1,417 @@
+# A RoboCup Rescue city laid out as hex cells, made by:
+#   hexswarm import rcrs sakae/map/map.gml --scenario sakae/map/scenario.xml --start line --name sakae_line --out sakae_line.yaml
+# from the map map.gml (sakae/map/map.gml, 3964882 bytes) and the scenario scenario.xml (sakae/map/scenario.xml, 23033 bytes).
+# The RoboCup Rescue maps and scenarios (github.com/roborescue/rcrs-server) are Copyright (c) 2017-2021,
+# RoboCupRescue, under the BSD 3-Clause License: keep this notice and that licence with copies.
+# Rules of the import (cells, explore times, agents, tasks): docs/rcrs.md of hexswarm.
+#
+# What the import noted:
+#   dropped 32 parts cut off from the largest: 109 cells (59 in buildings), now blocked; a smaller --cell keeps narrow streets open
+#   tasks not imported, their area lying in a dropped part: 1
+# Areas: 626 buildings, 1182 roads, 0 spaces. Cells: 5352 road, 5848 building, 7373 blocked (109 of them cut off).
+name: sakae_line
+map:
+  width: 123
+  height: 151
+  terrain:
+    legend:
+      '.': [1, 1]  # road or open space
+      '#': blocked  # outside every area, or cut off
+      'd': [4, 5]  # building, about 20-28 m^2 of floor in the cell
+      'e': [6, 7]  # building, about 30-38 m^2 of floor in the cell
+      'f': [8, 10]  # building, about 40-53 m^2 of floor in the cell
+      'g': [11, 15]  # building, about 55-78 m^2 of floor in the cell
+      'h': [16, 22]  # building, about 80-113 m^2 of floor in the cell
+    rows:
+      - "######################################################################################################.#hh#################"
+      - "########################################################################################f.f###########.hhg#################"
+      - "############################################################################.#fh########h..h#######fhg..hh#################"
+      - "###################################################.............####ggfgghg..fh#########h.#g#######hhf.e###################"
+      - "##############################..##gf##......hhh#hhhg........#...#####h.h####...gh#########.gghhh####gf#.####ff#############"
+      - "###################..##gghhhh..##gh###.....hhhh#hhhg..###.#.#..########hghh#.############..g#.#g######..hhhhh##############"
+      - "########..eghhhhhhh..#########....hgfgg....fhhhfghgg#..###.#....#######...##..###f#####hhg.g#.######....###################"
+      - "ghhhhhhg..hhhhhhggd..g########.###h#hh#....#######ff...##.#.#...#######f#hh#.fhhhg########.......##f#f#.hhhg##ghf##########"
+      - "hhhhhhhh..####hh####..h#######..#######....#ggg#ghhh...###.#.#..#######ggghh..######fgeggg.fghg#hhhhh#h.#hhh##ghh##########"
+      - "hhhhhhhh..###fhg##h..fg#######..hhh#hhg....e####hhgg...###.##...###gg##h#hhf.#####ghhh#hhf.hghfg#h#hf#f.ghhh##ggf##########"
+      - "ghhhhhhhf..###hh##f#..h########.fhh#fhh.....gghg#####..###.###..ghhghh#ggghh..#####hhhgghh.#ggghh#gff###..........#########"
+      - "ggf######.ghh#hg##f..#########..hhh#hhg....ghhh#gggh...###.##...hhghhf#h#hhg..#####ggg##.#.#............##.ffgggg##########"
+      - "#########..########f..fg#######.########....hhhh#hhhg...##.#.#..#hh#hh#fg#gf#.##............####.#gg#hhf.hhhh#hhh##########"
+      - "f####.....########g..#hh######..gg#g###....#hhhgghhh#..#........##.............###fffggggg.#hhghhghhghh.#hgggfff###########"
+      - "#h###......########g..ghg######..h#f####....fgf###..................#####.###.#hhgghhghh#h..ghhfgfhhfhhf.#f################"
+      - "g####...#.#ggghhg#f#..hh#######.eg#.##.......................#..ghhhhg##hh##..ghh#hhghhg##.##########gg.#hg################"
+      - "#hhhh#...#.ghhhhh##g..#.##...................#.#egggh...#...##...hhhhh##ghh##.#ggf#########.ggg###hhhhhg.gh################"
+      - "ghhgf..##..##....................#f##fg#....ghhfhhhhg...##.###..########gf###.###fhg#fgg#f.#########ggg#.hhhh##############"
+      - "##.................#..#eg##hghh..ghh##hg....#hhh#hhhh...###.###..ghhh########..###hh##hh#hg.fgghhh##gggf.fggge#############"
+      - "......###..####hh#fg..h#g#gh##g..hhg##g#....ghhghhhhg...##.###...hhh#########.####f##fffef#.##.....#####.##################"
+      - "####hhhh##.####ghh#h#..gg##hg###.ef#####.....hhh#hhhh#..###.###..fg########.........##.f###.egg#####gghh.fhhh#hhhg#########"
+      - "####hhhh#..####gg##g..g#g##ef##..#######....#########...######...fggf########.#fgghh#gfe###.hhg####ggf##.hhhhghhh##########"
+      - "####ghhh##..#########..h##gh#hhg.########....####hhhhg..###.###..ghhh########...hhhhgghggg..#ggghhg###fg.#hhh#hhhg#########"
+      - "####hhhhh#.#########..#e###......#######....#####hhhh#..###.##...ggg#####ggg#..e#####hg####.###hhh#hhhhg.fgf##....#########"
+      - "####ghgggg..##.............#ffgf.#hhh####....fggg####f...##.###...hhh####hhhg#.#gggggfg#hhh..gg##.#...............#########"
+      - "#.............#.##gg#..hhg#ghhh..ghh##gh.....hhh#hhhh#..###.###..gggeghhghhh#..#######........................##.##########"
+      - "#.######gg..hhghhgghh..ggg###ggg..##gg#hg....ghhhfhhhh...#....#...ggf#gge#.......................####fg##.g##h##hh#########"
+      - "#hhh###ghg..hghhg#gg#..#########.dgghggh.....hhhfhhhhf...............................####ff.#hhhhh#hhhfg.f###h#ghg#########"
+      - "##hhgfghhh#.gh#gggghh..dggg##ghh..hghh#hh....##...........................###e.#gghfgh###hhf.hhhhgg#hhh#g.h##gf############"
+      - "####gf####..##ghhhhhg..hhhf#ggge............................###..#fggf#g#.ggg..fgf##hg##ghh.####gg#hhhgg.#gghh#############"
+      - "####gh###hf.###hgg#gf...#........................##fgge..##.####..ghhh#g###hhg..#########f##.#...hg#####g.##hhg############"
+      - "##.#gf##f#.........................#ffggg....fhhhg#hhh...######...hggf#g###hh..#####f###fgg#....gh#######.#################"
+      - "##......................fgg#egghg.ghhghhhf....hhhh#ghhg..#######..fggh####.#gh..hhhhh#ghhhhh.###########f.ghhhg#gg#########"
+      - "#........#..egg##gghh..ghhgh#ghh..hhh#hhh....#hhhg####...#######..#.......ggfe..hhhhh#hhhhhf.ghhh######h..hhhh##hg#########"
+      - "###.##hhhhg..hhg#fhhh#..hhhghhghg.fhhhghhg....gg##ffhhg..#######..fghgggg#.hg#..ff#########f.#hhhh#####gf.d#.......########"
+      - "##hh#fgff##.#hh######..#hgggf###..#######....#hhhhfhhh...#######..hhg#ghh##g#g.#ghhhh#hhhhgg.d#.##............##gg#########"
+      - "##ghh#fe###..hhgfg####..####f####..###ghhg....ghhhh#hhh..#######...####hhh#hhh..gggf##...........##.#dggg.fhhgg#ghg########"
+      - "##hh#hh#gg#.####h#####..hhh#f#gg#.gh##hhh.....hhhhgghg#..#######..##fff.#.............###fgg.fhhh#hhh#hhg.hhgh#############"
+      - "##f###gg#hh..#hhhhfggg..gg##hhghh..hh##hhg.....###........................#####.#gghh##h#gff#.hhhghhhgghh########hg########"
+      - "##hhhhf#gge..##hhghhh...h##hgfgge.###....................####.##..egghhf#ggghg..ghhhh#gh####.############.#hhghhgh#########"
+      - "###hhhg#ggh#.##ggg#ff#.........................###gg#hh#..###..##..######hhhhh#.#hhgg##hfh###.ghhhhhf#####.ghh#hghh########"
+      - "##gggg###.#..................####..gggghhg....fhh#hgfhg...####.#...hhhh##hhhhg..#####fgh#h##..hhhhhhfhhhg.fgggghgg.########"
+      - "###................##f...hhg#g####.ghhghhh.....hhfgh#hh...#######..ggggf#ghhhh#..hhhhhghghhhg.####fgghhhh#.hggef##.########"
+      - "##....####f..###fhghhg..ghh##h###..####ggg....#hh#hh#hh...####.#...ghhhh#hhhhh#.#hhhhh#h#hhh#.gggf###..............########"
+      - "###ghh#hghhf.####hhghh#..####gfhh..#####fg#....ghgef#ghf..#####.#..fhhhhfghhhhg..fff.#####.........................########"
+      - "###hhhgh###..####hg###...hhh#g#gg..hhg#hhg....#hh#######..##.#.##...gggg#ff.#......................................########"
+      - "###ghhghgghg..ghf##ghh#..f#######e.#hh#ghh#....########....##......................................................########"
+      - "#####g######..hh###hhh...hhhhfhhh..ghg#f##......##..............................................................##.########"
+      - "###fhhg#gfgg..ghg#fhhh#..ghgg#gggf..f##.............................................................######fgggf.fgg########"
+      - "###hhh#hhhhg.#gg#e#.##................................................................#######.dggh#fhhhhh#hhhh##hhg########"
+      - "####ggf##.................................................................#..###.#gh#hhghghhh#.hhhh#hhhhhfghhhg.ghh########"
+      - "###...........................................................###....hhhg#hhhg#..ghhgh#hhghhf.######hhhhh#hhhh#.hhh########"
+      - "####.............................................####f##...#######..ghhhh##hhh##..hhghhfhghhh#.#####ghhhgfef###############"
+      - "###.................................####.##.....ghh#gg##..#######...hhhhg#ghhg#..ghhghghh#ff#.######..........#.ggh########"
+      - "####.................##...#ggghhhh#.fg##hhh#....ghhh#g###..#######..#######hhh##..gfe####.........#####fggg#ggg#fhhf#######"
+      - "###.....####..fggghhg##..#ghghhhhg..h##fhhf.....########......####..gghhh#ghhh##.....##.##ggg#.ghhhhhhhhhhfgggg.f##########"
+      - "#####gggghfgg..hhhhhgg##..#########.#hgfhhg#....#ggh#ghh#..##...##...hhhhg#hhhf#..hhh#fhhghhhg..hhhhhhhhhgg######f#########"
+      - "####ghhhgh#h#.fhhghh#hh...hhh#####..fg######....ghhgfhhh...###..##..fff########..#ghh#hhh#hhh#.ff##############.f##########"
+      - "#####hhhghg#f..hhgff#ghg..##g#f####..hh##ghh....#hhh#hhhf..#####.#....................#gggghhh.#################....#######"
+      - "########gf###.#gg#ghg###..hhfhg#gg#.fhf##hhf....fgff####...#####.#.........#fgg#..#.......#fgf.fhh##############....#######"
+      - "####ghgggh###..ghh#hh###..#hh#hh#hh..######.................####.#...ghhfhhh#hhh..ghgf##........#.##############.fff#######"
+      - "########hg###..hhfghh###..#f##.....................##dggf..#####.#...hhh#hhgghh#..hhh#ghge##......##############ghhf#######"
+      - "#####hh.gh####.#.#...................#.####g#....hhhh#hhh...#.....#..gggff###ggg#.#hhh#hh#hhhg#......###########.hhh#######"
+      - "####...................#..efggghhhg.#hh#hggh....#hhhg#hhg..#.fhh....#ggh########..fgge#hhfhhhg.#hg#....#ff#################"
+      - "#####......###.#fgffg###...hhhh#hhh..ghghh#h#....#####ghh#..#.hhf.#..gggg########.###f#hh#hhhh#.ghggg......fgggf.ff########"
+      - "####fhh#hghhh..ghh#h####..ghhhhggg#..gg#gg##....#########..###gg.#...ggh#hhh####..fhhh#hh#hhhh..hg#ggg#.............#######"
+      - "#####hhhghghhg.#hhg#h####..hhhhfghh#.######g#....#hhhgghh#..#.....#..fhhh#hhfghhf..hhgeff###.........................######"
+      - "#####hhf##hhg..ggg#ggghh..fgfg##ggg..###f#gh#....ghhh#hhh...###...#..gggeff###..........................##fg#.###...#######"
+      - "#########h#ggg..ghh#h#hh#..###h#ghhg.###gf#hg....#hhhh#hgf..#.###.#........................########.hhhhhhhhf.fhhhgf#######"
+      - "#####hhghg####.fhhgggghh..#hhgh#hhh..gh#h##h#....e#.#.......#........####fggggg##.##fggghhhhhhhh##.fggf#####.#hhhhhh#######"
+      - "#####fhh#h#hhh..hhh#h#hhg..hhghf#hgg..##....................#.#####...############.##hhhhhhhhhhhg##.#########.ghhhhhf######"
+      - "#####hhgggghhg.#ggg#fe##...#........................#.##f#..#######..############.##ghhhhhhhhhhh############.#hhhhhh#######"
+      - "######gg#f####.........................##.##g#....hhghh#hh...#######..############.##hhhhhhhhhhhg###########.#hhhhhhg######"
+      - "#####.......................##egg#gf.#hhghggh....#hh#hg###..#######..#############.##ggf####################.##############"
+      - "######..........dff#f#fhh..fhhghhghh..ghghh#hf....ggg######..#######..############.#########################.ghhhhhhg######"
+      - "#####fgg#hhhhg..###g##hhg..hhh#hh#hg..ff###fg....#fgggghhg..#######...##########...#fggggghhhhhh###########..hhhhhhh#######"
+      - "######hhhghhhh#.####g###g#..hhh##fgg..####h##f....fgf######..#######..############.#ghhhhhhhhhhhh###########.hhhhhhhh######"
+      - "#####fhhfhhhhf..####hhgg#..fgg#gfhhg..##fgghh#....hhhfghhh...######...############.#hhhhhhhhhhhh###########.#######f#######"
+      - "######ggg#hhh#g..hhggg#hhf..hhhghfgg#.fhhhhghh....#hhh#hhhf..#######..############.#hhhhhhhhhhhhh####........hhhh#hhh######"
+      - "######hhg##hgh..fhh#ffhhh..ghhghghhh..hhhgghhg....f.#........#######..############.ghhhhhhhhhhhhg##########.ghhhgghhg######"
+      - "#########fh##gh..hhhgh#gf#..hhh#hghhf..ff#...................#######..#############.hhhhhhhhhhhhh##########..hhhh#hhh######"
+      - "######g#hhhfhhf..hhghgfgg...#.....................###fggg##..#######..##########.#.#hhhhhhhhhhhhg##########.hhhhg#hhg######"
+      - "######ghfhhfgf#....................##..#ff##fh.....ggggff##...######...##########.#.fhhhhhhhhhhhh##########.fhhhh#ggg######"
+      - "######.................###..hhghhhhhf.fhhhg#hg....####ff###..#####.#..###########..##hhhhggggf############.###.......######"
+      - "######....##egg..ghh#hhhgh..ghhg####g..hhhgg#g#....ghh#h###...#####.#..##fggghhhf#..##############....................#####"
+      - "######hhhhh#hhh..hhhghh#f#..hhghghhhg.#gg#####....#hhhgg###..#.###....###gf#.#####...................................######"
+      - "#############hh#.gggfff###..#gghg#ggg..ghhhh###....ghgfh#hh..........................................................######"
+      - "############ff#..####eghhg..fghhgh#hg..hhh#h##.....#.##.................................................#..fggggghhhg######"
+      - "#######hhhhh####.#fgg#hhhh#..hhhghghh#.fff#....................#####........................##f#fggg#ghhhg.ghhhhhhhhh######"
+      - "######ghhhhh#gg#.ghhg#hhgg..fgf...............................................#..#..ghhh#hhhhh#ghhhh#gggg..hhhhhhhhhg######"
+      - "#######hhhggeggf.......................................................#####hhghhhg.#hhhgghhhhh#hhhhf#ffg#.f###############"
+      - "######.............................................#####fgg#...........####gh#hhhh..ghhh#ggggge######hhhg.#################"
+      - "#######.................................#f##ggg.....#####hhh..#######...####hh#####..hhhhfgghhhh#hhhgfhhh..fgggg#hhhh######"
+      - "#######..................#...ggghg##h#.ghgghhhh....######hh#..#######..###fghghhhh#.fhhhfhhhhhh#ghhh#hhh#.ghhhh#ghgg.######"
+      - "#######......###..gghhghhhg..ghhhh##hg..hh#hhg##....#####ggg...#######..ghhhhhghhhg..hhhhfhhhhhh#hhhh#gf#.#####.......#####"
+      - "#######ghhhhhhhg.#hhhh#hhh#..hhhhg####.fhhghhgg....####hhhhg..#######..#hhhhhghhhh#.#hhgfgggf###.....................######"
+      - "########hhhhhhhh#.ggggg####...hhhh#ggg..g#####hg....###ghhhg...#######...fff####......................................#####"
+      - "#######ghhhhhhhg..hhh#h#hhf..hhhhhghhg.#hhhghhh......##ggf#..................................................###..#e#.#####"
+      - "########hhhh###f#.fhhgggghh..#hhhhghhh..ghghggg..................................................#fgg##fg.ghhhhh#..#hh#####"
+      - "#######fhhhfghhh..hhh#.#hhg..ghhhh#hhg..........................................###..gggg#hhhhg.hhhhg##g.#hhhhh#..##hh#####"
+      - "########hhhh#hhhg.#hhg#.ghg...##.........................................#gggh######.#hhhhghhhh.ghhhg#hh#.ggf####..#gh#####"
+      - "########hhhf#ggf........................................................ghhhhgeghh#..ghhhg#####.##ghghh#.##ghhhhhhh#hh#####"
+      - "########..............................................fggggg...#######..#hhhhh#hhhg...hhhhghhhh.hhghh#hh.###hhhhhhhgfgf####"
+      - "########........................#..fgg..fggghhg......ghhhhhh#..##...##..ghhhhh#hhh##.fff##gggg.egf#......##hhhhhhhh#hh#####"
+      - "########............######ge..hhhhhhhhg..hhhhhhhf....hhhhhhhg..##....#...hhhhh#ghhh#............###.#ggg.##ghhhhhhhhfhh####"
+      - "##########fg##hhf.fhhg###fh..#hhhhhhhh#.ghhhhhhh....#hhhhhhh#..#.....#..fhhhhh######.fgggfg###.hh#hhghh.#f#hhhhhhhh#hhf####"
+      - "#########hhhh#hhh..hhh####hg..ghhhhhhhh..hhhhhhhg....ghhhhhhh...#.##.##..hhhhhg#####..hhh#hg##.e##gggg##.hgghhhhhhhh#hh####"
+      - "########ghhhg#hhg..hhh#####...hhhhhhhh#.ghhgghhh....#hhhhhhhf..#..##.#..#hhhhh######.fhhh#####.###hh###.gh#hhhhhhggfghg####"
+      - "#########ggf##ghh#.ghhf#####..fg##g####..####fhhh....ghhhhhhh...#.##..#..ghhhhg#####..hhh#ghhh.ghhghhgh#.hf######.......###"
+      - "############f#hhg..#########..hhhh#hhh#.#hhhghhh#....hhhhhhhg..#.##..#...hhhhh######.#hhh#hhg##ggf#.............#.#########"
+      - "#########hhhhhd###.#fgggghhh..#hhhhhhhh..gh#h#ggg....fhhgggf#...#..##.#..fgggf######..#.............###.fgf##h#hh#.##ff####"
+      - "#########hhhhf###..hhh#hhhhg..ghhh#hgge..hhggfg##.......................................##fgg.fh##h#fg..hh###gghh.ghhhh####"
+      - "#########ghhhh#hhg.#hhhghhhh...gggg####..................###fe...........##f#.#ggghhf.ghhhghhg.hg#fgegf.ghf##g####.hhhhg###"
+      - "#########hhhhgghh..fgge##...................##fgg...#ghhhhhhh........##..hh#hh#hh#hh..gfg######ggghhhh.#hh###g#hh.#hhhh####"
+      - "###########.#....................###fggf.fhgghghhg...#hhhhhhhg..####.##...hhggg###ghg.##gh####.hh#hhhh#.gg######...fff#####"
+      - "#########............##gffhh..ghhf#hhhh..hh.hfggg#...hhhhhhhh...#######..ggghghhhghh..##f####.................#####ghhh####"
+      - "#########.#.f##ghh..hhgggh#hg..hhh##hggg..hg##ghhh...#hhhgfghh..#######...hhgghhhhghg.....####.#ff##gh.#g#h####hhg.ghhhh###"
+      - "#########ghhg##hhf.#hh#h#ghh..d###...###..#.##hhhg...ghhggggh#..#######..e##..........ghg#ghhf.hhh#ghf.h#gh###ghh#.gf######"
+      - "##########gf###fgg..ghh##h#gg..gh#g#gghh..hh.##gg#...#hhh#hfhh...######...###f#gg#fhg..hh##hhh.#####hg.g##hf#####f.###hh###"
+      - "###########ggh#ghg.####g#hgh#..###hgg##f.fhggghhhh...fhhgggfge..######...#hhhgghh#hh#.######hg.fe#fgg.#g#gh##ghhhg.gg#hh###"
+      - "############hhgfhh#.ghh#hg#hh..ghhgghghh..hh#ghhhg....##..................ghhg#####g#..ff#hf####h#fhh#.h##hg##hhhh##h#ghf##"
+      - "###########ghh###f..hhhgghghf..hhghgghgg..f#..........................#...##fggg#hhhf..hghh#hh.hg#hhg.f##f#######.......###"
+      - "############hhh#hh..#hh#hgfgg..##.....................####f##g#..##.#.##..ghhhhhghhhh..ff#.##..............#.#.####.gggg###"
+      - "###########fhgffgg..#.....................##ff#ggh...#hhh#h#eg...######...hgggf###.....####ffg.####gg.#####..hh###.########"
+      - "###########.....................#.f##gghf.ff#hggg##...ghhgggggf..#.....#........###fg..ghf.ghhg.####g#.#hhhh##hhhhg.hh#####"
+      - "##########..........#########..ghhgh#hhh..h#ghhhhh....hhhghhhh...#....#...ghh###eg#hf..hhgg###.d#####.#hhhhh.gg#hh.#hhhgf##"
+      - "############.fg#ghg..hhhh#hhh...hhh#gfhhg..g#hhhhhg...#hhghhhhg........#..#hh####hg#f#.ghghh###.######.ghhhhg.hgggg.fh#hh##"
+      - "##########hhhhg#hh#..hhhh####..ghhgg#hhh#.#######fe...ggg#hhhh...#.....#..hhh####h#hh..###########fgg..fhhhf####ghg.hgghg##"
+      - "################fhg..gggg##hh...ggg#g#ggf..##ghghhh...#hhfghhhg...#....#..#ggfghggghh..#hh#h###.fg####.###f#####fhh.#h#hh##"
+      - "###########hh##fgg#.#######hg..#hhhg#fgg#.###hhhgge...ghh#hhhh#..#.....#..ghh#hh#h#hh..hhh#fh##.hghhh#.###.#####f.#......##"
+      - "###########gh#hhhgg..###f##ggf..hhhghfggg..##..........hhgfhhhh...#..###...hhhghhggghg.#hh#g#f#.fg##......................#"
+      - "###########hh######..hhhf#ggg#.##.#..............##...fhh#hhhhg..#.#####..fgg#gf#.###........................####.f.#hhhg##"
+      - "############.#ghhhg..##...............####.fghfghhh....gff#####...#..........................##.df##gg#.##hhhhg#hhhf.######"
+      - "###########................##..#########e..hhh#hhhh..........................#.##fggg#.ghhhgghg.hh##hh.###gggg#gggf.#h#####"
+      - "###########......##..fgg##fhh#..fgggh##hh#.fhhgghhgf......####f...#######..ghfhhgghhhh..hhhh#hh##f##gg#.#####f######.hh####"
+      - "##########dgg#hhf#g.#hhf##hhg..#hhhhhhhhg..gf####gg...#hhhhhhhf...######...hghhh#hhhhf.#####e##.######.#hhfhhh##ggg##hg####"
+      - "##############ghh#e#.ghh#####..#hhhhhhhhh#.#hhg##fhg...ghhhhhhh#..#######..fh#########..ghh#####.######.gh#ggge#ef#########"
+      - "###################.#hhg#hhh#..hhhhhhhhhh..ghh###hh...#hhhhhhhg...##...#...ggggg#hhhhg.#hgg####.ghhhhh..........###########"
+      - "####################.fgg#hhhf..ghhhhhhhhh#..hhh###hh...ghhhhhhh...##...##..#hhhhh#hhhh#.###f####.hhhggg.#gg##h#hg##########"
+      - "################ghh..####hhg..#hhhhhggggg..ef####.....#hhhhhhhg...#....#...gggf####.....hggg###.#######.ghh##ggh###########"
+      - "####################..######.......................#...ghhhhhhh#..##...##..........####.######f#.######..hhg###hh##########"
+      - "#############################..##########..ggggfhhh#...hhhhhhhh...#....#...ggghhhhhhhh..hhh#hhh#####ff#.ghh###ghh##########"
+      - "##############################gg#########..#hhh#gggg...#####......##....#..#ff#########..hhhfhhf.#hhhhh..ggf###f###########"
+      - "##############################h##########..ggf#egff.....########..#....##..########hhh..ggg#ggf#.##########################"
+      - "##############################h##########..ghhh#hhhf...hhhhhhhhg..##....#...hhhf###ggge.###################################"
+      - "#############################gg#########..#ghhgghhh...ghhhhhhhh#..#....##..ghhh#######..###################################"
+      - "#########################################..fe######...#hhhhhhhhg...#....#...hhhg#######.###################################"
+      - "########################################..#h###hhh#...hhhhhhhhh#..#.###.#..fhhh############################################"
+      - "###############################################ghhg...ghhhhhhhhh....####....ff#############################################"
+      - "##################################################.#######ffggge..#########################################################"
+      - "###########################################################################################################################"
+robots:
+  start: line
+  groups:
+  - type: fire_brigade
+    count: 48
+  - type: police_force
+    count: 42
+  - type: ambulance_team
+    count: 45
+tasks:
+  - {cell: [9, 81], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 201036
+  - {cell: [12, 27], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 199720
+  - {cell: [88, 2], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 193337
+  - {cell: [97, 64], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 189936
+  - {cell: [23, 14], needs: {ambulance_team: 2}, duration: 30}  # 3 civilians in building 194974
+  - {cell: [93, 141], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 202391
+  - {cell: [75, 42], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 190760
+  - {cell: [92, 121], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 197334
+  - {cell: [107, 64], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 189902
+  - {cell: [9, 66], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200551
+  - {cell: [100, 117], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 197687
+  - {cell: [105, 125], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 204589
+  - {cell: [51, 22], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 190998
+  - {cell: [76, 84], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 189531
+  - {cell: [101, 20], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 192226
+  - {cell: [100, 142], needs: {ambulance_team: 2}, duration: 30}  # 3 civilians in building 202755
+  - {cell: [99, 108], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 197493
+  - {cell: [5, 30], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 199865
+  - {cell: [55, 85], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 187476
+  - {cell: [113, 135], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 202863
+  - {cell: [35, 127], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 201668
+  - {cell: [46, 128], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 201797
+  - {cell: [17, 139], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 204043
+  - {cell: [89, 14], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 192091
+  - {cell: [21, 80], needs: {ambulance_team: 2}, duration: 30}  # 3 civilians in building 200912
+  - {cell: [99, 37], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 190572
+  - {cell: [89, 29], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 191423
+  - {cell: [10, 107], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 201403
+  - {cell: [118, 122], needs: {ambulance_team: 2}, duration: 30}  # 3 civilians in building 203167
+  - {cell: [36, 120], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 201634
+  - {cell: [50, 58], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 187365
+  - {cell: [40, 45], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 195585
+  - {cell: [21, 121], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 203873
+  - {cell: [14, 47], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200173
+  - {cell: [101, 17], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 192277
+  - {cell: [95, 125], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 202614
+  - {cell: [103, 37], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 190555
+  - {cell: [90, 106], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 197246
+  - {cell: [12, 121], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 203856
+  - {cell: [70, 63], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 187162
+  - {cell: [92, 100], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 197140
+  - {cell: [35, 74], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 195948
+  - {cell: [28, 70], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 195832
+  - {cell: [102, 8], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 193233
+  - {cell: [79, 119], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 197088
+  - {cell: [14, 16], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 199454
+  - {cell: [80, 90], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 189558
+  - {cell: [11, 71], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 200607
+  - {cell: [50, 12], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 191032
+  - {cell: [33, 64], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 195828
+  - {cell: [16, 60], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200382
+  - {cell: [9, 40], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 199994
+  - {cell: [78, 3], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 193474
+  - {cell: [95, 18], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 192260
+  - {cell: [25, 119], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 201582
+  - {cell: [104, 98], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 204478
+  - {cell: [21, 57], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200348
+  - {cell: [71, 34], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 191147
+  - {cell: [16, 132], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 203958
+  - {cell: [107, 12], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 193054
+  - {cell: [23, 20], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 199684
+  - {cell: [27, 22], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 195084
+  - {cell: [5, 62], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200495
+  - {cell: [19, 67], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200696
+  - {cell: [70, 61], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 187155
+  - {cell: [92, 124], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 202504
+  - {cell: [44, 133], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 201875
+  - {cell: [10, 97], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 201249
+  - {cell: [26, 45], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200138
+  - {cell: [42, 58], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 193414
+  - {cell: [10, 46], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200279
+  - {cell: [50, 137], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 201893
+  - {cell: [71, 66], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 187163
+  - {cell: [106, 118], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 204466
+  - {cell: [10, 44], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200241
+  - {cell: [49, 141], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 204315
+  - {cell: [79, 15], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 192142
+  - {cell: [71, 30], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 191220
+  - {cell: [87, 117], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 197371
+  - {cell: [91, 57], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 190060
+  - {cell: [7, 79], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 201002
+  - {cell: [11, 77], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200984
+  - {cell: [39, 37], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 195368
+  - {cell: [54, 42], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 190843
+  - {cell: [76, 115], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 204438
+  - {cell: [8, 85], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 201155
+  - {cell: [17, 70], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200714
+  - {cell: [37, 7], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 194874
+  - {cell: [112, 75], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 189760
+  - {cell: [100, 102], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 197406
+  - {cell: [19, 34], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200049
+  - {cell: [71, 4], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 191706
+  - {cell: [76, 31], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 191271
+  - {cell: [113, 39], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 190380
+  - {cell: [76, 54], needs: {ambulance_team: 2}, duration: 30}  # 3 civilians in building 186964
+  - {cell: [41, 94], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 196391
+  - {cell: [40, 78], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 196052
+  - {cell: [112, 33], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 190499
+  - {cell: [24, 88], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 201138
+  - {cell: [92, 93], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 204391
+  - {cell: [86, 21], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 192001
+  - {cell: [25, 98], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 201346
+  - {cell: [6, 66], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 200534
+  - {cell: [16, 29], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 199721
+  - {cell: [103, 88], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 189636
+  - {cell: [8, 28], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 199886
+  - {cell: [77, 113], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 196977
+  - {cell: [118, 131], needs: {ambulance_team: 2}, duration: 30}  # 3 civilians in building 203009
+  - {cell: [36, 55], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 195642
+  - {cell: [13, 80], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200985
+  - {cell: [90, 42], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 190669
+  - {cell: [4, 45], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 200207
+  - {cell: [55, 125], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 201983
+  - {cell: [9, 49], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200280
+  - {cell: [97, 50], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 190329
+  - {cell: [33, 87], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 196169
+  - {cell: [11, 135], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 203992
+  - {cell: [37, 110], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 196529
+  - {cell: [43, 147], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 204298
+  - {cell: [31, 47], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 195437
+  - {cell: [74, 60], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 187164
+  - {cell: [113, 125], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 203099
+  - {cell: [18, 9], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 199435
+  - {cell: [77, 122], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 197050
+  - {cell: [80, 103], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 196883
+  - {cell: [45, 97], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 196395
+  - {cell: [41, 73], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 196050
+  - {cell: [99, 123], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 202615
+  - {cell: [44, 74], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 196051
+  - {cell: [88, 35], needs: {ambulance_team: 2}, duration: 30}  # 3 civilians in building 191322
+  - {cell: [88, 9], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 193339
+  - {cell: [44, 119], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 204496
+  - {cell: [111, 40], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 190397
+  - {cell: [35, 87], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 196170
+  - {cell: [84, 10], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 193340
+  - {cell: [42, 97], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 196448
+  - {cell: [86, 92], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 189581
+  - {cell: [35, 33], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 195366
+  - {cell: [71, 33], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 191164
+  - {cell: [87, 125], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 202425
+  - {cell: [74, 116], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 204421
+  - {cell: [4, 49], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200297
+  - {cell: [18, 80], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200783
+  - {cell: [20, 117], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 201522
+  - {cell: [36, 98], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 196358
+  - {cell: [43, 68], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 193431
+  - {cell: [44, 110], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 196548
+  - {cell: [27, 19], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 194996
+  - {cell: [67, 24], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 191829
+  - {cell: [93, 14], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 192422
+  - {cell: [45, 106], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 204588
+  - {cell: [112, 140], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 202919
+  - {cell: [32, 74], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 195947
+  - {cell: [85, 23], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 191961
+  - {cell: [45, 12], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 191581
+  - {cell: [83, 137], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 202228
+  - {cell: [30, 28], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 195087
+  - {cell: [48, 32], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 193445
+  - {cell: [39, 33], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 195367
+  - {cell: [109, 28], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 191547
+  - {cell: [6, 37], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200015
+  - {cell: [72, 36], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 191129
+  - {cell: [96, 114], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 197599
+  - {cell: [74, 9], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 191671
+  - {cell: [40, 87], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 196276
+  - {cell: [68, 30], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 191203
+  - {cell: [47, 26], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 190987
+  - {cell: [113, 70], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 189794
+  - {cell: [105, 107], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 197724
+  - {cell: [55, 67], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 187370
+  - {cell: [90, 125], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 202481
+  - {cell: [6, 70], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200641
+  - {cell: [7, 82], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 201019
+  - {cell: [17, 122], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 203839
+  - {cell: [114, 64], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 189868
+  - {cell: [51, 42], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 190860
+  - {cell: [4, 40], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 199915
+  - {cell: [104, 135], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 202795
+  - {cell: [82, 24], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 191983
+  - {cell: [44, 94], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 196392
+  - {cell: [98, 93], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 204412
+  - {cell: [34, 6], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 203247
+  - {cell: [17, 74], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200872
+  - {cell: [87, 18], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 192057
+  - {cell: [42, 83], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 196273
+  - {cell: [90, 142], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 202322
+  - {cell: [55, 63], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 187368
+  - {cell: [36, 42], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 195529
+  - {cell: [16, 130], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 203941
+  - {cell: [71, 56], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 187008
+  - {cell: [110, 123], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 203026
+  - {cell: [47, 110], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 196549
+  - {cell: [80, 113], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 196938
+  - {cell: [59, 146], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 202035
+  - {cell: [31, 38], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 195256
+  - {cell: [34, 83], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 196167
+  - {cell: [91, 63], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 189953
+  - {cell: [82, 33], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 191378
+  - {cell: [87, 121], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 197333
+  - {cell: [11, 11], needs: {ambulance_team: 2}, duration: 20}  # 2 civilians in building 199497
+  - {cell: [40, 42], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 195530
+  - {cell: [45, 142], needs: {ambulance_team: 2}, duration: 30}  # 3 civilians in building 204264
+  - {cell: [56, 77], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 187376
+  - {cell: [52, 53], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 189400
+  - {cell: [14, 100], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 201250
+  - {cell: [73, 5], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 191772
+  - {cell: [91, 112], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 197264
+  - {cell: [12, 127], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 203907
+  - {cell: [99, 9], needs: {ambulance_team: 2}, duration: 30}  # 3 civilians in building 193232
+  - {cell: [32, 44], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 195436
+  - {cell: [101, 13], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 192347
+  - {cell: [113, 36], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 190482
+  - {cell: [42, 118], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 196749
+  - {cell: [29, 33], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 195317
+  - {cell: [89, 114], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 197266
+  - {cell: [43, 63], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 193426
+  - {cell: [89, 136], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 202340
+  - {cell: [67, 22], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 191846
+  - {cell: [34, 18], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 195147
+  - {cell: [59, 138], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 202017
+  - {cell: [45, 114], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 196745
+  - {cell: [9, 70], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200624
+  - {cell: [90, 79], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 189699
+  - {cell: [19, 60], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200365
+  - {cell: [50, 63], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 192859
+  - {cell: [23, 75], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200748
+  - {cell: [85, 51], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 190094
+  - {cell: [99, 127], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 202653
+  - {cell: [6, 57], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 200476
+  - {cell: [89, 18], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 192074
+  - {cell: [12, 130], needs: {ambulance_team: 1}, duration: 10}  # 1 civilian in building 203975
