@@ -4,6 +4,7 @@
 // runs; malformed files are named with their line; cut-off parts are dropped and said.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "helpers.hpp"
@@ -33,26 +34,26 @@ bool has_note(const RcrsImport& city, const std::string& part) {
 }
 
 // The small city at 10 m cells: cell (0, 0)'s centre is half a cell in from the north-west corner, at
-// (5, 25) m; a row is 8.66 m further south, odd rows 5 m further east. Row 0's centres at x = 5, 15, 25
-// lie in building 200 (x 0-30), x = 35, 45, 55 in building 201 (x 30-58, two floors), x = 65 outside;
-// row 1's at x = 10 ... 50 on the road (x 0-58), x = 60 outside; row 2's at x = 5, 15 in building 202;
-// row 3 is south of every area. Floor area in a cell: a hexagon is 86.60 m^2; row 0's lose 1.04 m^2 at
+// (5, 25) m; a row is 8.66 m further south, odd rows 5 m further east; 6 columns and 3 rows have their
+// first centre on the map (x 0-58, y 0-30). Row 0's centres at x = 5, 15, 25 lie in building 200
+// (x 0-30), x = 35, 45, 55 in building 201 (x 30-58, two floors); row 1's at x = 10 ... 50 on the road
+// (x 0-58), x = 60 off the map; row 2's at x = 5, 15 in building 202, the others outside every area. Floor area in a cell: a hexagon is 86.60 m^2; row 0's lose 1.04 m^2 at
 // each of their tips (outside y 20-30), 84.53 m^2: at 5 m^2 a step, 17 steps (class h, [16, 22]) on one
 // floor and 34 (j, [32, 44]) on two; (5, 0) also loses the strip x 58-60 (13.86 m^2): 2 x 70.67 m^2, 28
 // steps (i, [23, 31]); row 2's lose 20.13 m^2 north of y = 10: 66.47 m^2, 13 steps (g, [11, 15]).
 TEST(RcrsImport, SmallCityGivesTheCellsWorkedOutByHand) {
   const RcrsImport city = import_rcrs(kSmall + "map.gml", kSmall + "scenario.xml", RcrsOptions{});
   EXPECT_EQ(city.name, "small");
-  ASSERT_EQ(city.width, 7);
-  ASSERT_EQ(city.height, 4);
-  EXPECT_EQ(city.rows, (std::vector<std::string>{"hhhjji#", ".....##", "gg#####", "#######"}));
+  ASSERT_EQ(city.width, 6);
+  ASSERT_EQ(city.height, 3);
+  EXPECT_EQ(city.rows, (std::vector<std::string>{"hhhjji", ".....#", "gg####"}));
   std::map<char, std::pair<int, int>> legend;
   for (const TerrainClass& t : city.legend) legend[t.symbol] = t.blocked ? std::pair{0, 0} : std::pair{t.min, t.max};
   EXPECT_EQ(legend, (std::map<char, std::pair<int, int>>{
                         {'.', {1, 1}}, {'#', {0, 0}}, {'g', {11, 15}}, {'h', {16, 22}}, {'i', {23, 31}}, {'j', {32, 44}}}));
   EXPECT_EQ(city.road_cells, 5);
   EXPECT_EQ(city.building_cells, 8);
-  EXPECT_EQ(city.blocked_cells, 15);
+  EXPECT_EQ(city.blocked_cells, 5);
   EXPECT_EQ(city.dropped_cells, 0);
 }
 
@@ -107,6 +108,22 @@ TEST(RcrsImport, TheTeamCanStartInALineForParallelAlignment) {
   EXPECT_FALSE(s.groups[0].own_start);
 }
 
+// --clip keeps a window of the map: building 202 (south of y = 10) and what stands on it are left out.
+TEST(RcrsImport, ClipKeepsAWindowAndSaysWhatItLeftOut) {
+  RcrsOptions o;
+  o.clip = MapWindow{0, 12, 58, 30};
+  const RcrsImport city = import_rcrs(kSmall + "map.gml", kSmall + "scenario.xml", o);
+  EXPECT_EQ(city.rows, (std::vector<std::string>{"hhhjji", ".....#"}));
+  EXPECT_EQ(city.buildings, 2);
+  EXPECT_TRUE(has_note(city, "outside --clip, not imported: 1 ambulanceteam, 1 refuge")) << city.notes.front();
+  // Without an ambulance team the civilians cannot be rescued: said, not made into unsolvable tasks.
+  EXPECT_TRUE(has_note(city, "3 civilians not imported: the team has no ambulance team"));
+  ASSERT_EQ(city.tasks.size(), 1U);
+  EXPECT_EQ(city.tasks[0].needs, (std::vector<std::pair<std::string, int>>{{"fire_brigade", 2}}));
+  o.clip = MapWindow{100, 0, 200, 10};
+  EXPECT_THROW(import_rcrs(kSmall + "map.gml", "", o), ImportError);
+}
+
 // The scenario file loads with the ordinary reader: its terrain gives each cell its class's explore
 // time, its blocked cells are blocked, and a run finishes with every task solved.
 TEST(RcrsImport, TheScenarioLoadsAndRuns) {
@@ -122,6 +139,8 @@ TEST(RcrsImport, TheScenarioLoadsAndRuns) {
   EXPECT_LE(times[map.id({3, 0})], 44);
   EXPECT_GE(times[map.id({0, 2})], 11);
   EXPECT_LE(times[map.id({0, 2})], 15);
+  // The motion level is in the city's metres: 10 m between cell centres.
+  EXPECT_NEAR(s.motion.cell_radius * std::sqrt(3.0), 10.0, 1e-4);
   const RunResult r = testing::run(s, "gebea");
   EXPECT_TRUE(r.completed);
   const auto j = testing::summary(r);
@@ -250,6 +269,9 @@ TEST(RcrsImport, CommandLineWritesTheScenarioOrNothing) {
   EXPECT_NE(text.find("# What the import noted:"), std::string::npos);
   const auto run = hexswarm_cli("run " + out.string() + " --out " + scratch("small-run").string());
   EXPECT_EQ(run.code, 0) << run.err;
+  // And at the motion level, with no contact.
+  const auto valid = hexswarm_cli("validate " + out.string());
+  EXPECT_EQ(valid.code, 0) << valid.out << valid.err;
 
   const fs::path bad_out = scratch("bad.yaml");
   const fs::path bad = write("bad.gml", "<?xml version=\"1.0\"?>\n<rcr:map>\n");

@@ -9,12 +9,13 @@ here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# The scenario, its city, then the import's options: Sakae at the importer's defaults (10 m cells), and
-# with the team in parallel alignment's line at the west edge; the small test city at 5 m, where 10 m
-# cells would leave little of its narrow streets.
+# The scenario, its city, then the import's options: Sakae at the importer's defaults (10 m cells), with
+# the team in parallel alignment's line at the west edge, and its centre (300 m square) for the motion
+# level; the small test city at 5 m, where 10 m cells would leave little of its narrow streets.
 scenarios=(
   "sakae sakae"
   "sakae_line sakae --start line"
+  "sakae_centre sakae --clip 300,300,600,600"
   "test test --cell 5"
 )
 status=0

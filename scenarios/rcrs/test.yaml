@@ -7,11 +7,11 @@
 #
 # What the import noted:
 #   dropped 2 parts cut off from the largest: 19 cells (18 in buildings), now blocked; a smaller --cell keeps narrow streets open
-# Areas: 37 buildings, 58 roads, 0 spaces. Cells: 202 road, 254 building, 666 blocked (19 of them cut off).
+# Areas: 37 buildings, 58 roads, 0 spaces. Cells: 202 road, 254 building, 600 blocked (19 of them cut off).
 name: test
 map:
-  width: 34
-  height: 33
+  width: 33
+  height: 32
   terrain:
     legend:
       '.': [1, 1]  # road or open space
@@ -21,39 +21,40 @@ map:
       'c': [3, 3]  # building, about 15-18 m^2 of floor in the cell
       'd': [4, 5]  # building, about 20-28 m^2 of floor in the cell
     rows:
-      - "#############bb###################"
-      - "###b########cdc###################"
-      - "###dd#######cddc##################"
-      - "##ddd########d####################"
-      - "###dd..................#dd########"
-      - "###c#..########.#.##...bdb########"
-      - "#####..dd#dd#d#ddcdddd#.#d########"
-      - "#####.cdcdd#dccddbdb.....#########"
-      - "#####.....###d####....#b..########"
-      - "#####......#bb.....###bd#.########"
-      - "#####..ccc...##.bc#####cc..#######"
-      - "#####.cddd#.....dd#######.########"
-      - "dddd#..####d#...#d#####dd.ddddddd#"
-      - "dddb#.cdddcdc#..ab####bdb.ddddddb#"
-      - "dd###..ddd#cddc..######cc..####dd#"
-      - "db###.cddb##cdb.cddddbbcb.####bdb#"
-      - "ddcc#..cc#####d..ddddd#dd..#######"
-      - "dddb..bc#######.cddccbbcb.########"
-      - "cccc#..dc######..dd....##..#######"
-      - "#####.cd#######.bcb.#.bdb.########"
-      - "#####..dc######........dd..#######"
-      - "#####.cd#######.....#.bcb.########"
-      - "#####..dc########cddc..cc..#######"
-      - "#####.cc#########ddd#.bdb.########"
-      - "#####..dddc######dddd..dd..#######"
-      - "#####.#ddd#######ddd#.###.########"
-      - "#####..bcc#########.#..cc..#######"
-      - "#####.....................c#######"
-      - "#####.......dd............d#######"
-      - "#######.###bdb###########dd#######"
-      - "########dd##dd###########dd#######"
-      - "#######bdb#bdb###########c########"
-      - "##################################"
+      - "#############bb##################"
+      - "###b########cdc##################"
+      - "###dd#######cddc#################"
+      - "##ddd########d###################"
+      - "###dd..................#dd#######"
+      - "###c#..########.#.##...bdb#######"
+      - "#####..dd#dd#d#ddcdddd#.#d#######"
+      - "#####.cdcdd#dccddbdb.....########"
+      - "#####.....###d####....#b..#######"
+      - "#####......#bb.....###bd#.#######"
+      - "#####..ccc...##.bc#####cc..######"
+      - "#####.cddd#.....dd#######.#######"
+      - "dddd#..####d#...#d#####dd.ddddddd"
+      - "dddb#.cdddcdc#..ab####bdb.ddddddb"
+      - "dd###..ddd#cddc..######cc..####dd"
+      - "db###.cddb##cdb.cddddbbcb.####bdb"
+      - "ddcc#..cc#####d..ddddd#dd..######"
+      - "dddb..bc#######.cddccbbcb.#######"
+      - "cccc#..dc######..dd....##..######"
+      - "#####.cd#######.bcb.#.bdb.#######"
+      - "#####..dc######........dd..######"
+      - "#####.cd#######.....#.bcb.#######"
+      - "#####..dc########cddc..cc..######"
+      - "#####.cc#########ddd#.bdb.#######"
+      - "#####..dddc######dddd..dd..######"
+      - "#####.#ddd#######ddd#.###.#######"
+      - "#####..bcc#########.#..cc..######"
+      - "#####.....................c######"
+      - "#####.......dd............d######"
+      - "#######.###bdb###########dd######"
+      - "########dd##dd###########dd######"
+      - "#######bdb#bdb###########c#######"
+motion:
+  cell_radius: 2.88675
 robots:
   - type: fire_brigade
     count: 1

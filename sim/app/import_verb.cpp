@@ -42,6 +42,11 @@ CLI::App* add_import(CLI::App& app, ImportArgs& a) {
   rcrs->add_option("--cell", a.options.cell, "metres between neighbouring cell centres")
       ->check(CLI::Range(0.1, 10000.0))
       ->capture_default_str();
+  rcrs->add_option_function<std::vector<double>>(
+           "--clip", [&a](const std::vector<double>& w) { a.options.clip = MapWindow{w[0], w[1], w[2], w[3]}; },
+           "only this window of the map, X0,Y0,X1,Y1 in its own metres (y north)")
+      ->delimiter(',')
+      ->expected(4);
   rcrs->add_option("--floor-area-per-step", a.options.floor_area_per_step,
                    "m^2 of building floor a robot searches per grid step")
       ->check(CLI::Range(0.01, 1e9))

@@ -13,6 +13,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <sstream>
 
 #include "hexswarm/sim/metric_layout.hpp"
 #include "rcrs_files.hpp"
@@ -33,10 +34,11 @@ constexpr int kSiteCells = 7;
 
 // The grid over the map: cell (0, 0)'s centre half a cell in from the map's north-west corner (so that
 // no centre falls on the outline of the map's outermost areas), row 0 along the north edge (the map's y
-// points north; a row number grows southwards), enough columns and rows to cover the whole map.
+// points north; a row number grows southwards).
 class Overlay {
  public:
-  Overlay(const rcrs::City& city, double cell) : layout_(cell / std::numbers::sqrt3) {
+  Overlay(const rcrs::City& city, double cell, const std::optional<MapWindow>& clip)
+      : layout_(cell / std::numbers::sqrt3) {
     min_x_ = min_y_ = std::numeric_limits<double>::max();
     max_x_ = max_y_ = std::numeric_limits<double>::lowest();
     for (const rcrs::Area& a : city.areas)
@@ -44,12 +46,18 @@ class Overlay {
         min_x_ = std::min(min_x_, p.x), max_x_ = std::max(max_x_, p.x);
         min_y_ = std::min(min_y_, p.y), max_y_ = std::max(max_y_, p.y);
       }
+    if (clip) {
+      min_x_ = std::max(min_x_, clip->x0), max_x_ = std::min(max_x_, clip->x1);
+      min_y_ = std::max(min_y_, clip->y0), max_y_ = std::min(max_y_, clip->y1);
+    }
     inset_ = cell / 2;
-    width_ = std::max(1, static_cast<int>(std::ceil((max_x_ - min_x_ - inset_) / cell)) + 1);
-    height_ = std::max(1, static_cast<int>(std::ceil((max_y_ - min_y_ - inset_) / (1.5 * layout_.cell_radius()))) + 1);
+    // Every column and row whose first centre lies on the map; the hexagons of the last reach past its edge.
+    width_ = std::max(1, static_cast<int>(std::floor((max_x_ - min_x_ - inset_) / cell)) + 1);
+    height_ = std::max(1, static_cast<int>(std::floor((max_y_ - min_y_ - inset_) / (1.5 * layout_.cell_radius()))) + 1);
   }
   int width() const { return width_; }
   int height() const { return height_; }
+  Box bounds() const { return {{min_x_, min_y_}, {max_x_, max_y_}}; }
   P to_map(const Eigen::Vector2d& v) const { return {min_x_ + inset_ + v.x(), max_y_ - inset_ - v.y()}; }
   P centre(Offset o) const { return to_map(layout_.centre(o)); }
   Polygon hexagon(Offset o) const {
@@ -96,6 +104,13 @@ std::string plural(int n, const std::string& one, const std::string& many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
+// "3 civilian, 1 firestation": counts by kind, as the files name the kinds.
+std::string counts(const std::map<std::string, int>& by_kind) {
+  std::string list;
+  for (const auto& [kind, n] : by_kind) list += (list.empty() ? "" : ", ") + std::to_string(n) + " " + kind;
+  return list;
+}
+
 std::string city_name(const std::string& gml_path) {
   // rcrs-server keeps maps/<city>/map/map.gml: the city is the folder above map/.
   std::filesystem::path p = std::filesystem::path(gml_path).parent_path();
@@ -113,8 +128,9 @@ const std::vector<std::pair<std::string, std::string>>& agent_kinds() {
 
 class Importer {
  public:
-  Importer(const rcrs::City& city, const RcrsOptions& o) : city_(city), o_(o), grid_(city, o.cell), map_(1, 1) {
+  Importer(const rcrs::City& city, const RcrsOptions& o) : city_(city), o_(o), grid_(city, o.cell, o.clip), map_(1, 1) {
     out_.name = city_name(city.path);
+    out_.cell = o.cell;
     out_.width = grid_.width();
     out_.height = grid_.height();
     map_ = HexMap(out_.width, out_.height);
@@ -125,9 +141,10 @@ class Importer {
     keep_largest_part();
     write_terrain();
     if (placement) {
-      place_agents(*placement);
-      place_tasks(*placement);
-      list_other_kinds(*placement);
+      const rcrs::Placement kept = inside_clip(*placement);
+      place_agents(kept);
+      place_tasks(kept);
+      list_other_kinds(kept);
     }
     if (out_.groups.empty()) {
       // Without agents the scenario still needs a team: one robot per refuge would be arbitrary, so the
@@ -138,6 +155,22 @@ class Importer {
   }
 
  private:
+  bool in_bounds(std::size_t area) const { return bg::intersects(polygons_[area], grid_.bounds()); }
+
+  // The entities on areas that reach into --clip's window (all without one); the others are counted by kind.
+  rcrs::Placement inside_clip(const rcrs::Placement& p) {
+    rcrs::Placement kept{p.path, {}};
+    std::map<std::string, int> outside;
+    for (const rcrs::Entity& e : p.entities) {
+      if (in_bounds(city_.by_id.at(e.location)))
+        kept.entities.push_back(e);
+      else
+        ++outside[e.kind];
+    }
+    if (!outside.empty()) out_.notes.push_back("outside --clip, not imported: " + counts(outside));
+    return kept;
+  }
+
   // Per cell: which area its centre lies in (-1: none), and the floor area of buildings inside its hexagon.
   void classify_cells() {
     std::vector<std::pair<Box, std::size_t>> boxes;
@@ -145,6 +178,7 @@ class Importer {
     for (std::size_t i = 0; i < city_.areas.size(); ++i) {
       polygons_.push_back(to_polygon(city_.areas[i]));
       boxes.emplace_back(bg::return_envelope<Box>(polygons_.back()), i);
+      if (!in_bounds(i)) continue;
       const AreaKind k = city_.areas[i].kind;
       ++(k == AreaKind::Building ? out_.buildings : k == AreaKind::Road ? out_.roads : out_.spaces);
     }
@@ -156,6 +190,7 @@ class Importer {
     for (CellId c = 0; c < map_.cell_count(); ++c) {
       const Offset o = map_.offset(c);
       const P centre = grid_.centre(o);
+      if (!bg::covered_by(centre, grid_.bounds())) continue;  // past the map's (or the window's) edge
       const Polygon hex = grid_.hexagon(o);
       hits.clear();
       index.query(bgi::intersects(bg::return_envelope<Box>(hex)), std::back_inserter(hits));
@@ -437,10 +472,7 @@ class Importer {
                                      [&](const auto& k) { return k.first == e.kind; });
       if (!known) ++other[e.kind];
     }
-    if (other.empty()) return;
-    std::string list;
-    for (const auto& [kind, n] : other) list += (list.empty() ? "" : ", ") + std::to_string(n) + " " + kind;
-    out_.notes.push_back("not imported, no counterpart in hexswarm: " + list);
+    if (!other.empty()) out_.notes.push_back("not imported, no counterpart in hexswarm: " + counts(other));
   }
 
   const rcrs::City& city_;
@@ -458,7 +490,18 @@ class Importer {
 
 RcrsImport import_rcrs(const std::string& gml_path, const std::string& scenario_path, const RcrsOptions& options) {
   const rcrs::City city = rcrs::read_city(gml_path);
-  const Overlay probe(city, options.cell);
+  if (const auto& w = options.clip) {
+    const Overlay whole(city, options.cell, std::nullopt);
+    const Box map = whole.bounds();
+    if (!(w->x0 < w->x1 && w->y0 < w->y1) || !bg::intersects(Box{{w->x0, w->y0}, {w->x1, w->y1}}, map)) {
+      std::ostringstream os;
+      os << gml_path << ": error: --clip " << w->x0 << "," << w->y0 << "," << w->x1 << "," << w->y1
+         << " is not a window X0,Y0,X1,Y1 (X0 < X1, Y0 < Y1) on the map, which spans " << map.min_corner().x() << ","
+         << map.min_corner().y() << " to " << map.max_corner().x() << "," << map.max_corner().y() << " m";
+      throw ImportError(os.str());
+    }
+  }
+  const Overlay probe(city, options.cell, options.clip);
   if (probe.width() > 4096 || probe.height() > 4096)
     throw ImportError(gml_path + ": error: at --cell " + std::to_string(options.cell) + " the map is " +
                       std::to_string(probe.width()) + " x " + std::to_string(probe.height()) +

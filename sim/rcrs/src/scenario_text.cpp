@@ -1,5 +1,7 @@
 // The imported city as a scenario file (docs/scenario-keys.md): flow-style lists so that a city of a
 // hundred robots and tasks stays readable, the terrain as its rows of characters.
+#include <iomanip>
+#include <numbers>
 #include <sstream>
 
 #include "hexswarm/sim/rcrs_import.hpp"
@@ -35,6 +37,8 @@ std::string scenario_text(const RcrsImport& city, const std::vector<std::string>
   }
   os << "    rows:\n";
   for (const std::string& row : city.rows) os << "      - \"" << row << "\"\n";
+  // The motion level in the city's own metres: a cell's centre to its corner.
+  os << "motion:\n  cell_radius: " << std::setprecision(6) << city.cell / std::numbers::sqrt3 << "\n";
   if (!city.groups.empty()) {
     os << "robots:\n";
     if (!city.team_start.empty()) os << "  start: " << city.team_start << "\n  groups:\n";

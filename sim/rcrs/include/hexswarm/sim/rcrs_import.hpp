@@ -4,6 +4,7 @@
 // ground, the agents as typed robot groups and the civilians and fires as tasks (docs/rcrs.md has the
 // rules). The result is plain data that scenario_text() writes as a scenario file the ordinary reader
 // loads.
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -17,8 +18,14 @@ namespace hexswarm {
 // start modes for the whole team (parallel alignment's line, a corner, the centre).
 enum class RcrsStart { Agents, Refuges, Line, Corner, Center };
 
+// A window of the map, in its own coordinates (m, y north).
+struct MapWindow {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
 struct RcrsOptions {
   double cell = 10.0;                  // m between neighbouring cell centres
+  std::optional<MapWindow> clip;       // only this part of the map; entities outside it are left out
   double floor_area_per_step = 5.0;    // m^2 of floor one robot searches in a grid step
   int road_time = 1;                   // grid steps to explore a road or open cell
   RcrsStart start = RcrsStart::Agents;
@@ -52,6 +59,7 @@ struct ImportedTask {
 
 struct RcrsImport {
   std::string name;
+  double cell = 10.0;  // m between neighbouring cell centres, for the motion level's cell_radius
   int width = 0;
   int height = 0;
   std::vector<TerrainClass> legend;
