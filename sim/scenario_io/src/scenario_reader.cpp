@@ -51,7 +51,7 @@ std::vector<SchemaSection> core_schema(const Registry& registry) {
   map.structured("blocked", "list of [col, row]", "[]", "cells on the map",
                  "impassable cells; not counted for coverage");
   map.structured("terrain", "{legend, rows}", "none", "-",
-                 "cells drawn as text, one character per cell: its explore time, or blocked (docs/scenarios.md)");
+                 "cells drawn as text, one character per cell: its explore time, or blocked (docs/guide-first-scenario.md)");
   out.push_back({"map", std::move(map)});
   OptionSchema terrain;
   terrain
