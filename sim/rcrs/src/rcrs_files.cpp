@@ -24,6 +24,8 @@ class XmlFile {
     std::stringstream text;
     text << in.rdbuf();
     text_ = text.str();
+    for (std::size_t i = 0; i < text_.size(); ++i)
+      if (text_[i] == '\n') newlines_.push_back(static_cast<std::ptrdiff_t>(i));
     const pugi::xml_parse_result r = doc_.load_buffer(text_.data(), text_.size());
     if (!r) fail_at(r.offset, std::string("not well-formed XML: ") + r.description());
   }
@@ -35,10 +37,10 @@ class XmlFile {
   [[noreturn]] void fail(const pugi::xml_node& n, const std::string& msg) const { fail_at(n.offset_debug(), msg); }
 
  private:
+  // 1 + the newlines before `offset`.
   int line_at(std::ptrdiff_t offset) const {
     if (offset < 0) return 0;
-    const auto end = text_.begin() + std::min<std::ptrdiff_t>(offset, static_cast<std::ptrdiff_t>(text_.size()));
-    return 1 + static_cast<int>(std::count(text_.begin(), end, '\n'));
+    return 1 + static_cast<int>(std::lower_bound(newlines_.begin(), newlines_.end(), offset) - newlines_.begin());
   }
   [[noreturn]] void fail_at(std::ptrdiff_t offset, const std::string& msg) const {
     throw ImportError(path_ + ":" + std::to_string(line_at(offset)) + ": error: " + msg);
@@ -46,6 +48,7 @@ class XmlFile {
 
   std::string path_;
   std::string text_;
+  std::vector<std::ptrdiff_t> newlines_;  // the offset of every '\n', for line numbers
   pugi::xml_document doc_;
 };
 
@@ -178,7 +181,6 @@ City read_city(const std::string& gml_path) {
       Area area;
       area.id = required_id(f, a, "id", item);
       area.kind = kind;
-      area.line = f.line(a);
       const pugi::xml_node face = child(a, "Face");
       if (!face) f.fail(a, std::string(item) + " " + std::to_string(area.id) + " has no <gml:Face>");
       area.ring = face_ring(f, face, edges, nodes);

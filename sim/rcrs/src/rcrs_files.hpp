@@ -18,7 +18,6 @@ struct Area {
   AreaKind kind = AreaKind::Road;
   std::vector<Point> ring;
   int floors = 1;
-  int line = 0;  // where the file defines it, for messages
 };
 
 struct City {
