@@ -12,6 +12,7 @@ cmake --build "$here/build-fuzz" >/dev/null
 corpus=$(mktemp -d)
 trap 'rm -rf "$corpus"' EXIT
 cp "$here"/scenarios/*.yaml "$corpus"/
+cp "$here"/scenarios/rcrs/test.yaml "$corpus"/rcrs_test.yaml  # a map drawn as terrain
 find "$here/tests/fuzz/regressions" -type f ! -name README.md -exec cp {} "$corpus"/ \;
 log="$corpus.log"
 status=0
