@@ -187,6 +187,9 @@ TEST(RcrsImport, CutOffPartsAreDroppedAndSaid) {
   const RcrsImport city = import_rcrs(write("cut.gml", gml).string(), "", RcrsOptions{});
   EXPECT_GT(city.dropped_cells, 0);
   EXPECT_TRUE(has_note(city, "dropped 1 part cut off from the largest")) << city.notes.front();
+  // Which part: building 101 (x 70-80, y 0-10); the grid's first centre is at (5, 25), a row 8.66 m further
+  // south, so its only cell centres are those of row 2 (y = 7.68) at x = 75.
+  EXPECT_TRUE(has_note(city, "the parts dropped: 1 cell from (75, 8) m")) << city.notes[1];
   // Every kept cell is in building 100 (x 0-40), none east of it.
   int kept = 0;
   for (const std::string& row : city.rows)

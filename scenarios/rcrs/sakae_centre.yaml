@@ -7,6 +7,7 @@
 #
 # What the import noted:
 #   dropped 2 parts cut off from the largest: 4 cells (2 in buildings), now blocked; a smaller --cell keeps narrow streets open
+#     the parts dropped: 3 cells from (580, 552) m; 1 cell from (600, 586) m
 #   outside --clip, not imported: 42 ambulanceteam, 281 civilian, 46 firebrigade, 37 policeforce, 3 refuge
 #   agents placed in a dropped part, started on the nearest kept cell instead: 2
 # Areas: 44 buildings, 83 roads, 0 spaces. Cells: 447 road, 439 building, 164 blocked (4 of them cut off).

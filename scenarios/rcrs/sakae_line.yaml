@@ -7,6 +7,7 @@
 #
 # What the import noted:
 #   dropped 32 parts cut off from the largest: 109 cells (59 in buildings), now blocked; a smaller --cell keeps narrow streets open
+#     the parts dropped: 30 cells from (730, 671) m; 22 cells from (1170, 117) m; 8 cells from (1015, 680) m; 8 cells from (660, 637) m; 7 cells from (660, 1243) m; and 27 smaller
 #   tasks not imported, their area lying in a dropped part: 1
 # Areas: 626 buildings, 1182 roads, 0 spaces. Cells: 5352 road, 5848 building, 7100 blocked (109 of them cut off).
 name: sakae_line

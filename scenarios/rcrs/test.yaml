@@ -7,6 +7,7 @@
 #
 # What the import noted:
 #   dropped 2 parts cut off from the largest: 19 cells (18 in buildings), now blocked; a smaller --cell keeps narrow streets open
+#     the parts dropped: 14 cells from (30, 19) m; 5 cells from (-22, 32) m
 # Areas: 37 buildings, 58 roads, 0 spaces. Cells: 202 road, 254 building, 600 blocked (19 of them cut off).
 name: test
 map:

@@ -13,6 +13,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <iomanip>
 #include <sstream>
 
 #include "hexswarm/sim/metric_layout.hpp"
@@ -243,18 +244,38 @@ class Importer {
                                          std::to_string(o_.cell) + "; try a smaller cell");
     const int largest = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
     int dropped_buildings = 0;
+    std::vector<P> first_cell(sizes.size(), P(0, 0));  // where each part starts (its lowest cell id)
+    std::vector<bool> seen(sizes.size(), false);
     for (CellId c = 0; c < map_.cell_count(); ++c) {
       if (!passable(c) || part[c] == largest) continue;
+      if (!seen[part[c]]) seen[part[c]] = true, first_cell[part[c]] = grid_.centre(map_.offset(c));
       dropped_buildings += building(c);
       area_of_[c] = -1;
       ++out_.dropped_cells;
     }
-    if (sizes.size() > 1)
-      out_.notes.push_back("dropped " + plural(static_cast<int>(sizes.size()) - 1, "part", "parts") +
-                           " cut off from the largest: " + plural(out_.dropped_cells, "cell", "cells") + " (" +
-                           std::to_string(dropped_buildings) + " in buildings), now blocked; a smaller --cell " +
-                           "keeps narrow streets open");
+    if (sizes.size() > 1) note_dropped_parts(sizes, largest, first_cell, dropped_buildings);
     for (CellId c = 0; c < map_.cell_count(); ++c) map_.set_blocked(c, !passable(c));
+  }
+
+  void note_dropped_parts(const std::vector<int>& sizes, int largest, const std::vector<P>& first_cell,
+                          int dropped_buildings) {
+    out_.notes.push_back("dropped " + plural(static_cast<int>(sizes.size()) - 1, "part", "parts") +
+                         " cut off from the largest: " + plural(out_.dropped_cells, "cell", "cells") + " (" +
+                         std::to_string(dropped_buildings) + " in buildings), now blocked; a smaller --cell " +
+                         "keeps narrow streets open");
+    // Which parts, the largest first, where their first cell's centre is in the map's metres.
+    std::vector<int> order;
+    for (int i = 0; i < static_cast<int>(sizes.size()); ++i)
+      if (i != largest) order.push_back(i);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return sizes[a] > sizes[b]; });
+    constexpr std::size_t kListed = 5;
+    std::ostringstream parts;
+    parts << std::fixed << std::setprecision(0);
+    for (std::size_t k = 0; k < std::min(order.size(), kListed); ++k)
+      parts << (k ? "; " : "") << plural(sizes[order[k]], "cell", "cells") << " from (" << first_cell[order[k]].x()
+            << ", " << first_cell[order[k]].y() << ") m";
+    if (order.size() > kListed) parts << "; and " << order.size() - kListed << " smaller";
+    out_.notes.push_back("  the parts dropped: " + parts.str());
   }
 
   void write_terrain() {
