@@ -6,9 +6,16 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
 seconds=${1:-90}
-cmake -S "$here" -B "$here/build-fuzz" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DHEXSWARM_FUZZ=ON \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build "$here/build-fuzz" >/dev/null
+# The build's output only when it fails (clang warns where GCC does not, and -Werror makes that fatal).
+build_log=$(mktemp)
+if ! { cmake -S "$here" -B "$here/build-fuzz" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DHEXSWARM_FUZZ=ON \
+         -DCMAKE_BUILD_TYPE=RelWithDebInfo && cmake --build "$here/build-fuzz"; } >"$build_log" 2>&1; then
+  grep -E "error|Error" "$build_log" | head -20 >&2
+  rm -f "$build_log"
+  echo "fuzz: the fuzzer's build (clang) failed" >&2
+  exit 1
+fi
+rm -f "$build_log"
 corpus=$(mktemp -d)
 trap 'rm -rf "$corpus"' EXIT
 cp "$here"/scenarios/*.yaml "$corpus"/

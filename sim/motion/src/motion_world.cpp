@@ -14,7 +14,6 @@
 namespace hexswarm {
 namespace {
 
-constexpr double kSqrt3 = std::numbers::sqrt3;
 constexpr double kPi = std::numbers::pi;
 // Fixture tags: a robot's is its id + 1; a static fixture's is kStaticTag + its ObstacleKind.
 constexpr std::uintptr_t kStaticTag = std::uintptr_t{1} << 40;

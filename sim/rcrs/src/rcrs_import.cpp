@@ -374,9 +374,10 @@ class Importer {
     if (o_.start == RcrsStart::Line || o_.start == RcrsStart::Corner || o_.start == RcrsStart::Center) {
       // The reader places the team; only the groups' sizes come from the file.
       out_.team_start = o_.start == RcrsStart::Line ? "line" : o_.start == RcrsStart::Corner ? "corner" : "center";
-      for (const auto& [kind, type] : agent_kinds()) {
-        const auto n = std::count_if(p.entities.begin(), p.entities.end(), [&](const auto& e) { return e.kind == kind; });
-        if (n > 0) out_.groups.push_back({type, static_cast<int>(n), {}});
+      for (const auto& kind : agent_kinds()) {
+        const auto n =
+            std::count_if(p.entities.begin(), p.entities.end(), [&](const auto& e) { return e.kind == kind.first; });
+        if (n > 0) out_.groups.push_back({kind.second, static_cast<int>(n), {}});
       }
       return;
     }
