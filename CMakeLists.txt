@@ -24,6 +24,7 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(pugixml 1.11 REQUIRED)
 # Debian's interpreter, for the Python module and the test scripts: its dist-packages hold python3-numpy
 # and python3-pandas, which another interpreter on PATH (pyenv's) would not see.

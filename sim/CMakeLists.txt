@@ -8,7 +8,7 @@
 #   mission      the loop both levels share, its observers, the grid level
 #   motion       the motion level: Box2D bodies (PRIVATE), OpenMP for sensing and steering
 #   scenario_io  reading scenario and sweep files: yaml-cpp (PRIVATE)
-#   report       summary.json, coverage.csv, compare.json and batches: nlohmann_json, Boost.Math (PRIVATE)
+#   report       summary.json, coverage.csv, compare.json, batches, traces: nlohmann_json, Boost.Math, zlib (PRIVATE)
 #   runner       one run of a strategy at a level, with its pilot and allocator (the CLI's and Python's)
 #   sweep        a sweep's plan, its jobs and their results, gather's tables: nlohmann_json (PRIVATE)
 #   rcrs         importing RoboCup Rescue maps and scenarios: pugixml, Boost.Geometry (PRIVATE)
@@ -46,11 +46,11 @@ add_library(hexswarm::scenario_io ALIAS hexswarm_scenario_io)
 target_include_directories(hexswarm_scenario_io PUBLIC scenario_io/include)
 target_link_libraries(hexswarm_scenario_io PUBLIC hexswarm::model PRIVATE yaml-cpp hexswarm_warnings)
 
-add_library(hexswarm_report report/src/report.cpp report/src/batch.cpp)
+add_library(hexswarm_report report/src/report.cpp report/src/batch.cpp report/src/trace.cpp)
 add_library(hexswarm::report ALIAS hexswarm_report)
 target_include_directories(hexswarm_report PUBLIC report/include)
 target_link_libraries(hexswarm_report PUBLIC hexswarm::mission
-                      PRIVATE nlohmann_json::nlohmann_json Boost::headers Threads::Threads hexswarm_warnings)
+                      PRIVATE nlohmann_json::nlohmann_json Boost::headers Threads::Threads ZLIB::ZLIB hexswarm_warnings)
 # A JSON value must never turn into a string unasked (summary_json's text once came out as a conversion).
 target_compile_definitions(hexswarm_report PRIVATE JSON_USE_IMPLICIT_CONVERSIONS=0)
 

@@ -34,6 +34,7 @@
 #include "hexswarm/sim/runner.hpp"
 #include "hexswarm/sim/scenario_reader.hpp"
 #include "hexswarm/sim/sweep.hpp"
+#include "hexswarm/sim/trace.hpp"
 
 namespace hs = hexswarm;
 
@@ -186,21 +187,36 @@ hs::RunOptions long_run_options() {
   return options;
 }
 
-// Frames go to `frames`, a temporary directory, while the run lasts; the caller moves it into place
-// once every other output is written.
-int record_frames(const TempDir& frames, const std::string& level, const hs::Scenario& sc, hs::RunResult& result) {
-  hs::render::PngFrameRecorder recorder(frames.path().string(), sc.render.width, sc.render.height,
-                                        sc.name + " / " + sc.strategy, sc.render.cell_ids);
-  hs::RunOptions options = long_run_options();
-  options.frames = &recorder;
-  result = run_at(level, sc, sc.strategy, options);
-  return recorder.finish();
+// The robots a trace holds the beliefs of: those listed, or every robot of a run the size of the paper's
+// (the beliefs of thousands would make the trace a copy of the map per robot per tick).
+constexpr int kTraceEveryBeliefUpTo = 64;
+std::vector<hs::RobotId> traced_beliefs(const std::vector<int>& listed, const hs::Scenario& sc) {
+  std::vector<hs::RobotId> out;
+  if (listed.empty()) {
+    if (sc.robot_count() <= kTraceEveryBeliefUpTo)
+      for (hs::RobotId r = 0; r < sc.robot_count(); ++r) out.push_back(r);
+    return out;
+  }
+  for (const int r : listed) {
+    if (r >= sc.robot_count())
+      throw hs::ScenarioError("--trace-beliefs: error: robot " + std::to_string(r) + " is not in the team (ids 0.." +
+                              std::to_string(sc.robot_count() - 1) + ")");
+    out.push_back(r);
+  }
+  return out;
 }
 
-int cmd_run(const Common& c, const std::string& strategy_name, const std::vector<long long>& seed, bool frames,
-            const std::string& video) {
+struct RunOutputs {
+  bool frames = false;
+  std::string video;
+  bool trace = false;
+  std::vector<int> trace_beliefs;
+};
+
+int cmd_run(const Common& c, const std::string& strategy_name, const std::vector<long long>& seed,
+            const RunOutputs& want) {
   check_name("--level", "level", c.level, kLevels);
-  if (!video.empty() && !hs::app::on_path("ffmpeg"))
+  if (!want.video.empty() && !hs::app::on_path("ffmpeg"))
     throw hs::ScenarioError(
         "--video: error: ffmpeg is not installed (apt-get install ffmpeg); the frames alone "
         "need only --frames");
@@ -210,27 +226,43 @@ int cmd_run(const Common& c, const std::string& strategy_name, const std::vector
     sc.strategy = strategy_name;
   }
   if (!seed.empty()) sc.seed = static_cast<std::uint64_t>(seed.front());
-  check_memory(c, sc, c.level, frames || !video.empty(), 1);
+  const bool frames = want.frames || !want.video.empty();
+  check_memory(c, sc, c.level, frames, 1);
   const std::string out = c.out.empty() ? default_out(c, kRunSuffix) : c.out;
-  hs::RunResult r;
-  int written = 0;
-  std::optional<TempDir> frames_dir;
-  if (frames || !video.empty()) {
+  const std::vector<hs::RobotId> beliefs = want.trace ? traced_beliefs(want.trace_beliefs, sc) : std::vector<hs::RobotId>{};
+  hs::RunOptions options = long_run_options();
+  // Frames and the trace go to temporary directories while the run lasts; they are moved into place
+  // once every other output is written.
+  std::optional<TempDir> frames_dir, trace_dir;
+  std::optional<hs::render::PngFrameRecorder> recorder;
+  std::optional<hs::TraceWriter> trace;
+  if (frames) {
     frames_dir.emplace(std::filesystem::path(out) / ".frames.tmp");
-    written = record_frames(*frames_dir, c.level, sc, r);
-  } else {
-    r = run_at(c.level, sc, sc.strategy, long_run_options());
+    recorder.emplace(frames_dir->path().string(), sc.render.width, sc.render.height, sc.name + " / " + sc.strategy,
+                     sc.render.cell_ids);
+    options.frames = &*recorder;
   }
+  if (want.trace) {
+    trace_dir.emplace(std::filesystem::path(out) / ".trace.tmp");
+    trace.emplace((trace_dir->path() / "trace.jsonl.gz").string(),
+                  hs::TraceInfo{sc.name, sc.strategy, c.level, sc.seed, beliefs});
+    options.trace = &*trace;
+  }
+  const hs::RunResult r = run_at(c.level, sc, sc.strategy, options);
+  const int written = recorder ? recorder->finish() : 0;
+  if (trace) trace->close();
   hs::write_outputs(out, {{"summary.json", hs::summary_json(r)}, {"coverage.csv", hs::coverage_csv(r)}});
   if (frames_dir) frames_dir->move_to(std::filesystem::path(out) / "frames");
+  if (trace_dir) std::filesystem::rename(trace_dir->path() / "trace.jsonl.gz", std::filesystem::path(out) / "trace.jsonl.gz");
   print_run(r);
   std::cout << "wrote " << out << "/summary.json and " << out << "/coverage.csv\n";
   if (written > 0) std::cout << "wrote " << written << " frames to " << out << "/frames/\n";
-  if (!video.empty()) {
+  if (trace) std::cout << "wrote " << out << "/trace.jsonl.gz\n";
+  if (!want.video.empty()) {
     const std::string cmd = "ffmpeg -y -loglevel error -framerate 30 -i '" + out + "/frames/frame_%06d.png' " +
-                            "-vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -pix_fmt yuv420p '" + video + "'";
-    if (std::system(cmd.c_str()) != 0) throw std::runtime_error("ffmpeg could not make " + video);
-    std::cout << "wrote " << video << "\n";
+                            "-vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -pix_fmt yuv420p '" + want.video + "'";
+    if (std::system(cmd.c_str()) != 0) throw std::runtime_error("ffmpeg could not make " + want.video);
+    std::cout << "wrote " << want.video << "\n";
   }
   return r.completed ? 0 : 1;
 }
@@ -470,8 +502,7 @@ int main(int argc, char** argv) {
   Common run_opts;
   std::string run_strategy;
   std::vector<long long> run_seed;
-  bool frames = false;
-  std::string video;
+  RunOutputs run_outputs;
   CLI::App* run = app.add_subcommand("run", "run one scenario; writes DIR/summary.json and DIR/coverage.csv");
   add_common(run, run_opts, kRunSuffix);
   run->add_option("--level", run_opts.level, "grid (the paper's model) or motion (Box2D bodies)")
@@ -483,8 +514,14 @@ int main(int argc, char** argv) {
   run->add_option("--seed", run_seed, "seed, overriding the scenario's")
       ->expected(1)
       ->check(CLI::Range(0LL, 1LL << 62));
-  run->add_flag("--frames", frames, "write DIR/frames/frame_NNNNNN.png every render.every grid steps");
-  run->add_option("--video", video, "also make an MP4 of the frames (needs ffmpeg)")->type_name("FILE.mp4");
+  run->add_flag("--frames", run_outputs.frames, "write DIR/frames/frame_NNNNNN.png every render.every grid steps");
+  run->add_option("--video", run_outputs.video, "also make an MP4 of the frames (needs ffmpeg)")->type_name("FILE.mp4");
+  run->add_flag("--trace", run_outputs.trace,
+                "write DIR/trace.jsonl.gz, every step and the robots' beliefs, for hexswarm view (docs/trace.md)");
+  run->add_option("--trace-beliefs", run_outputs.trace_beliefs,
+                  "the robots whose beliefs the trace holds (default: all, up to 64 robots; none beyond)")
+      ->delimiter(',')
+      ->check(CLI::Range(0, 999999));
 
   Common cmp_opts;
   std::vector<std::string> strategies = {"gebea", "parallel_alignment", "frontier"};
@@ -572,7 +609,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
-    if (*run) return cmd_run(run_opts, run_strategy, run_seed, frames, video);
+    if (*run) return cmd_run(run_opts, run_strategy, run_seed, run_outputs);
     if (*val) return cmd_validate(val_opts, val_strategy, val_seed);
     if (*list) {
       std::cout << registry().listing();

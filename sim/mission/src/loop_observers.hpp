@@ -104,16 +104,19 @@ class StrayObserver final : public MissionObserver {
   std::vector<std::pair<Tick, std::vector<RobotId>>> cut_off_;  // failures whose neighbours are apart
 };
 
-// A Frame of the start (nothing explored, as coverage.csv's row 0), then after every render.every (in the
-// level's unit), and of the final state; each frame's time is the ticks done, in grid steps.
+// A Frame of the start (nothing explored, as coverage.csv's row 0), then every `every` ticks, and of the
+// final state; each frame's time is the ticks done, in grid steps. A trace's frames also carry the
+// knowledge (the robots' beliefs).
 class FrameObserver final : public MissionObserver {
  public:
-  FrameObserver(FrameSink& sink, const Scenario& sc, const Locomotion& locomotion, const TaskBoard& tasks)
+  FrameObserver(FrameSink& sink, const Scenario& sc, const Locomotion& locomotion, const TaskBoard& tasks, Tick every,
+                bool with_knowledge)
       : sink_(sink),
         sc_(sc),
         locomotion_(locomotion),
         tasks_(tasks),
-        every_(locomotion.frame_interval(sc.render.every)) {}
+        every_(every),
+        with_knowledge_(with_knowledge) {}
   void start(const WorldState& w) override { emit(0, w); }
   void after_tick(Tick t, const WorldState& w) override {
     if ((t + 1) % every_ == 0) emit(t + 1, w);
@@ -157,6 +160,7 @@ class FrameObserver final : public MissionObserver {
         if (*o > r) f.links.emplace_back(r, *o);
     f.explored_fraction = static_cast<double>(w.explored_cells) / map.passable_count();
     f.networks = topo.component_count();
+    if (with_knowledge_) f.knowledge = &w.knowledge;
     sink_.frame(f);
   }
 
@@ -165,6 +169,7 @@ class FrameObserver final : public MissionObserver {
   const Locomotion& locomotion_;
   const TaskBoard& tasks_;
   const Tick every_;
+  const bool with_knowledge_;
   Tick last_ = -1;
 };
 

@@ -52,8 +52,15 @@ class Mission final : public Sensors {
     strategy_.reset({map_, starts_, k_, sc.comm.range});
     observers_ = {&network_, &strays_};
     if (options.frames) {
-      frame_observer_ = std::make_unique<FrameObserver>(*options.frames, sc_, locomotion_, tasks_);
+      frame_observer_ = std::make_unique<FrameObserver>(*options.frames, sc_, locomotion_, tasks_,
+                                                        locomotion_.frame_interval(sc.render.every), false);
       observers_.push_back(frame_observer_.get());
+    }
+    if (options.trace) {
+      // Every tick at the grid level; at the motion level, whose ticks are decision rounds, every frame.
+      const Tick every = k_ == 1 ? 1 : locomotion_.frame_interval(sc.render.every);
+      trace_observer_ = std::make_unique<FrameObserver>(*options.trace, sc_, locomotion_, tasks_, every, true);
+      observers_.push_back(trace_observer_.get());
     }
     if (options.progress) {
       progress_observer_ = std::make_unique<ProgressObserver>(options.progress);
@@ -379,6 +386,7 @@ class Mission final : public Sensors {
   NetworkObserver network_;
   StrayObserver strays_;
   std::unique_ptr<FrameObserver> frame_observer_;
+  std::unique_ptr<FrameObserver> trace_observer_;
   std::unique_ptr<ProgressObserver> progress_observer_;
   std::vector<MissionObserver*> observers_;  // the run's own, then RunOptions::observers
   const std::atomic<bool>* stop_ = nullptr;

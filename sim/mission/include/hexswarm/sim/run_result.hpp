@@ -127,6 +127,9 @@ struct RunOptions {
   KnowledgeModel knowledge = KnowledgeModel::Automatic;
   // When set, receives a Frame at tick 0, every scenario.render.every ticks, and at the end.
   FrameSink* frames = nullptr;
+  // When set, receives a Frame carrying the knowledge at tick 0, after every tick (every render.every
+  // seconds at the motion level), and at the end: what a trace writes.
+  FrameSink* trace = nullptr;
   // When set, called after every tick with the tick and the explored fraction (for progress lines).
   std::function<void(Tick, double)> progress;
   // Motion level: threads for sensing and steering (results do not depend on it).

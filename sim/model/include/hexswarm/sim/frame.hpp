@@ -9,6 +9,8 @@
 
 namespace hexswarm {
 
+class Knowledge;
+
 // Reexploring: explored already, and a robot that did not hear of it explores it again (overlap).
 enum class CellState : std::uint8_t { Unknown, Exploring, Explored, Blocked, Reexploring };
 
@@ -49,6 +51,8 @@ struct Frame {
   std::vector<Outline> rubble;
   std::vector<TaskMark> tasks;
   std::vector<std::string> groups;  // robot types, in the order the scenario lists its groups
+  // The robots' beliefs, for a trace; set only while a trace's sink is called, and only valid then.
+  const Knowledge* knowledge = nullptr;
 };
 
 class FrameSink {

@@ -1,0 +1,134 @@
+// The run's trace (docs/trace.md): its frames replayed from their changes give the world and every
+// traced robot's belief as the run had them, tick for tick.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "helpers.hpp"
+#include "hexswarm/sim/motion_run.hpp"
+#include "hexswarm/sim/trace.hpp"
+
+namespace fs = std::filesystem;
+
+namespace hexswarm {
+namespace {
+
+using nlohmann::json;
+using testing::hexswarm_cli;
+using testing::scratch;
+
+// Copies a robot's believed-explored cells at one tick, as the C++ side holds them.
+class BeliefAt final : public MissionObserver {
+ public:
+  BeliefAt(Tick tick, RobotId robot) : tick_(tick), robot_(robot) {}
+  void after_tick(Tick t, const WorldState& w) override {
+    if (t + 1 != tick_) return;
+    for (CellId c = 0; c < w.map.cell_count(); ++c)
+      if (w.knowledge.view(robot_).explored(c)) explored.insert(c);
+    explored_cells = w.explored_cells;
+  }
+  std::set<CellId> explored;
+  int explored_cells = -1;
+
+ private:
+  Tick tick_;
+  RobotId robot_;
+};
+
+std::vector<json> trace_of(const Scenario& s, const std::string& strategy, std::vector<MissionObserver*> observers,
+                           RunResult& result, std::vector<RobotId> beliefs) {
+  const fs::path path = scratch("trace.jsonl.gz");
+  {
+    TraceWriter writer(path.string(), TraceInfo{s.name, strategy, "grid", s.seed, std::move(beliefs)});
+    RunOptions options;
+    options.trace = &writer;
+    options.observers = std::move(observers);
+    result = testing::run(s, strategy, options);
+    writer.close();
+  }
+  std::vector<json> lines;
+  for (const std::string& line : read_trace_lines(path.string())) lines.push_back(json::parse(line));
+  return lines;
+}
+
+TEST(Trace, ReplayedFramesGiveTheRunsCoverageAndEveryBelief) {
+  const Scenario s = testing::shipped("paper_fig4.yaml");
+  constexpr Tick kAt = 300;
+  constexpr RobotId kRobot = 4;
+  BeliefAt snapshot(kAt, kRobot);
+  RunResult r;
+  const std::vector<json> lines = trace_of(s, "gebea", {&snapshot}, r, {0, kRobot});
+  ASSERT_TRUE(r.completed);
+  const json& header = lines.front();
+  EXPECT_EQ(header["format"], "hexswarm-trace");
+  EXPECT_EQ(header["width"], 20);
+  EXPECT_EQ(header["robots"], 10);
+  EXPECT_EQ(header["beliefs"], json::array({0, kRobot}));
+  // A frame at tick 0 and after every tick: completion_time + 1 frames, their times 0, 1, 2, ...
+  ASSERT_EQ(lines.size(), static_cast<std::size_t>(r.completion_time) + 2);
+  std::vector<int> state(400, 0);
+  std::set<CellId> believed;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const json& f = lines[i];
+    ASSERT_EQ(f["t"], static_cast<int>(i - 1));
+    for (const auto& change : f["cells"]) state[change[0].get<int>()] = change[1].get<int>();
+    if (f.contains("beliefs") && f["beliefs"].contains(std::to_string(kRobot)))
+      for (const auto& c : f["beliefs"][std::to_string(kRobot)].value("explored", json::array()))
+        believed.insert(c.get<CellId>());
+    // Cells explored or being explored again (states 2 and 4) are those coverage.csv counts.
+    const int explored = static_cast<int>(std::count(state.begin(), state.end(), 2) +
+                                          std::count(state.begin(), state.end(), 4));
+    EXPECT_NEAR(f["explored"].get<double>(), r.coverage[i - 1].explored_fraction, 1e-12) << i;
+    if (f["t"] == kAt) {
+      EXPECT_EQ(explored, snapshot.explored_cells);
+      // The robot's belief, replayed from the trace, is the one the C++ side held at that tick.
+      EXPECT_EQ(believed, snapshot.explored);
+      EXPECT_LT(believed.size(), 400U);  // mid-run: the test would be void on a finished map
+      EXPECT_GT(believed.size(), 0U);
+    }
+    ASSERT_EQ(f["robots"].size(), 10U);
+  }
+  // At the end every cell is explored (a robot may still stand exploring one again).
+  EXPECT_EQ(std::count(state.begin(), state.end(), 2) + std::count(state.begin(), state.end(), 4), 400);
+}
+
+TEST(Trace, RobotsTheTraceDoesNotFollowHaveNoBeliefs) {
+  const Scenario s = testing::shipped("paper_fig4.yaml");
+  RunResult r;
+  const std::vector<json> lines = trace_of(s, "frontier", {}, r, {});
+  for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_FALSE(lines[i].contains("beliefs"));
+}
+
+TEST(Trace, CommandLineWritesTheTraceAndRefusesAnUnknownRobot) {
+  const fs::path out = scratch("trace-run");
+  const std::string paper = std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/paper_fig4.yaml";
+  const auto ok = hexswarm_cli("run " + paper + " --trace --trace-beliefs 1,3 --out " + out.string());
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  const auto lines = read_trace_lines((out / "trace.jsonl.gz").string());
+  EXPECT_EQ(json::parse(lines.front())["beliefs"], json::array({1, 3}));
+  EXPECT_FALSE(fs::exists(out / ".trace.tmp"));
+  const fs::path bad = scratch("trace-bad");
+  const auto refused = hexswarm_cli("run " + paper + " --trace --trace-beliefs 10 --out " + bad.string());
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.err.find("--trace-beliefs: error: robot 10 is not in the team (ids 0..9)"), std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(fs::exists(bad));
+}
+
+TEST(Trace, AtTheMotionLevelFramesCarryPoses) {
+  const fs::path out = scratch("trace-motion");
+  const std::string demo = std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/paper_fig4.yaml";
+  const auto ok = hexswarm_cli("run " + demo + " --level motion --trace --out " + out.string());
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  const auto lines = read_trace_lines((out / "trace.jsonl.gz").string());
+  const json header = json::parse(lines.front());
+  EXPECT_EQ(header["level"], "motion");
+  EXPECT_TRUE(header.contains("robot_radius"));
+  const json frame = json::parse(lines[2]);
+  ASSERT_TRUE(frame.contains("seconds"));
+  EXPECT_EQ(frame["robots"][0].size(), 7U);  // cell, activity, period, failed, x, y, heading
+}
+
+}  // namespace
+}  // namespace hexswarm
