@@ -36,6 +36,7 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED stb)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 # Warnings are errors on our own targets only (PRIVATE), never on the dependencies' headers.
 # -Wno-restrict: GCC 12 reports impossible overlaps inside std::string concatenation at -O3 (GCC bug

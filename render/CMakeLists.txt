@@ -1,4 +1,15 @@
-add_library(hexswarm_render src/osmesa_canvas.cpp src/png.cpp src/scene.cpp src/chart.cpp)
+# The replay viewer's files, built into the library as bytes (embed_assets.cmake).
+set(viewer_files "${CMAKE_CURRENT_SOURCE_DIR}/viewer/index.html" "${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.css"
+                 "${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.js")
+set(viewer_assets_cpp "${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp")
+string(REPLACE ";" "\\;" viewer_files_arg "${viewer_files}")
+add_custom_command(OUTPUT "${viewer_assets_cpp}"
+                   COMMAND "${CMAKE_COMMAND}" "-DFILES=${viewer_files_arg}" "-DOUT=${viewer_assets_cpp}"
+                           -P "${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake"
+                   DEPENDS ${viewer_files} "${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake"
+                   COMMENT "Embedding the viewer's files")
+add_library(hexswarm_render src/osmesa_canvas.cpp src/png.cpp src/scene.cpp src/chart.cpp src/viewer.cpp
+            "${viewer_assets_cpp}")
 add_library(hexswarm::render ALIAS hexswarm_render)
 target_include_directories(hexswarm_render PUBLIC include)
 target_link_libraries(hexswarm_render

@@ -41,6 +41,11 @@ target_sources(hexswarm_tests PRIVATE ${guide_sources})
 add_test(NAME Docs.FirstScenarioGuideRuns COMMAND Python3::Interpreter
          "${PROJECT_SOURCE_DIR}/tests/check_guide_first.py" "$<TARGET_FILE:hexswarm>" "${PROJECT_SOURCE_DIR}")
 
+# The replay viewer in headless Chromium (tests/browser: node's test runner and puppeteer-core, which
+# scripts/bootstrap.sh installs).
+add_test(NAME Browser.Viewer COMMAND node --test "${PROJECT_SOURCE_DIR}/tests/browser/viewer.test.mjs")
+set_tests_properties(Browser.Viewer PROPERTIES ENVIRONMENT "HEXSWARM_BINARY=$<TARGET_FILE:hexswarm>" TIMEOUT 300)
+
 # The Python module (tests/python, pytest) against the command line.
 if(TARGET hexswarm_python)
   add_test(NAME Python.Module COMMAND Python3::Interpreter -m pytest -q -p no:cacheprovider

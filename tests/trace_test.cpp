@@ -127,7 +127,7 @@ TEST(Trace, AtTheMotionLevelFramesCarryPoses) {
   EXPECT_TRUE(header.contains("robot_radius"));
   const json frame = json::parse(lines[2]);
   ASSERT_TRUE(frame.contains("seconds"));
-  EXPECT_EQ(frame["robots"][0].size(), 7U);  // cell, activity, period, failed, x, y, heading
+  EXPECT_EQ(frame["robots"][0].size(), 8U);  // cell, activity, period, failed, target, x, y, heading
 }
 
 }  // namespace

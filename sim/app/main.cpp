@@ -2,7 +2,8 @@
 // seed), compare (paired seeds, several strategies and levels), validate (the motion level, looking for
 // collisions and broken invariants), list (the registered components), keys (every scenario key),
 // sweep, job and gather (a parameter sweep's plan, jobs and tables; the engines are in engines.cpp), and
-// import rcrs (a RoboCup Rescue city as a scenario, import_verb.cpp).
+// import rcrs (a RoboCup Rescue city as a scenario, import_verb.cpp), and view (the replay viewer,
+// view_verb.cpp).
 // Exit codes: 0 success; 1 a run that did not complete, a validation that found a fault, or an output that
 // could not be written; 2 bad usage, a bad scenario or work that cannot fit in memory; 130 and 143
 // stopped by SIGINT and SIGTERM (docs/usage.md).
@@ -23,6 +24,7 @@
 
 #include "engines.hpp"
 #include "import_verb.hpp"
+#include "view_verb.hpp"
 #include "hexswarm/behaviors/components.hpp"
 #include "hexswarm/render/chart.hpp"
 #include "hexswarm/render/scene.hpp"
@@ -601,6 +603,8 @@ int main(int argc, char** argv) {
 
   hs::app::ImportArgs import_args;
   CLI::App* import_rcrs = hs::app::add_import(app, import_args);
+  hs::app::ViewArgs view_args;
+  CLI::App* view = hs::app::add_view(app, view_args);
 
   try {
     app.parse(argc, argv);
@@ -620,6 +624,7 @@ int main(int argc, char** argv) {
     if (*job) return cmd_job(job_dir, job_ids);
     if (*gather) return cmd_gather(gather_dir);
     if (*import_rcrs) return hs::app::run_import(import_args, argc, argv);
+    if (*view) return hs::app::run_view(view_args, g_stop);
     return cmd_compare(cmp_opts, strategies, levels, runs, threads);
   } catch (const hs::RunStopped&) {
     const int signal = g_signal.load();

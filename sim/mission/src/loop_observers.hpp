@@ -145,7 +145,7 @@ class FrameObserver final : public MissionObserver {
     }
     std::vector<CellId> cells;
     for (RobotId r = 0; r < static_cast<RobotId>(w.robots.size()); ++r) {
-      f.robots.push_back({w.robots[r].cell, w.robots[r].activity, w.alive[r] == 0});
+      f.robots.push_back({w.robots[r].cell, w.robots[r].activity, w.alive[r] == 0, w.robots[r].target});
       f.robots.back().group = sc_.robot_group(r);
       if (!tasks_.empty()) f.robots.back().period = tasks_.period(r);
       locomotion_.place(r, f.robots.back());

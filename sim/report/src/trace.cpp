@@ -113,7 +113,8 @@ void TraceWriter::frame(const Frame& f) {
   line["cells"] = cells;
   json robots = json::array();
   for (const RobotMark& m : f.robots) {
-    json r = json::array({m.cell, static_cast<int>(m.activity), static_cast<int>(m.period), m.failed ? 1 : 0});
+    json r = json::array(
+        {m.cell, static_cast<int>(m.activity), static_cast<int>(m.period), m.failed ? 1 : 0, m.target});
     if (m.placed) {
       r.push_back(m.x);
       r.push_back(m.y);

@@ -18,6 +18,7 @@ struct RobotMark {
   CellId cell;
   Activity activity;
   bool failed = false;
+  CellId target = kNoCell;  // the cell it explores or heads for
   // At the motion level: the body's pose, in cell radii from cell (0, 0)'s centre (y grows with rows).
   bool placed = false;
   float x = 0, y = 0, heading = 0;
