@@ -27,8 +27,10 @@ class BeliefAt final : public MissionObserver {
     for (CellId c = 0; c < w.map.cell_count(); ++c)
       if (w.knowledge.view(robot_).explored(c)) explored.insert(c);
     explored_cells = w.explored_cells;
+    for (const RobotState& r : w.robots) cells.push_back(r.cell);
   }
   std::set<CellId> explored;
+  std::vector<CellId> cells;  // each robot's
   int explored_cells = -1;
 
  private:
@@ -68,6 +70,7 @@ TEST(Trace, ReplayedFramesGiveTheRunsCoverageAndEveryBelief) {
   // A frame at tick 0 and after every tick: completion_time + 1 frames, their times 0, 1, 2, ...
   ASSERT_EQ(lines.size(), static_cast<std::size_t>(r.completion_time) + 2);
   std::vector<int> state(400, 0);
+  std::vector<json> robots(10);
   std::set<CellId> believed;
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const json& f = lines[i];
@@ -87,7 +90,13 @@ TEST(Trace, ReplayedFramesGiveTheRunsCoverageAndEveryBelief) {
       EXPECT_LT(believed.size(), 400U);  // mid-run: the test would be void on a finished map
       EXPECT_GT(believed.size(), 0U);
     }
-    ASSERT_EQ(f["robots"].size(), 10U);
+    for (const auto& m : f["robots"]) robots[m[0].get<int>()] = m;
+    if (i == 1) {
+      ASSERT_EQ(f["robots"].size(), 10U);  // the first frame has every robot
+    }
+    if (f["t"] == kAt) {
+      for (RobotId k = 0; k < 10; ++k) EXPECT_EQ(robots[k][1].get<CellId>(), snapshot.cells[k]) << k;
+    }
   }
   // At the end every cell is explored (a robot may still stand exploring one again).
   EXPECT_EQ(std::count(state.begin(), state.end(), 2) + std::count(state.begin(), state.end(), 4), 400);
@@ -127,7 +136,7 @@ TEST(Trace, AtTheMotionLevelFramesCarryPoses) {
   EXPECT_TRUE(header.contains("robot_radius"));
   const json frame = json::parse(lines[2]);
   ASSERT_TRUE(frame.contains("seconds"));
-  EXPECT_EQ(frame["robots"][0].size(), 8U);  // cell, activity, period, failed, target, x, y, heading
+  EXPECT_EQ(frame["robots"][0].size(), 9U);  // id, cell, activity, period, failed, target, x, y, heading
 }
 
 }  // namespace

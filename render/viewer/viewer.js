@@ -8,7 +8,7 @@ const SQRT3 = Math.sqrt(3);
 
 const V = {
   header: null, frames: [], keyframes: [],
-  index: 0, cells: null, beliefs: new Map(), tables: new Map(),
+  index: 0, cells: null, robots: [], beliefs: new Map(), tables: new Map(),
   playing: false, selected: -1, drawn: 0,
   view: { scale: 10, ox: 0, oy: 0 },
 };
@@ -63,35 +63,41 @@ function ingest(text) {
   const h = V.header;
   const cells = new Uint8Array(h.width * h.height);
   for (const c of h.blocked) cells[c] = 3;
+  const robots = new Array(h.robots);
   const beliefs = new Map(h.beliefs.map((r) => [r, new Uint8Array(cells.length)]));
   const tables = new Map(h.beliefs.map((r) => [r, new Map()]));
+  const state = { cells, robots, beliefs, tables };
   V.keyframes = [];
   V.frames.forEach((f, i) => {
-    apply(f, cells, beliefs, tables);
-    if (i % KEYFRAME_EVERY === 0) V.keyframes.push(snapshot(cells, beliefs, tables));
+    apply(f, state);
+    if (i % KEYFRAME_EVERY === 0) V.keyframes.push(snapshot(state));
   });
   $('timeline').max = V.frames.length - 1;
   $('title').textContent = `${h.scenario} / ${h.strategy} (${h.level}, seed ${h.seed})`;
   legend();
 }
 
-function apply(f, cells, beliefs, tables) {
-  for (const [c, s] of f.cells) cells[c] = s;
+// A frame's changes applied to a state {cells, robots, beliefs, tables}; a robot is [cell, activity,
+// period, failed, target(, x, y, heading)].
+function apply(f, state) {
+  for (const [c, s] of f.cells) state.cells[c] = s;
+  for (const m of f.robots) state.robots[m[0]] = m.slice(1);
   if (!f.beliefs) return;
   for (const [r, change] of Object.entries(f.beliefs)) {
-    const b = beliefs.get(Number(r));
+    const b = state.beliefs.get(Number(r));
     for (const c of change.explored || []) b[c] = 1;
     for (const c of change.forgotten || []) b[c] = 0;
-    const t = tables.get(Number(r));
+    const t = state.tables.get(Number(r));
     for (const e of change.table || []) t.set(e[0], e);
   }
 }
 
-function snapshot(cells, beliefs, tables) {
+function snapshot(state) {
   return {
-    cells: cells.slice(),
-    beliefs: new Map([...beliefs].map(([r, b]) => [r, b.slice()])),
-    tables: new Map([...tables].map(([r, t]) => [r, new Map(t)])),
+    cells: state.cells.slice(),
+    robots: state.robots.slice(),
+    beliefs: new Map([...state.beliefs].map(([r, b]) => [r, b.slice()])),
+    tables: new Map([...state.tables].map(([r, t]) => [r, new Map(t)])),
   };
 }
 
@@ -99,10 +105,11 @@ function snapshot(cells, beliefs, tables) {
 function seek(i) {
   i = Math.max(0, Math.min(V.frames.length - 1, i));
   const k = Math.floor(i / KEYFRAME_EVERY);
-  const s = snapshot(V.keyframes[k].cells, V.keyframes[k].beliefs, V.keyframes[k].tables);
-  for (let j = k * KEYFRAME_EVERY + 1; j <= i; ++j) apply(V.frames[j], s.cells, s.beliefs, s.tables);
+  const s = snapshot(V.keyframes[k]);
+  for (let j = k * KEYFRAME_EVERY + 1; j <= i; ++j) apply(V.frames[j], s);
   V.index = i;
   V.cells = s.cells;
+  V.robots = s.robots;
   V.beliefs = s.beliefs;
   V.tables = s.tables;
   $('timeline').value = i;
@@ -120,7 +127,7 @@ function centre(c) {
 
 // A robot's point: its pose at the motion level (cell radii from cell 0's centre), else its cell's centre.
 function robotPoint(r) {
-  const m = V.frames[V.index].robots[r];
+  const m = V.robots[r];
   if (m.length > 5) return [V.view.ox + V.view.scale * m[5], V.view.oy + V.view.scale * m[6]];
   return centre(m[0]);
 }
@@ -147,18 +154,44 @@ function hexagon(ctx, x, y, r) {
   ctx.closePath();
 }
 
+// The cells are drawn on a layer of their own, kept between frames: a frame that follows the one drawn
+// repaints only the cells it changed (a million cells cannot be redrawn 30 times a second).
+const layer = { canvas: document.createElement('canvas'), key: '', index: -1 };
+
+function paintCell(ctx, c) {
+  const [x, y] = centre(c), R = V.view.scale;
+  if (x < -R || y < -R || x > layer.canvas.width + R || y > layer.canvas.height + R) return;
+  ctx.fillStyle = css(PALETTE.cells[V.cells[c]]);
+  if (R < 2.5) {
+    // Below a few pixels a hexagon is a dot: a square covers it (and is an order of magnitude faster).
+    ctx.fillRect(x - R, y - R, 2 * R, 2 * R);
+    return;
+  }
+  hexagon(ctx, x, y, R * 0.94);
+  ctx.fill();
+}
+
+function paintCells(canvas) {
+  const key = [canvas.width, canvas.height, V.view.scale, V.view.ox, V.view.oy].join();
+  const ctx = layer.canvas.getContext('2d');
+  if (key === layer.key && layer.index === V.index - 1) {
+    for (const [c] of V.frames[V.index].cells) paintCell(ctx, c);
+  } else if (key !== layer.key || layer.index !== V.index) {
+    layer.canvas.width = canvas.width;
+    layer.canvas.height = canvas.height;
+    ctx.fillStyle = css(PALETTE.background);
+    ctx.fillRect(0, 0, canvas.width, canvas.height);
+    for (let c = 0; c < V.cells.length; ++c) paintCell(ctx, c);
+  }
+  layer.key = key;
+  layer.index = V.index;
+}
+
 function draw() {
   const canvas = $('map'), ctx = canvas.getContext('2d');
   const f = V.frames[V.index], h = V.header, R = V.view.scale;
-  ctx.fillStyle = css(PALETTE.background);
-  ctx.fillRect(0, 0, canvas.width, canvas.height);
-  for (let c = 0; c < V.cells.length; ++c) {
-    const [x, y] = centre(c);
-    if (x < -R || y < -R || x > canvas.width + R || y > canvas.height + R) continue;
-    hexagon(ctx, x, y, R * 0.94);
-    ctx.fillStyle = css(PALETTE.cells[V.cells[c]]);
-    ctx.fill();
-  }
+  paintCells(canvas);
+  ctx.drawImage(layer.canvas, 0, 0);
   ctx.strokeStyle = css(PALETTE.link);
   ctx.lineWidth = Math.max(1, R * 0.12);
   for (let k = 0; k + 1 < f.links.length; k += 2) {
@@ -177,7 +210,7 @@ function draw() {
   }
   if (V.selected >= 0) drawBelief(ctx);
   const several = h.groups.length > 1;
-  f.robots.forEach((m, r) => {
+  V.robots.forEach((m, r) => {
     const [x, y] = robotPoint(r);
     const size = Math.max(3, R * 0.45);
     if (m[3]) {
@@ -265,7 +298,7 @@ function hud(f) {
     info.textContent = 'Click a robot to see what it believes.';
     return;
   }
-  const r = V.selected, m = f.robots[r], h = V.header, w = h.width;
+  const r = V.selected, m = V.robots[r], h = V.header, w = h.width;
   const cell = (c) => (c < 0 ? 'none' : `(${c % w}, ${Math.floor(c / w)})`);
   let text = `robot ${r}, ${h.groups[h.robot_groups[r]]}\n` +
     `${m[3] ? 'failed' : ACTIVITY[m[1]]}, period ${PERIOD[m[2]]}\ncell ${cell(m[0])}, target ${cell(m[4])}\n`;
@@ -333,7 +366,7 @@ function play(on) {
 function seekForward(n) {
   const target = Math.min(V.frames.length - 1, V.index + n);
   if (n !== 1 || target % KEYFRAME_EVERY === 0) return seek(target);
-  apply(V.frames[target], V.cells, V.beliefs, V.tables);
+  apply(V.frames[target], V);
   V.index = target;
   $('timeline').value = target;
   draw();
@@ -352,7 +385,7 @@ function pick(event) {
   const rect = $('map').getBoundingClientRect();
   const x = event.clientX - rect.left, y = event.clientY - rect.top;
   const reach = Math.max(8, V.view.scale * 0.6);
-  const near = V.frames[V.index].robots.map((m, r) => [Math.hypot(...robotPoint(r).map((v, k) => v - [x, y][k])), r])
+  const near = V.robots.map((m, r) => [Math.hypot(...robotPoint(r).map((v, k) => v - [x, y][k])), r])
     .filter(([d]) => d <= reach)
     .sort((a, b) => a[0] - b[0] || a[1] - b[1])
     .map(([, r]) => r);

@@ -29,11 +29,13 @@ function replay(upTo) {
   const cells = new Uint8Array(trace.header.width * trace.header.height);
   for (const c of trace.header.blocked) cells[c] = 3;
   const beliefs = new Map(trace.header.beliefs.map((r) => [r, new Set()]));
+  const robots = [];
   for (const f of trace.frames) {
     for (const [c, s] of f.cells) cells[c] = s;
+    for (const m of f.robots) robots[m[0]] = m.slice(1);
     for (const [r, change] of Object.entries(f.beliefs || {}))
       for (const c of change.explored || []) beliefs.get(Number(r)).add(c);
-    if (f.t === upTo) return { frame: f, cells, beliefs };
+    if (f.t === upTo) return { frame: f, cells, robots, beliefs };
   }
   throw new Error(`no frame at step ${upTo}`);
 }
@@ -54,7 +56,7 @@ before(async () => {
   execFileSync(binary, ['run', join(root, 'scenarios', 'paper_fig4.yaml'), '--trace', '--out', join(work, 'run')]);
   const lines = gunzipSync(readFileSync(join(work, 'run', 'trace.jsonl.gz'))).toString().split('\n').filter(Boolean);
   trace = { header: JSON.parse(lines[0]), frames: lines.slice(1).map((l) => JSON.parse(l)) };
-  const robots = trace.frames.find((f) => f.t === STEP).robots;
+  const { robots } = replay(STEP);
   ROBOT = robots.findIndex((m, r) => robots.every((o, k) => k === r || o[0] !== m[0]));
   server = spawn(binary, ['view', join(work, 'run')], { stdio: ['ignore', 'pipe', 'inherit'] });
   url = await new Promise((resolve) => server.stdout.once('data', (d) => resolve(d.toString().trim())));
@@ -91,16 +93,16 @@ const pixel = (page, x, y) =>
 test('at a step the page shows the trace: step, coverage, networks, a robot and a cell in their colours', async () => {
   const page = await open(url);
   await seekWithTimeline(page, STEP);
-  const { frame, cells } = replay(STEP);
+  const { frame, cells, robots } = replay(STEP);
   assert.equal(await page.$eval('#tick', (e) => e.textContent), String(STEP));
   assert.equal(Number(await page.$eval('#coverage', (e) => e.dataset.value)), frame.explored);
   assert.equal(await page.$eval('#networks', (e) => e.textContent), String(frame.networks));
   const palette = await page.evaluate(() => PALETTE);
   // A robot's centre is drawn in its activity's colour.
   const [rx, ry] = await page.evaluate((r) => window.viewer.robotPixel(r), ROBOT);
-  assert.deepEqual(await pixel(page, Math.round(rx), Math.round(ry)), palette.activity[frame.robots[ROBOT][1]]);
+  assert.deepEqual(await pixel(page, Math.round(rx), Math.round(ry)), palette.activity[robots[ROBOT][1]]);
   // An explored cell nobody stands on is drawn in the explored colour.
-  const occupied = new Set(frame.robots.map((m) => m[0]));
+  const occupied = new Set(robots.map((m) => m[0]));
   const cell = cells.findIndex((s, c) => s === 2 && !occupied.has(c));
   const [cx, cy] = await page.evaluate((c) => window.viewer.cellPixel(c), cell);
   assert.deepEqual(await pixel(page, Math.round(cx), Math.round(cy)), palette.cells[2]);
@@ -116,7 +118,7 @@ test('clicking a robot overlays exactly the cells its belief holds as explored',
   await page.mouse.click(box.x + x, box.y + y);
   assert.equal(await page.evaluate(() => window.viewer.selected), ROBOT);
   // Clicking where two robots stand takes one, then the other.
-  const robots = replay(STEP).frame.robots;
+  const { robots } = replay(STEP);
   const shared = robots.findIndex((m, r) => robots.some((o, k) => k !== r && o[0] === m[0]));
   if (shared >= 0) {
     const [sx, sy] = await page.evaluate((r) => window.viewer.robotPixel(r), shared);

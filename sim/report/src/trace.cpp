@@ -32,6 +32,7 @@ struct TraceWriter::State {
   gzFile file = nullptr;
   bool started = false;
   std::vector<CellState> cells;  // as of the last frame
+  std::vector<json> robots;      // as of the last frame, each [cell, activity, period, failed, target, ...]
   std::vector<BeliefCopy> beliefs;
 
   void write(const json& line) {
@@ -111,8 +112,11 @@ void TraceWriter::frame(const Frame& f) {
       s.cells[c] = f.cells[c];
     }
   line["cells"] = cells;
+  // Robots whose state changed, each [id, cell, activity, period, failed, target(, x, y, heading)].
+  s.robots.resize(f.robots.size());
   json robots = json::array();
-  for (const RobotMark& m : f.robots) {
+  for (RobotId id = 0; id < static_cast<RobotId>(f.robots.size()); ++id) {
+    const RobotMark& m = f.robots[id];
     json r = json::array(
         {m.cell, static_cast<int>(m.activity), static_cast<int>(m.period), m.failed ? 1 : 0, m.target});
     if (m.placed) {
@@ -120,7 +124,10 @@ void TraceWriter::frame(const Frame& f) {
       r.push_back(m.y);
       r.push_back(m.heading);
     }
-    robots.push_back(r);
+    if (r == s.robots[id]) continue;
+    s.robots[id] = r;
+    r.insert(r.begin(), id);
+    robots.push_back(std::move(r));
   }
   line["robots"] = robots;
   json links = json::array();
