@@ -33,7 +33,8 @@ std::string palette_script() {
          ",\n  period: " + list(5, [](int i) { return palette::period(static_cast<Period>(i)); }) +
          ",\n  task: " + list(4, [](int i) { return palette::task(static_cast<TaskState>(i)); }) +
          ",\n  group: " + list(5, [](int i) { return palette::group(i); }) + ",\n  link: " + rgb(palette::link) +
-         ",\n  failed: " + rgb(palette::failed) + ",\n  text: " + rgb(palette::text) + "\n};\n";
+         ",\n  failed: " + rgb(palette::failed) + ",\n  rubble: " + rgb(palette::rubble) +
+         ",\n  text: " + rgb(palette::text) + "\n};\n";
 }
 
 }  // namespace hexswarm::render

@@ -138,7 +138,7 @@ function fit() {
   const canvas = $('map');
   const h = V.header;
   const w = (h.width + 0.5) * SQRT3, ht = 1.5 * h.height + 0.5;
-  V.view.scale = Math.min(canvas.width / w, canvas.height / ht);
+  V.view.scale = 0.97 * Math.min(canvas.width / w, canvas.height / ht);  // a margin round the map
   V.view.ox = (canvas.width - V.view.scale * (w - SQRT3)) / 2;
   V.view.oy = (canvas.height - V.view.scale * (ht - 2)) / 2;
 }
@@ -171,6 +171,30 @@ function paintCell(ctx, c) {
   ctx.fill();
 }
 
+function paintRubble(ctx) {
+  ctx.fillStyle = css(PALETTE.rubble);
+  for (const piece of V.header.rubble || []) {
+    ctx.beginPath();
+    for (let k = 0; k + 1 < piece.length; k += 2)
+      ctx.lineTo(V.view.ox + V.view.scale * piece[k], V.view.oy + V.view.scale * piece[k + 1]);
+    ctx.closePath();
+    ctx.fill();
+  }
+}
+
+// Each robot's network this frame (connected components of the radio links), for colouring the links.
+function networks(f) {
+  const parent = V.robots.map((_, r) => r);
+  const find = (r) => (parent[r] === r ? r : (parent[r] = find(parent[r])));
+  for (let k = 0; k + 1 < f.links.length; k += 2) parent[find(f.links[k])] = find(f.links[k + 1]);
+  const id = new Map();
+  return V.robots.map((_, r) => {
+    const root = find(r);
+    if (!id.has(root)) id.set(root, id.size);
+    return id.get(root);
+  });
+}
+
 function paintCells(canvas) {
   const key = [canvas.width, canvas.height, V.view.scale, V.view.ox, V.view.oy].join();
   const ctx = layer.canvas.getContext('2d');
@@ -183,6 +207,7 @@ function paintCells(canvas) {
     ctx.fillRect(0, 0, canvas.width, canvas.height);
     for (let c = 0; c < V.cells.length; ++c) paintCell(ctx, c);
   }
+  if (V.header.rubble && layer.index !== V.index) paintRubble(ctx);
   layer.key = key;
   layer.index = V.index;
 }
@@ -192,10 +217,13 @@ function draw() {
   const f = V.frames[V.index], h = V.header, R = V.view.scale;
   paintCells(canvas);
   ctx.drawImage(layer.canvas, 0, 0);
-  ctx.strokeStyle = css(PALETTE.link);
+  // Radio links, each network in a colour of its own (robot 0's in the frames' link colour).
+  const network = networks(f);
+  const colours = [PALETTE.link, ...PALETTE.group];
   ctx.lineWidth = Math.max(1, R * 0.12);
   for (let k = 0; k + 1 < f.links.length; k += 2) {
     const [ax, ay] = robotPoint(f.links[k]), [bx, by] = robotPoint(f.links[k + 1]);
+    ctx.strokeStyle = css(colours[network[f.links[k]] % colours.length]);
     ctx.beginPath();
     ctx.moveTo(ax, ay);
     ctx.lineTo(bx, by);

@@ -52,7 +52,19 @@ struct TraceWriter::State {
       if (f.cells[c] == CellState::Blocked) blocked.push_back(c);
     h["robot_groups"] = group;
     h["blocked"] = blocked;
-    if (f.seconds >= 0) h["robot_radius"] = f.robot_radius;
+    if (f.seconds >= 0) {
+      h["robot_radius"] = f.robot_radius;
+      json rubble = json::array();  // each piece's corners, flat, in cell radii as the poses are
+      for (const Outline& o : f.rubble) {
+        json piece = json::array();
+        for (const auto& [x, y] : o) {
+          piece.push_back(x);
+          piece.push_back(y);
+        }
+        rubble.push_back(piece);
+      }
+      h["rubble"] = rubble;
+    }
     write(h);
     cells.assign(f.cells.size(), CellState::Unknown);
     for (CellId c = 0; c < static_cast<CellId>(f.cells.size()); ++c)
