@@ -24,6 +24,12 @@ json table_entry(RobotId r, const TableEntry& e) {
                       e.listed ? 1 : 0});
 }
 
+// What the trace says of a robot, unchanged.
+bool same_state(const RobotMark& a, const RobotMark& b) {
+  return a.cell == b.cell && a.activity == b.activity && a.period == b.period && a.failed == b.failed &&
+         a.target == b.target && a.x == b.x && a.y == b.y && a.heading == b.heading;
+}
+
 }  // namespace
 
 struct TraceWriter::State {
@@ -32,7 +38,7 @@ struct TraceWriter::State {
   gzFile file = nullptr;
   bool started = false;
   std::vector<CellState> cells;  // as of the last frame
-  std::vector<json> robots;      // as of the last frame, each [cell, activity, period, failed, target, ...]
+  std::vector<RobotMark> robots;  // as of the last frame
   std::vector<BeliefCopy> beliefs;
 
   void write(const json& line) {
@@ -124,23 +130,23 @@ void TraceWriter::frame(const Frame& f) {
       s.cells[c] = f.cells[c];
     }
   line["cells"] = cells;
-  // Robots whose state changed, each [id, cell, activity, period, failed, target(, x, y, heading)].
-  s.robots.resize(f.robots.size());
+  // Robots whose state changed, each [id, cell, activity, period, failed, target(, x, y, heading)]; all of
+  // them in the first frame.
+  const bool first = s.robots.empty();
   json robots = json::array();
   for (RobotId id = 0; id < static_cast<RobotId>(f.robots.size()); ++id) {
     const RobotMark& m = f.robots[id];
+    if (!first && same_state(m, s.robots[id])) continue;
     json r = json::array(
-        {m.cell, static_cast<int>(m.activity), static_cast<int>(m.period), m.failed ? 1 : 0, m.target});
+        {id, m.cell, static_cast<int>(m.activity), static_cast<int>(m.period), m.failed ? 1 : 0, m.target});
     if (m.placed) {
       r.push_back(m.x);
       r.push_back(m.y);
       r.push_back(m.heading);
     }
-    if (r == s.robots[id]) continue;
-    s.robots[id] = r;
-    r.insert(r.begin(), id);
     robots.push_back(std::move(r));
   }
+  s.robots = f.robots;
   line["robots"] = robots;
   json links = json::array();
   for (const auto& [a, b] : f.links) {
