@@ -281,7 +281,7 @@ std::vector<hs::render::CoverageSeries> chart_series(const std::vector<hs::Varia
 }
 
 int cmd_compare(const Common& c, const std::vector<std::string>& strategy_names,
-                const std::vector<std::string>& level_names, int runs, unsigned threads) {
+                const std::vector<std::string>& level_names, int runs, unsigned threads, bool traces) {
   if (level_names.empty()) throw hs::ScenarioError("--levels: error: name at least one level");
   for (const auto& level : level_names) check_name("--levels", "level", level, kLevels);
   check_distinct("--levels", level_names);
@@ -309,15 +309,27 @@ int cmd_compare(const Common& c, const std::vector<std::string>& strategy_names,
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cerr << "compare: " << done << "/" << total << " runs, " << s << " s\n";
   };
-  auto run_variant = [](const hs::Scenario& s, const hs::Variant& v) {
+  const std::string out = c.out.empty() ? default_out(c, kCompareSuffix) : c.out;
+  // With --trace, each run's trace goes to DIR/traces/<variant>-s<seed>/ (a temporary directory until
+  // every other output is written), for `hexswarm view DIR`.
+  std::optional<TempDir> trace_dir;
+  if (traces) trace_dir.emplace(std::filesystem::path(out) / ".traces.tmp");
+  auto run_variant = [&](const hs::Scenario& s, const hs::Variant& v) {
     hs::RunOptions options;
     options.stop = &g_stop;
-    return run_at(v.level, s, v.strategy, options);
+    if (!trace_dir) return run_at(v.level, s, v.strategy, options);
+    const auto dir = trace_dir->path() / (v.label() + "-s" + std::to_string(s.seed));
+    std::filesystem::create_directories(dir);
+    hs::TraceWriter trace((dir / "trace.jsonl.gz").string(),
+                          hs::TraceInfo{s.name, v.strategy, v.level, s.seed, traced_beliefs({}, s)});
+    options.trace = &trace;
+    hs::RunResult r = run_at(v.level, s, v.strategy, options);
+    trace.close();
+    return r;
   };
   const auto results = hs::run_paired(sc, variants, runs, run_variant, threads, progress);
   const std::string text = hs::compare_json(sc.name, strategies, results);
   const auto j = nlohmann::ordered_json::parse(text);  // for the lines printed below
-  const std::string out = c.out.empty() ? default_out(c, kCompareSuffix) : c.out;
   const auto bands = hs::coverage_bands(results);
   // The chart first, beside the others' place, so that a failure to write any of them leaves DIR as it was.
   {
@@ -335,6 +347,7 @@ int cmd_compare(const Common& c, const std::vector<std::string>& strategy_names,
     throw;
   }
   std::filesystem::rename(chart, out + "/coverage.png");
+  if (trace_dir) trace_dir->move_to(std::filesystem::path(out) / "traces");
   bool all_completed = true;
   for (std::size_t s = 0; s < strategies.size(); ++s) {
     const auto& e = j["strategies"][strategies[s]];
@@ -347,6 +360,7 @@ int cmd_compare(const Common& c, const std::vector<std::string>& strategy_names,
   for (const auto& [name, r] : j["ratios"].items())
     std::cout << name << ": " << r["mean"].get<double>() << " +- " << r["ci95"].get<double>() << " (95% CI, paired)\n";
   std::cout << "wrote " << out << "/compare.json, " << out << "/coverage_mean.csv and " << out << "/coverage.png\n";
+  if (traces) std::cout << "wrote a trace of each run to " << out << "/traces/ (hexswarm view " << out << ")\n";
   return all_completed ? 0 : 1;
 }
 
@@ -540,6 +554,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   cmp->add_option("--threads", threads, "worker threads")->check(CLI::Range(1, 256))->capture_default_str();
+  bool cmp_traces = false;
+  cmp->add_flag("--trace", cmp_traces, "also write DIR/traces/<strategy>-s<seed>/trace.jsonl.gz for hexswarm view");
 
   Common val_opts;
   std::string val_strategy;
@@ -625,7 +641,7 @@ int main(int argc, char** argv) {
     if (*gather) return cmd_gather(gather_dir);
     if (*import_rcrs) return hs::app::run_import(import_args, argc, argv);
     if (*view) return hs::app::run_view(view_args, g_stop);
-    return cmd_compare(cmp_opts, strategies, levels, runs, threads);
+    return cmd_compare(cmp_opts, strategies, levels, runs, threads, cmp_traces);
   } catch (const hs::RunStopped&) {
     const int signal = g_signal.load();
     std::cerr << "hexswarm: " << app.get_subcommands().front()->get_name() << " stopped by "

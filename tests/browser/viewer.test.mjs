@@ -2,7 +2,8 @@
 // the paper's scenario with --trace, serves it with `hexswarm view`, and checks what the page shows
 // against the trace itself (replayed here, independently of the viewer's code): the step, coverage and
 // networks at a step, a robot's colour at its pixel, an explored cell's colour, the belief overlay of a
-// clicked robot, playing and the keyboard, the server's refusals, and the self-contained file.
+// clicked robot, playing and the keyboard, the server's refusals, a compare's directory as a list of
+// runs, and the self-contained file.
 // Usage: node --test tests/browser/viewer.test.mjs   (HEXSWARM_BINARY names the binary)
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -168,6 +169,26 @@ test('the server serves nothing outside the viewer and the directory', async () 
   assert.equal(await get('/data/outside/passwd'), 403);
   assert.equal(await get('/etc/passwd'), 404);
   assert.equal(await get('/../../etc/passwd'), 404);
+});
+
+test('a compare directory opens as a list of its runs, each of which opens', async () => {
+  const dir = join(work, 'compare');
+  execFileSync(binary, ['compare', join(root, 'scenarios', 'paper_fig4.yaml'), '--runs', '1', '--trace', '--out', dir]);
+  const list = spawn(binary, ['view', dir], { stdio: ['ignore', 'pipe', 'inherit'] });
+  try {
+    const address = await new Promise((resolve) => list.stdout.once('data', (d) => resolve(d.toString().trim())));
+    const page = await browser.newPage();
+    await page.goto(address);
+    await page.waitForSelector('#runs a');
+    const runs = await page.$$eval('#runs a', (as) => as.map((a) => a.textContent));
+    assert.deepEqual(runs, ['traces/frontier-s1', 'traces/gebea-s1', 'traces/parallel_alignment-s1']);
+    await Promise.all([page.waitForNavigation(), page.click('#runs a:nth-of-type(2)')]);
+    await page.waitForFunction(() => window.viewer && window.viewer.drawn > 0);
+    assert.match(await page.$eval('#title', (e) => e.textContent), /\/ gebea \(grid, seed 1\)/);
+    await page.close();
+  } finally {
+    list.kill('SIGINT');
+  }
 });
 
 test('the self-contained file opens from file:// and shows the same', async () => {
