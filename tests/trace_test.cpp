@@ -39,12 +39,13 @@ class BeliefAt final : public MissionObserver {
 };
 
 std::vector<json> trace_of(const Scenario& s, const std::string& strategy, std::vector<MissionObserver*> observers,
-                           RunResult& result, std::vector<RobotId> beliefs) {
+                           RunResult& result, std::vector<RobotId> beliefs, int every = 1) {
   const fs::path path = scratch("trace.jsonl.gz");
   {
-    TraceWriter writer(path.string(), TraceInfo{s.name, strategy, "grid", s.seed, std::move(beliefs)});
+    TraceWriter writer(path.string(), TraceInfo{s.name, strategy, "grid", s.seed, std::move(beliefs), every});
     RunOptions options;
     options.trace = &writer;
+    options.trace_every = every;
     options.observers = std::move(observers);
     result = testing::run(s, strategy, options);
     writer.close();
@@ -53,6 +54,20 @@ std::vector<json> trace_of(const Scenario& s, const std::string& strategy, std::
   for (const std::string& line : read_trace_lines(path.string())) lines.push_back(json::parse(line));
   return lines;
 }
+
+// The world and one robot's belief as a reader replaying a trace's frames has them.
+struct Replay {
+  std::vector<int> cells = std::vector<int>(400, 0);
+  std::vector<json> robots = std::vector<json>(10);
+  std::set<CellId> believed;
+  void apply(const json& f, RobotId robot) {
+    for (const auto& change : f["cells"]) cells[change[0].get<int>()] = change[1].get<int>();
+    for (const auto& m : f["robots"]) robots[m[0].get<int>()] = m;
+    if (f.contains("beliefs") && f["beliefs"].contains(std::to_string(robot)))
+      for (const auto& c : f["beliefs"][std::to_string(robot)].value("explored", json::array()))
+        believed.insert(c.get<CellId>());
+  }
+};
 
 TEST(Trace, ReplayedFramesGiveTheRunsCoverageAndEveryBelief) {
   const Scenario s = testing::shipped("paper_fig4.yaml");
@@ -69,37 +84,57 @@ TEST(Trace, ReplayedFramesGiveTheRunsCoverageAndEveryBelief) {
   EXPECT_EQ(header["beliefs"], json::array({0, kRobot}));
   // A frame at tick 0 and after every tick: completion_time + 1 frames, their times 0, 1, 2, ...
   ASSERT_EQ(lines.size(), static_cast<std::size_t>(r.completion_time) + 2);
-  std::vector<int> state(400, 0);
-  std::vector<json> robots(10);
-  std::set<CellId> believed;
+  Replay replay;
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const json& f = lines[i];
     ASSERT_EQ(f["t"], static_cast<int>(i - 1));
-    for (const auto& change : f["cells"]) state[change[0].get<int>()] = change[1].get<int>();
-    if (f.contains("beliefs") && f["beliefs"].contains(std::to_string(kRobot)))
-      for (const auto& c : f["beliefs"][std::to_string(kRobot)].value("explored", json::array()))
-        believed.insert(c.get<CellId>());
-    // Cells explored or being explored again (states 2 and 4) are those coverage.csv counts.
-    const int explored = static_cast<int>(std::count(state.begin(), state.end(), 2) +
-                                          std::count(state.begin(), state.end(), 4));
-    EXPECT_NEAR(f["explored"].get<double>(), r.coverage[i - 1].explored_fraction, 1e-12) << i;
-    if (f["t"] == kAt) {
-      EXPECT_EQ(explored, snapshot.explored_cells);
-      // The robot's belief, replayed from the trace, is the one the C++ side held at that tick.
-      EXPECT_EQ(believed, snapshot.explored);
-      EXPECT_LT(believed.size(), 400U);  // mid-run: the test would be void on a finished map
-      EXPECT_GT(believed.size(), 0U);
-    }
-    for (const auto& m : f["robots"]) robots[m[0].get<int>()] = m;
     if (i == 1) {
       ASSERT_EQ(f["robots"].size(), 10U);  // the first frame has every robot
     }
-    if (f["t"] == kAt) {
-      for (RobotId k = 0; k < 10; ++k) EXPECT_EQ(robots[k][1].get<CellId>(), snapshot.cells[k]) << k;
-    }
+    replay.apply(f, kRobot);
+    // Cells explored or being explored again (states 2 and 4) are those coverage.csv counts.
+    const auto& state = replay.cells;
+    const int explored = static_cast<int>(std::count(state.begin(), state.end(), 2) +
+                                          std::count(state.begin(), state.end(), 4));
+    EXPECT_NEAR(f["explored"].get<double>(), r.coverage[i - 1].explored_fraction, 1e-12) << i;
+    if (f["t"] != kAt) continue;
+    EXPECT_EQ(explored, snapshot.explored_cells);
+    // The robot's belief, replayed from the trace, is the one the C++ side held at that tick.
+    EXPECT_EQ(replay.believed, snapshot.explored);
+    EXPECT_LT(replay.believed.size(), 400U);  // mid-run: the test would be void on a finished map
+    EXPECT_GT(replay.believed.size(), 0U);
+    for (RobotId k = 0; k < 10; ++k) EXPECT_EQ(replay.robots[k][1].get<CellId>(), snapshot.cells[k]) << k;
   }
   // At the end every cell is explored (a robot may still stand exploring one again).
+  const auto& state = replay.cells;
   EXPECT_EQ(std::count(state.begin(), state.end(), 2) + std::count(state.begin(), state.end(), 4), 400);
+}
+
+TEST(Trace, EveryKthStepReplaysToTheStatesOfTheWholeTrace) {
+  const Scenario s = testing::shipped("paper_fig4.yaml");
+  constexpr int kEvery = 7;
+  constexpr RobotId kRobot = 3;
+  RunResult whole_run, sparse_run;
+  const std::vector<json> whole = trace_of(s, "gebea", {}, whole_run, {kRobot});
+  const std::vector<json> sparse = trace_of(s, "gebea", {}, sparse_run, {kRobot}, kEvery);
+  EXPECT_EQ(sparse.front()["every"], kEvery);
+  // Frames at 0, 7, 14, ... and at the end.
+  const int steps = whole_run.completion_time;
+  ASSERT_EQ(sparse.size(), static_cast<std::size_t>(steps / kEvery + 1 + (steps % kEvery != 0) + 1));
+  Replay a, b;
+  std::size_t j = 1;
+  for (std::size_t i = 1; i < sparse.size(); ++i) {
+    b.apply(sparse[i], kRobot);
+    const int t = sparse[i]["t"].get<int>();
+    EXPECT_TRUE(t % kEvery == 0 || t == steps) << t;
+    while (whole[j]["t"].get<int>() < t) a.apply(whole[j++], kRobot);
+    a.apply(whole[j++], kRobot);
+    EXPECT_EQ(a.cells, b.cells) << t;
+    EXPECT_EQ(a.robots, b.robots) << t;
+    EXPECT_EQ(a.believed, b.believed) << t;
+    EXPECT_EQ(whole[j - 1]["links"], sparse[i]["links"]) << t;
+  }
+  EXPECT_EQ(j, whole.size());
 }
 
 TEST(Trace, RobotsTheTraceDoesNotFollowHaveNoBeliefs) {

@@ -4,10 +4,15 @@
 'use strict';
 
 const KEYFRAME_EVERY = 64;  // frames between stored states, so that a seek replays at most 63 frames
+const PARSED_KEPT = 256;     // parsed frames kept for drawing and stepping; the rest stay text until shown
+const TRAIL = 100;           // frames of a selected robot's path drawn behind it
 const SQRT3 = Math.sqrt(3);
 
+// A trace is kept as its lines of text and parsed a frame at a time when first needed: parsing every
+// frame up front is most of the time a large trace takes to open. The states at every 64th frame
+// (keyframes) are built in the background after the first frame is drawn, and on demand by a seek.
 const V = {
-  header: null, frames: [], keyframes: [],
+  header: null, lines: [], explored: null, count: 0, keyframes: [],
   index: 0, cells: null, robots: [], beliefs: new Map(), tables: new Map(),
   playing: false, selected: -1, drawn: 0,
   view: { scale: 10, ox: 0, oy: 0 },
@@ -19,15 +24,13 @@ const css = (c) => `rgb(${c[0]},${c[1]},${c[2]})`;
 
 // ---- loading ----
 
-async function gunzipText(stream) {
-  return new Response(stream.pipeThrough(new DecompressionStream('gzip'))).text();
-}
-
-async function traceText() {
+// The trace's gzip bytes as a stream and their size: the copy inlined in a self-contained file, or the
+// run's file from the server (null: the directory's list of runs is shown instead).
+async function traceBytes() {
   const embedded = document.getElementById('trace-data');
   if (embedded) {
     const bytes = Uint8Array.from(atob(embedded.textContent.trim()), (c) => c.charCodeAt(0));
-    return gunzipText(new Blob([bytes]).stream());
+    return { stream: new Blob([bytes]).stream(), size: bytes.length };
   }
   const params = new URLSearchParams(location.search);
   let run = params.get('run');
@@ -39,7 +42,7 @@ async function traceText() {
   }
   const response = await fetch('data/' + run.split('/').map(encodeURIComponent).join('/'));
   if (!response.ok) throw new Error(`${run}: ${response.status}`);
-  return gunzipText(response.body);
+  return { stream: response.body, size: Number(response.headers.get('Content-Length')) || 0 };
 }
 
 // A compare or sweep directory: a list of its runs to pick from.
@@ -56,25 +59,74 @@ function listRuns(runs) {
   return null;
 }
 
-function ingest(text) {
-  const lines = text.split('\n').filter((l) => l.length > 0);
+// The decompressed trace's lines, read as a stream (a large trace is never one string), with the
+// share of the bytes read so far reported as it goes.
+async function readLines({ stream, size }, progress) {
+  let read = 0;
+  const counted = stream.pipeThrough(new TransformStream({
+    transform(chunk, out) {
+      read += chunk.length;
+      out.enqueue(chunk);
+    },
+  }));
+  const text = counted.pipeThrough(new DecompressionStream('gzip')).pipeThrough(new TextDecoderStream()).getReader();
+  const lines = [];
+  let pending = [];  // the pieces of a line that runs over chunks
+  for (;;) {
+    const { done, value } = await text.read();
+    if (done) break;
+    let from = 0;
+    for (let at = value.indexOf('\n'); at >= 0; at = value.indexOf('\n', from)) {
+      pending.push(value.slice(from, at));
+      const line = pending.join('');
+      if (line.length > 0) lines.push(line);
+      pending = [];
+      from = at + 1;
+    }
+    if (from < value.length) pending.push(value.slice(from));
+    if (size > 0) progress(read / size);
+  }
+  const last = pending.join('');
+  if (last.length > 0) lines.push(last);
+  return lines;
+}
+
+function ingest(lines) {
   V.header = JSON.parse(lines[0]);
-  V.frames = lines.slice(1).map((l) => JSON.parse(l));
+  V.lines = lines.slice(1);
+  V.count = V.lines.length;
+  // Each frame's coverage, for the chart, read off the line's head without parsing the rest of it.
+  V.explored = new Float64Array(V.count);
+  V.lines.forEach((l, i) => (V.explored[i] = Number(/"explored":([^,}]+)/.exec(l.slice(0, 200))[1])));
   const h = V.header;
   const cells = new Uint8Array(h.width * h.height);
   for (const c of h.blocked) cells[c] = 3;
-  const robots = new Array(h.robots);
-  const beliefs = new Map(h.beliefs.map((r) => [r, new Uint8Array(cells.length)]));
-  const tables = new Map(h.beliefs.map((r) => [r, new Map()]));
-  const state = { cells, robots, beliefs, tables };
+  builder.state = {
+    cells,
+    robots: new Array(h.robots),
+    beliefs: new Map(h.beliefs.map((r) => [r, new Uint8Array(cells.length)])),
+    tables: new Map(h.beliefs.map((r) => [r, new Map()])),
+  };
+  builder.next = 0;
   V.keyframes = [];
-  V.frames.forEach((f, i) => {
-    apply(f, state);
-    if (i % KEYFRAME_EVERY === 0) V.keyframes.push(snapshot(state));
-  });
-  $('timeline').max = V.frames.length - 1;
+  buildKeyframes(0);
+  $('timeline').max = V.count - 1;
   $('title').textContent = `${h.scenario} / ${h.strategy} (${h.level}, seed ${h.seed})`;
   legend();
+}
+
+// Frame i, parsed; the most recently used are kept.
+const parsed = new Map();
+function frame(i) {
+  let f = parsed.get(i);
+  if (f) {
+    parsed.delete(i);  // to the back of the queue
+  } else {
+    f = JSON.parse(V.lines[i]);
+    if (parsed.size >= PARSED_KEPT) parsed.delete(parsed.keys().next().value);
+  }
+  parsed.set(i, f);
+  return f;
 }
 
 // A frame's changes applied to a state {cells, robots, beliefs, tables}; a robot is [cell, activity,
@@ -101,12 +153,34 @@ function snapshot(state) {
   };
 }
 
+// Keyframes are built in order by replaying the frames once: up to keyframe k now (a seek needs it), or
+// for a few milliseconds at a time in the background until all are built.
+const builder = { state: null, next: 0 };
+function buildKeyframes(k, until = Infinity) {
+  while (V.keyframes.length <= k && builder.next < V.count && performance.now() < until) {
+    apply(JSON.parse(V.lines[builder.next]), builder.state);  // not kept: it would push out what is drawn
+    if (builder.next % KEYFRAME_EVERY === 0) V.keyframes.push(snapshot(builder.state));
+    ++builder.next;
+  }
+}
+function buildInBackground() {
+  buildKeyframes(Infinity, performance.now() + 12);
+  if (builder.next < V.count) setTimeout(buildInBackground, 0);
+}
+V.keyframesBuilt = () => builder.next >= V.count;
+
 // The state after frame i: the keyframe at or before it, then the frames between.
-function seek(i) {
-  i = Math.max(0, Math.min(V.frames.length - 1, i));
+function stateAt(i) {
   const k = Math.floor(i / KEYFRAME_EVERY);
+  buildKeyframes(k);
   const s = snapshot(V.keyframes[k]);
-  for (let j = k * KEYFRAME_EVERY + 1; j <= i; ++j) apply(V.frames[j], s);
+  for (let j = k * KEYFRAME_EVERY + 1; j <= i; ++j) apply(frame(j), s);
+  return s;
+}
+
+function seek(i) {
+  i = Math.max(0, Math.min(V.count - 1, i));
+  const s = stateAt(i);
   V.index = i;
   V.cells = s.cells;
   V.robots = s.robots;
@@ -117,6 +191,22 @@ function seek(i) {
 }
 V.seek = seek;
 
+// Where robot r was over the last TRAIL frames up to frame i, oldest first: its marks ([cell, ...,
+// pose]), one per change of cell or pose.
+function trail(r, i) {
+  const from = Math.max(0, i - TRAIL), k = Math.floor(from / KEYFRAME_EVERY);
+  buildKeyframes(k);
+  let mark = V.keyframes[k].robots[r];
+  const marks = [];
+  for (let j = k * KEYFRAME_EVERY; j <= i; ++j) {
+    if (j > k * KEYFRAME_EVERY) for (const m of frame(j).robots) if (m[0] === r) mark = m.slice(1);
+    const last = marks[marks.length - 1];
+    if (j >= from && !(last && last[0] === mark[0] && last[5] === mark[5] && last[6] === mark[6])) marks.push(mark);
+  }
+  return marks;
+}
+V.trail = trail;
+
 // ---- geometry ----
 
 function centre(c) {
@@ -126,11 +216,11 @@ function centre(c) {
 }
 
 // A robot's point: its pose at the motion level (cell radii from cell 0's centre), else its cell's centre.
-function robotPoint(r) {
-  const m = V.robots[r];
+function markPoint(m) {
   if (m.length > 5) return [V.view.ox + V.view.scale * m[5], V.view.oy + V.view.scale * m[6]];
   return centre(m[0]);
 }
+const robotPoint = (r) => markPoint(V.robots[r]);
 V.cellPixel = centre;
 V.robotPixel = robotPoint;
 
@@ -199,7 +289,7 @@ function paintCells(canvas) {
   const key = [canvas.width, canvas.height, V.view.scale, V.view.ox, V.view.oy].join();
   const ctx = layer.canvas.getContext('2d');
   if (key === layer.key && layer.index === V.index - 1) {
-    for (const [c] of V.frames[V.index].cells) paintCell(ctx, c);
+    for (const [c] of frame(V.index).cells) paintCell(ctx, c);
   } else if (key !== layer.key || layer.index !== V.index) {
     layer.canvas.width = canvas.width;
     layer.canvas.height = canvas.height;
@@ -214,7 +304,7 @@ function paintCells(canvas) {
 
 function draw() {
   const canvas = $('map'), ctx = canvas.getContext('2d');
-  const f = V.frames[V.index], h = V.header, R = V.view.scale;
+  const f = frame(V.index), h = V.header, R = V.view.scale;
   paintCells(canvas);
   ctx.drawImage(layer.canvas, 0, 0);
   // Radio links, each network in a colour of its own (robot 0's in the frames' link colour).
@@ -236,7 +326,10 @@ function draw() {
     ctx.lineWidth = Math.max(1.5, R * 0.15);
     ctx.stroke();
   }
-  if (V.selected >= 0) drawBelief(ctx);
+  if (V.selected >= 0) {
+    drawBelief(ctx);
+    drawPath(ctx);
+  }
   const several = h.groups.length > 1;
   V.robots.forEach((m, r) => {
     const [x, y] = robotPoint(r);
@@ -269,7 +362,7 @@ function draw() {
 function drawBelief(ctx) {
   const belief = V.beliefs.get(V.selected);
   if (!belief) return;
-  const R = V.view.scale, f = V.frames[V.index];
+  const R = V.view.scale, f = frame(V.index);
   ctx.lineWidth = Math.max(1, R * 0.1);
   for (let c = 0; c < V.cells.length; ++c) {
     const truth = V.cells[c] === 2 || V.cells[c] === 4;
@@ -306,6 +399,26 @@ function drawBelief(ctx) {
   }
 }
 
+// The selected robot's path: where it was over the last TRAIL frames, and a dashed line on to
+// its target.
+function drawPath(ctx) {
+  const r = V.selected, R = V.view.scale;
+  ctx.lineWidth = Math.max(1.5, R * 0.15);
+  ctx.strokeStyle = 'rgba(255,255,255,0.9)';
+  ctx.beginPath();
+  for (const m of trail(r, V.index)) ctx.lineTo(...markPoint(m));
+  ctx.lineTo(...robotPoint(r));
+  ctx.stroke();
+  const target = V.robots[r][4];
+  if (target < 0) return;
+  ctx.setLineDash([R * 0.3, R * 0.3]);
+  ctx.beginPath();
+  ctx.moveTo(...robotPoint(r));
+  ctx.lineTo(...centre(target));
+  ctx.stroke();
+  ctx.setLineDash([]);
+}
+
 // The cells the selected robot believes explored (for the tests, and the panel's count).
 V.beliefCells = () => {
   const b = V.beliefs.get(V.selected);
@@ -329,7 +442,8 @@ function hud(f) {
   const r = V.selected, m = V.robots[r], h = V.header, w = h.width;
   const cell = (c) => (c < 0 ? 'none' : `(${c % w}, ${Math.floor(c / w)})`);
   let text = `robot ${r}, ${h.groups[h.robot_groups[r]]}\n` +
-    `${m[3] ? 'failed' : ACTIVITY[m[1]]}, period ${PERIOD[m[2]]}\ncell ${cell(m[0])}, target ${cell(m[4])}\n`;
+    `${m[3] ? 'failed' : ACTIVITY[m[1]]}, period ${PERIOD[m[2]]}\ncell ${cell(m[0])}, target ${cell(m[4])}\n` +
+    `path: its last ${TRAIL} frames (line), on to its target (dashes)\n`;
   const belief = V.beliefs.get(r);
   if (!belief) {
     text += '\nThe trace holds no belief of this robot (--trace-beliefs).';
@@ -349,14 +463,14 @@ function hud(f) {
 
 function chart() {
   const canvas = $('chart'), ctx = canvas.getContext('2d');
-  const n = V.frames.length, W = canvas.width, H = canvas.height;
+  const n = V.count, W = canvas.width, H = canvas.height;
   ctx.fillStyle = '#1c1f27';
   ctx.fillRect(0, 0, W, H);
   ctx.strokeStyle = css(PALETTE.cells[2]);
   ctx.lineWidth = 2;
   ctx.beginPath();
   const step = Math.max(1, Math.floor(n / W));
-  for (let i = 0; i < n; i += step) ctx.lineTo((i / Math.max(1, n - 1)) * W, H - 4 - V.frames[i].explored * (H - 8));
+  for (let i = 0; i < n; i += step) ctx.lineTo((i / Math.max(1, n - 1)) * W, H - 4 - V.explored[i] * (H - 8));
   ctx.stroke();
   const x = (V.index / Math.max(1, n - 1)) * W;
   ctx.strokeStyle = '#ffffff';
@@ -385,16 +499,16 @@ function play(on) {
   clearInterval(timer);
   if (!on) return;
   timer = setInterval(() => {
-    if (V.index >= V.frames.length - 1) return play(false);
+    if (V.index >= V.count - 1) return play(false);
     seekForward(1);
   }, 1000 / Number($('speed').value));
 }
 
 // One frame on without going back to a keyframe.
 function seekForward(n) {
-  const target = Math.min(V.frames.length - 1, V.index + n);
+  const target = Math.min(V.count - 1, V.index + n);
   if (n !== 1 || target % KEYFRAME_EVERY === 0) return seek(target);
-  apply(V.frames[target], V);
+  apply(frame(target), V);
   V.index = target;
   $('timeline').value = target;
   draw();
@@ -463,7 +577,7 @@ function controls() {
       ArrowRight: () => (e.shiftKey ? seek(V.index + 50) : seekForward(1)),
       ArrowLeft: () => seek(V.index - (e.shiftKey ? 50 : 1)),
       Home: () => seek(0),
-      End: () => seek(V.frames.length - 1),
+      End: () => seek(V.count - 1),
       '+': () => zoom(1.25, c.width / 2, c.height / 2),
       '=': () => zoom(1.25, c.width / 2, c.height / 2),
       '-': () => zoom(0.8, c.width / 2, c.height / 2),
@@ -481,12 +595,15 @@ function controls() {
 
 V.ready = (async () => {
   try {
-    const text = await traceText();
-    if (text === null) return;
-    ingest(text);
+    const bytes = await traceBytes();
+    if (bytes === null) return;
+    const info = $('robot-info');
+    ingest(await readLines(bytes, (share) => (info.textContent = `Reading the trace: ${Math.round(100 * share)}%`)));
+    info.textContent = '';
     controls();
     resize();
     seek(0);
+    buildInBackground();
   } catch (error) {
     $('robot-info').textContent = 'Cannot open the trace: ' + error.message;
     throw error;

@@ -213,6 +213,7 @@ struct RunOutputs {
   std::string video;
   bool trace = false;
   std::vector<int> trace_beliefs;
+  int trace_every = 1;
 };
 
 int cmd_run(const Common& c, const std::string& strategy_name, const std::vector<long long>& seed,
@@ -247,8 +248,9 @@ int cmd_run(const Common& c, const std::string& strategy_name, const std::vector
   if (want.trace) {
     trace_dir.emplace(std::filesystem::path(out) / ".trace.tmp");
     trace.emplace((trace_dir->path() / "trace.jsonl.gz").string(),
-                  hs::TraceInfo{sc.name, sc.strategy, c.level, sc.seed, beliefs});
+                  hs::TraceInfo{sc.name, sc.strategy, c.level, sc.seed, beliefs, want.trace_every});
     options.trace = &*trace;
+    options.trace_every = want.trace_every;
   }
   const hs::RunResult r = run_at(c.level, sc, sc.strategy, options);
   const int written = recorder ? recorder->finish() : 0;
@@ -532,12 +534,19 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0LL, 1LL << 62));
   run->add_flag("--frames", run_outputs.frames, "write DIR/frames/frame_NNNNNN.png every render.every grid steps");
   run->add_option("--video", run_outputs.video, "also make an MP4 of the frames (needs ffmpeg)")->type_name("FILE.mp4");
-  run->add_flag("--trace", run_outputs.trace,
-                "write DIR/trace.jsonl.gz, every step and the robots' beliefs, for hexswarm view (docs/trace.md)");
+  CLI::Option* trace_flag = run->add_flag(
+      "--trace", run_outputs.trace,
+      "write DIR/trace.jsonl.gz, every step and the robots' beliefs, for hexswarm view (docs/trace.md)");
   run->add_option("--trace-beliefs", run_outputs.trace_beliefs,
                   "the robots whose beliefs the trace holds (default: all, up to 64 robots; none beyond)")
       ->delimiter(',')
-      ->check(CLI::Range(0, 999999));
+      ->check(CLI::Range(0, 999999))
+      ->needs(trace_flag);
+  run->add_option("--trace-every", run_outputs.trace_every,
+                  "a trace frame every K steps (K frames at the motion level), for large runs (default 1)")
+      ->type_name("K")
+      ->check(CLI::Range(1, 1000000))
+      ->needs(trace_flag);
 
   Common cmp_opts;
   std::vector<std::string> strategies = {"gebea", "parallel_alignment", "frontier"};

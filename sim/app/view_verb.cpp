@@ -130,6 +130,19 @@ int write_html(const fs::path& root, const std::string& path) {
   return 0;
 }
 
+// A file sent in pieces as the client reads it: a trace of a large run is hundreds of megabytes.
+void stream_file(httplib::Response& res, const fs::path& file) {
+  auto in = std::make_shared<std::ifstream>(file, std::ios::binary);
+  res.set_content_provider(
+      fs::file_size(file), content_type(file.filename().string()),
+      [in](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+        std::vector<char> piece(std::min<std::size_t>(length, 1 << 16));
+        in->seekg(static_cast<std::streamoff>(offset));
+        in->read(piece.data(), static_cast<std::streamsize>(piece.size()));
+        return in->gcount() > 0 && sink.write(piece.data(), static_cast<std::size_t>(in->gcount()));
+      });
+}
+
 }  // namespace
 
 CLI::App* add_view(CLI::App& app, ViewArgs& a) {
@@ -166,7 +179,7 @@ int run_view(const ViewArgs& a, const std::atomic<bool>& stop) {
   server.Get(R"(/data/(.*))", [&](const httplib::Request& req, httplib::Response& res) {
     fs::path file;
     res.status = resolve(root, req.matches[1].str(), file);
-    if (res.status == 200) send(res, slurp(file), content_type(file.filename().string()));
+    if (res.status == 200) stream_file(res, file);
   });
 
   const int port = a.port == 0 ? server.bind_to_any_port("127.0.0.1") : a.port;

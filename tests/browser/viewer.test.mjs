@@ -107,6 +107,13 @@ test('at a step the page shows the trace: step, coverage, networks, a robot and 
   const cell = cells.findIndex((s, c) => s === 2 && !occupied.has(c));
   const [cx, cy] = await page.evaluate((c) => window.viewer.cellPixel(c), cell);
   assert.deepEqual(await pixel(page, Math.round(cx), Math.round(cy)), palette.cells[2]);
+  // The state shown is the trace's, whether the seek found its keyframe built or built it, and after
+  // the background has built every keyframe and a seek to the end.
+  assert.deepEqual(await page.evaluate(() => Array.from(window.viewer.cells)), Array.from(cells));
+  await page.waitForFunction(() => window.viewer.keyframesBuilt());
+  await page.keyboard.press('End');
+  await seekWithTimeline(page, STEP);
+  assert.deepEqual(await page.evaluate(() => Array.from(window.viewer.cells)), Array.from(cells));
   assert.deepEqual(page.errors, []);
   await page.close();
 });
@@ -136,6 +143,14 @@ test('clicking a robot overlays exactly the cells its belief holds as explored',
   assert.ok(expected.length > 0 && expected.length < 400, 'a mid-run belief');
   assert.deepEqual(shown, expected);
   assert.match(await page.$eval('#robot-info', (e) => e.textContent), new RegExp(`^robot ${ROBOT}, robot`));
+  // Its path: the cells it stood on over the last 100 steps, from the trace.
+  const path = [];
+  for (let t = STEP - 100; t <= STEP; ++t) {
+    const cell = replay(t).robots[ROBOT][0];
+    if (path[path.length - 1] !== cell) path.push(cell);
+  }
+  assert.ok(path.length > 2, 'a robot that moved');
+  assert.deepEqual(await page.evaluate((r) => window.viewer.trail(r, window.viewer.index).map((m) => m[0]), ROBOT), path);
   await page.close();
 });
 

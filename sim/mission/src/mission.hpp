@@ -58,7 +58,7 @@ class Mission final : public Sensors {
     }
     if (options.trace) {
       // Every tick at the grid level; at the motion level, whose ticks are decision rounds, every frame.
-      const Tick every = k_ == 1 ? 1 : locomotion_.frame_interval(sc.render.every);
+      const Tick every = (k_ == 1 ? 1 : locomotion_.frame_interval(sc.render.every)) * options.trace_every;
       trace_observer_ = std::make_unique<FrameObserver>(*options.trace, sc_, locomotion_, tasks_, every, true);
       observers_.push_back(trace_observer_.get());
     }

@@ -51,7 +51,8 @@ struct TraceWriter::State {
     json h = {{"format", "hexswarm-trace"}, {"version", 1},           {"scenario", info.scenario},
               {"strategy", info.strategy},  {"level", info.level},   {"seed", info.seed},
               {"width", f.width},           {"height", f.height},    {"groups", f.groups},
-              {"robots", f.robots.size()},  {"beliefs", info.beliefs}};
+              {"robots", f.robots.size()},  {"beliefs", info.beliefs},
+              {"every", info.every}};
     json group = json::array(), blocked = json::array();
     for (const RobotMark& m : f.robots) group.push_back(m.group);
     for (CellId c = 0; c < static_cast<CellId>(f.cells.size()); ++c)

@@ -130,6 +130,8 @@ struct RunOptions {
   // When set, receives a Frame carrying the knowledge at tick 0, after every tick (every render.every
   // seconds at the motion level), and at the end: what a trace writes.
   FrameSink* trace = nullptr;
+  // The trace's frames come every this many of those (a large run's trace is otherwise gigabytes).
+  int trace_every = 1;
   // When set, called after every tick with the tick and the explored fraction (for progress lines).
   std::function<void(Tick, double)> progress;
   // Motion level: threads for sensing and steering (results do not depend on it).

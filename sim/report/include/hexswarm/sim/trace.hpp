@@ -16,6 +16,7 @@ struct TraceInfo {
   std::string level;
   std::uint64_t seed = 0;
   std::vector<RobotId> beliefs;  // the robots whose beliefs the trace holds
+  int every = 1;                 // RunOptions::trace_every
 };
 
 // Writes a trace as frames come (RunOptions::trace). Throws std::runtime_error when the file cannot be
