@@ -14,6 +14,7 @@
 
 #include "helpers.hpp"
 #include "hexswarm/sim/sweep_reader.hpp"
+#include "hexswarm/sim/trace.hpp"
 
 namespace fs = std::filesystem;
 using hexswarm::testing::hexswarm_cli;
@@ -318,6 +319,29 @@ TEST(SweepCli, AnAxisTheSummaryAlsoReportsHasOneColumn) {
   EXPECT_EQ(std::count(rows[0].begin(), rows[0].end(), "task_allocation"), 1);
   EXPECT_EQ(rows[1][4], "roaming");
   EXPECT_EQ(rows[2][4], "oracle");
+}
+
+TEST(SweepCli, ATracingSweepWritesEachJobTheTraceRunWritesForIt) {
+  const fs::path dir = scratch("sweep_traced"), file = scratch("traced.yaml");
+  std::ofstream(file) << "sweep:\n  scenario: " << kSource << "/scenarios/paper_fig4.yaml\n"
+                      << "  axes: {robots.count: [4, 6]}\n  set: {map.width: 10, map.height: 10}\n"
+                      << "  strategies: [gebea, frontier]\n  runs: 1\n  trace: true\n";
+  // Through `hexswarm job` as the parallel and Slurm engines run it, and in-process as the local one does.
+  ASSERT_EQ(hexswarm_cli("sweep " + file.string() + " --plan --out " + dir.string()).code, 0);
+  ASSERT_EQ(hexswarm_cli("job " + dir.string() + " p0000-gebea-grid-s1").code, 0);
+  const Outcome o = hexswarm_cli("sweep " + file.string() + " --out " + dir.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  for (const std::string count : {"4", "6"})
+    for (const std::string strategy : {"gebea", "frontier"}) {
+      const std::string job = std::string("p000") + (count == "4" ? "0" : "1") + "-" + strategy + "-grid-s1";
+      const fs::path out = scratch("sweep_traced_run");
+      const std::string args = "run " + kSource + "/scenarios/paper_fig4.yaml --set map.width=10 --set map.height=10 " +
+                               "--set robots.count=" + count + " --strategy " + strategy + " --trace --out " + out.string();
+      ASSERT_EQ(hexswarm_cli(args).code, 0) << args;
+      EXPECT_EQ(read_trace_lines((dir / "runs" / job / "trace.jsonl.gz").string()),
+                read_trace_lines((out / "trace.jsonl.gz").string()))
+          << job;
+    }
 }
 
 TEST(SweepCli, AFailedJobLeavesItsErrorAndIsRetriedOnlyWhenAsked) {

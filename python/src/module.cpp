@@ -256,9 +256,14 @@ RunOutput run(const hs::Scenario& base, const py::object& strategy, const std::s
   return out;
 }
 
-// A comparison's or a sweep job's run: a registered strategy at a level.
+// A comparison's run: a registered strategy at a level; a sweep job's, with the trace when it has one.
 hs::RunResult run_variant(const hs::Scenario& s, const hs::Variant& v) {
   return hs::run_registered(registry(), v.level, s, v.strategy);
+}
+hs::RunResult run_job_variant(const hs::Scenario& s, const hs::Variant& v, hs::FrameSink* trace) {
+  hs::RunOptions options;
+  options.trace = trace;
+  return hs::run_registered(registry(), v.level, s, v.strategy, options);
 }
 
 }  // namespace
@@ -485,7 +490,7 @@ PYBIND11_MODULE(_core, m) {
         const hs::sweep::Plan plan = hs::sweep::read_plan(dir);
         const hs::sweep::Job& job = hs::sweep::find_job(plan, id);
         py::gil_scoped_release release;
-        return hs::sweep::run_job(plan, job, registry(), run_variant);
+        return hs::sweep::run_job(plan, job, registry(), run_job_variant);
       },
       py::arg("dir"), py::arg("id"), "runs one job of a planned sweep; False when it failed (see its error.json)");
   m.def(

@@ -87,7 +87,7 @@ bool on_path(const std::string& program) {
 }
 
 void run_local(const sweep::Plan& plan, const std::vector<sweep::Job>& jobs, unsigned threads, const Registry& registry,
-               const VariantRunner& run, const std::atomic<bool>& stop) {
+               const sweep::JobRunner& run, const std::atomic<bool>& stop) {
   sweep::remove_stale_temporaries(plan);
   const auto start = std::chrono::steady_clock::now();
   std::mutex lock;

@@ -13,7 +13,7 @@ namespace hexswarm::app {
 // Runs `jobs` in this process on `threads` threads, with a progress line (runs done, failed, ETA) on
 // stderr. Throws RunStopped when `stop` was set; the jobs that finished keep their results.
 void run_local(const sweep::Plan& plan, const std::vector<sweep::Job>& jobs, unsigned threads, const Registry& registry,
-               const VariantRunner& run, const std::atomic<bool>& stop);
+               const sweep::JobRunner& run, const std::atomic<bool>& stop);
 
 struct ParallelOptions {
   int jobs = 0;                        // parallel's --jobs; 0: one per core of each host

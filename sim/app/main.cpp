@@ -189,16 +189,10 @@ hs::RunOptions long_run_options() {
   return options;
 }
 
-// The robots a trace holds the beliefs of: those listed, or every robot of a run the size of the paper's
-// (the beliefs of thousands would make the trace a copy of the map per robot per tick).
-constexpr int kTraceEveryBeliefUpTo = 64;
+// The robots a trace holds the beliefs of: those listed, or the default.
 std::vector<hs::RobotId> traced_beliefs(const std::vector<int>& listed, const hs::Scenario& sc) {
+  if (listed.empty()) return hs::default_traced_beliefs(sc.robot_count());
   std::vector<hs::RobotId> out;
-  if (listed.empty()) {
-    if (sc.robot_count() <= kTraceEveryBeliefUpTo)
-      for (hs::RobotId r = 0; r < sc.robot_count(); ++r) out.push_back(r);
-    return out;
-  }
   for (const int r : listed) {
     if (r >= sc.robot_count())
       throw hs::ScenarioError("--trace-beliefs: error: robot " + std::to_string(r) + " is not in the team (ids 0.." +
@@ -323,7 +317,7 @@ int cmd_compare(const Common& c, const std::vector<std::string>& strategy_names,
     const auto dir = trace_dir->path() / (v.label() + "-s" + std::to_string(s.seed));
     std::filesystem::create_directories(dir);
     hs::TraceWriter trace((dir / "trace.jsonl.gz").string(),
-                          hs::TraceInfo{s.name, v.strategy, v.level, s.seed, traced_beliefs({}, s)});
+                          hs::TraceInfo{s.name, v.strategy, v.level, s.seed, hs::default_traced_beliefs(s.robot_count())});
     options.trace = &trace;
     hs::RunResult r = run_at(v.level, s, v.strategy, options);
     trace.close();
@@ -389,9 +383,10 @@ int cmd_validate(const Common& c, const std::string& strategy_name, const std::v
 }
 
 // What a sweep's engines run for each job: the job's strategy at its level, stopped by SIGINT/SIGTERM.
-hs::RunResult run_sweep_job(const hs::Scenario& sc, const hs::Variant& v) {
+hs::RunResult run_sweep_job(const hs::Scenario& sc, const hs::Variant& v, hs::FrameSink* trace) {
   hs::RunOptions options;
   options.stop = &g_stop;
+  options.trace = trace;
   return run_at(v.level, sc, v.strategy, options);
 }
 

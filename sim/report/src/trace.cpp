@@ -105,6 +105,14 @@ struct TraceWriter::State {
   }
 };
 
+std::vector<RobotId> default_traced_beliefs(int robots) {
+  constexpr int kEveryBeliefUpTo = 64;
+  std::vector<RobotId> out;
+  if (robots <= kEveryBeliefUpTo)
+    for (RobotId r = 0; r < robots; ++r) out.push_back(r);
+  return out;
+}
+
 TraceWriter::TraceWriter(const std::string& path, TraceInfo info) : s_(std::make_unique<State>()) {
   s_->path = path;
   s_->info = std::move(info);

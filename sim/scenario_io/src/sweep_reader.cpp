@@ -31,7 +31,8 @@ std::vector<SchemaSection> sweep_schema(const Registry& registry, const std::vec
       .structured("levels", "list", "[" + levels.front() + "]", join(levels), "levels at every point")
       .integer("runs", 30, 1, kMaxRuns, "paired seeds seed .. seed+runs-1 at every point and for every strategy")
       .structured("set", "{key.path: value}", "{}", "scenario keys", "overrides for every run")
-      .text("out", "", "the output directory (default: out/<sweep file stem>)");
+      .text("out", "", "the output directory (default: out/<sweep file stem>)")
+      .boolean("trace", false, "also write each run's trace, runs/<job>/trace.jsonl.gz, for hexswarm view");
   OptionSchema range;
   range.real("from", 0, -1e15, 1e15, "the first value").required();
   range.real_upto("to", 0, -1e15, 1e15, "the last value, if a whole number of steps from `from`").required();
@@ -144,6 +145,7 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path, const Re
   spec.file = path;
   spec.runs = static_cast<int>(o.integer("runs"));
   spec.out = o.word("out");
+  spec.trace = o.boolean("trace");
 
   // The base scenario: a file beside this one, or inline (then its errors name this file's lines).
   const YAML::Node scn = sw["scenario"];

@@ -4,12 +4,14 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <thread>
 
 #include "hexswarm/sim/grid_run.hpp"
 #include "hexswarm/sim/report.hpp"
 #include "hexswarm/sim/sweep.hpp"
+#include "hexswarm/sim/trace.hpp"
 
 namespace hexswarm::sweep {
 namespace fs = std::filesystem;
@@ -37,6 +39,7 @@ std::string sweep_json(const Plan& plan) {
   j["strategies"] = plan.strategies;
   j["levels"] = plan.levels;
   j["runs"] = plan.runs;
+  j["trace"] = plan.trace;
   j["points"] = plan.points;
   j["jobs"] = plan.jobs.size();
   return j.dump(2) + "\n";
@@ -74,13 +77,20 @@ std::string temp_name(const Job& job) {
   return os.str();
 }
 
-// Writes `files` into a fresh temporary directory beside `final_dir`, then moves it into place (replacing
-// a failed job's directory). When another engine finished the same job first, its result stays.
-void write_job_dir(const Plan& plan, const Job& job, const std::vector<std::pair<std::string, std::string>>& files) {
-  const fs::path runs = fs::path(plan.dir) / "runs";
-  const fs::path tmp = runs / temp_name(job), final_dir = runs / job.id;
+// A job's outputs are written into a fresh temporary directory beside its final one (a trace as the run
+// goes), then moved into place.
+fs::path fresh_temp_dir(const Plan& plan, const Job& job) {
+  const fs::path tmp = fs::path(plan.dir) / "runs" / temp_name(job);
   fs::remove_all(tmp);
   fs::create_directories(tmp);
+  return tmp;
+}
+
+// Writes `files` into `tmp`, then moves it into place (replacing a failed job's directory). When another
+// engine finished the same job first, its result stays.
+void write_job_dir(const Plan& plan, const Job& job, const fs::path& tmp,
+                   const std::vector<std::pair<std::string, std::string>>& files) {
+  const fs::path final_dir = fs::path(plan.dir) / "runs" / job.id;
   try {
     for (const auto& [name, text] : files) {
       std::ofstream out(tmp / name, std::ios::binary);
@@ -110,6 +120,7 @@ Plan make_plan(const SweepSpec& spec, const std::string& dir) {
   plan.strategies = spec.strategies;
   plan.levels = spec.levels;
   plan.runs = spec.runs;
+  plan.trace = spec.trace;
   plan.points = spec.points.size();
   const std::size_t width = std::max<std::size_t>(4, std::to_string(spec.points.size() - 1).size());
   for (std::size_t p = 0; p < spec.points.size(); ++p) {
@@ -169,6 +180,7 @@ Plan read_plan(const std::string& dir) {
     plan.strategies = meta.at("strategies").get<std::vector<std::string>>();
     plan.levels = meta.at("levels").get<std::vector<std::string>>();
     plan.runs = meta.at("runs").get<int>();
+    plan.trace = meta.at("trace").get<bool>();
     plan.points = meta.at("points").get<std::size_t>();
   } catch (const nlohmann::json::exception& e) {
     throw ScenarioError((d / "sweep.json").string() + ": error: " + e.what());
@@ -224,21 +236,29 @@ const Job& find_job(const Plan& plan, const std::string& id) {
                       suggestion(id, known));
 }
 
-bool run_job(const Plan& plan, const Job& job, const Registry& registry, const VariantRunner& run) {
+bool run_job(const Plan& plan, const Job& job, const Registry& registry, const JobRunner& run) {
   int exit_code = 1;
   std::string error;
+  const fs::path tmp = fresh_temp_dir(plan, job);
   try {
     Scenario sc = parse_scenario(plan.scenario_text, plan.scenario_source, job.overrides, registry);
     check_runnable(sc);
     sc.seed = job.seed;
     sc.strategy = job.strategy;
-    const RunResult r = run(sc, {job.strategy, job.level});
-    write_job_dir(plan, job,
+    std::optional<TraceWriter> trace;
+    if (plan.trace)
+      trace.emplace((tmp / "trace.jsonl.gz").string(),
+                    TraceInfo{sc.name, job.strategy, job.level, sc.seed, default_traced_beliefs(sc.robot_count())});
+    const RunResult r = run(sc, {job.strategy, job.level}, trace ? &*trace : nullptr);
+    if (trace) trace->close();
+    write_job_dir(plan, job, tmp,
                   {{"summary.json", summary_json(r, false)},
                    {"coverage.csv", coverage_csv(r)},
                    {"profile.json", profile_json(r)}});
     return true;
   } catch (const RunStopped&) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
     throw;
   } catch (const ScenarioError& e) {
     exit_code = 2;
@@ -250,7 +270,7 @@ bool run_job(const Plan& plan, const Job& job, const Registry& registry, const V
   j["job"] = job.id;
   j["exit_code"] = exit_code;
   j["error"] = error;
-  write_job_dir(plan, job, {{"error.json", j.dump(2) + "\n"}});
+  write_job_dir(plan, job, fresh_temp_dir(plan, job), {{"error.json", j.dump(2) + "\n"}});
   return false;
 }
 

@@ -19,6 +19,11 @@ struct TraceInfo {
   int every = 1;                 // RunOptions::trace_every
 };
 
+// The robots whose beliefs a trace holds unless told: every robot of a team the size of the paper's (up
+// to 64), none of a larger one (the beliefs of thousands would make the trace a copy of the map per robot
+// per tick).
+std::vector<RobotId> default_traced_beliefs(int robots);
+
 // Writes a trace as frames come (RunOptions::trace). Throws std::runtime_error when the file cannot be
 // written; close() must be called for a whole file (a destroyed writer leaves a truncated one, which the
 // caller's temporary directory removes).

@@ -29,6 +29,7 @@ struct SweepSpec {
   std::vector<std::string> levels;
   int runs = 1;     // paired seeds: seed .. seed + runs - 1 of each point's scenario
   std::string out;  // the output directory the file names, or empty
+  bool trace = false;  // each run also writes its trace (docs/trace.md)
 };
 
 // `levels`: the level names a sweep may choose from (the first is the default).

@@ -37,6 +37,7 @@ struct Plan {
   std::vector<std::string> axes, strategies, levels;
   int runs = 1;
   std::size_t points = 0;
+  bool trace = false;  // each job also writes runs/<job>/trace.jsonl.gz
   std::vector<Job> jobs;  // point by point; within a point, by strategy, level, then seed
 };
 
@@ -56,10 +57,14 @@ std::vector<Job> jobs_to_run(const Plan& plan, bool retry_failed);
 // The job `id` of the plan; a ScenarioError naming plan.jsonl (and the nearest id) when there is none.
 const Job& find_job(const Plan& plan, const std::string& id);
 
+// What runs a job: its scenario as its variant, the trace (when the sweep writes traces, else null) going
+// to RunOptions::trace.
+using JobRunner = std::function<RunResult(const Scenario&, const Variant&, FrameSink* trace)>;
+
 // Runs `job` through `run` and writes its directory; true when it succeeded. A job that throws leaves
 // error.json (exit_code 2 for a scenario's error, 1 for any other) in place of a result. RunStopped
 // propagates with nothing written.
-bool run_job(const Plan& plan, const Job& job, const Registry& registry, const VariantRunner& run);
+bool run_job(const Plan& plan, const Job& job, const Registry& registry, const JobRunner& run);
 
 // Removes temporary job directories this host's processes left when they were killed.
 void remove_stale_temporaries(const Plan& plan);
