@@ -235,30 +235,58 @@ function fit() {
 
 // ---- drawing ----
 
-function hexagon(ctx, x, y, r) {
-  ctx.beginPath();
-  for (let i = 0; i < 6; ++i) {
+// A hexagon added to the current path.
+function hexagonPath(ctx, x, y, r) {
+  ctx.moveTo(x, y + r);
+  for (let i = 1; i < 6; ++i) {
     const a = Math.PI / 2 + (Math.PI / 3) * i;
     ctx.lineTo(x + r * Math.cos(a), y + r * Math.sin(a));
   }
   ctx.closePath();
 }
 
+function hexagon(ctx, x, y, r) {
+  ctx.beginPath();
+  hexagonPath(ctx, x, y, r);
+}
+
 // The cells are drawn on a layer of their own, kept between frames: a frame that follows the one drawn
 // repaints only the cells it changed (a million cells cannot be redrawn 30 times a second).
 const layer = { canvas: document.createElement('canvas'), key: '', index: -1 };
 
-function paintCell(ctx, c) {
-  const [x, y] = centre(c), R = V.view.scale;
-  if (x < -R || y < -R || x > layer.canvas.width + R || y > layer.canvas.height + R) return;
-  ctx.fillStyle = css(PALETTE.cells[V.cells[c]]);
-  if (R < 2.5) {
-    // Below a few pixels a hexagon is a dot: a square covers it (and is an order of magnitude faster).
-    ctx.fillRect(x - R, y - R, 2 * R, 2 * R);
-    return;
+// Items drawn grouped by colour, one path (or one fillStyle) per colour: with thousands of robots and a
+// million cells, a path or a colour change per shape costs more than the shapes. colourOf(item) gives a
+// key into `colours` (or undefined to skip the item), shape(item) adds it to the path or draws it.
+function byColour(ctx, items, colourOf, colours, shape, paint) {
+  const groups = new Map();
+  for (const item of items) {
+    const key = colourOf(item);
+    if (key === undefined) continue;
+    if (!groups.has(key)) groups.set(key, []);
+    groups.get(key).push(item);
   }
-  hexagon(ctx, x, y, R * 0.94);
-  ctx.fill();
+  for (const [key, group] of groups) {
+    ctx.fillStyle = ctx.strokeStyle = css(colours[key]);
+    ctx.beginPath();
+    for (const item of group) shape(item);
+    paint();
+  }
+}
+
+// The cells listed, in their states' colours; those outside the canvas are skipped.
+function paintCellList(ctx, cells) {
+  const R = V.view.scale, W = layer.canvas.width, H = layer.canvas.height;
+  const visible = (c) => {
+    const [x, y] = centre(c);
+    return x >= -R && y >= -R && x <= W + R && y <= H + R ? V.cells[c] : undefined;
+  };
+  // Below a few pixels a hexagon is a dot: a square covers it (and is an order of magnitude faster).
+  const small = R < 2.5;
+  byColour(ctx, cells, visible, PALETTE.cells, (c) => {
+    const [x, y] = centre(c);
+    if (small) ctx.fillRect(x - R, y - R, 2 * R, 2 * R);
+    else hexagonPath(ctx, x, y, R * 0.94);
+  }, () => small || ctx.fill());
 }
 
 function paintRubble(ctx) {
@@ -289,13 +317,13 @@ function paintCells(canvas) {
   const key = [canvas.width, canvas.height, V.view.scale, V.view.ox, V.view.oy].join();
   const ctx = layer.canvas.getContext('2d');
   if (key === layer.key && layer.index === V.index - 1) {
-    for (const [c] of frame(V.index).cells) paintCell(ctx, c);
+    paintCellList(ctx, frame(V.index).cells.map(([c]) => c));
   } else if (key !== layer.key || layer.index !== V.index) {
     layer.canvas.width = canvas.width;
     layer.canvas.height = canvas.height;
     ctx.fillStyle = css(PALETTE.background);
     ctx.fillRect(0, 0, canvas.width, canvas.height);
-    for (let c = 0; c < V.cells.length; ++c) paintCell(ctx, c);
+    paintCellList(ctx, V.cells.keys());
   }
   if (V.header.rubble && layer.index !== V.index) paintRubble(ctx);
   layer.key = key;
@@ -311,14 +339,11 @@ function draw() {
   const network = networks(f);
   const colours = [PALETTE.link, ...PALETTE.group];
   ctx.lineWidth = Math.max(1, R * 0.12);
-  for (let k = 0; k + 1 < f.links.length; k += 2) {
-    const [ax, ay] = robotPoint(f.links[k]), [bx, by] = robotPoint(f.links[k + 1]);
-    ctx.strokeStyle = css(colours[network[f.links[k]] % colours.length]);
-    ctx.beginPath();
-    ctx.moveTo(ax, ay);
-    ctx.lineTo(bx, by);
-    ctx.stroke();
-  }
+  const links = Array.from({ length: f.links.length / 2 }, (_, k) => 2 * k);
+  byColour(ctx, links, (k) => network[f.links[k]] % colours.length, colours, (k) => {
+    ctx.moveTo(...robotPoint(f.links[k]));
+    ctx.lineTo(...robotPoint(f.links[k + 1]));
+  }, () => ctx.stroke());
   for (const t of f.tasks || []) {
     const [x, y] = centre(t[0]);
     hexagon(ctx, x, y, R * 0.8);
@@ -330,27 +355,32 @@ function draw() {
     drawBelief(ctx);
     drawPath(ctx);
   }
-  const several = h.groups.length > 1;
-  V.robots.forEach((m, r) => {
+  // Robots: a disc in its activity's colour, a square in the failed colour once failed; ringed in its
+  // group's colour when there are several groups, in white when selected.
+  const size = Math.max(3, R * 0.45), ring = Math.max(1.5, R * 0.12);
+  const disc = (r) => {
     const [x, y] = robotPoint(r);
-    const size = Math.max(3, R * 0.45);
-    if (m[3]) {
-      ctx.fillStyle = css(PALETTE.failed);
-      ctx.fillRect(x - size, y - size, 2 * size, 2 * size);
-      return;
-    }
-    ctx.beginPath();
+    ctx.moveTo(x + size, y);
     ctx.arc(x, y, size, 0, 2 * Math.PI);
-    ctx.fillStyle = css(PALETTE.activity[m[1]]);
-    ctx.fill();
-    if (several || r === V.selected) {
-      ctx.lineWidth = Math.max(1.5, R * 0.12);
-      ctx.strokeStyle = r === V.selected ? '#ffffff' : css(PALETTE.group[h.robot_groups[r] % PALETTE.group.length]);
-      ctx.beginPath();
-      ctx.arc(x, y, size + ctx.lineWidth, 0, 2 * Math.PI);
-      ctx.stroke();
-    }
-  });
+  };
+  byColour(ctx, V.robots.keys(), (r) => (V.robots[r][3] ? undefined : V.robots[r][1]), PALETTE.activity, disc,
+    () => ctx.fill());
+  byColour(ctx, V.robots.keys(), (r) => (V.robots[r][3] ? 0 : undefined), [PALETTE.failed], (r) => {
+    const [x, y] = robotPoint(r);
+    ctx.rect(x - size, y - size, 2 * size, 2 * size);
+  }, () => ctx.fill());
+  const several = h.groups.length > 1;
+  const ringColours = [[255, 255, 255], ...PALETTE.group];
+  ctx.lineWidth = ring;
+  byColour(ctx, V.robots.keys(), (r) => {
+    if (V.robots[r][3]) return undefined;
+    if (r === V.selected) return 0;
+    return several ? 1 + (h.robot_groups[r] % PALETTE.group.length) : undefined;
+  }, ringColours, (r) => {
+    const [x, y] = robotPoint(r);
+    ctx.moveTo(x + size + ring, y);
+    ctx.arc(x, y, size + ring, 0, 2 * Math.PI);
+  }, () => ctx.stroke());
   hud(f);
   chart();
   ++V.drawn;
