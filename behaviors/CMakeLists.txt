@@ -1,5 +1,6 @@
 add_library(hexswarm_behaviors
   src/gebea.cpp
+  src/cohesive.cpp
   src/frontier.cpp
   src/parallel_alignment.cpp
   src/components.cpp

@@ -1,5 +1,6 @@
 #include "hexswarm/behaviors/components.hpp"
 
+#include "hexswarm/behaviors/cohesive.hpp"
 #include "hexswarm/behaviors/frontier.hpp"
 #include "hexswarm/behaviors/gebea.hpp"
 #include "hexswarm/behaviors/oracle_allocation.hpp"
@@ -21,6 +22,10 @@ Registry make_shipped() {
                      "docs/model.md",
                      {},
                      [](const Options&) { return std::make_unique<ParallelAlignment>(); }});
+  r.add(StrategyInfo{"cohesive",
+                     "ours: a flexible front in lanes that keeps the team one network (docs/cohesive.md)",
+                     {},
+                     [](const Options&) { return std::make_unique<Cohesive>(); }});
   r.add(StrategyInfo{"frontier", "reference: nearest frontier with global communication", {}, [](const Options&) {
                        return std::make_unique<Frontier>();
                      }});

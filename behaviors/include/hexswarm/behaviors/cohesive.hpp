@@ -1,0 +1,96 @@
+#pragma once
+// `cohesive`: hexswarm's own strategy, a flexible front that explores without a global barrier and keeps
+// the team one network (docs/cohesive.md).
+//
+// The team sweeps the map in lanes, boustrophedon, as parallel alignment does, but each row of the
+// front moves on its own. A lane is h rows high (the whole map when there are at least as many robots as
+// rows); every row of a lane has a block of m or m + 1 robots side by side (m = robots / h). A robot
+// explores the cell it stands on; the robot at the back of its row's block, once its cell is explored,
+// leaps to the first cell beyond the block's front, so that the block advances one cell at a time and
+// stays contiguous. What keeps the team one network is the rule for that leap: it is taken only if the
+// row's new back stays within `slack` cells of the back of each neighbouring row (as the robot believes
+// them), where `slack` is what still leaves the two rows in radio range: m - 1 for blocks of m >= 2 (the
+// blocks overlap by a column), and for single robots 1 or 0 as the hex rows' offsets allow. Of two rows
+// side by side, at most one may then move at a time, so moves decided together never break a link, and
+// a belief that lags only holds a robot back (rows only move forward). At the end of a lane the rows wait
+// until the robot believes the whole lane explored, and move to the next lane together.
+//
+// Free of deadlock: of the rows furthest behind, one can always move. A row strictly behind both its
+// neighbours may always leap; among rows level with each other, the hex offsets leave at least one
+// allowed to lead (a path's edges oriented "who may lead" always have a source); a leap across blocked
+// cells is allowed to the row furthest behind even when it lands far ahead. Test:
+// Cohesive.NeverStallsOnAnyShippedScenario.
+//
+// Honest: everything it uses is the robot's belief (its neighbours' cells and claims, the cells it
+// believes explored), its own memory (its lane) and the map's layout, which every strategy knows.
+// Failures: a robot no longer listed (comm.hello_timeout) holds nobody back; cells it left behind are
+// taken after the sweep, as parallel alignment does.
+#include <memory>
+#include <vector>
+
+#include "hexswarm/behaviors/cell_choice.hpp"
+#include "hexswarm/sim/strategy.hpp"
+
+namespace hexswarm {
+
+class Cohesive final : public Strategy {
+ public:
+  std::string name() const override { return "cohesive"; }
+  void reset(const StrategyContext& context) override;
+  Command decide(const RobotView& view) override;
+  std::map<std::string, std::int64_t> counters() const override;
+
+  // The layout: lanes, rows per lane, and robot r's row in a lane and its rank in its row's block.
+  int lanes() const { return lanes_; }
+  int lane_height() const { return lane_height_; }
+  int row_of(RobotId r) const { return row_of_[r]; }
+  int rank_of(RobotId r) const { return rank_of_[r]; }
+  // The map row of row k of lane l (the last lane ends at the map's last row).
+  int map_row(int lane, int k) const;
+  // How far along lane l the cell at column col is (0 at the lane's start edge).
+  int along(int lane, int col) const { return lane % 2 == 0 ? col : width_ - 1 - col; }
+
+ private:
+  // Where row k of a lane stands in a robot's belief, over the row's listed robots but one (`except`):
+  // the back of its block (the smallest `along` of their cells), the front of the cells they stand on and
+  // the front counting the cells they have claimed ahead. `arrived` is false when one of them is not on
+  // the row; `present` is false when none is listed.
+  struct RowView {
+    bool present = false;
+    bool arrived = true;
+    int back = 0;
+    RobotId back_robot = kNoRobot;
+    int front_cell = -1;
+    int front = -1;
+  };
+  RowView row_view(const Belief& b, int lane, int k, RobotId except) const;
+  // The map column `along` cells from lane l's start edge.
+  int column(int lane, int along_lane) const { return lane % 2 == 0 ? along_lane : width_ - 1 - along_lane; }
+  // The first passable cell of row k of lane l at `along` >= from, or kNoCell.
+  CellId next_passable(int lane, int k, int from) const;
+  // How far a cell of row k may be ahead of one of its neighbour row k2 along the lane and still be in
+  // radio range of it.
+  int slack(int lane, int k, int k2) const;
+  // The path of a leap: along the row, cell by cell, when nothing blocks it (a shortest path that strays
+  // into the next row would look, to the others, like a robot that left its row), else a shortest one.
+  Command leap(CellId from, int lane, CellId target);
+  bool lane_done(const Belief& b, int lane) const;
+  Command sweep_over(const RobotView& v);
+
+  const HexMap* map_ = nullptr;
+  int width_ = 0;
+  int lanes_ = 0;
+  int lane_height_ = 0;
+  int range_ = 1;
+  std::vector<int> row_of_, rank_of_;
+  std::vector<std::vector<RobotId>> row_members_;  // per row of a lane: its robots, by rank
+  std::vector<int> lane_;                          // per robot: the lane it is working in (its own memory)
+  std::unique_ptr<PathFinder> paths_;
+  std::unique_ptr<detail::FreeCellSearch> free_cells_;
+  std::int64_t leaps_ = 0;
+  std::int64_t front_waits_ = 0;
+  std::int64_t lane_waits_ = 0;
+  std::int64_t gap_leaps_ = 0;
+};
+
+}  // namespace hexswarm

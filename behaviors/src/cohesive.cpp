@@ -1,0 +1,178 @@
+#include "hexswarm/behaviors/cohesive.hpp"
+
+#include <algorithm>
+
+namespace hexswarm {
+
+void Cohesive::reset(const StrategyContext& context) {
+  map_ = &context.map;
+  width_ = context.map.width();
+  range_ = context.radio_range;
+  const int n = static_cast<int>(context.start_cells.size());
+  const int height = context.map.height();
+  // As few lanes as the team can fill: one when it has a robot per row, else lanes of at most n rows.
+  lanes_ = n >= height ? 1 : (height + n - 1) / n;
+  lane_height_ = (height + lanes_ - 1) / lanes_;
+  const int per_row = n / lane_height_, extra = n % lane_height_;
+  row_of_.assign(static_cast<std::size_t>(n), 0);
+  rank_of_.assign(static_cast<std::size_t>(n), 0);
+  row_members_.assign(static_cast<std::size_t>(lane_height_), {});
+  RobotId r = 0;
+  for (int k = 0; k < lane_height_; ++k)
+    for (int j = 0; j < per_row + (k < extra ? 1 : 0); ++j, ++r) {
+      row_of_[r] = k;
+      rank_of_[r] = j;
+      row_members_[k].push_back(r);
+    }
+  lane_.assign(static_cast<std::size_t>(n), 0);
+  paths_ = std::make_unique<PathFinder>(context.map);
+  free_cells_ = std::make_unique<detail::FreeCellSearch>(context.map);
+  leaps_ = front_waits_ = lane_waits_ = gap_leaps_ = 0;
+}
+
+int Cohesive::map_row(int lane, int k) const {
+  const int top = std::min(lane * lane_height_, map_->height() - lane_height_);
+  return top + k;
+}
+
+CellId Cohesive::next_passable(int lane, int k, int from) const {
+  const int row = map_row(lane, k);
+  for (int a = std::max(0, from); a < width_; ++a) {
+    const CellId c = map_->id({column(lane, a), row});
+    if (map_->passable(c)) return c;
+  }
+  return kNoCell;
+}
+
+int Cohesive::slack(int lane, int k, int k2) const {
+  // The furthest robot k's cell may be ahead of robot k2's along the lane and still be in radio range,
+  // read off the hex geometry mid-lane (it depends only on the rows' parities and the lane's direction).
+  const int a = std::min(width_ - 1, width_ / 2 + range_ + 1);
+  const CellId mine = map_->id({column(lane, a), map_row(lane, k)});
+  int d = 0;
+  while (d + 1 <= a &&
+         map_->distance(mine, map_->id({column(lane, a - d - 1), map_row(lane, k2)})) <= range_)
+    ++d;
+  return d;
+}
+
+Cohesive::RowView Cohesive::row_view(const Belief& b, int lane, int k, RobotId except) const {
+  RowView view;
+  const int row = map_row(lane, k);
+  for (RobotId r : row_members_[k]) {
+    const TableEntry& e = b.entry(r);
+    if (r == except || !e.listed) continue;
+    view.present = true;
+    if (e.cell == kNoCell || map_->offset(e.cell).row != row) {
+      view.arrived = false;
+      continue;
+    }
+    const int a = along(lane, map_->offset(e.cell).col);
+    if (view.front_cell < 0 || a < view.back || (a == view.back && r < view.back_robot)) {
+      view.back = a;
+      view.back_robot = r;
+    }
+    view.front_cell = std::max(view.front_cell, a);
+    view.front = std::max(view.front, a);
+    if (e.target != kNoCell && map_->offset(e.target).row == row)
+      view.front = std::max(view.front, along(lane, map_->offset(e.target).col));
+  }
+  return view;
+}
+
+bool Cohesive::lane_done(const Belief& b, int lane) const {
+  // Every robot of the lane the belief lists has finished its row (it stands on its row's last cell
+  // believed explored, its row with nothing ahead) or has already left for the next lane.
+  for (int k = 0; k < lane_height_; ++k) {
+    const RowView row = row_view(b, lane, k, kNoRobot);
+    const bool row_finished = row.arrived && next_passable(lane, k, row.front + 1) == kNoCell;
+    for (RobotId r : row_members_[k]) {
+      const TableEntry& e = b.entry(r);
+      if (!e.listed) continue;
+      if (lane + 1 < lanes_) {
+        const int next_row = map_row(lane + 1, k);
+        const bool left = (e.target != kNoCell && map_->offset(e.target).row == next_row) ||
+                          (e.cell != kNoCell && map_->offset(e.cell).row == next_row);
+        if (left) continue;
+      }
+      if (!row_finished || !b.explored(e.cell)) return false;
+    }
+  }
+  return true;
+}
+
+Command Cohesive::sweep_over(const RobotView& v) {
+  // Cells that failed robots left behind: each robot takes the nearest it believes unexplored and free.
+  if (detail::should_explore_here(v)) return Command::explore(v.cell);
+  const CellId left = free_cells_->nearest(*paths_, v.belief, v.self, v.cell);
+  return left == kNoCell ? Command::wait() : detail::go_to(*paths_, v.cell, left);
+}
+
+Command Cohesive::leap(CellId from, int lane, CellId target) {
+  std::vector<CellId> path;
+  const Offset o = map_->offset(from), t = map_->offset(target);
+  const int step = along(lane, t.col) > along(lane, o.col) ? (lane % 2 == 0 ? 1 : -1) : 0;
+  for (int col = o.col + step; step != 0 && o.row == t.row; col += step) {
+    const CellId c = map_->id({col, o.row});
+    if (map_->blocked(c)) return detail::go_to(*paths_, from, target);
+    path.push_back(c);
+    if (c == target) return Command::move(target, std::move(path));
+  }
+  return detail::go_to(*paths_, from, target);
+}
+
+Command Cohesive::decide(const RobotView& v) {
+  int& lane = lane_[v.self];
+  if (lane >= lanes_) return sweep_over(v);
+  const Belief& b = v.belief;
+  const int k = row_of_[v.self];
+  const Offset here = map_->offset(v.cell);
+  if (here.row != map_row(lane, k)) {
+    // Not on its row yet: to its place at the lane's start, by rank (a row all blocked has none).
+    const CellId start = next_passable(lane, k, rank_of_[v.self]);
+    if (start != kNoCell) return detail::go_to(*paths_, v.cell, start);
+    if (!lane_done(b, lane)) return Command::wait();
+    ++lane;
+    return decide(v);
+  }
+  if (detail::should_explore_here(v)) return Command::explore(v.cell);
+  const int a = along(lane, here.col);
+  const RowView mates = row_view(b, lane, k, v.self);
+  const CellId target = next_passable(lane, k, std::max(a, mates.front) + 1);
+  if (target != kNoCell && mates.present &&
+      (!mates.arrived || mates.back < a || (mates.back == a && mates.back_robot < v.self)))
+    return Command::wait();  // only the back of a whole row leaps (of two level, the lower id)
+  if (target == kNoCell) {
+    // Its row is finished: on to the next lane once the whole lane is, the rows together.
+    if (!lane_done(b, lane)) {
+      ++lane_waits_;
+      return Command::wait();
+    }
+    ++lane;
+    return decide(v);
+  }
+  // The leap: only if the row's new back stays in range of each neighbouring row's front.
+  const int new_back = mates.present ? mates.back : along(lane, map_->offset(target).col);
+  const bool gap = new_back > a + 1;
+  for (const int k2 : {k - 1, k + 1}) {
+    if (k2 < 0 || k2 >= lane_height_) continue;
+    const RowView other = row_view(b, lane, k2, kNoRobot);
+    if (!other.present) continue;
+    if (other.arrived) {
+      if (next_passable(lane, k2, other.front + 1) == kNoCell) continue;  // finished: holds nobody back
+      if (new_back - other.front_cell <= slack(lane, k, k2)) continue;
+      if (gap && a <= other.back) continue;  // furthest behind, past blocked cells
+    }
+    ++front_waits_;
+    return Command::wait();
+  }
+  ++leaps_;
+  gap_leaps_ += gap ? 1 : 0;
+  return leap(v.cell, lane, target);
+}
+
+std::map<std::string, std::int64_t> Cohesive::counters() const {
+  return {{"leaps", leaps_}, {"front_waits", front_waits_}, {"lane_waits", lane_waits_}, {"gap_leaps", gap_leaps_}};
+}
+
+}  // namespace hexswarm
