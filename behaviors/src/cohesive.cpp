@@ -25,6 +25,9 @@ void Cohesive::reset(const StrategyContext& context) {
       row_members_[k].push_back(r);
     }
   lane_.assign(static_cast<std::size_t>(n), 0);
+  unheard_waits_.assign(static_cast<std::size_t>(n), 0);
+  placed_.assign(static_cast<std::size_t>(n), 0);
+  patience_ = 2 * (width_ + height) * context.ticks_per_step;
   paths_ = std::make_unique<PathFinder>(context.map);
   free_cells_ = std::make_unique<detail::FreeCellSearch>(context.map);
   leaps_ = front_waits_ = lane_waits_ = gap_leaps_ = 0;
@@ -56,26 +59,36 @@ int Cohesive::slack(int lane, int k, int k2) const {
   return d;
 }
 
-Cohesive::RowView Cohesive::row_view(const Belief& b, int lane, int k, RobotId except) const {
+Cohesive::RowView Cohesive::row_view(const Belief& b, int lane, int k, RobotId except, bool patient) const {
   RowView view;
   const int row = map_row(lane, k);
   for (RobotId r : row_members_[k]) {
     const TableEntry& e = b.entry(r);
-    if (r == except || !e.listed) continue;
+    if (r == except) continue;
+    if (!e.listed) {
+      // Never heard of: on its way from the deployment, as far as the robot can tell, so it holds the row
+      // back while `patient` (a robot that failed before anyone heard it must not hold it for ever).
+      if (e.heard < 0 && patient) {
+        view.present = true;
+        view.arrived = false;
+      }
+      continue;
+    }
     view.present = true;
     if (e.cell == kNoCell || map_->offset(e.cell).row != row) {
       view.arrived = false;
       continue;
     }
+    // Where it stands, and where it will stand: a robot leaping to the front counts there already.
     const int a = along(lane, map_->offset(e.cell).col);
-    if (view.front_cell < 0 || a < view.back || (a == view.back && r < view.back_robot)) {
-      view.back = a;
+    const bool ahead = e.target != kNoCell && map_->offset(e.target).row == row;
+    const int dest = ahead ? std::max(a, along(lane, map_->offset(e.target).col)) : a;
+    if (view.front_cell < 0 || dest < view.back || (dest == view.back && r < view.back_robot)) {
+      view.back = dest;
       view.back_robot = r;
     }
     view.front_cell = std::max(view.front_cell, a);
-    view.front = std::max(view.front, a);
-    if (e.target != kNoCell && map_->offset(e.target).row == row)
-      view.front = std::max(view.front, along(lane, map_->offset(e.target).col));
+    view.front = std::max(view.front, dest);
   }
   return view;
 }
@@ -84,7 +97,7 @@ bool Cohesive::lane_done(const Belief& b, int lane) const {
   // Every robot of the lane the belief lists has finished its row (it stands on its row's last cell
   // believed explored, its row with nothing ahead) or has already left for the next lane.
   for (int k = 0; k < lane_height_; ++k) {
-    const RowView row = row_view(b, lane, k, kNoRobot);
+    const RowView row = row_view(b, lane, k, kNoRobot, false);
     const bool row_finished = row.arrived && next_passable(lane, k, row.front + 1) == kNoCell;
     for (RobotId r : row_members_[k]) {
       const TableEntry& e = b.entry(r);
@@ -127,17 +140,21 @@ Command Cohesive::decide(const RobotView& v) {
   const Belief& b = v.belief;
   const int k = row_of_[v.self];
   const Offset here = map_->offset(v.cell);
-  if (here.row != map_row(lane, k)) {
-    // Not on its row yet: to its place at the lane's start, by rank (a row all blocked has none).
+  if (!placed_[v.self]) {
+    // First to its place at the lane's start, by rank (a row all blocked has none).
     const CellId start = next_passable(lane, k, rank_of_[v.self]);
-    if (start != kNoCell) return detail::go_to(*paths_, v.cell, start);
-    if (!lane_done(b, lane)) return Command::wait();
-    ++lane;
-    return decide(v);
+    if (start != kNoCell && start != v.cell) return detail::go_to(*paths_, v.cell, start);
+    placed_[v.self] = start != kNoCell;
+    if (start == kNoCell) {
+      if (!lane_done(b, lane)) return Command::wait();
+      ++lane;
+      placed_[v.self] = 0;
+      return decide(v);
+    }
   }
   if (detail::should_explore_here(v)) return Command::explore(v.cell);
   const int a = along(lane, here.col);
-  const RowView mates = row_view(b, lane, k, v.self);
+  const RowView mates = row_view(b, lane, k, v.self, unheard_waits_[v.self] < patience_);
   const CellId target = next_passable(lane, k, std::max(a, mates.front) + 1);
   if (target != kNoCell && mates.present &&
       (!mates.arrived || mates.back < a || (mates.back == a && mates.back_robot < v.self)))
@@ -149,6 +166,7 @@ Command Cohesive::decide(const RobotView& v) {
       return Command::wait();
     }
     ++lane;
+    placed_[v.self] = 0;
     return decide(v);
   }
   // The leap: only if the row's new back stays in range of each neighbouring row's front.
@@ -156,7 +174,7 @@ Command Cohesive::decide(const RobotView& v) {
   const bool gap = new_back > a + 1;
   for (const int k2 : {k - 1, k + 1}) {
     if (k2 < 0 || k2 >= lane_height_) continue;
-    const RowView other = row_view(b, lane, k2, kNoRobot);
+    const RowView other = row_view(b, lane, k2, kNoRobot, unheard_waits_[v.self] < patience_);
     if (!other.present) continue;
     if (other.arrived) {
       if (next_passable(lane, k2, other.front + 1) == kNoCell) continue;  // finished: holds nobody back
@@ -164,6 +182,7 @@ Command Cohesive::decide(const RobotView& v) {
       if (gap && a <= other.back) continue;  // furthest behind, past blocked cells
     }
     ++front_waits_;
+    if (!other.arrived) ++unheard_waits_[v.self];
     return Command::wait();
   }
   ++leaps_;

@@ -52,8 +52,9 @@ class Cohesive final : public Strategy {
 
  private:
   // Where row k of a lane stands in a robot's belief, over the row's listed robots but one (`except`):
-  // the back of its block (the smallest `along` of their cells), the front of the cells they stand on and
-  // the front counting the cells they have claimed ahead. `arrived` is false when one of them is not on
+  // the back of its block (the smallest `along` of where they will stand: a robot on its way along the
+  // row counts at its destination), the front of the cells they stand on, and the front counting the
+  // cells they have claimed ahead. `arrived` is false when one of them is not on
   // the row; `present` is false when none is listed.
   struct RowView {
     bool present = false;
@@ -63,7 +64,8 @@ class Cohesive final : public Strategy {
     int front_cell = -1;
     int front = -1;
   };
-  RowView row_view(const Belief& b, int lane, int k, RobotId except) const;
+  // `patient`: robots never heard of count as on their way to the row (not arrived).
+  RowView row_view(const Belief& b, int lane, int k, RobotId except, bool patient) const;
   // The map column `along` cells from lane l's start edge.
   int column(int lane, int along_lane) const { return lane % 2 == 0 ? along_lane : width_ - 1 - along_lane; }
   // The first passable cell of row k of lane l at `along` >= from, or kNoCell.
@@ -84,7 +86,12 @@ class Cohesive final : public Strategy {
   int range_ = 1;
   std::vector<int> row_of_, rank_of_;
   std::vector<std::vector<RobotId>> row_members_;  // per row of a lane: its robots, by rank
-  std::vector<int> lane_;                          // per robot: the lane it is working in (its own memory)
+  std::vector<int> lane_;      // per robot: the lane it is working in (its own memory)
+  std::vector<char> placed_;   // per robot: it has been to its place at the start of its lane
+  // Per robot: decisions it waited on rows with robots it never heard of; past patience_ (the time to
+  // cross the map twice) they hold it back no more.
+  std::vector<int> unheard_waits_;
+  int patience_ = 0;
   std::unique_ptr<PathFinder> paths_;
   std::unique_ptr<detail::FreeCellSearch> free_cells_;
   std::int64_t leaps_ = 0;
