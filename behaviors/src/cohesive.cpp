@@ -4,14 +4,35 @@
 
 namespace hexswarm {
 
+OptionSchema Cohesive::option_schema() {
+  OptionSchema s;
+  s.integer("cell_steps", 15, 1, 1000000,
+            "the grid steps a robot expects a cell to take to explore, for choosing the lanes (not a measurement: "
+            "the strategy never sees the scenario's explore times)");
+  return s;
+}
+
+Cohesive::Cohesive(const Options& o) : cell_steps_(static_cast<int>(o.integer("cell_steps"))) {}
+
 void Cohesive::reset(const StrategyContext& context) {
   map_ = &context.map;
   width_ = context.map.width();
   range_ = context.radio_range;
   const int n = static_cast<int>(context.start_cells.size());
   const int height = context.map.height();
-  // As few lanes as the team can fill: one when it has a robot per row, else lanes of at most n rows.
-  lanes_ = n >= height ? 1 : (height + n - 1) / n;
+  // The lanes that give the slowest rows (those with the fewest robots, m) the least work: with L lanes
+  // of h rows, each of their robots explores W x L / m cells and leaps m cells after each, about
+  // W x L x (cell_steps + m) / m steps. Of layouts level on that, the one with fewest lanes.
+  lanes_ = 0;
+  double best = 0;
+  for (int lanes = (height + n - 1) / n; lanes <= height; ++lanes) {
+    const int m = n / ((height + lanes - 1) / lanes);
+    const double work = static_cast<double>(lanes) * (cell_steps_ + m) / m;
+    if (lanes_ == 0 || work < best) {
+      lanes_ = lanes;
+      best = work;
+    }
+  }
   lane_height_ = (height + lanes_ - 1) / lanes_;
   const int per_row = n / lane_height_, extra = n % lane_height_;
   row_of_.assign(static_cast<std::size_t>(n), 0);

@@ -24,8 +24,7 @@ Registry make_shipped() {
                      [](const Options&) { return std::make_unique<ParallelAlignment>(); }});
   r.add(StrategyInfo{"cohesive",
                      "ours: a flexible front in lanes that keeps the team one network (docs/cohesive.md)",
-                     {},
-                     [](const Options&) { return std::make_unique<Cohesive>(); }});
+                     Cohesive::option_schema(), [](const Options& o) { return std::make_unique<Cohesive>(o); }});
   r.add(StrategyInfo{"frontier", "reference: nearest frontier with global communication", {}, [](const Options&) {
                        return std::make_unique<Frontier>();
                      }});

@@ -3,8 +3,9 @@
 // the team one network (docs/cohesive.md).
 //
 // The team sweeps the map in lanes, boustrophedon, as parallel alignment does, but each row of the
-// front moves on its own. A lane is h rows high (the whole map when there are at least as many robots as
-// rows); every row of a lane has a block of m or m + 1 robots side by side (m = robots / h). A robot
+// front moves on its own. A lane is h rows high; every row of a lane has a block of m or m + 1 robots
+// side by side (m = robots / h), and the number of lanes is the one that leaves the slowest rows (those
+// with m) the least work, reckoned with cohesive.cell_steps, the steps a robot expects a cell to take. A robot
 // explores the cell it stands on; the robot at the back of its row's block, once its cell is explored,
 // leaps to the first cell beyond the block's front, so that the block advances one cell at a time and
 // stays contiguous. What keeps the team one network is the rule for that leap: it is taken only if the
@@ -29,12 +30,17 @@
 #include <vector>
 
 #include "hexswarm/behaviors/cell_choice.hpp"
+#include "hexswarm/sim/options.hpp"
 #include "hexswarm/sim/strategy.hpp"
 
 namespace hexswarm {
 
 class Cohesive final : public Strategy {
  public:
+  // The scenario's cohesive: section (cohesive.cell_steps), as option_schema() declares it.
+  static OptionSchema option_schema();
+  explicit Cohesive(const Options& options = Options(option_schema()));
+
   std::string name() const override { return "cohesive"; }
   void reset(const StrategyContext& context) override;
   Command decide(const RobotView& view) override;
@@ -79,6 +85,7 @@ class Cohesive final : public Strategy {
   bool lane_done(const Belief& b, int lane) const;
   Command sweep_over(const RobotView& v);
 
+  int cell_steps_;
   const HexMap* map_ = nullptr;
   int width_ = 0;
   int lanes_ = 0;
