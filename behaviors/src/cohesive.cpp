@@ -46,12 +46,13 @@ void Cohesive::reset(const StrategyContext& context) {
       row_members_[k].push_back(r);
     }
   lane_.assign(static_cast<std::size_t>(n), 0);
+  lane_done_.clear();
   unheard_waits_.assign(static_cast<std::size_t>(n), 0);
   placed_.assign(static_cast<std::size_t>(n), 0);
   patience_ = 2 * (width_ + height) * context.ticks_per_step;
   paths_ = std::make_unique<PathFinder>(context.map);
   free_cells_ = std::make_unique<detail::FreeCellSearch>(context.map);
-  leaps_ = front_waits_ = lane_waits_ = gap_leaps_ = 0;
+  leaps_ = front_waits_ = lane_waits_ = gap_leaps_ = regroups_ = 0;
 }
 
 int Cohesive::map_row(int lane, int k) const {
@@ -114,7 +115,19 @@ Cohesive::RowView Cohesive::row_view(const Belief& b, int lane, int k, RobotId e
   return view;
 }
 
-bool Cohesive::lane_done(const Belief& b, int lane) const {
+bool Cohesive::lane_done(const Belief& b, int lane) {
+  // Thousands of robots wait at a lane's end, most of them holding the same belief (one per network):
+  // the answer is kept per belief and layout. A claim made since (a robot leaving for the next lane)
+  // does not change the layout, but the robot's next step does, so a kept "not yet" lasts a tick at most,
+  // and "done" never goes back.
+  if (lane_done_.size() > 4096) lane_done_.clear();  // beliefs long merged away
+  LaneDone& kept = lane_done_[b.uid()];
+  if (kept.layout_version == b.layout_version() && kept.lane == lane && kept.valid) return kept.done;
+  kept = {b.layout_version(), lane, true, lane_done_now(b, lane)};
+  return kept.done;
+}
+
+bool Cohesive::lane_done_now(const Belief& b, int lane) const {
   // Every robot of the lane the belief lists has finished its row (it stands on its row's last cell
   // believed explored, its row with nothing ahead) or has already left for the next lane.
   for (int k = 0; k < lane_height_; ++k) {
@@ -138,8 +151,19 @@ bool Cohesive::lane_done(const Belief& b, int lane) const {
 Command Cohesive::sweep_over(const RobotView& v) {
   // Cells that failed robots left behind: each robot takes the nearest it believes unexplored and free.
   if (detail::should_explore_here(v)) return Command::explore(v.cell);
-  const CellId left = free_cells_->nearest(*paths_, v.belief, v.self, v.cell);
-  return left == kNoCell ? Command::wait() : detail::go_to(*paths_, v.cell, left);
+  const Belief& b = v.belief;
+  const CellId left = free_cells_->nearest(*paths_, b, v.self, v.cell);
+  if (left != kNoCell) return detail::go_to(*paths_, v.cell, left);
+  // Nothing it believes free. Alone, it heads back to the network: to where it last heard a robot
+  // (what is left to do, the others know of).
+  if (b.listed_count() - (b.entry(v.self).listed ? 1 : 0) > 0) return Command::wait();
+  RobotId last = kNoRobot;
+  for (RobotId r = 0; r < b.robot_count(); ++r)
+    if (r != v.self && b.entry(r).heard >= 0 && (last == kNoRobot || b.entry(r).heard > b.entry(last).heard))
+      last = r;
+  if (last == kNoRobot || b.entry(last).cell == v.cell) return Command::wait();
+  ++regroups_;
+  return detail::go_to(*paths_, v.cell, b.entry(last).cell);
 }
 
 Command Cohesive::leap(CellId from, int lane, CellId target) {
@@ -173,9 +197,15 @@ Command Cohesive::decide(const RobotView& v) {
       return decide(v);
     }
   }
+  const RowView mates = row_view(b, lane, k, v.self, unheard_waits_[v.self] < patience_);
+  if (here.row != map_row(lane, k)) {
+    // Off its row, a detour round blocked cells cut short (its destination went stale on the way): back
+    // to the row's front.
+    const CellId back = next_passable(lane, k, mates.front + 1);
+    if (back != kNoCell) return detail::go_to(*paths_, v.cell, back);
+  }
   if (detail::should_explore_here(v)) return Command::explore(v.cell);
   const int a = along(lane, here.col);
-  const RowView mates = row_view(b, lane, k, v.self, unheard_waits_[v.self] < patience_);
   const CellId target = next_passable(lane, k, std::max(a, mates.front) + 1);
   if (target != kNoCell && mates.present &&
       (!mates.arrived || mates.back < a || (mates.back == a && mates.back_robot < v.self)))
@@ -212,7 +242,11 @@ Command Cohesive::decide(const RobotView& v) {
 }
 
 std::map<std::string, std::int64_t> Cohesive::counters() const {
-  return {{"leaps", leaps_}, {"front_waits", front_waits_}, {"lane_waits", lane_waits_}, {"gap_leaps", gap_leaps_}};
+  return {{"leaps", leaps_},
+          {"front_waits", front_waits_},
+          {"lane_waits", lane_waits_},
+          {"gap_leaps", gap_leaps_},
+          {"regroups", regroups_}};
 }
 
 }  // namespace hexswarm

@@ -25,8 +25,11 @@
 // Honest: everything it uses is the robot's belief (its neighbours' cells and claims, the cells it
 // believes explored), its own memory (its lane) and the map's layout, which every strategy knows.
 // Failures: a robot no longer listed (comm.hello_timeout) holds nobody back; cells it left behind are
-// taken after the sweep, as parallel alignment does.
+// taken after the sweep, as parallel alignment does. A robot that then believes nothing free and hears
+// nobody heads back to where it last heard a robot ("regroups").
+#include <cstdint>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "hexswarm/behaviors/cell_choice.hpp"
@@ -82,9 +85,18 @@ class Cohesive final : public Strategy {
   // The path of a leap: along the row, cell by cell, when nothing blocks it (a shortest path that strays
   // into the next row would look, to the others, like a robot that left its row), else a shortest one.
   Command leap(CellId from, int lane, CellId target);
-  bool lane_done(const Belief& b, int lane) const;
+  // Every robot of lane l the belief lists has finished its row or left for the next lane.
+  bool lane_done(const Belief& b, int lane);
+  bool lane_done_now(const Belief& b, int lane) const;
   Command sweep_over(const RobotView& v);
 
+  struct LaneDone {
+    std::uint64_t layout_version = 0;
+    int lane = 0;
+    bool valid = false;
+    bool done = false;
+  };
+  std::unordered_map<std::uint64_t, LaneDone> lane_done_;  // by Belief::uid
   int cell_steps_;
   const HexMap* map_ = nullptr;
   int width_ = 0;
@@ -105,6 +117,7 @@ class Cohesive final : public Strategy {
   std::int64_t front_waits_ = 0;
   std::int64_t lane_waits_ = 0;
   std::int64_t gap_leaps_ = 0;
+  std::int64_t regroups_ = 0;
 };
 
 }  // namespace hexswarm
