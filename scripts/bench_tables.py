@@ -17,12 +17,16 @@ def table(path):
     lines = []
     # The belief-object count is left out when no row has it (one belief for all under global sharing).
     objects = any(r["max_belief_objects"] for r in rows)
-    lines.append("| robots | map | cells | wall (s) | peak RSS (MiB) | completion | lower bound |" + (" max belief objects |" if objects else ""))
-    lines.append("|---|---|---|---|---|---|---|" + ("---|" if objects else ""))
+    # Files from before the connectivity columns have none.
+    share = any(r.get("largest_network_share") for r in rows)
+    lines.append("| robots | map | cells | wall (s) | peak RSS (MiB) | completion | lower bound |" +
+                 (" max belief objects |" if objects else "") + (" largest network share |" if share else ""))
+    lines.append("|---|---|---|---|---|---|---|" + ("---|" if objects else "") + ("---|" if share else ""))
     for r in rows:
         lines.append(f"| {number(r['robots'])} | {r['width']} x {r['width']} | {number(r['cells'])} | {r['wall_s']} | "
               f"{r['peak_rss_mib']} | {r['completion_time']} | {r['lower_bound']} |" +
-              (f" {r['max_belief_objects']} |" if objects else ""))
+              (f" {r['max_belief_objects']} |" if objects else "") +
+              (f" {float(r['largest_network_share']):.3f} |" if share else ""))
     return "\n".join(lines) + "\n"
 
 

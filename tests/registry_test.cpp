@@ -85,7 +85,7 @@ TEST(Registry, AStrategyRegisteredInATestIsSelectableAndItsOptionsValidated) {
   } catch (const ScenarioError& e) {
     EXPECT_STREQ(e.what(),
                  "test.yaml:3:11: error: strategy: unknown value 'nearest_within'; expected one of: gebea, "
-                 "parallel_alignment, frontier");
+                 "parallel_alignment, cohesive, frontier");
   }
   EXPECT_EQ(error(kScenario).find("accepted"), 0U);
 }
