@@ -1,7 +1,9 @@
 // Motion-level real-time factor: N robots under the reactive pilot, each driving to a new random nearby
 // cell centre whenever it reaches one, on a map with four cells per robot and rubble in a third of them,
-// for a fixed stretch of simulated time. Reports simulated seconds per wall second, contacts, and the
-// setup (time step, sensing every k steps, rays).
+// for a fixed stretch of simulated time. Reports simulated seconds per wall second, contacts, the setup
+// (time step, sensing every k steps, rays), and the census of a step: wall seconds in sensing and
+// steering, in applying the commands, in Box2D's own step and in the contact events, with the whole
+// step over Box2D's (the engine alone bounds the real-time factor at sim_s / box2d_s).
 // Usage: hexswarm_bench_motion [ROBOTS [SIM_SECONDS [SENSE_EVERY [THREADS]]]]
 #include <chrono>
 #include <cmath>
@@ -62,9 +64,12 @@ int main(int argc, char** argv) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf(
       "robots,map,time_step_s,sense_every,rays,threads,sim_s,wall_s,real_time_factor,arrivals,contacts,"
-      "min_clearance_m\n");
-  std::printf("%d,%dx%d,%.3f,%d,%d,%d,%.1f,%.2f,%.1f,%ld,%llu,%.4f\n", robots, s.width, s.height, s.motion.time_step,
-              sense_every, s.motion.rays, threads, world.time(), wall, world.time() / wall, arrivals,
-              static_cast<unsigned long long>(world.contacts().total()), world.min_clearance());
+      "min_clearance_m,sense_steer_s,act_s,box2d_s,contacts_s,step_over_box2d,box2d_bound_rtf\n");
+  const hs::MotionWorld::StepCensus& c = world.census();
+  const double step_s = c.sense_steer + c.act + c.box2d + c.contacts;
+  std::printf("%d,%dx%d,%.3f,%d,%d,%d,%.1f,%.2f,%.1f,%ld,%llu,%.4f,%.2f,%.2f,%.2f,%.2f,%.2f,%.1f\n", robots, s.width,
+              s.height, s.motion.time_step, sense_every, s.motion.rays, threads, world.time(), wall, world.time() / wall,
+              arrivals, static_cast<unsigned long long>(world.contacts().total()), world.min_clearance(), c.sense_steer,
+              c.act, c.box2d, c.contacts, step_s / c.box2d, world.time() / c.box2d);
   return 0;
 }

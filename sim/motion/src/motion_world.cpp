@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -303,8 +304,11 @@ std::uint64_t MotionWorld::escapes() const {
 }
 
 void MotionWorld::step() {
+  using Clock = std::chrono::steady_clock;
+  const auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
   const int n = robot_count();
   const double dt = config_.time_step;
+  auto phase = Clock::now();
   // Sense and steer: every robot from the same snapshot of the world, every command before any is
   // applied. Each iteration writes only its own robot's state, so threads cannot change the results.
   const bool full = steps_ % config_.sense_every == 0;
@@ -326,6 +330,8 @@ void MotionWorld::step() {
       commanded_[r] = drive_.limit(rb.twist, Twist::Zero(), dt);
     }
   }
+  census_.sense_steer += seconds_since(phase);
+  phase = Clock::now();
   // Act: the body moves along its heading only (no lateral slip).
   for (RobotId r = 0; r < n; ++r) {
     Robot& rb = robots_[r];
@@ -342,8 +348,12 @@ void MotionWorld::step() {
     lost_seconds_[static_cast<int>(reasons_[r])] += std::max(0.0, 1.0 - towards / config_.max_speed) * dt;
     driving_seconds_ += dt;
   }
+  census_.act += seconds_since(phase);
+  phase = Clock::now();
   // Physics.
   box2d_->world.Step(static_cast<float>(dt), 8, 3);
+  census_.box2d += seconds_since(phase);
+  phase = Clock::now();
   time_ += dt;
   ++steps_;
   // Contact events.
@@ -362,6 +372,7 @@ void MotionWorld::step() {
     if (events_.size() < kMaxEvents) events_.push_back(e);
   }
   box2d_->contacts.begun.clear();
+  census_.contacts += seconds_since(phase);
 }
 
 }  // namespace hexswarm

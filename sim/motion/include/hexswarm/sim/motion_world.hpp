@@ -87,6 +87,15 @@ class MotionWorld {
   // Robot-seconds that driving robots fell short of full speed towards their waypoint, by reason.
   const std::array<double, kSteerReasons>& lost_seconds() const { return lost_seconds_; }
   double driving_seconds() const { return driving_seconds_; }
+  // Wall seconds spent in each part of step() so far: sensing and steering, applying the commands,
+  // Box2D's own step, and the contact events: where a motion step's time goes, against the engine's.
+  struct StepCensus {
+    double sense_steer = 0;
+    double act = 0;
+    double box2d = 0;
+    double contacts = 0;
+  };
+  const StepCensus& census() const { return census_; }
   // Detours taken by robots that made no progress towards their waypoint for kStuckSeconds.
   std::uint64_t escapes() const;
   // Sensing and steering, each robot from the same snapshot, may run on several threads; results do
@@ -142,6 +151,7 @@ class MotionWorld {
 
   std::array<double, kSteerReasons> lost_seconds_{};
   double driving_seconds_ = 0;
+  StepCensus census_;
   std::uint64_t seed_;
   std::vector<RandomStream> escape_streams_;
   int threads_ = 1;
