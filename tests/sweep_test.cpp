@@ -274,7 +274,8 @@ TEST(SweepCli, SigintStopsASweepWithItsFinishedJobsWholeAndNothingElse) {
 TEST(SweepCli, ASweepKilledPartWayResumesToTheSameRunsCsv) {
   const fs::path whole = scratch("sweep_whole"), killed = scratch("sweep_killed");
   const fs::path file = slow_sweep();
-  ASSERT_EQ(hexswarm_cli("sweep " + file.string() + " --out " + whole.string()).code, 0);
+  const Outcome first = hexswarm_cli("sweep " + file.string() + " --out " + whole.string());
+  ASSERT_EQ(first.code, 0) << first.err;
   const std::size_t total = kSlowJobs;
   ASSERT_EQ(finished_jobs(whole), total);
   EXPECT_EQ(signal_sweep_after(file, killed, 3, SIGKILL), -1);
