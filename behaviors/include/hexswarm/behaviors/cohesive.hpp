@@ -5,22 +5,23 @@
 // The team sweeps the map in lanes, boustrophedon, as parallel alignment does, but each row of the
 // front moves on its own. A lane is h rows high; every row of a lane has a block of m or m + 1 robots
 // side by side (m = robots / h), and the number of lanes is the one that leaves the slowest rows (those
-// with m) the least work, reckoned with cohesive.cell_steps, the steps a robot expects a cell to take. A robot
-// explores the cell it stands on; the robot at the back of its row's block, once its cell is explored,
-// leaps to the first cell beyond the block's front, so that the block advances one cell at a time and
-// stays contiguous. What keeps the team one network is the rule for that leap: it is taken only if the
-// row's new back stays within `slack` cells of the back of each neighbouring row (as the robot believes
-// them), where `slack` is what still leaves the two rows in radio range: m - 1 for blocks of m >= 2 (the
-// blocks overlap by a column), and for single robots 1 or 0 as the hex rows' offsets allow. Of two rows
-// side by side, at most one may then move at a time, so moves decided together never break a link, and
-// a belief that lags only holds a robot back (rows only move forward). At the end of a lane the rows wait
-// until the robot believes the whole lane explored, and move to the next lane together.
+// with m) the least work, reckoned with cohesive.cell_steps, the steps a robot expects a cell to take.
+// A robot explores the cell it stands on; the robot at the back of its row's block, once its cell is
+// explored, leaps to the first cell beyond the block's front, so that the block advances one cell at a
+// time and stays contiguous. What keeps the team one network is the rule for that leap: it is taken
+// only if the row's new back stays within `slack` cells of the front of each neighbouring row (as the
+// robot believes them), where `slack` is how far a cell of one row may be ahead of a cell of the other
+// and still be in radio range (with range 1: 1 or 0, as the hex rows' offsets and the lane's direction
+// allow). Of two rows side by side, at most one may then lead past the other, so moves decided together
+// never break a link, and a belief that lags only holds a robot back (rows only move forward). At the
+// end of a lane the rows wait until the robot believes the whole lane done, and move on together.
 //
 // Free of deadlock: of the rows furthest behind, one can always move. A row strictly behind both its
 // neighbours may always leap; among rows level with each other, the hex offsets leave at least one
 // allowed to lead (a path's edges oriented "who may lead" always have a source); a leap across blocked
-// cells is allowed to the row furthest behind even when it lands far ahead. Test:
-// Cohesive.NeverStallsOnAnyShippedScenario.
+// cells is allowed to the row furthest behind even when it lands far ahead. Tests: random fronts
+// (Cohesive.ALeapNeverCutsTheFrontAndSomeRobotCanAlwaysLeap*) and every shipped scenario
+// (Cohesive.NeverStallsOnAnyShippedScenario).
 //
 // Honest: everything it uses is the robot's belief (its neighbours' cells and claims, the cells it
 // believes explored), its own memory (its lane) and the map's layout, which every strategy knows.
