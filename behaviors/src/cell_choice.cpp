@@ -4,6 +4,18 @@
 
 namespace hexswarm::detail {
 
+CellId last_heard_cell(const Belief& b, RobotId self, CellId from) {
+  if (b.listed_count() - (b.entry(self).listed ? 1 : 0) > 0) return kNoCell;  // it hears someone
+  RobotId last = kNoRobot;
+  for (RobotId r = 0; r < b.robot_count(); ++r) {
+    const TableEntry& e = b.entry(r);
+    if (r == self || e.heard < 0) continue;
+    if (last == kNoRobot || e.heard > b.entry(last).heard) last = r;
+  }
+  if (last == kNoRobot || b.entry(last).cell == from) return kNoCell;
+  return b.entry(last).cell;
+}
+
 CellId FreeCellSearch::nearest(PathFinder& paths, const Belief& b, RobotId self, CellId from) {
   auto ok = [&](CellId c) { return c != from && free_to_take(b, self, c); };
   if (!map_.open()) return paths.nearest(from, [&](CellId c, int) { return ok(c); });

@@ -156,14 +156,10 @@ Command Cohesive::sweep_over(const RobotView& v) {
   if (left != kNoCell) return detail::go_to(*paths_, v.cell, left);
   // Nothing it believes free. Alone, it heads back to the network: to where it last heard a robot
   // (what is left to do, the others know of).
-  if (b.listed_count() - (b.entry(v.self).listed ? 1 : 0) > 0) return Command::wait();
-  RobotId last = kNoRobot;
-  for (RobotId r = 0; r < b.robot_count(); ++r)
-    if (r != v.self && b.entry(r).heard >= 0 && (last == kNoRobot || b.entry(r).heard > b.entry(last).heard))
-      last = r;
-  if (last == kNoRobot || b.entry(last).cell == v.cell) return Command::wait();
+  const CellId back = detail::last_heard_cell(b, v.self, v.cell);
+  if (back == kNoCell) return Command::wait();
   ++regroups_;
-  return detail::go_to(*paths_, v.cell, b.entry(last).cell);
+  return detail::go_to(*paths_, v.cell, back);
 }
 
 Command Cohesive::leap(CellId from, int lane, CellId target) {

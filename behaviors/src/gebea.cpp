@@ -124,18 +124,6 @@ const std::vector<CellId>& Gebea::candidates(const Belief& b) {
   return candidates_.get(b, build, catch_up);
 }
 
-CellId Gebea::regroup_cell(const Belief& b, RobotId self, CellId from) const {
-  if (b.listed_count() - (b.entry(self).listed ? 1 : 0) > 0) return kNoCell;  // it hears someone
-  RobotId last = kNoRobot;
-  for (RobotId r = 0; r < b.robot_count(); ++r) {
-    const TableEntry& e = b.entry(r);
-    if (r == self || e.heard < 0) continue;
-    if (last == kNoRobot || e.heard > b.entry(last).heard) last = r;
-  }
-  if (last == kNoRobot || b.entry(last).cell == from) return kNoCell;
-  return b.entry(last).cell;
-}
-
 CellId Gebea::asterisk_target(const Belief& b, RobotId self, CellId from) {
   Asterisk& a = asterisk_[self];
   if (a.over) return kNoCell;
@@ -180,7 +168,7 @@ Command Gebea::decide(const RobotView& v) {
   const Belief& b = v.belief;
   CellId target = nearest_expansion(b, v.self, v.cell);
   if (target == kNoCell && stall_ == Stall::Regroup) {
-    if (const CellId back = regroup_cell(b, v.self, v.cell); back != kNoCell) {
+    if (const CellId back = detail::last_heard_cell(b, v.self, v.cell); back != kNoCell) {
       ++regroups_;
       waited_[v.self] = 0;
       return detail::go_to(*paths_, v.cell, back);

@@ -22,6 +22,10 @@ inline bool should_explore_here(const RobotView& v) {
          !v.belief.claimed_by_other(v.cell, v.self);
 }
 
+// For a robot that hears nobody: the cell where it last heard a robot (the most recently heard, ties to
+// the lower id), or kNoCell if it hears someone, never heard anyone, or stands there already.
+CellId last_heard_cell(const Belief& b, RobotId self, CellId from);
+
 // Keeps, of the cells offered, the nearest to `from` by hex distance (ties: lowest id) that passes a
 // test; the test runs only on cells that would win, so offering many cells stays cheap. On a map without
 // blocked cells this is the same as the nearest by path length.

@@ -55,7 +55,6 @@ class Gebea final : public Strategy {
   CellId nearest_expansion(const Belief& belief, RobotId self, CellId from);
 
  private:
-  CellId regroup_cell(const Belief& belief, RobotId self, CellId from) const;
   // The next cell of r's asterisk search, or kNoCell once r has heard a robot or the search has grown
   // past the map.
   CellId asterisk_target(const Belief& belief, RobotId self, CellId from);
