@@ -193,7 +193,10 @@ V.seek = seek;
 
 // Where robot r was over the last TRAIL frames up to frame i, oldest first: its marks ([cell, ...,
 // pose]), one per change of cell or pose.
+// The last one worked out is kept: a frame is redrawn many times over (every move of a drag).
+const trailKept = { r: -1, i: -1, marks: null };
 function trail(r, i) {
+  if (trailKept.r === r && trailKept.i === i) return trailKept.marks;
   const from = Math.max(0, i - TRAIL), k = Math.floor(from / KEYFRAME_EVERY);
   buildKeyframes(k);
   let mark = V.keyframes[k].robots[r];
@@ -203,6 +206,7 @@ function trail(r, i) {
     const last = marks[marks.length - 1];
     if (j >= from && !(last && last[0] === mark[0] && last[5] === mark[5] && last[6] === mark[6])) marks.push(mark);
   }
+  Object.assign(trailKept, { r, i, marks });
   return marks;
 }
 V.trail = trail;
