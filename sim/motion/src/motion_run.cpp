@@ -16,8 +16,20 @@ namespace {
 
 // A waypoint on the way counts as passed within this share of the cell radius of its centre, so a robot
 // may go round another one standing on it; the last one is reached within kArriveTolerance, at rest.
+// Both grow with the bodies (see body_tolerance).
 constexpr double kPassTolerance = 0.5;
 constexpr double kArriveTolerance = 0.4;
+// How much closer than touching a robot standing on the centre a waypoint is still passed or reached.
+constexpr double kCrowdSlack = 0.1;  // cell radii
+
+// A robot standing on a cell's centre keeps every other robot's centre at least 2 (radius + margin)
+// away from it (the pilot's governor sees to that), so a tolerance below that distance can never be
+// met while it stands there, and the robot that needs the centre circles it for ever (the livelock
+// of bench/crowd_livelock.yaml). The tolerance is never below that distance plus kCrowdSlack; the
+// scenario reader keeps it inside the cell's inscribed circle (motion.robot_radius).
+double body_tolerance(double share, const MotionConfig& m) {
+  return std::max(share * m.cell_radius, 2 * (m.robot_radius + m.safety_margin) + kCrowdSlack * m.cell_radius);
+}
 constexpr double kAtRest = 0.05;  // m/s
 constexpr std::size_t kMaxFaults = 100;
 
@@ -63,6 +75,8 @@ class MotionLocomotion final : public Locomotion {
         physics_per_tick_(
             static_cast<int>(std::max(1L, std::lround(sc.motion.step_seconds() / (k_ * sc.motion.time_step))))),
         step_seconds_(physics_per_tick_ * k_ * sc.motion.time_step),
+        pass_tolerance_(body_tolerance(kPassTolerance, sc.motion)),
+        arrive_tolerance_(body_tolerance(kArriveTolerance, sc.motion)),
         robots_(starts.size()) {
     world_.set_threads(threads);
     for (std::size_t r = 0; r < starts.size(); ++r) {
@@ -194,7 +208,7 @@ class MotionLocomotion final : public Locomotion {
   Eigen::Vector2d centre(CellId c) const { return layout_.centre(map_.offset(c)); }
 
   bool near_centre(RobotId r, CellId c) const {
-    return (world_.pose(r).position - centre(c)).norm() < kArriveTolerance * layout_.cell_radius();
+    return (world_.pose(r).position - centre(c)).norm() < arrive_tolerance_;
   }
 
   void steer_to_next(RobotId r) {
@@ -217,13 +231,13 @@ class MotionLocomotion final : public Locomotion {
     const bool last = rb.next + 1 == rb.path.size();
     const double d = (p.position - centre(rb.path[rb.next])).norm();
     if (!last) {
-      if (d >= kPassTolerance * layout_.cell_radius()) return;
+      if (d >= pass_tolerance_) return;
       record_leg(r);
       ++rb.next;
       steer_to_next(r);
       return;
     }
-    if (d >= kArriveTolerance * layout_.cell_radius() || std::abs(world_.twist(r).x()) >= kAtRest) return;
+    if (d >= arrive_tolerance_ || std::abs(world_.twist(r).x()) >= kAtRest) return;
     record_leg(r);
     rb.path.clear();
     world_.halt(r);
@@ -265,6 +279,8 @@ class MotionLocomotion final : public Locomotion {
   int k_;
   int physics_per_tick_;
   double step_seconds_;
+  double pass_tolerance_;    // m
+  double arrive_tolerance_;  // m
   std::vector<Robot> robots_;
   std::vector<double> transits_;
   std::vector<std::string> invariant_faults_;
