@@ -13,6 +13,7 @@
 #include "hexswarm/behaviors/components.hpp"
 #include "hexswarm/sim/grid_run.hpp"
 #include "hexswarm/sim/knowledge.hpp"
+#include "hexswarm/sim/motion_run.hpp"
 #include "hexswarm/sim/report.hpp"
 #include "hexswarm/sim/scenario_reader.hpp"
 
@@ -78,6 +79,15 @@ inline RunResult run(const Scenario& s, const std::string& strategy, RunOptions 
   const auto allocator = make_allocator(components(), s);
   if (!options.allocator) options.allocator = allocator.get();
   return run_grid(s, *st, options);
+}
+
+// The same at the motion level, with the scenario's pilot.
+inline RunResult run_motion(const Scenario& s, const std::string& strategy, RunOptions options = {}) {
+  auto st = make_strategy(components(), s, strategy);
+  auto pilot = components().pilot(s.motion.avoidance)->make(pilot_params(s.motion));
+  const auto allocator = make_allocator(components(), s);
+  if (!options.allocator) options.allocator = allocator.get();
+  return hexswarm::run_motion(s, *st, *pilot, options);
 }
 
 // summary.json without its profile (wall times, which differ from run to run): what must be identical

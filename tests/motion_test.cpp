@@ -164,20 +164,12 @@ TEST(MotionWorld, RubbleStaysInsideItsCellAndClearOfTheLanesBetweenCentres) {
   EXPECT_EQ(pieces, 64);
 }
 
-RunResult run_motion_of(const Scenario& s, const std::string& strategy, RunOptions options = {}) {
-  auto st = make_strategy(testing::components(), s, strategy);
-  auto pilot = testing::components().pilot(s.motion.avoidance)->make(pilot_params(s.motion));
-  const auto allocator = make_allocator(testing::components(), s);
-  options.allocator = allocator.get();
-  return run_motion(s, *st, *pilot, options);
-}
-
 TEST(MotionLevel, ShippedScenariosRunToCompletionWithoutAContact) {
   for (const char* name :
        {"paper_fig4.yaml", "blocked.yaml", "corner.yaml", "lossy_radio.yaml", "strays.yaml", "failures.yaml",
         "motion_demo.yaml", "dense.yaml", "earthquake.yaml", "aftershock.yaml", "large.yaml"}) {
     const Scenario s = shipped(name);
-    const RunResult r = run_motion_of(s, s.strategy);
+    const RunResult r = testing::run_motion(s, s.strategy);
     ASSERT_TRUE(r.motion.has_value());
     EXPECT_TRUE(r.completed) << name << ": " << r.status;
     EXPECT_EQ(r.motion->fault_count, 0u) << name << ": " << (r.motion->faults.empty() ? "" : r.motion->faults.front());
@@ -209,7 +201,7 @@ TEST(MotionLevel, TheSameSeedGivesTheSameTrajectories) {
     RunOptions o;
     o.frames = &h;
     o.threads = threads;
-    const RunResult r = run_motion_of(s, "gebea", o);
+    const RunResult r = testing::run_motion(s, "gebea", o);
     return std::tuple{h.hash, testing::results_json(r), coverage_csv(r)};
   };
   // Sensing and steering are split over the threads; the trajectories and outputs must not notice.
@@ -221,7 +213,7 @@ TEST(MotionLevel, TheSameSeedGivesTheSameTrajectories) {
 TEST(MotionLevel, SeesTheGridLevelsMapAndBoundAndTimesItsMoves) {
   const Scenario s = shipped("paper_fig4.yaml");
   const RunResult grid = testing::run(s, "parallel_alignment");
-  const RunResult motion = run_motion_of(s, "parallel_alignment");
+  const RunResult motion = testing::run_motion(s, "parallel_alignment");
   EXPECT_EQ(motion.lower_bound, grid.lower_bound);
   EXPECT_EQ(motion.cells_total, grid.cells_total);
   // Parallel alignment makes the same moves at both levels: 10 robots, 2 lanes of 19 moves east and one

@@ -81,12 +81,20 @@ int Cohesive::slack(int lane, int k, int k2) const {
   return d;
 }
 
-Cohesive::RowView Cohesive::row_view(const Belief& b, int lane, int k, RobotId except, bool patient) const {
+bool Cohesive::left_lane(const TableEntry& e, int lane, int k) const {
+  if (lane + 1 >= lanes_) return false;
+  const int next_row = map_row(lane + 1, k);
+  return (e.target != kNoCell && map_->offset(e.target).row == next_row) ||
+         (e.cell != kNoCell && map_->offset(e.cell).row == next_row);
+}
+
+Cohesive::RowView Cohesive::row_view(const Belief& b, int lane, int k, RobotId except, bool patient,
+                                     bool without_leavers) const {
   RowView view;
   const int row = map_row(lane, k);
   for (RobotId r : row_members_[k]) {
     const TableEntry& e = b.entry(r);
-    if (r == except) continue;
+    if (r == except || (without_leavers && e.listed && left_lane(e, lane, k))) continue;
     if (!e.listed) {
       // Never heard of: on its way from the deployment, as far as the robot can tell, so it holds the row
       // back while `patient` (a robot that failed before anyone heard it must not hold it for ever).
@@ -129,19 +137,15 @@ bool Cohesive::lane_done(const Belief& b, int lane) {
 
 bool Cohesive::lane_done_now(const Belief& b, int lane) const {
   // Every robot of the lane the belief lists has finished its row (it stands on its row's last cell
-  // believed explored, its row with nothing ahead) or has already left for the next lane.
+  // believed explored, its row with nothing ahead) or has already left for the next lane. The row is
+  // judged without those that left: a robot that sees its mates leave first (at the motion level they
+  // decide at different moments) must not find its row unfinished for their absence, and wait for ever.
   for (int k = 0; k < lane_height_; ++k) {
-    const RowView row = row_view(b, lane, k, kNoRobot, false);
+    const RowView row = row_view(b, lane, k, kNoRobot, false, true);
     const bool row_finished = row.arrived && next_passable(lane, k, row.front + 1) == kNoCell;
     for (RobotId r : row_members_[k]) {
       const TableEntry& e = b.entry(r);
-      if (!e.listed) continue;
-      if (lane + 1 < lanes_) {
-        const int next_row = map_row(lane + 1, k);
-        const bool left = (e.target != kNoCell && map_->offset(e.target).row == next_row) ||
-                          (e.cell != kNoCell && map_->offset(e.cell).row == next_row);
-        if (left) continue;
-      }
+      if (!e.listed || left_lane(e, lane, k)) continue;
       if (!row_finished || !b.explored(e.cell)) return false;
     }
   }

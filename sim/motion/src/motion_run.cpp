@@ -22,14 +22,24 @@ constexpr double kArriveTolerance = 0.4;
 // How much closer than touching a robot standing on the centre a waypoint is still passed or reached.
 constexpr double kCrowdSlack = 0.1;  // cell radii
 
+// The distance between two robots' centres that lets one pass the other, with the margin on both.
+double clear_passage(const MotionConfig& m) {
+  return 2 * (m.robot_radius + m.safety_margin) + kCrowdSlack * m.cell_radius;
+}
+
 // A robot standing on a cell's centre keeps every other robot's centre at least 2 (radius + margin)
 // away from it (the pilot's governor sees to that), so a tolerance below that distance can never be
 // met while it stands there, and the robot that needs the centre circles it for ever (the livelock
 // of bench/crowd_livelock.yaml). The tolerance is never below that distance plus kCrowdSlack; the
 // scenario reader keeps it inside the cell's inscribed circle (motion.robot_radius).
 double body_tolerance(double share, const MotionConfig& m) {
-  return std::max(share * m.cell_radius, 2 * (m.robot_radius + m.safety_margin) + kCrowdSlack * m.cell_radius);
+  return std::max(share * m.cell_radius, clear_passage(m));
 }
+
+// Making room (MotionLocomotion::make_room): how long a robot may take to step aside before it stands
+// again wherever it is, and how near its spot counts as there.
+constexpr double kRoomSeconds = 5;
+constexpr double kRoomReached = 0.05;  // m
 constexpr double kAtRest = 0.05;  // m/s
 constexpr std::size_t kMaxFaults = 100;
 
@@ -77,6 +87,8 @@ class MotionLocomotion final : public Locomotion {
         step_seconds_(physics_per_tick_ * k_ * sc.motion.time_step),
         pass_tolerance_(body_tolerance(kPassTolerance, sc.motion)),
         arrive_tolerance_(body_tolerance(kArriveTolerance, sc.motion)),
+        passage_(clear_passage(sc.motion)),
+        room_reach_(std::sqrt(3.0) / 2 * sc.motion.cell_radius - sc.motion.robot_radius - sc.motion.safety_margin),
         robots_(starts.size()) {
     world_.set_threads(threads);
     for (std::size_t r = 0; r < starts.size(); ++r) {
@@ -92,6 +104,7 @@ class MotionLocomotion final : public Locomotion {
     rb.path = std::move(path);
     rb.next = 0;
     rb.explore = kNoCell;
+    rb.making_room = false;
     rb.leg_start = world_.time();
     steer_to_next(r);
   }
@@ -101,6 +114,7 @@ class MotionLocomotion final : public Locomotion {
     rb.path.clear();
     rb.next = 0;
     rb.explore = explore;
+    rb.making_room = false;
     // An explorer must not leave its cell. Near the centre, braking cannot carry it out (it arrives at
     // rest, or rolls at most v^2 / 2a); further out, it was told to explore while still on its way
     // (re-deciding in transit), and it drives towards the centre first.
@@ -113,6 +127,7 @@ class MotionLocomotion final : public Locomotion {
   void freeze(RobotId r) override {
     robots_[r].path.clear();
     robots_[r].explore = kNoCell;
+    robots_[r].making_room = false;
     robots_[r].failed = true;
     world_.freeze(r);
   }
@@ -122,6 +137,7 @@ class MotionLocomotion final : public Locomotion {
       world_.step();
       for (RobotId r = 0; r < world_.robot_count(); ++r)
         if (world_.driving(r)) follow(r);
+      make_room();
     }
     check_invariants(t);
   }
@@ -152,8 +168,7 @@ class MotionLocomotion final : public Locomotion {
     for (RobotId r = 0; r < world_.robot_count(); ++r) {
       if (!world_.driving(r)) continue;
       const Pose p = world_.pose(r);
-      const Eigen::Vector2d goal =
-          robots_[r].path.empty() ? centre(robots_[r].explore) : centre(robots_[r].path[robots_[r].next]);
+      const Eigen::Vector2d goal = waypoint(r);
       std::ostringstream os = fault_at(t * tick_seconds());
       os << "robot " << r << " never reached its waypoint " << metres(goal) << "; it stands at " << metres(p.position)
          << ", heading " << p.heading;
@@ -174,6 +189,7 @@ class MotionLocomotion final : public Locomotion {
     for (int i = 0; i < kSteerReasons; ++i) m.lost_steps[kNames[i]] = world_.lost_seconds()[i] / step_seconds_;
     m.driving_steps = world_.driving_seconds() / step_seconds_;
     m.escapes = world_.escapes();
+    m.rooms_made = rooms_made_;
     for (const ContactEvent& e : world_.contact_events()) {
       std::ostringstream os = fault_at(e.time);
       os << "robot " << e.a << " touched ";
@@ -201,6 +217,9 @@ class MotionLocomotion final : public Locomotion {
     CellId explore = kNoCell;
     double leg_start = 0;
     bool failed = false;
+    bool making_room = false;  // stepping aside to `room` (make_room) until room_until
+    Eigen::Vector2d room = Eigen::Vector2d::Zero();
+    double room_until = 0;
   };
 
   double tick_seconds() const { return physics_per_tick_ * sc_.motion.time_step; }
@@ -209,6 +228,40 @@ class MotionLocomotion final : public Locomotion {
 
   bool near_centre(RobotId r, CellId c) const {
     return (world_.pose(r).position - centre(c)).norm() < arrive_tolerance_;
+  }
+
+  // Where r is driving: the next cell of its path, or the centre of the cell it is to explore.
+  Eigen::Vector2d waypoint(RobotId r) const {
+    const Robot& rb = robots_[r];
+    return rb.path.empty() ? centre(rb.explore) : centre(rb.path[rb.next]);
+  }
+
+  // The crowd protocol's second half (the first is body_tolerance). A robot that is stuck (it began an
+  // escape: MotionWorld::kStuckSeconds without progress) asks the nearest robot it senses standing still
+  // to make room, a message to a neighbour in sensor range: that one steps across the asker's way to
+  // its waypoint until the two centres are a passage apart, as far as it can while its body stays in
+  // its own cell's inscribed circle (an explorer keeps its cell, not its centre), then stands again.
+  void make_room() {
+    for (RobotId r : world_.stuck()) {
+      const RobotId b = world_.nearest_halted(r);
+      if (b == kNoRobot || robots_[b].failed || !robots_[b].path.empty()) continue;
+      Robot& other = robots_[b];
+      const Eigen::Vector2d asker = world_.pose(r).position, at = world_.pose(b).position;
+      const Eigen::Vector2d way = waypoint(r) - asker;
+      const Eigen::Vector2d along = way.norm() > 1e-9 ? Eigen::Vector2d(way.normalized()) : Eigen::Vector2d::UnitX();
+      const Eigen::Vector2d off = at - asker;
+      const Eigen::Vector2d lateral = off - off.dot(along) * along;
+      const double aside = lateral.norm();
+      const Eigen::Vector2d side = aside > 1e-6 ? Eigen::Vector2d(lateral / aside) : Eigen::Vector2d(along.y(), -along.x());
+      Eigen::Vector2d room = at + std::max(0.0, passage_ - aside) * side;
+      const Eigen::Vector2d home = centre(other.cell);
+      if ((room - home).norm() > room_reach_) room = home + room_reach_ * (room - home).normalized();
+      other.making_room = true;
+      other.room = room;
+      other.room_until = world_.time() + kRoomSeconds;
+      ++rooms_made_;
+      world_.drive(b, room, true, false);
+    }
   }
 
   void steer_to_next(RobotId r) {
@@ -222,6 +275,14 @@ class MotionLocomotion final : public Locomotion {
     const Pose p = world_.pose(r);
     const Offset o = layout_.cell_at(p.position);
     if (map_.contains(o)) rb.cell = map_.id(o);
+    if (rb.making_room) {
+      const bool there = (p.position - rb.room).norm() < kRoomReached && std::abs(world_.twist(r).x()) < kAtRest;
+      if (there || world_.time() >= rb.room_until) {
+        rb.making_room = false;
+        world_.halt(r);
+      }
+      return;
+    }
     if (rb.path.empty()) {  // an explorer on its way to the centre of its cell
       if (near_centre(r, rb.explore)) world_.halt(r);
       return;
@@ -281,10 +342,13 @@ class MotionLocomotion final : public Locomotion {
   double step_seconds_;
   double pass_tolerance_;    // m
   double arrive_tolerance_;  // m
+  double passage_;           // m, clear_passage
+  double room_reach_;        // m: how far from its cell's centre a robot making room may stand
   std::vector<Robot> robots_;
   std::vector<double> transits_;
   std::vector<std::string> invariant_faults_;
   std::uint64_t invariant_fault_count_ = 0;
+  std::uint64_t rooms_made_ = 0;
 };
 
 }  // namespace

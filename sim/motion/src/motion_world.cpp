@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 #include "hexswarm/sim/rng.hpp"
 
@@ -177,6 +178,7 @@ Eigen::Vector2d MotionWorld::goal(RobotId r, const Eigen::Vector2d& position, bo
     rb.closest = std::numeric_limits<double>::infinity();
     rb.since = rb.escape_until;
     ++rb.escapes;
+    rb.escaped = true;
     stop = false;
     return rb.escape_to;
   }
@@ -297,6 +299,22 @@ double MotionWorld::min_clearance() const {
   return m;
 }
 
+RobotId MotionWorld::nearest_halted(RobotId r) const {
+  const Robot& rb = robots_[r];
+  RobotId best = kNoRobot;
+  double best_d = std::numeric_limits<double>::infinity();
+  const Eigen::Vector2d here = pose(r).position;
+  for (std::size_t i = 0; i < rb.robot_ids.size(); ++i) {
+    if (robots_[rb.robot_ids[i]].mode != Mode::Halted) continue;
+    const double d = (rb.robots[i].position - here).norm();
+    if (d < best_d) {
+      best_d = d;
+      best = rb.robot_ids[i];
+    }
+  }
+  return best;
+}
+
 std::uint64_t MotionWorld::escapes() const {
   std::uint64_t e = 0;
   for (const Robot& rb : robots_) e += rb.escapes;
@@ -331,6 +349,9 @@ void MotionWorld::step() {
     }
   }
   census_.sense_steer += seconds_since(phase);
+  stuck_.clear();
+  for (RobotId r = 0; r < n; ++r)
+    if (std::exchange(robots_[r].escaped, false)) stuck_.push_back(r);
   phase = Clock::now();
   // Act: the body moves along its heading only (no lateral slip).
   for (RobotId r = 0; r < n; ++r) {

@@ -54,6 +54,7 @@ nlohmann::ordered_json motion_json(const MotionResult& m) {
   j["transit_steps"] = transit_json(m.transit_steps);
   j["driving_steps"] = m.driving_steps;
   j["escapes"] = m.escapes;
+  j["rooms_made"] = m.rooms_made;
   j["lost_steps"] = m.lost_steps;
   return j;
 }

@@ -39,6 +39,7 @@ struct MotionResult {
   std::map<std::string, double> lost_steps;
   double driving_steps = 0;   // robot-steps spent driving
   std::uint64_t escapes = 0;  // detours out of a local minimum (MotionWorld::kStuckSeconds)
+  std::uint64_t rooms_made = 0;  // times a standing robot stepped aside for a stuck one
   // Faults `hexswarm validate` reports: contacts and broken invariants, each with robots, where, when.
   std::vector<std::string> faults;
   std::uint64_t fault_count = 0;  // faults_ may be capped; this is not

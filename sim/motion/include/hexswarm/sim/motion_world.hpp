@@ -98,6 +98,10 @@ class MotionWorld {
   const StepCensus& census() const { return census_; }
   // Detours taken by robots that made no progress towards their waypoint for kStuckSeconds.
   std::uint64_t escapes() const;
+  // The robots that began such a detour in the last step, in id order.
+  const std::vector<RobotId>& stuck() const { return stuck_; }
+  // The nearest robot r's sensors see standing still (halted, not failed); kNoRobot if none.
+  RobotId nearest_halted(RobotId r) const;
   // Sensing and steering, each robot from the same snapshot, may run on several threads; results do
   // not depend on how many.
   void set_threads(int threads) { threads_ = std::max(1, threads); }
@@ -125,6 +129,7 @@ class MotionWorld {
     double since = 0;
     double escape_until = -1;
     bool may_escape = true;
+    bool escaped = false;  // began a detour this step
     std::uint64_t escapes = 0;
     double min_clearance = std::numeric_limits<double>::infinity();  // as its own sensors measured
     Eigen::Vector2d escape_to = Eigen::Vector2d::Zero();
@@ -154,6 +159,7 @@ class MotionWorld {
   StepCensus census_;
   std::uint64_t seed_;
   std::vector<RandomStream> escape_streams_;
+  std::vector<RobotId> stuck_;
   int threads_ = 1;
 };
 
