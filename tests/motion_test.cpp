@@ -237,6 +237,26 @@ TEST(MotionLevel, BadMotionKeysAreRejectedByName) {
               std::string::npos)
         << e.what();
   }
+  // Combinations no crowd could be driven in without contact or stranding are refused with the reason
+  // (docs/crowds.md), naming the key.
+  for (const auto& [motion, message] : std::vector<std::pair<std::string, std::string>>{
+           {"{robot_radius: 0.25, safety_margin: 0.2}",
+            "test.yaml:3:45: error: motion.safety_margin: robot_radius + safety_margin is 0.45 m, more than 0.35"},
+           {"{robot_radius: 0.25, safety_margin: 0.08, rubble_density: 0.1}",
+            "test.yaml:3:67: error: motion.rubble_density: rubble needs robot_radius + safety_margin (0.33 m)"},
+           {"{max_speed: 1.0}", "test.yaml:3:21: error: motion.max_speed: a robot at 1 m/s needs 0.55 m to stop"},
+           {"{max_accel: 0.1}", "test.yaml:3:9: error: motion.max_speed: a robot at 0.5 m/s needs 1.27 m to stop"}}) {
+    try {
+      scenario_from("map: {width: 4, height: 4}\nrobots: {count: 2}\nmotion: " + motion + "\n");
+      FAIL() << "accepted " << motion;
+    } catch (const ScenarioError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+  // At the bounds, accepted.
+  EXPECT_NO_THROW(scenario_from(
+      "map: {width: 4, height: 4}\nrobots: {count: 2}\nmotion: {robot_radius: 0.25, safety_margin: 0.07, "
+      "rubble_density: 0.6, max_speed: 0.7}\n"));
   try {
     scenario_from("map: {width: 4, height: 4}\nrobots: {count: 2}\nmotion: {avoidence: none}\n");
     FAIL() << "accepted an unknown key";

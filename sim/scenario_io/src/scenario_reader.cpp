@@ -7,9 +7,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <set>
+#include <utility>
 #include <sstream>
 
 #include "hexswarm/sim/registry.hpp"
@@ -315,6 +318,11 @@ void read_terrain(const Reader& rd, const YAML::Node& t, Scenario& s) {
   }
 }
 
+// Bounds on robot_radius + safety_margin, in cell radii (check_drivable).
+constexpr double kMaxBody = 0.35;
+constexpr double kMaxBodyInRubble = 0.32;
+void check_drivable(const Reader& rd, const YAML::Node& m, const Scenario& s);
+
 void read_motion(const Reader& rd, const YAML::Node& m, Scenario& s) {
   const Options o = rd.section(m, "motion", "motion");
   MotionConfig& c = s.motion;
@@ -346,6 +354,53 @@ void read_motion(const Reader& rd, const YAML::Node& m, Scenario& s) {
   if (c.sensor_range < 2 * c.robot_radius + c.safety_margin)
     rd.fail(m["sensor_range"] ? m["sensor_range"] : m, "motion.sensor_range",
             "must reach beyond a neighbouring robot's body (2 robot radii plus the safety margin)");
+  check_drivable(rd, m, s);
+}
+
+// What the motion level needs to drive any crowd without contact or a stranded robot (docs/crowds.md):
+// combinations outside these bounds are refused here, not discovered an hour into a run.
+void check_drivable(const Reader& rd, const YAML::Node& m, const Scenario& s) {
+  const MotionConfig& c = s.motion;
+  // The key to point at: the first of `keys` the section gives, else the section.
+  auto at = [&](std::initializer_list<const char*> keys) -> std::pair<YAML::Node, std::string> {
+    for (const char* k : keys)
+      if (m[k]) return {m[k], std::string("motion.") + k};
+    return {m, std::string("motion.") + *keys.begin()};
+  };
+  auto fail = [&](std::initializer_list<const char*> keys, const std::string& msg) {
+    const auto [node, key] = at(keys);
+    rd.fail(node, key, msg);
+  };
+  auto num = [](double v) {
+    std::ostringstream os;
+    os << std::setprecision(3) << v;
+    return os.str();
+  };
+  const double body = c.robot_radius + c.safety_margin;
+  // A robot passes one standing on a cell's centre within 2 (radius + margin) + 0.1 cell radii of it
+  // (the crowd protocol), and that must stay well inside the cell (its inscribed circle is 0.87 radii).
+  if (body > kMaxBody * c.cell_radius)
+    fail({"safety_margin", "robot_radius"},
+         "robot_radius + safety_margin is " + num(body) + " m, more than " + num(kMaxBody) + " of motion.cell_radius (" +
+             num(kMaxBody * c.cell_radius) +
+             " m): a robot could not pass another one standing on a cell's centre without leaving the cell");
+  // Rubble pieces sit between the lanes from a cell's centre to its neighbours', clear of them by a body.
+  if ((c.rubble_density > 0 || !c.rubble.empty()) && body > kMaxBodyInRubble * c.cell_radius)
+    fail({"rubble_density", "rubble"},
+         "rubble needs robot_radius + safety_margin (" + num(body) + " m) of at most " + num(kMaxBodyInRubble) +
+             " of motion.cell_radius (" + num(kMaxBodyInRubble * c.cell_radius) +
+             " m): a rubble piece would not fit between a cell's lanes");
+  // The governor's guarantee: two robots driving at each other at full speed, first sensed when their
+  // centres are sensor_range + robot_radius apart, each brake to a stop within half the gap left
+  // between them (a robot new in view is sensed up to sense_every physics steps late).
+  const double stop = c.max_speed * c.sense_every * c.time_step + c.max_speed * c.max_speed / (2 * c.max_accel);
+  const double half_gap = (c.sensor_range - body) / 2;
+  if (stop > half_gap)
+    fail({"max_speed"}, "a robot at " + num(c.max_speed) + " m/s needs " + num(stop) +
+                            " m to stop (reacting within sense_every physics steps, braking at max_accel), more than " +
+                            num(half_gap) +
+                            " m, half the gap at which it first senses another robot: lower motion.max_speed or "
+                            "raise motion.max_accel or motion.sensor_range");
 }
 
 }  // namespace
