@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# The motion/grid comparison against crowding of issue 22 (docs/crowds.md): runs bench/crowd/crowding.yaml
+# (480 runs, both levels, about 40 s on 2 cores) and writes the table and the chart.
+# Usage: bench/crowd/crowding.sh [BUILD_DIR] [OUT_CSV] [OUT_PNG]
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+build=${1:-build}
+csv=${2:-$here/../results/epyc-2core-vm/crowding.csv}
+png=${3:-$here/../../docs/crowding.png}
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+"$build/hexswarm" sweep "$here/crowding.yaml" --out "$out/sweep" >/dev/null 2>&1
+python3 "$here/crowding.py" "$out/sweep/runs.csv" --chart "$png" >"$csv"
