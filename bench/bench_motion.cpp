@@ -1,10 +1,12 @@
 // Motion-level real-time factor: N robots under the reactive pilot, each driving to a new random nearby
 // cell centre whenever it reaches one, on a map with four cells per robot and rubble in a third of them,
 // for a fixed stretch of simulated time. Reports simulated seconds per wall second, contacts, the setup
-// (time step, sensing every k steps, rays), and the census of a step: wall seconds in sensing and
+// (time step, sensing every k steps, rays), and the census of a step: wall seconds in sensing, in
 // steering, in applying the commands, in Box2D's own step and in the contact events, with the whole
-// step over Box2D's (the engine alone bounds the real-time factor at sim_s / box2d_s).
-// Usage: hexswarm_bench_motion [ROBOTS [SIM_SECONDS [SENSE_EVERY [THREADS]]]]
+// step over Box2D's (the engine alone bounds the real-time factor at sim_s / box2d_s), and the bodies
+// Box2D kept awake on average. With STANDING (a share, 0 to 1) that share of the robots stands still
+// from the start, as explorers do most of a mission.
+// Usage: hexswarm_bench_motion [ROBOTS [SIM_SECONDS [SENSE_EVERY [THREADS [STANDING]]]]]
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +25,7 @@ int main(int argc, char** argv) {
   const double seconds = argc > 2 ? std::atof(argv[2]) : 60;
   const int sense_every = argc > 3 ? std::atoi(argv[3]) : 1;
   const int threads = argc > 4 ? std::atoi(argv[4]) : 1;
+  const double standing = argc > 5 ? std::atof(argv[5]) : 0.0;
   hs::Scenario s;
   s.width = s.height = static_cast<int>(std::ceil(std::sqrt(4.0 * robots)));
   s.groups = {{"robot", robots}};
@@ -41,19 +44,22 @@ int main(int argc, char** argv) {
     goals[r] = layout.centre(to);
     world.drive(r, goals[r], true);
   };
-  // Every other cell of every other row: robots start spread out, a cell apart.
+  // Every other cell of every other row: robots start spread out, a cell apart. Robot r stands still
+  // when r % 100 < 100 x STANDING.
+  auto stands = [&](hs::RobotId r) { return r % 100 < std::lround(100 * standing); };
   for (hs::RobotId r = 0; r < robots; ++r) {
     const int per_row = (s.width + 1) / 2;
     const hs::Offset start{2 * (r % per_row), 2 * (r / per_row) % s.height};
     world.add_robot(layout.centre(start), 0);
     goals.emplace_back();
-    new_goal(r, start);
+    if (!stands(r)) new_goal(r, start);
   }
   long arrivals = 0;
   const auto t0 = std::chrono::steady_clock::now();
   while (world.time() < seconds) {
     world.step();
     for (hs::RobotId r = 0; r < robots; ++r) {
+      if (stands(r)) continue;
       const hs::Pose p = world.pose(r);
       if ((p.position - goals[r]).norm() < 0.4 && std::abs(world.twist(r).x()) < 0.05) {
         ++arrivals;
@@ -63,13 +69,15 @@ int main(int argc, char** argv) {
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf(
-      "robots,map,time_step_s,sense_every,rays,threads,sim_s,wall_s,real_time_factor,arrivals,contacts,"
-      "min_clearance_m,sense_steer_s,act_s,box2d_s,contacts_s,step_over_box2d,box2d_bound_rtf\n");
+      "robots,standing,map,time_step_s,sense_every,rays,threads,sim_s,wall_s,real_time_factor,arrivals,contacts,"
+      "min_clearance_m,sense_s,steer_s,act_s,box2d_s,contacts_s,step_over_box2d,box2d_bound_rtf,awake_bodies\n");
   const hs::MotionWorld::StepCensus& c = world.census();
-  const double step_s = c.sense_steer + c.act + c.box2d + c.contacts;
-  std::printf("%d,%dx%d,%.3f,%d,%d,%d,%.1f,%.2f,%.1f,%ld,%llu,%.4f,%.2f,%.2f,%.2f,%.2f,%.2f,%.1f\n", robots, s.width,
-              s.height, s.motion.time_step, sense_every, s.motion.rays, threads, world.time(), wall, world.time() / wall,
-              arrivals, static_cast<unsigned long long>(world.contacts().total()), world.min_clearance(), c.sense_steer,
-              c.act, c.box2d, c.contacts, step_s / c.box2d, world.time() / c.box2d);
+  const double step_s = c.sense + c.steer + c.act + c.box2d + c.contacts;
+  const double steps = std::round(world.time() / s.motion.time_step);
+  std::printf("%d,%.2f,%dx%d,%.3f,%d,%d,%d,%.1f,%.2f,%.1f,%ld,%llu,%.4f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.1f,%.0f\n", robots,
+              standing, s.width, s.height, s.motion.time_step, sense_every, s.motion.rays, threads, world.time(), wall,
+              world.time() / wall, arrivals, static_cast<unsigned long long>(world.contacts().total()),
+              world.min_clearance(), c.sense, c.steer, c.act, c.box2d, c.contacts, step_s / c.box2d,
+              world.time() / c.box2d, static_cast<double>(c.awake_body_steps) / steps);
   return 0;
 }

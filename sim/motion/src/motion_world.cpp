@@ -327,17 +327,24 @@ void MotionWorld::step() {
   const int n = robot_count();
   const double dt = config_.time_step;
   auto phase = Clock::now();
-  // Sense and steer: every robot from the same snapshot of the world, every command before any is
-  // applied. Each iteration writes only its own robot's state, so threads cannot change the results.
+  // Sense, then steer: every robot from the same snapshot of the world, every command before any is
+  // applied. Each iteration writes only its own robot's state, so threads cannot change the results;
+  // the two are separate loops so that the census can tell them apart.
   const bool full = steps_ % config_.sense_every == 0;
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+  for (RobotId r = 0; r < n; ++r) {
+    if (robots_[r].mode != Mode::Driving) continue;
+    if (full)
+      sense(r);
+    else
+      refresh_neighbours(r);
+  }
+  census_.sense += seconds_since(phase);
+  phase = Clock::now();
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
   for (RobotId r = 0; r < n; ++r) {
     Robot& rb = robots_[r];
     if (rb.mode == Mode::Driving) {
-      if (full)
-        sense(r);
-      else
-        refresh_neighbours(r);
       const Pose p = pose(r);
       bool stop = false;
       const Eigen::Vector2d to = goal(r, p.position, stop);
@@ -348,7 +355,7 @@ void MotionWorld::step() {
       commanded_[r] = drive_.limit(rb.twist, Twist::Zero(), dt);
     }
   }
-  census_.sense_steer += seconds_since(phase);
+  census_.steer += seconds_since(phase);
   stuck_.clear();
   for (RobotId r = 0; r < n; ++r)
     if (std::exchange(robots_[r].escaped, false)) stuck_.push_back(r);
@@ -394,6 +401,7 @@ void MotionWorld::step() {
   }
   box2d_->contacts.begun.clear();
   census_.contacts += seconds_since(phase);
+  for (const b2Body* b : box2d_->bodies) census_.awake_body_steps += b->IsAwake() ? 1 : 0;
 }
 
 }  // namespace hexswarm

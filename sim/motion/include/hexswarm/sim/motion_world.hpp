@@ -87,13 +87,18 @@ class MotionWorld {
   // Robot-seconds that driving robots fell short of full speed towards their waypoint, by reason.
   const std::array<double, kSteerReasons>& lost_seconds() const { return lost_seconds_; }
   double driving_seconds() const { return driving_seconds_; }
-  // Wall seconds spent in each part of step() so far: sensing and steering, applying the commands,
+  // Wall seconds spent in each part of step() so far: sensing, steering, applying the commands,
   // Box2D's own step, and the contact events: where a motion step's time goes, against the engine's.
+  // And the bodies Box2D kept awake, summed over the steps: a robot standing still falls asleep (Box2D
+  // sleeps a body at rest for half a second; act() sets a halted robot's velocity to zero, which does
+  // not wake it), so the engine's step costs what the driving robots cost.
   struct StepCensus {
-    double sense_steer = 0;
+    double sense = 0;
+    double steer = 0;
     double act = 0;
     double box2d = 0;
     double contacts = 0;
+    std::uint64_t awake_body_steps = 0;
   };
   const StepCensus& census() const { return census_; }
   // Detours taken by robots that made no progress towards their waypoint for kStuckSeconds.
