@@ -58,9 +58,8 @@ TEST(Crowd, NoRobotCirclesACentreAnotherRobotStandsOn) {
 }
 
 TEST(Crowd, TheLargestBodiesClearAOneCellBottleneckInRubble) {
-  // cohesive is left out: its lanes stall at this wall on the grid level too (docs/cohesive.md).
   std::uint64_t rooms = 0;
-  for (const char* strategy : {"gebea", "frontier", "parallel_alignment"})
+  for (const char* strategy : {"gebea", "frontier", "parallel_alignment", "cohesive"})
     for (const int seed : {1, 2, 3}) {
       const Scenario s = scenario_from(kBottleneck, {{"seed", std::to_string(seed)}});
       const RunResult r = testing::run_motion(s, strategy);
@@ -78,6 +77,15 @@ TEST(Crowd, MakingRoomDoesNotDependOnTheThreads) {
   const RunResult a = testing::run_motion(s, "frontier", one), b = testing::run_motion(s, "frontier", two);
   EXPECT_GT(a.motion->rooms_made, 0u);
   EXPECT_EQ(testing::results_json(a), testing::results_json(b));
+}
+
+TEST(Crowd, CohesiveFinishesTheBottleneckAtTheGridLevelToo) {
+  // Its last lane shares a row with the one before; robots that left for it, and robots sent round the
+  // wall whose destination went stale on the way, held their rows unfinished (33 of 57 cells).
+  for (const int seed : {1, 2, 3}) {
+    const RunResult r = testing::run(scenario_from(kBottleneck, {{"seed", std::to_string(seed)}}), "cohesive");
+    EXPECT_TRUE(r.completed) << "seed " << seed << ": " << r.status;
+  }
 }
 
 TEST(Crowd, CohesiveRowsLeaveALaneWhateverOrderTheirRobotsDecideIn) {

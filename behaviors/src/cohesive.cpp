@@ -83,18 +83,24 @@ int Cohesive::slack(int lane, int k, int k2) const {
 
 bool Cohesive::left_lane(const TableEntry& e, int lane, int k) const {
   if (lane + 1 >= lanes_) return false;
-  const int next_row = map_row(lane + 1, k);
-  return (e.target != kNoCell && map_->offset(e.target).row == next_row) ||
-         (e.cell != kNoCell && map_->offset(e.cell).row == next_row);
+  // Where it is bound, or where it stands when bound nowhere: the last lane may share rows with the
+  // one before, and a robot only passing through a row of the next lane (a detour) has not left.
+  const CellId where = e.target != kNoCell ? e.target : e.cell;
+  return where != kNoCell && map_->offset(where).row == map_row(lane + 1, k);
 }
 
-Cohesive::RowView Cohesive::row_view(const Belief& b, int lane, int k, RobotId except, bool patient,
-                                     bool without_leavers) const {
+bool Cohesive::row_left(const Belief& b, int lane, int k) const {
+  for (RobotId r : row_members_[k])
+    if (b.entry(r).listed && left_lane(b.entry(r), lane, k)) return true;
+  return false;
+}
+
+Cohesive::RowView Cohesive::row_view(const Belief& b, int lane, int k, RobotId except, bool patient) const {
   RowView view;
   const int row = map_row(lane, k);
   for (RobotId r : row_members_[k]) {
     const TableEntry& e = b.entry(r);
-    if (r == except || (without_leavers && e.listed && left_lane(e, lane, k))) continue;
+    if (r == except) continue;
     if (!e.listed) {
       // Never heard of: on its way from the deployment, as far as the robot can tell, so it holds the row
       // back while `patient` (a robot that failed before anyone heard it must not hold it for ever).
@@ -137,12 +143,14 @@ bool Cohesive::lane_done(const Belief& b, int lane) {
 
 bool Cohesive::lane_done_now(const Belief& b, int lane) const {
   // Every robot of the lane the belief lists has finished its row (it stands on its row's last cell
-  // believed explored, its row with nothing ahead) or has already left for the next lane. The row is
-  // judged without those that left: a robot that sees its mates leave first (at the motion level they
-  // decide at different moments) must not find its row unfinished for their absence, and wait for ever.
+  // believed explored, its row with nothing ahead) or has already left for the next lane. A row some
+  // robot has left is finished: that robot saw it so (and "done" never goes back). Robots that see
+  // their mates leave first (at the motion level they decide at different moments) must not find
+  // the row unfinished for their absence, and wait for ever.
   for (int k = 0; k < lane_height_; ++k) {
-    const RowView row = row_view(b, lane, k, kNoRobot, false, true);
-    const bool row_finished = row.arrived && next_passable(lane, k, row.front + 1) == kNoCell;
+    const RowView row = row_view(b, lane, k, kNoRobot, false);
+    const bool row_finished =
+        row_left(b, lane, k) || (row.arrived && next_passable(lane, k, row.front + 1) == kNoCell);
     for (RobotId r : row_members_[k]) {
       const TableEntry& e = b.entry(r);
       if (!e.listed || left_lane(e, lane, k)) continue;
@@ -200,13 +208,16 @@ Command Cohesive::decide(const RobotView& v) {
   const RowView mates = row_view(b, lane, k, v.self, unheard_waits_[v.self] < patience_);
   if (here.row != map_row(lane, k)) {
     // Off its row, a detour round blocked cells cut short (its destination went stale on the way): back
-    // to the row's front.
-    const CellId back = next_passable(lane, k, mates.front + 1);
+    // to the row's front, or, when its mates have finished the row, to the front's own cell (a row with
+    // a robot off it is never finished, and the lane would wait for it for ever).
+    CellId back = next_passable(lane, k, mates.front + 1);
+    if (back == kNoCell && mates.front >= 0) back = map_->id({column(lane, mates.front), map_row(lane, k)});
     if (back != kNoCell) return detail::go_to(*paths_, v.cell, back);
   }
   if (detail::should_explore_here(v)) return Command::explore(v.cell);
   const int a = along(lane, here.col);
-  const CellId target = next_passable(lane, k, std::max(a, mates.front) + 1);
+  // A row some mate has left for the next lane is finished (lane_done_now): nothing to leap to.
+  const CellId target = row_left(b, lane, k) ? kNoCell : next_passable(lane, k, std::max(a, mates.front) + 1);
   if (target != kNoCell && mates.present &&
       (!mates.arrived || mates.back < a || (mates.back == a && mates.back_robot < v.self)))
     return Command::wait();  // only the back of a whole row leaps (of two level, the lower id)

@@ -74,11 +74,12 @@ class Cohesive final : public Strategy {
     int front_cell = -1;
     int front = -1;
   };
-  // `patient`: robots never heard of count as on their way to the row (not arrived). `without_leavers`:
-  // robots that left for the next lane are not of the row any more.
-  RowView row_view(const Belief& b, int lane, int k, RobotId except, bool patient, bool without_leavers = false) const;
-  // The entry's robot, of row k, stands on or is bound for its row of the lane after l.
+  // `patient`: robots never heard of count as on their way to the row (not arrived).
+  RowView row_view(const Belief& b, int lane, int k, RobotId except, bool patient) const;
+  // The entry's robot, of row k, is bound for its row of the lane after l (or stands on it, bound nowhere).
   bool left_lane(const TableEntry& e, int lane, int k) const;
+  // Some robot of row k the belief lists has left lane l for the next.
+  bool row_left(const Belief& b, int lane, int k) const;
   // The map column `along` cells from lane l's start edge.
   int column(int lane, int along_lane) const { return lane % 2 == 0 ? along_lane : width_ - 1 - along_lane; }
   // The first passable cell of row k of lane l at `along` >= from, or kNoCell.
