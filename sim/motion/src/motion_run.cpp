@@ -30,8 +30,9 @@ double clear_passage(const MotionConfig& m) {
 // A robot standing on a cell's centre keeps every other robot's centre at least 2 (radius + margin)
 // away from it (the pilot's governor sees to that), so a tolerance below that distance can never be
 // met while it stands there, and the robot that needs the centre circles it for ever (the livelock
-// of bench/crowd_livelock.yaml). The tolerance is never below that distance plus kCrowdSlack; the
-// scenario reader keeps it inside the cell's inscribed circle (motion.robot_radius).
+// of bench/crowd/crowd.yaml). The tolerance is never below that distance plus kCrowdSlack; the
+// scenario reader keeps it inside the cell's inscribed circle (robot_radius + safety_margin at most
+// 0.35 cell radii: docs/crowds.md).
 double body_tolerance(double share, const MotionConfig& m) {
   return std::max(share * m.cell_radius, clear_passage(m));
 }
