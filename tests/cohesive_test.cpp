@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <numeric>
+#include <string>
 
 #include "helpers.hpp"
 #include "hexswarm/sim/rng.hpp"
@@ -183,6 +185,23 @@ TEST(Cohesive, NeverStallsOnAnyShippedScenario) {
       const RunResult r = testing::run(s, "cohesive");
       EXPECT_EQ(r.status, "completed") << name << " seed " << seed;
     }
+}
+
+TEST(Cohesive, NeverStallsOnOpenMapsOfAnyShapeTeamOrStart) {
+  // Rows whose mates decide at different moments: the first to leave a finished lane held the others
+  // there for ever (4 of these 100 maps stalled so; bench/stall_hunt.py finds such maps).
+  RandomStream rng(7, "open-maps");
+  for (int i = 0; i < 100; ++i) {
+    const std::int64_t w = rng.uniform_int(6, 16), h = rng.uniform_int(5, 14);
+    const std::int64_t robots = rng.uniform_int(3, std::min<std::int64_t>(40, w * h / 3));
+    const char* start = std::array{"corner", "line", "center"}[rng.uniform_int(0, 2)];
+    const std::int64_t longest = std::array{3, 10, 30}[rng.uniform_int(0, 2)];
+    const std::string yaml = "map: {width: " + std::to_string(w) + ", height: " + std::to_string(h) +
+                             ", explore_time: [1, " + std::to_string(longest) + "]}\nrobots: {count: " +
+                             std::to_string(robots) + ", start: " + start + "}\n";
+    const RunResult r = testing::run(testing::scenario_from(yaml, {{"seed", std::to_string(i)}}), "cohesive");
+    EXPECT_EQ(r.status, "completed") << yaml;
+  }
 }
 
 TEST(Cohesive, KeepsThePaperTeamOneNetwork) {
