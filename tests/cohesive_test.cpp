@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <filesystem>
 #include <numeric>
 #include <string>
 
@@ -202,6 +203,17 @@ TEST(Cohesive, NeverStallsOnOpenMapsOfAnyShapeTeamOrStart) {
     const RunResult r = testing::run(testing::scenario_from(yaml, {{"seed", std::to_string(i)}}), "cohesive");
     EXPECT_EQ(r.status, "completed") << yaml;
   }
+}
+
+TEST(Cohesive, CompletesEveryMapTheStallHuntOnceFoundStalling) {
+  int maps = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(HEXSWARM_SOURCE_DIR) + "/tests/cohesive_stalls")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++maps;
+    const RunResult r = testing::run(load_scenario(entry.path().string(), {}, testing::components()), "cohesive");
+    EXPECT_EQ(r.status, "completed") << entry.path().filename();
+  }
+  EXPECT_EQ(maps, 63);
 }
 
 TEST(Cohesive, KeepsThePaperTeamOneNetwork) {

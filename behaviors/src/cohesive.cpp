@@ -219,8 +219,13 @@ Command Cohesive::decide(const RobotView& v) {
   // A row some mate has left for the next lane is finished (lane_done_now): nothing to leap to.
   const CellId target = row_left(b, lane, k) ? kNoCell : next_passable(lane, k, std::max(a, mates.front) + 1);
   if (target != kNoCell && mates.present &&
-      (!mates.arrived || mates.back < a || (mates.back == a && mates.back_robot < v.self)))
-    return Command::wait();  // only the back of a whole row leaps (of two level, the lower id)
+      (!mates.arrived || mates.back < a || (mates.back == a && mates.back_robot < v.self))) {
+    // Only the back of a whole row leaps (of two level, the lower id). Waiting for mates not on the
+    // row uses up the patience too: a mate deployed beyond a blocked cell, out of hearing, is never
+    // heard of, and each side would otherwise wait for the other for ever.
+    if (!mates.arrived) ++unheard_waits_[v.self];
+    return Command::wait();
+  }
   if (target == kNoCell) {
     // Its row is finished: on to the next lane once the whole lane is, the rows together.
     if (!lane_done(b, lane)) {
@@ -236,6 +241,7 @@ Command Cohesive::decide(const RobotView& v) {
   const bool gap = new_back > a + 1;
   for (const int k2 : {k - 1, k + 1}) {
     if (k2 < 0 || k2 >= lane_height_) continue;
+    if (row_left(b, lane, k2)) continue;  // finished (lane_done_now): it holds nobody back
     const RowView other = row_view(b, lane, k2, kNoRobot, unheard_waits_[v.self] < patience_);
     if (!other.present) continue;
     if (other.arrived) {
