@@ -100,7 +100,9 @@ Cohesive::RowView Cohesive::row_view(const Belief& b, int lane, int k, RobotId e
   const int row = map_row(lane, k);
   for (RobotId r : row_members_[k]) {
     const TableEntry& e = b.entry(r);
-    if (r == except) continue;
+    // A robot whose rank has no place on this lane's row (fewer passable cells than robots) waits the
+    // lane out off the row: it is not of the row here.
+    if (r == except || next_passable(lane, k, rank_of_[r]) == kNoCell) continue;
     if (!e.listed) {
       // Never heard of: on its way from the deployment, as far as the robot can tell, so it holds the row
       // back while `patient` (a robot that failed before anyone heard it must not hold it for ever).
