@@ -244,8 +244,8 @@ class MotionLocomotion final : public Locomotion {
   // its own cell's inscribed circle (an explorer keeps its cell, not its centre), then stands again.
   void make_room() {
     for (RobotId r : world_.stuck()) {
-      const RobotId b = world_.nearest_halted(r);
-      if (b == kNoRobot || robots_[b].failed || !robots_[b].path.empty()) continue;
+      const RobotId b = world_.nearest_halted(r);  // halted: neither failed (frozen) nor on a path
+      if (b == kNoRobot) continue;
       Robot& other = robots_[b];
       const Eigen::Vector2d asker = world_.pose(r).position, at = world_.pose(b).position;
       const Eigen::Vector2d way = waypoint(r) - asker;
