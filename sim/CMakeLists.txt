@@ -36,7 +36,7 @@ add_library(hexswarm::mission ALIAS hexswarm_mission)
 target_include_directories(hexswarm_mission PUBLIC mission/include)
 target_link_libraries(hexswarm_mission PUBLIC hexswarm::model PRIVATE hexswarm_warnings)
 
-add_library(hexswarm_motion motion/src/motion_world.cpp motion/src/motion_run.cpp)
+add_library(hexswarm_motion motion/src/motion_world.cpp motion/src/proximity.cpp motion/src/motion_run.cpp)
 add_library(hexswarm::motion ALIAS hexswarm_motion)
 target_include_directories(hexswarm_motion PUBLIC motion/include)
 target_link_libraries(hexswarm_motion PUBLIC hexswarm::mission PRIVATE box2d::box2d OpenMP::OpenMP_CXX hexswarm_warnings)

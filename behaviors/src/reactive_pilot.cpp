@@ -27,14 +27,22 @@ constexpr double kWaitAtStandingCost = 1.0;     // see the zero-velocity candida
 constexpr double kAtRest = 0.05;                // m/s
 constexpr double kTurnGain = 3.0;               // 1/s: turn rate per radian of heading error
 constexpr double kDriveWhileTurning = kPi / 3;  // beyond this heading error the robot turns on the spot
+// A turn by `angle` (counter-clockwise) and by -angle, as matrices: Eigen's Rotation2D computes its sine
+// and cosine again at every use, and a steer applies some thirty of them.
+struct Turn {
+  explicit Turn(double angle)
+      : left(Eigen::Rotation2Dd(angle).toRotationMatrix()), right(Eigen::Rotation2Dd(-angle).toRotationMatrix()) {}
+  // Evaluated before anything scales them (Eigen would fold a scalar into the product).
+  Vector2d left_of(const Vector2d& v) const { return left * v; }
+  Vector2d right_of(const Vector2d& v) const { return right * v; }
+  Eigen::Matrix2d left, right;
+};
 // Candidate directions either side of the waypoint's, at 15, 30, 45, 60, 90, 120 and 150 degrees (and
-// straight ahead and straight back), as rotations, so that a candidate costs no trigonometry.
-const std::array<Eigen::Rotation2Dd, 7> kTurns{Eigen::Rotation2Dd(kPi / 12),   Eigen::Rotation2Dd(kPi / 6),
-                                               Eigen::Rotation2Dd(kPi / 4),    Eigen::Rotation2Dd(kPi / 3),
-                                               Eigen::Rotation2Dd(kPi / 2),    Eigen::Rotation2Dd(2 * kPi / 3),
-                                               Eigen::Rotation2Dd(5 * kPi / 6)};
+// straight ahead and straight back).
+const std::array<Turn, 7> kTurns{Turn(kPi / 12), Turn(kPi / 6),     Turn(kPi / 4),     Turn(kPi / 3),
+                                 Turn(kPi / 2),  Turn(2 * kPi / 3), Turn(5 * kPi / 6)};
 // A sliding direction: a quarter turn from the closest body's bearing, leaning away from it.
-const Eigen::Rotation2Dd kSlide(kPi / 2 + kSlideOutward);
+const Turn kSlide(kPi / 2 + kSlideOutward);
 
 double wrap(double a) { return std::remainder(a, 2 * kPi); }
 
@@ -67,10 +75,9 @@ double time_to_contact(const Vector2d& u, const Sensed& o) {
 
 Vector2d unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
 
-// The governor's speed limit for driving along `heading`: the robot can still brake to a stop within
-// its share of every gap ahead, v dt + v^2 / (2 a) <= free.
-double allowed_speed(const std::vector<Sensed>& gaps, double heading, double accel, double dt) {
-  const Vector2d h = unit(heading);
+// The governor's speed limit for driving along the unit vector h: the robot can still brake to a stop
+// within its share of every gap ahead, v dt + v^2 / (2 a) <= free.
+double allowed_speed(const std::vector<Sensed>& gaps, const Vector2d& h, double accel, double dt) {
   double free = kInf;
   for (const Sensed& g : gaps) {
     const double c = g.dir.isZero() ? 1.0 : h.dot(g.dir);
@@ -152,17 +159,17 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
     for (const double fraction : {1.0, 0.5}) {
       const double s = std::max(speed, 0.2 * vmax) * fraction;
       score(s * goal_dir, 0);
-      for (const Eigen::Rotation2Dd& turn : kTurns) {
-        score(s * (turn.inverse() * goal_dir), -1);  // clockwise: the right-hand side
-        score(s * (turn * goal_dir), 1);
+      for (const Turn& turn : kTurns) {
+        score(s * turn.right_of(goal_dir), -1);  // clockwise: the right-hand side
+        score(s * turn.left_of(goal_dir), 1);
       }
       score(-s * goal_dir, 0);
       // Sliding along whatever is closest: a robot pressed against a body that stands between it and its
       // waypoint has no other way round when every fixed direction closes in on that body.
       if (nearest) {
         const Vector2d bearing = nearest->w.normalized();
-        score(s * (kSlide.inverse() * bearing), -1);
-        score(s * (kSlide * bearing), 1);
+        score(s * kSlide.right_of(bearing), -1);
+        score(s * kSlide.left_of(bearing), 1);
       }
     }
   }
@@ -179,8 +186,12 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
   // Governor: the distance it may still cover along its heading, within its share of every gap, is
   // enough to brake to a stop within.
   const double accel = p_.drive.max_accel;
-  const double now_allowed = allowed_speed(sensed, in.heading, accel, dt);
-  const double allowed = std::min(now_allowed, allowed_speed(sensed, in.heading + w * dt, accel, dt));
+  const double now_allowed = allowed_speed(sensed, heading_dir, accel, dt);
+  // The limit for turning at `turn` during the step: along the heading now and along where it ends.
+  const auto limit_turning = [&](double turn) {
+    return std::min(now_allowed, allowed_speed(sensed, unit(in.heading + turn * dt), accel, dt));
+  };
+  const double allowed = limit_turning(w);
   const DiffDrive drive(p_.drive);
 
   SteerReason reason = SteerReason::Cruise;
@@ -200,7 +211,7 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
   Twist out(0, 0);
   double slowest = kInf;
   for (const double turn : {w, in.twist.y(), 0.0}) {
-    const double limit = std::min(now_allowed, allowed_speed(sensed, in.heading + turn * dt, accel, dt));
+    const double limit = turn == w ? allowed : turn == 0 ? now_allowed : limit_turning(turn);
     const Twist ask(std::min(v, limit), turn);
     const double reached = drive.limit(in.twist, ask, dt).x();
     if (reached <= limit + 1e-9) return {ask, reason};

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "hexswarm/sim/rng.hpp"
+#include "proximity.hpp"
 
 namespace hexswarm {
 namespace {
@@ -95,12 +96,21 @@ struct MotionWorld::Box2D {
   ContactBuffer contacts;
 };
 
+struct MotionWorld::Proximity {
+  StaticShapes statics;
+  RobotBuckets robots;
+  bool placed = false;  // the robots' buckets hold the positions of now
+};
+
 MotionWorld::MotionWorld(const MotionConfig& config, const std::vector<Obstacle>& obstacles, const Pilot& pilot,
                          std::uint64_t seed)
     : config_(config),
       pilot_(pilot),
       drive_(DriveLimits{config.wheel_base, config.max_speed, config.max_accel}),
       box2d_(std::make_unique<Box2D>()),
+      proximity_(std::make_unique<Proximity>(
+          Proximity{StaticShapes(obstacles, config.sensor_range), RobotBuckets(config.sensor_range + config.robot_radius)})),
+      ray_turn_(Eigen::Rotation2Dd(2 * kPi / std::max(1, config.rays)).toRotationMatrix()),
       seed_(seed) {
   box2d_->world.SetContactListener(&box2d_->contacts);
   // No continuous collision: a robot moves a few centimetres per step, far less than its radius, so it
@@ -138,6 +148,10 @@ RobotId MotionWorld::add_robot(const Eigen::Vector2d& position, double heading) 
   fd.userData.pointer = static_cast<std::uintptr_t>(id) + 1;
   body->CreateFixture(&fd);
   box2d_->bodies.push_back(body);
+  positions_.push_back(from_b2(body->GetPosition()));
+  velocities_.push_back(Eigen::Vector2d::Zero());
+  headings_.push_back(body->GetAngle());
+  proximity_->placed = false;
   robots_.emplace_back();
   commanded_.push_back(Twist::Zero());
   reasons_.push_back(SteerReason::Cruise);
@@ -148,7 +162,10 @@ RobotId MotionWorld::add_robot(const Eigen::Vector2d& position, double heading) 
 void MotionWorld::drive(RobotId r, const Eigen::Vector2d& waypoint, bool stop, bool may_escape) {
   Robot& rb = robots_[r];
   if (rb.mode == Mode::Frozen) return;
-  if (rb.mode != Mode::Driving) sense(r);  // it starts from fresh readings
+  if (rb.mode != Mode::Driving) {  // it starts from fresh readings
+    place_robots();
+    sense(r);
+  }
   if (rb.mode != Mode::Driving || rb.waypoint != waypoint) {
     rb.closest = std::numeric_limits<double>::infinity();
     rb.since = time_;
@@ -195,67 +212,71 @@ void MotionWorld::freeze(RobotId r) {
   box2d_->bodies[r]->SetLinearVelocity(b2Vec2(0, 0));
   box2d_->bodies[r]->SetAngularVelocity(0);
   box2d_->bodies[r]->SetType(b2_staticBody);
+  velocities_[r] = Eigen::Vector2d::Zero();
 }
 
-Pose MotionWorld::pose(RobotId r) const {
-  const b2Body* b = box2d_->bodies[r];
-  return {from_b2(b->GetPosition()), b->GetAngle()};
+Pose MotionWorld::pose(RobotId r) const { return {positions_[r], headings_[r]}; }
+
+void MotionWorld::place_robots() {
+  if (std::exchange(proximity_->placed, true)) return;
+  proximity_->robots.place(positions_);
 }
 
-// One AABB query; then, per returned fixture: a robot is sensed by range and bearing, a static fixture
-// gives its nearest point (a distance query) and is tested against every ray (one raycast per ray).
+void MotionWorld::copy_bodies() {
+  for (std::size_t r = 0; r < box2d_->bodies.size(); ++r) {
+    const b2Body* b = box2d_->bodies[r];
+    positions_[r] = from_b2(b->GetPosition());
+    velocities_[r] = from_b2(b->GetLinearVelocity());
+    headings_[r] = b->GetAngle();
+  }
+  proximity_->placed = false;
+}
+
+// The robots in the buckets around it, by range and bearing; then every static shape whose box meets
+// the sensor's square: its nearest point (a distance query) and each ray's hit (one raycast per ray).
+// Everything from the copy of the bodies made after the last physics step, never from the b2World.
 void MotionWorld::sense(RobotId r) {
   Robot& rb = robots_[r];
-  const b2Body* self = box2d_->bodies[r];
-  const b2Vec2 p = self->GetPosition();
+  const Eigen::Vector2d here = positions_[r];
+  const b2Vec2 p = to_b2(here);  // exact: the copy was a float
   const auto range = static_cast<float>(config_.sensor_range);
-  struct Query final : b2QueryCallback {
-    std::vector<b2Fixture*> found;
-    bool ReportFixture(b2Fixture* f) override {
-      found.push_back(f);
-      return true;
-    }
-  } query;
-  b2AABB box;
-  box.lowerBound = p - b2Vec2(range, range);
-  box.upperBound = p + b2Vec2(range, range);
-  box2d_->world.QueryAABB(&query, box);
   rb.robots.clear();
   rb.robot_ids.clear();
   rb.obstacles.clear();
   const double own = config_.robot_radius;
-  const double heading = self->GetAngle();
+  const double body_radius = static_cast<float>(config_.robot_radius);  // as the b2CircleShape holds it
+  proximity_->robots.near(here, [&](RobotId other) {
+    if (other == r) return;
+    const double radius = body_radius;
+    const double dist = (positions_[other] - here).norm();
+    if (dist > config_.sensor_range + radius) return;
+    rb.min_clearance = std::min(rb.min_clearance, dist - own - radius);
+    rb.robot_ids.push_back(other);
+    rb.robots.push_back({positions_[other], velocities_[other], radius, robots_[other].mode != Mode::Driving});
+  });
   // Per ray, the nearest hit so far as a fraction of the range (rays <= 360, from the scenario's bounds).
   std::array<float, 360> ray_hit;
   std::array<Eigen::Vector2d, 360> ray_dir;
   // Ray k points at heading + k * 2 pi / rays: the first by trigonometry, the others by rotating it.
-  const Eigen::Rotation2Dd between(2 * kPi / std::max(1, config_.rays));
+  const double heading = headings_[r];
   Eigen::Vector2d dir(std::cos(heading), std::sin(heading));
   for (int k = 0; k < config_.rays; ++k) {
     ray_dir[k] = dir;
     ray_hit[k] = 1.0f;
-    dir = between * dir;
+    dir = ray_turn_ * dir;
   }
   b2CircleShape probe;  // a point, for distance queries
   probe.m_radius = 0;
   probe.m_p = p;
-  for (b2Fixture* f : query.found) {
-    const std::uintptr_t tag = f->GetUserData().pointer;
-    if (tag < kStaticTag) {
-      const auto other = static_cast<RobotId>(tag - 1);
-      if (other == r) continue;
-      const b2Body* ob = box2d_->bodies[other];
-      const double radius = f->GetShape()->m_radius;
-      const double dist = (from_b2(ob->GetPosition()) - from_b2(p)).norm();
-      if (dist > config_.sensor_range + radius) continue;
-      rb.min_clearance = std::min(rb.min_clearance, dist - own - radius);
-      rb.robot_ids.push_back(other);
-      rb.robots.push_back(
-          {from_b2(ob->GetPosition()), from_b2(ob->GetLinearVelocity()), radius, robots_[other].mode != Mode::Driving});
+  const b2Transform identity(b2Vec2(0, 0), b2Rot(0));
+  const StaticShapes& statics = proximity_->statics;
+  for (const std::int32_t i : statics.near(here)) {
+    const b2AABB& box = statics.box(i);
+    if (box.lowerBound.x > p.x + range || box.upperBound.x < p.x - range || box.lowerBound.y > p.y + range ||
+        box.upperBound.y < p.y - range)
       continue;
-    }
     b2DistanceInput in;
-    in.proxyA.Set(f->GetShape(), 0);
+    in.proxyA.Set(&statics.shape(i), 0);
     in.proxyB.Set(&probe, 0);
     in.transformA.SetIdentity();
     in.transformB.SetIdentity();
@@ -274,11 +295,11 @@ void MotionWorld::sense(RobotId r) {
       ray.p2 = p + range * to_b2(ray_dir[k]);
       ray.maxFraction = ray_hit[k];
       b2RayCastOutput hit;
-      if (f->RayCast(&hit, ray, 0)) ray_hit[k] = hit.fraction;
+      if (statics.shape(i).RayCast(&hit, ray, identity, 0)) ray_hit[k] = hit.fraction;
     }
   }
   for (int k = 0; k < config_.rays; ++k)
-    if (ray_hit[k] < 1.0f) rb.obstacles.push_back(from_b2(p) + ray_hit[k] * config_.sensor_range * ray_dir[k]);
+    if (ray_hit[k] < 1.0f) rb.obstacles.push_back(here + ray_hit[k] * config_.sensor_range * ray_dir[k]);
 }
 
 // Between full readings, the robots already in view are tracked (their bearing changes every step);
@@ -286,9 +307,8 @@ void MotionWorld::sense(RobotId r) {
 void MotionWorld::refresh_neighbours(RobotId r) {
   Robot& rb = robots_[r];
   for (std::size_t i = 0; i < rb.robot_ids.size(); ++i) {
-    const b2Body* ob = box2d_->bodies[rb.robot_ids[i]];
-    rb.robots[i].position = from_b2(ob->GetPosition());
-    rb.robots[i].velocity = from_b2(ob->GetLinearVelocity());
+    rb.robots[i].position = positions_[rb.robot_ids[i]];
+    rb.robots[i].velocity = velocities_[rb.robot_ids[i]];
     rb.robots[i].standing = robots_[rb.robot_ids[i]].mode != Mode::Driving;
   }
 }
@@ -331,6 +351,7 @@ void MotionWorld::step() {
   // applied. Each iteration writes only its own robot's state, so threads cannot change the results;
   // the two are separate loops so that the census can tell them apart.
   const bool full = steps_ % config_.sense_every == 0;
+  if (full) place_robots();
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
   for (RobotId r = 0; r < n; ++r) {
     if (robots_[r].mode != Mode::Driving) continue;
@@ -366,12 +387,12 @@ void MotionWorld::step() {
     if (rb.mode == Mode::Frozen) continue;
     rb.twist = commanded_[r];
     b2Body* body = box2d_->bodies[r];
-    const double heading = body->GetAngle();
+    const double heading = headings_[r];
     const Eigen::Vector2d h(std::cos(heading), std::sin(heading));
     body->SetLinearVelocity(to_b2(rb.twist.x() * h));
     body->SetAngularVelocity(static_cast<float>(rb.twist.y()));
     if (rb.mode != Mode::Driving) continue;
-    const Eigen::Vector2d to = rb.waypoint - from_b2(body->GetPosition());
+    const Eigen::Vector2d to = rb.waypoint - positions_[r];
     const double towards = to.norm() > 1e-9 ? rb.twist.x() * h.dot(to.normalized()) : config_.max_speed;
     lost_seconds_[static_cast<int>(reasons_[r])] += std::max(0.0, 1.0 - towards / config_.max_speed) * dt;
     driving_seconds_ += dt;
@@ -380,6 +401,7 @@ void MotionWorld::step() {
   phase = Clock::now();
   // Physics.
   box2d_->world.Step(static_cast<float>(dt), 8, 3);
+  copy_bodies();
   census_.box2d += seconds_since(phase);
   phase = Clock::now();
   time_ += dt;

@@ -142,6 +142,8 @@ class MotionWorld {
   class ContactBuffer;
 
   void sense(RobotId r);
+  void place_robots();  // buckets the robots' positions for sensing, unless they are so already
+  void copy_bodies();   // after a physics step
   void refresh_neighbours(RobotId r);
   // Where the pilot steers r this step: its waypoint, or an escape point (see kStuckSeconds).
   Eigen::Vector2d goal(RobotId r, const Eigen::Vector2d& position, bool& stop);
@@ -151,6 +153,12 @@ class MotionWorld {
   DiffDrive drive_;
   struct Box2D;
   std::unique_ptr<Box2D> box2d_;
+  struct Proximity;
+  std::unique_ptr<Proximity> proximity_;
+  // The bodies as of the last physics step (or as added): what sensing, steering and pose() read.
+  std::vector<Eigen::Vector2d> positions_, velocities_;
+  std::vector<double> headings_;
+  Eigen::Matrix2d ray_turn_;  // from one range-finder ray to the next
   std::vector<Robot> robots_;
   std::vector<Twist> commanded_;
   std::vector<SteerReason> reasons_;
