@@ -177,7 +177,8 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
 
   // From the chosen velocity to a twist: turn towards it, drive only while roughly facing it.
   const double chosen_speed = best.norm();
-  const double error = chosen_speed > 1e-9 ? wrap(std::atan2(best.y(), best.x()) - in.heading) : 0.0;
+  const double chosen_angle = chosen_speed > 1e-9 ? std::atan2(best.y(), best.x()) : 0.0;
+  const double error = chosen_speed > 1e-9 ? wrap(chosen_angle - in.heading) : 0.0;
 
   const double max_turn = p_.drive.max_turn_rate();
   const double w = std::clamp(kTurnGain * error, -max_turn, max_turn);
@@ -195,7 +196,7 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
   const DiffDrive drive(p_.drive);
 
   SteerReason reason = SteerReason::Cruise;
-  const double deviation = chosen_speed > 1e-9 ? std::abs(wrap(std::atan2(best.y(), best.x()) - goal_angle)) : kPi;
+  const double deviation = chosen_speed > 1e-9 ? std::abs(wrap(chosen_angle - goal_angle)) : kPi;
   if (allowed < v && allowed < 0.1 * vmax)
     reason = SteerReason::Queue;
   else if (allowed < v || deviation > kPi / 36 || chosen_speed < speed * 0.99)

@@ -289,7 +289,11 @@ void MotionWorld::sense(RobotId r) {
       rb.min_clearance = std::min(rb.min_clearance, static_cast<double>(out.distance) - own);
       rb.obstacles.push_back(from_b2(out.pointA));
     }
+    const Eigen::Vector2d c = statics.centre(i) - here;
+    const double reach = statics.reach(i), reach2 = reach * reach, c2 = c.squaredNorm();
     for (int k = 0; k < config_.rays; ++k) {
+      const double along = c.dot(ray_dir[k]);
+      if (along < -reach || c2 - along * along > reach2) continue;  // it passes the shape's circle by
       b2RayCastInput ray;
       ray.p1 = p;
       ray.p2 = p + range * to_b2(ray_dir[k]);

@@ -38,6 +38,12 @@ StaticShapes::StaticShapes(const std::vector<Obstacle>& obstacles, double range)
     shape.ComputeAABB(&box, identity, 0);
     shapes_.push_back(shape);
     boxes_.push_back(box);
+    const Eigen::Vector2d centre(shape.m_centroid.x, shape.m_centroid.y);
+    double reach = 0;
+    for (int k = 0; k < shape.m_count; ++k)
+      reach = std::max(reach, (Eigen::Vector2d(shape.m_vertices[k].x, shape.m_vertices[k].y) - centre).norm());
+    centres_.push_back(centre);
+    reaches_.push_back(reach + 1e-3);
     low = low.cwiseMin(Eigen::Vector2d(box.lowerBound.x, box.lowerBound.y) - Eigen::Vector2d::Constant(range));
     high = high.cwiseMax(Eigen::Vector2d(box.upperBound.x, box.upperBound.y) + Eigen::Vector2d::Constant(range));
   }

@@ -43,10 +43,16 @@ class StaticShapes {
   std::span<const std::int32_t> near(const Eigen::Vector2d& p) const;
   const b2PolygonShape& shape(std::int32_t i) const { return shapes_[i]; }
   const b2AABB& box(std::int32_t i) const { return boxes_[i]; }
+  // A circle round the shape's corners (with a millimetre to spare for float rounding): a ray that
+  // misses it misses the shape.
+  const Eigen::Vector2d& centre(std::int32_t i) const { return centres_[i]; }
+  double reach(std::int32_t i) const { return reaches_[i]; }
 
  private:
   std::vector<b2PolygonShape> shapes_;
   std::vector<b2AABB> boxes_;
+  std::vector<Eigen::Vector2d> centres_;
+  std::vector<double> reaches_;
   BucketGrid grid_;
   std::vector<std::int32_t> start_;  // per bucket, where its shapes begin in `members_` (CSR)
   std::vector<std::int32_t> members_;
