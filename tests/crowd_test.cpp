@@ -101,5 +101,39 @@ TEST(Crowd, CohesiveRowsLeaveALaneWhateverOrderTheirRobotsDecideIn) {
   }
 }
 
+TEST(Crowd, ARobotPushedOnIntoTheNextCellOfItsPathDrivesForTheOneAfter) {
+  // Robot 7 of parallel alignment on issue 22's crowd at 0.20 cell radii (seed 2, one step of
+  // actuation latency) came into the next cell of its path before passing the waypoint before it. The
+  // executor took the next one as its waypoint but never told the body, which circled the skipped one
+  // until the tick limit (116 of 168 cells).
+  const Scenario s = scenario_from(testing::slurp(std::string(HEXSWARM_SOURCE_DIR) + "/bench/crowd/crowd.yaml"),
+                                   {{"seed", "2"},
+                                    {"strategy", "parallel_alignment"},
+                                    {"motion.robot_radius", "0.2"},
+                                    {"motion.actuation_latency", "1"}});
+  expect_clean(testing::run_motion(s, "parallel_alignment"), "parallel alignment seed 2");
+}
+
+TEST(Crowd, SteeringAStepAheadOfThePhysicsKeepsCrowdsCleanOnAnyNumberOfThreads) {
+  // With motion.actuation_latency 1, sensing and steering for the next step run beside Box2D's step,
+  // on the second thread while the first steps the world: the commands act a step after the reading.
+  for (const char* strategy : {"gebea", "frontier", "parallel_alignment", "cohesive"})
+    for (const int seed : {1, 2}) {
+      const Scenario s =
+          scenario_from(kSmallCrowd, {{"seed", std::to_string(seed)}, {"motion.actuation_latency", "1"}});
+      expect_clean(testing::run_motion(s, strategy), std::string(strategy) + " seed " + std::to_string(seed));
+    }
+  const Scenario late = scenario_from(kBottleneck, {{"seed", "2"}, {"motion.actuation_latency", "1"}});
+  RunOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const RunResult a = testing::run_motion(late, "frontier", one), b = testing::run_motion(late, "frontier", two);
+  expect_clean(a, "bottleneck, frontier");
+  EXPECT_EQ(testing::results_json(a), testing::results_json(b));
+  // The latency is there: the same run acting in the step of each reading goes otherwise.
+  const RunResult now = testing::run_motion(scenario_from(kBottleneck, {{"seed", "2"}}), "frontier", two);
+  EXPECT_NE(testing::results_json(now), testing::results_json(b));
+}
+
 }  // namespace
 }  // namespace hexswarm

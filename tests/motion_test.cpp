@@ -245,7 +245,11 @@ TEST(MotionLevel, BadMotionKeysAreRejectedByName) {
            {"{robot_radius: 0.25, safety_margin: 0.08, rubble_density: 0.1}",
             "test.yaml:3:67: error: motion.rubble_density: rubble needs robot_radius + safety_margin (0.33 m)"},
            {"{max_speed: 1.0}", "test.yaml:3:21: error: motion.max_speed: a robot at 1 m/s needs 0.55 m to stop"},
-           {"{max_accel: 0.1}", "test.yaml:3:9: error: motion.max_speed: a robot at 0.5 m/s needs 1.27 m to stop"}}) {
+           {"{max_accel: 0.1}", "test.yaml:3:9: error: motion.max_speed: a robot at 0.5 m/s needs 1.27 m to stop"},
+           // 0.85 m/s is accepted without the latency (0.40 m to stop)
+           {"{max_speed: 0.85, actuation_latency: 1}",
+            "test.yaml:3:21: error: motion.max_speed: a robot at 0.85 m/s needs 0.446 m to stop (reacting within "
+            "sense_every + actuation_latency"}}) {
     try {
       scenario_from("map: {width: 4, height: 4}\nrobots: {count: 2}\nmotion: " + motion + "\n");
       FAIL() << "accepted " << motion;
@@ -257,6 +261,7 @@ TEST(MotionLevel, BadMotionKeysAreRejectedByName) {
   EXPECT_NO_THROW(scenario_from(
       "map: {width: 4, height: 4}\nrobots: {count: 2}\nmotion: {robot_radius: 0.25, safety_margin: 0.07, "
       "rubble_density: 0.6, max_speed: 0.7}\n"));
+  EXPECT_NO_THROW(scenario_from("map: {width: 4, height: 4}\nrobots: {count: 2}\nmotion: {max_speed: 0.85}\n"));
   try {
     scenario_from("map: {width: 4, height: 4}\nrobots: {count: 2}\nmotion: {avoidence: none}\n");
     FAIL() << "accepted an unknown key";

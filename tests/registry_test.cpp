@@ -138,6 +138,7 @@ TEST(Registry, TheTypedConfigsDefaultsAreTheSchemas) {
   EXPECT_EQ(s.motion.sensor_range, m.sensor_range);
   EXPECT_EQ(s.motion.rays, m.rays);
   EXPECT_EQ(s.motion.sense_every, m.sense_every);
+  EXPECT_EQ(s.motion.actuation_latency, m.actuation_latency);
   EXPECT_EQ(s.motion.safety_margin, m.safety_margin);
   EXPECT_EQ(s.motion.rubble_density, m.rubble_density);
   EXPECT_EQ(s.explore_min, Scenario{}.explore_min);

@@ -288,8 +288,12 @@ class MotionLocomotion final : public Locomotion {
       if (near_centre(r, rb.explore)) world_.halt(r);
       return;
     }
-    // Pushed on into the next cell of the path already: that one is the waypoint now.
-    if (rb.next + 1 < rb.path.size() && rb.cell == rb.path[rb.next + 1]) ++rb.next;
+    // Pushed on into the next cell of the path already: that one is the waypoint now (the body must be
+    // told, or it would circle the one it skipped for ever).
+    if (rb.next + 1 < rb.path.size() && rb.cell == rb.path[rb.next + 1]) {
+      ++rb.next;
+      steer_to_next(r);
+    }
     const bool last = rb.next + 1 == rb.path.size();
     const double d = (p.position - centre(rb.path[rb.next])).norm();
     if (!last) {

@@ -4,7 +4,10 @@
 #include <box2d/box2d.h>
 
 #include <Eigen/Geometry>
+#include <omp.h>
+
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -154,6 +157,7 @@ RobotId MotionWorld::add_robot(const Eigen::Vector2d& position, double heading) 
   proximity_->placed = false;
   robots_.emplace_back();
   commanded_.push_back(Twist::Zero());
+  planned_.push_back(0);
   reasons_.push_back(SteerReason::Cruise);
   escape_streams_.emplace_back(seed_, "escape", static_cast<std::uint64_t>(id));
   return id;
@@ -204,6 +208,7 @@ Eigen::Vector2d MotionWorld::goal(RobotId r, const Eigen::Vector2d& position, bo
 
 void MotionWorld::halt(RobotId r) {
   if (robots_[r].mode != Mode::Frozen) robots_[r].mode = Mode::Halted;
+  planned_[r] = 0;
 }
 
 void MotionWorld::freeze(RobotId r) {
@@ -216,6 +221,11 @@ void MotionWorld::freeze(RobotId r) {
 }
 
 Pose MotionWorld::pose(RobotId r) const { return {positions_[r], headings_[r]}; }
+
+Eigen::Vector2d MotionWorld::ahead(RobotId other) const {
+  if (config_.actuation_latency == 0) return positions_[other];
+  return positions_[other] + config_.time_step * velocities_[other];
+}
 
 void MotionWorld::place_robots() {
   if (std::exchange(proximity_->placed, true)) return;
@@ -252,7 +262,7 @@ void MotionWorld::sense(RobotId r) {
     if (dist > config_.sensor_range + radius) return;
     rb.min_clearance = std::min(rb.min_clearance, dist - own - radius);
     rb.robot_ids.push_back(other);
-    rb.robots.push_back({positions_[other], velocities_[other], radius, robots_[other].mode != Mode::Driving});
+    rb.robots.push_back({ahead(other), velocities_[other], radius, robots_[other].mode != Mode::Driving});
   });
   // Per ray, the nearest hit so far as a fraction of the range (rays <= 360, from the scenario's bounds).
   std::array<float, 360> ray_hit;
@@ -311,7 +321,7 @@ void MotionWorld::sense(RobotId r) {
 void MotionWorld::refresh_neighbours(RobotId r) {
   Robot& rb = robots_[r];
   for (std::size_t i = 0; i < rb.robot_ids.size(); ++i) {
-    rb.robots[i].position = positions_[rb.robot_ids[i]];
+    rb.robots[i].position = ahead(rb.robot_ids[i]);
     rb.robots[i].velocity = velocities_[rb.robot_ids[i]];
     rb.robots[i].standing = robots_[rb.robot_ids[i]].mode != Mode::Driving;
   }
@@ -345,51 +355,61 @@ std::uint64_t MotionWorld::escapes() const {
   return e;
 }
 
+void MotionWorld::steer(RobotId r) {
+  Robot& rb = robots_[r];
+  Pose p = pose(r);
+  if (config_.actuation_latency > 0) {
+    // The command will act a step from now: steer from where the one acting now takes the robot.
+    p.position += config_.time_step * rb.twist.x() * Eigen::Vector2d(std::cos(p.heading), std::sin(p.heading));
+    p.heading += config_.time_step * rb.twist.y();
+  }
+  bool stop = false;
+  const Eigen::Vector2d to = goal(r, p.position, stop);
+  const PilotOutput out = pilot_.steer({p.position, p.heading, rb.twist, to, stop, rb.robots, rb.obstacles});
+  commanded_[r] = drive_.limit(rb.twist, out.twist, config_.time_step);
+  reasons_[r] = out.reason;
+  planned_[r] = 1;
+}
+
 void MotionWorld::step() {
   using Clock = std::chrono::steady_clock;
   const auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  const auto began = Clock::now();
   const int n = robot_count();
   const double dt = config_.time_step;
-  auto phase = Clock::now();
-  // Sense, then steer: every robot from the same snapshot of the world, every command before any is
-  // applied. Each iteration writes only its own robot's state, so threads cannot change the results;
-  // the two are separate loops so that the census can tell them apart.
   const bool full = steps_ % config_.sense_every == 0;
   if (full) place_robots();
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
-  for (RobotId r = 0; r < n; ++r) {
-    if (robots_[r].mode != Mode::Driving) continue;
+  const auto read = [&](RobotId r) {
     if (full)
       sense(r);
     else
       refresh_neighbours(r);
-  }
-  census_.sense += seconds_since(phase);
-  phase = Clock::now();
+  };
+  auto phase = Clock::now();
+  if (config_.actuation_latency == 0) {
+    // Sense, then steer: every robot from the same snapshot of the world, every command before any is
+    // applied. Each iteration writes only its own robot's state, so threads cannot change the results;
+    // the two are separate loops so that the census can tell them apart.
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
-  for (RobotId r = 0; r < n; ++r) {
-    Robot& rb = robots_[r];
-    if (rb.mode == Mode::Driving) {
-      const Pose p = pose(r);
-      bool stop = false;
-      const Eigen::Vector2d to = goal(r, p.position, stop);
-      const PilotOutput out = pilot_.steer({p.position, p.heading, rb.twist, to, stop, rb.robots, rb.obstacles});
-      commanded_[r] = drive_.limit(rb.twist, out.twist, dt);
-      reasons_[r] = out.reason;
-    } else if (rb.mode == Mode::Halted) {
-      commanded_[r] = drive_.limit(rb.twist, Twist::Zero(), dt);
-    }
+    for (RobotId r = 0; r < n; ++r)
+      if (robots_[r].mode == Mode::Driving) read(r);
+    census_.sense += seconds_since(phase);
+    phase = Clock::now();
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+    for (RobotId r = 0; r < n; ++r)
+      if (robots_[r].mode == Mode::Driving) steer(r);
+    census_.steer += seconds_since(phase);
+    phase = Clock::now();
   }
-  census_.steer += seconds_since(phase);
-  stuck_.clear();
-  for (RobotId r = 0; r < n; ++r)
-    if (std::exchange(robots_[r].escaped, false)) stuck_.push_back(r);
-  phase = Clock::now();
-  // Act: the body moves along its heading only (no lateral slip).
+  // Act: the body moves along its heading only (no lateral slip). A halted robot brakes; so does a
+  // driving one that has no command yet (with actuation_latency, for the step after it was told to go).
   for (RobotId r = 0; r < n; ++r) {
     Robot& rb = robots_[r];
     if (rb.mode == Mode::Frozen) continue;
-    rb.twist = commanded_[r];
+    const bool planned = rb.mode == Mode::Driving && planned_[r];
+    if (!planned) reasons_[r] = SteerReason::Turn;  // getting under way
+    rb.twist = planned ? commanded_[r] : drive_.limit(rb.twist, Twist::Zero(), dt);
+    planned_[r] = 0;
     b2Body* body = box2d_->bodies[r];
     const double heading = headings_[r];
     const Eigen::Vector2d h(std::cos(heading), std::sin(heading));
@@ -403,10 +423,45 @@ void MotionWorld::step() {
   }
   census_.act += seconds_since(phase);
   phase = Clock::now();
-  // Physics.
-  box2d_->world.Step(static_cast<float>(dt), 8, 3);
+  if (config_.actuation_latency == 0) {
+    box2d_->world.Step(static_cast<float>(dt), 8, 3);
+    census_.box2d += seconds_since(phase);
+  } else {
+    // The next step's commands are made while Box2D takes this one: the first thread steps the world
+    // and then joins the others, which sense and steer from the copy of the bodies made after the last
+    // step (sensing never reads the b2World). Robots are taken in chunks, whoever is free; each writes
+    // only its own robot's state, so threads cannot change the results.
+    constexpr int kChunk = 32;
+    std::atomic<int> next{0};
+    double box2d = 0, sensing = 0, steering = 0;
+#pragma omp parallel num_threads(threads_) if (threads_ > 1) reduction(+ : sensing, steering)
+    {
+      if (omp_get_thread_num() == 0) {
+        const auto t = Clock::now();
+        box2d_->world.Step(static_cast<float>(dt), 8, 3);
+        box2d = seconds_since(t);
+      }
+      for (int first; (first = next.fetch_add(kChunk)) < n;) {
+        const int last = std::min(n, first + kChunk);
+        auto t = Clock::now();
+        for (RobotId r = first; r < last; ++r)
+          if (robots_[r].mode == Mode::Driving) read(r);
+        sensing += seconds_since(t);
+        t = Clock::now();
+        for (RobotId r = first; r < last; ++r)
+          if (robots_[r].mode == Mode::Driving) steer(r);
+        steering += seconds_since(t);
+      }
+    }
+    census_.box2d += box2d;
+    census_.sense += sensing;
+    census_.steer += steering;
+    census_.overlapped += seconds_since(phase);
+  }
+  stuck_.clear();
+  for (RobotId r = 0; r < n; ++r)
+    if (std::exchange(robots_[r].escaped, false)) stuck_.push_back(r);
   copy_bodies();
-  census_.box2d += seconds_since(phase);
   phase = Clock::now();
   time_ += dt;
   ++steps_;
@@ -427,6 +482,7 @@ void MotionWorld::step() {
   }
   box2d_->contacts.begun.clear();
   census_.contacts += seconds_since(phase);
+  census_.step += seconds_since(began);
   for (const b2Body* b : box2d_->bodies) census_.awake_body_steps += b->IsAwake() ? 1 : 0;
 }
 

@@ -122,6 +122,8 @@ std::vector<SchemaSection> core_schema(const Registry& registry) {
       .real("sensor_range", 1.0, 0.01, 1000.0, "m, for the range rays and for sensing other robots")
       .integer("rays", 8, 0, 360, "range-finder rays, spread evenly around the robot")
       .integer("sense_every", 1, 1, 1000, "physics steps between sensor readings")
+      .integer("actuation_latency", 0, 0, 1,
+               "physics steps from a reading to the command made from it; 1 runs sensing beside the physics")
       .real("safety_margin", 0.03, 0.0, 1000.0, "m the avoidance keeps clear beyond touching")
       .choice("avoidance", pilots.front(), pilots, "the pilot that steers the bodies (hexswarm list)")
       .real_upto("rubble_density", 0.0, 0.0, 1.0, "chance per passable cell of a rubble piece, from the seed")
@@ -339,6 +341,7 @@ void read_motion(const Reader& rd, const YAML::Node& m, Scenario& s) {
   c.sensor_range = real("sensor_range");
   c.rays = integer("rays");
   c.sense_every = integer("sense_every");
+  c.actuation_latency = integer("actuation_latency");
   c.safety_margin = real("safety_margin");
   c.avoidance = o.word("avoidance");
   c.rubble_density = real("rubble_density");
@@ -392,12 +395,14 @@ void check_drivable(const Reader& rd, const YAML::Node& m, const Scenario& s) {
              " m): a rubble piece would not fit between a cell's lanes");
   // The governor's guarantee: two robots driving at each other at full speed, first sensed when their
   // centres are sensor_range + robot_radius apart, each brake to a stop within half the gap left
-  // between them (a robot new in view is sensed up to sense_every physics steps late).
-  const double stop = c.max_speed * c.sense_every * c.time_step + c.max_speed * c.max_speed / (2 * c.max_accel);
+  // between them (a robot new in view is sensed up to sense_every physics steps late, and acted on
+  // actuation_latency steps after that).
+  const int reaction_steps = c.sense_every + c.actuation_latency;
+  const double stop = c.max_speed * reaction_steps * c.time_step + c.max_speed * c.max_speed / (2 * c.max_accel);
   const double half_gap = (c.sensor_range - body) / 2;
   if (stop > half_gap)
     fail({"max_speed"}, "a robot at " + num(c.max_speed) + " m/s needs " + num(stop) +
-                            " m to stop (reacting within sense_every physics steps, braking at max_accel), more than " +
+                            " m to stop (reacting within sense_every + actuation_latency physics steps, braking at max_accel), more than " +
                             num(half_gap) +
                             " m, half the gap at which it first senses another robot: lower motion.max_speed or "
                             "raise motion.max_accel or motion.sensor_range");

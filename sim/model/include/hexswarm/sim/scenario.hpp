@@ -62,6 +62,9 @@ struct MotionConfig {
   double sensor_range = 1.0;    // m, for rays and for sensing other robots
   int rays = 8;                 // range-finder rays, spread evenly around the robot
   int sense_every = 1;          // physics steps between sensor readings
+  // Physics steps from a reading to the wheel command made from it: 0, the same step; 1, the next one,
+  // which lets sensing and steering run beside Box2D's step on another core (docs/crowds.md).
+  int actuation_latency = 0;
   double safety_margin = 0.03;  // m the avoidance keeps clear beyond touching
   std::string avoidance;        // the registered pilot that steers the bodies; empty: the first registered
   double rubble_density = 0.0;  // chance per passable cell of a rubble piece, from the seed

@@ -92,12 +92,17 @@ class MotionWorld {
   // And the bodies Box2D kept awake, summed over the steps: a robot standing still falls asleep (Box2D
   // sleeps a body at rest for half a second; act() sets a halted robot's velocity to zero, which does
   // not wake it), so the engine's step costs what the driving robots cost.
+  // With actuation_latency, sensing and steering run beside Box2D's step (see step()): then `sense` and
+  // `steer` are thread-seconds, `overlapped` the wall seconds of the three together, and only `step`,
+  // the whole of step(), is to be held against `box2d`.
   struct StepCensus {
     double sense = 0;
     double steer = 0;
     double act = 0;
     double box2d = 0;
     double contacts = 0;
+    double overlapped = 0;
+    double step = 0;
     std::uint64_t awake_body_steps = 0;
   };
   const StepCensus& census() const { return census_; }
@@ -142,6 +147,11 @@ class MotionWorld {
   class ContactBuffer;
 
   void sense(RobotId r);
+  // Another robot as r senses it: where it is, or, with actuation_latency, where its sensed velocity
+  // takes it by the time r's command acts.
+  Eigen::Vector2d ahead(RobotId other) const;
+  // r's next wheel command, from its last reading (and, with actuation_latency, its pose a step on).
+  void steer(RobotId r);
   void place_robots();  // buckets the robots' positions for sensing, unless they are so already
   void copy_bodies();   // after a physics step
   void refresh_neighbours(RobotId r);
@@ -161,6 +171,7 @@ class MotionWorld {
   Eigen::Matrix2d ray_turn_;  // from one range-finder ray to the next
   std::vector<Robot> robots_;
   std::vector<Twist> commanded_;
+  std::vector<char> planned_;  // commanded_ holds a command steered while driving, not yet applied
   std::vector<SteerReason> reasons_;
   double time_ = 0;
   std::int64_t steps_ = 0;
