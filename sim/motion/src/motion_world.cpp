@@ -233,12 +233,17 @@ void MotionWorld::place_robots() {
 }
 
 void MotionWorld::copy_bodies() {
-  for (std::size_t r = 0; r < box2d_->bodies.size(); ++r) {
+  const auto n = static_cast<std::int64_t>(box2d_->bodies.size());
+  std::uint64_t awake = 0;
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1) reduction(+ : awake)
+  for (std::int64_t r = 0; r < n; ++r) {
     const b2Body* b = box2d_->bodies[r];
     positions_[r] = from_b2(b->GetPosition());
     velocities_[r] = from_b2(b->GetLinearVelocity());
     headings_[r] = b->GetAngle();
+    awake += b->IsAwake() ? 1 : 0;
   }
+  census_.awake_body_steps += awake;
   proximity_->placed = false;
 }
 
@@ -403,6 +408,9 @@ void MotionWorld::step() {
   }
   // Act: the body moves along its heading only (no lateral slip). A halted robot brakes; so does a
   // driving one that has no command yet (with actuation_latency, for the step after it was told to go).
+  // Each robot touches only its own body; the time lost is summed afterwards, in id order.
+  shortfall_.assign(static_cast<std::size_t>(n), -1.0);
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
   for (RobotId r = 0; r < n; ++r) {
     Robot& rb = robots_[r];
     if (rb.mode == Mode::Frozen) continue;
@@ -418,7 +426,11 @@ void MotionWorld::step() {
     if (rb.mode != Mode::Driving) continue;
     const Eigen::Vector2d to = rb.waypoint - positions_[r];
     const double towards = to.norm() > 1e-9 ? rb.twist.x() * h.dot(to.normalized()) : config_.max_speed;
-    lost_seconds_[static_cast<int>(reasons_[r])] += std::max(0.0, 1.0 - towards / config_.max_speed) * dt;
+    shortfall_[r] = std::max(0.0, 1.0 - towards / config_.max_speed);
+  }
+  for (RobotId r = 0; r < n; ++r) {
+    if (shortfall_[r] < 0) continue;  // not driving
+    lost_seconds_[static_cast<int>(reasons_[r])] += shortfall_[r] * dt;
     driving_seconds_ += dt;
   }
   census_.act += seconds_since(phase);
@@ -483,7 +495,6 @@ void MotionWorld::step() {
   box2d_->contacts.begun.clear();
   census_.contacts += seconds_since(phase);
   census_.step += seconds_since(began);
-  for (const b2Body* b : box2d_->bodies) census_.awake_body_steps += b->IsAwake() ? 1 : 0;
 }
 
 }  // namespace hexswarm

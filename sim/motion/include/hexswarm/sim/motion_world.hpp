@@ -172,6 +172,7 @@ class MotionWorld {
   std::vector<Robot> robots_;
   std::vector<Twist> commanded_;
   std::vector<char> planned_;  // commanded_ holds a command steered while driving, not yet applied
+  std::vector<double> shortfall_;  // per robot this step: 1 - its speed towards its waypoint / max_speed
   std::vector<SteerReason> reasons_;
   double time_ = 0;
   std::int64_t steps_ = 0;
