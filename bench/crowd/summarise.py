@@ -1,5 +1,5 @@
-"""Rows of bench/crowd/validate.sh from a sweep's runs.csv: per radius, robots per cell, rubble density
-and strategy, over the seeds. `faults` counts the motion level's faults: contacts, broken invariants (a
+"""Rows of bench/crowd/validate.sh from a sweep's runs.csv: per radius, robots per cell, rubble density,
+actuation latency and strategy, over the seeds. `faults` counts the motion level's faults: contacts, broken invariants (a
 robot outside the map, in a blocked cell, or off the cell it explores) and, in a run that reached the
 tick limit, each robot still on its way (stranded)."""
 import argparse
@@ -16,7 +16,8 @@ args = parser.parse_args()
 
 groups = defaultdict(list)
 for r in csv.DictReader(open(args.runs)):
-    key = (r["motion.robot_radius"], r["robots.count"], r["motion.rubble_density"], r["strategy"])
+    key = (r["motion.robot_radius"], r["robots.count"], r["motion.rubble_density"], r["motion.actuation_latency"],
+           r["strategy"])
     groups[key].append(r)
 
 
@@ -37,11 +38,12 @@ if args.totals:
     sys.exit(0)
 
 w = csv.writer(sys.stdout, lineterminator="\n")
-w.writerow(["robot_radius", "robots", "robots_per_cell", "rubble_density", "strategy", "runs", "completed",
+w.writerow(["robot_radius", "robots", "robots_per_cell", "rubble_density", "actuation_latency", "strategy", "runs",
+            "completed",
             "contacts", "faults", "escapes", "rooms_made", "completion_over_lower_bound"])
-for (radius, count, rubble, strategy), rs in groups.items():
+for (radius, count, rubble, latency, strategy), rs in groups.items():
     done = [float(r["completion_over_lower_bound"]) for r in rs if r["completed"] == "true"]
-    w.writerow([radius, count, f"{int(count) / CELLS:.2f}", rubble, strategy, len(rs),
+    w.writerow([radius, count, f"{int(count) / CELLS:.2f}", rubble, latency, strategy, len(rs),
                 sum(r["completed"] == "true" for r in rs), sum(contacts(r) for r in rs),
                 sum(faults(r) for r in rs), sum(int(r["motion.escapes"]) for r in rs),
                 sum(int(r["motion.rooms_made"]) for r in rs),

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The crowd validation of issue 22 (docs/crowds.md): runs bench/crowd/validation.yaml (576 motion runs,
+# The crowd validation of issue 22 (docs/crowds.md): runs bench/crowd/validation.yaml (1,152 motion runs,
 # about 2 minutes on 2 cores) and writes one row per point and strategy: contacts and stranded robots
 # (both must be 0), runs completed, escapes and make-room steps, completion against the lower bound.
 # Usage: bench/crowd/validate.sh [BUILD_DIR] [OUT_CSV]
