@@ -6,8 +6,9 @@
 // step over Box2D's (the engine alone bounds the real-time factor at sim_s / box2d_s), and the bodies
 // Box2D kept awake on average. With STANDING (a share, 0 to 1) that share of the robots stands still
 // from the start, as explorers do most of a mission. With LATENCY 1 (motion.actuation_latency) sensing
-// and steering run beside Box2D's step: sense_s and steer_s are then thread-seconds, and step_s, the
-// wall seconds of the whole step, is what holds against box2d_s.
+// and steering run beside Box2D's step: sense_s and steer_s are then thread-seconds, overlapped_s the
+// wall seconds of the three together, and step_s, the wall seconds of the whole step, is what holds
+// against box2d_s.
 // Usage: hexswarm_bench_motion [ROBOTS [SIM_SECONDS [SENSE_EVERY [THREADS [STANDING [LATENCY]]]]]]
 #include <chrono>
 #include <cmath>
@@ -74,14 +75,14 @@ int main(int argc, char** argv) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf(
       "robots,standing,map,time_step_s,sense_every,actuation_latency,rays,threads,sim_s,wall_s,real_time_factor,"
-      "arrivals,contacts,min_clearance_m,sense_s,steer_s,act_s,box2d_s,contacts_s,step_s,step_over_box2d,"
+      "arrivals,contacts,min_clearance_m,sense_s,steer_s,act_s,box2d_s,contacts_s,overlapped_s,step_s,step_over_box2d,"
       "box2d_bound_rtf,awake_bodies\n");
   const hs::MotionWorld::StepCensus& c = world.census();
   const double steps = std::round(world.time() / s.motion.time_step);
-  std::printf("%d,%.2f,%dx%d,%.3f,%d,%d,%d,%d,%.1f,%.2f,%.1f,%ld,%llu,%.4f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.1f,%.0f\n",
+  std::printf("%d,%.2f,%dx%d,%.3f,%d,%d,%d,%d,%.1f,%.2f,%.1f,%ld,%llu,%.4f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.1f,%.0f\n",
               robots, standing, s.width, s.height, s.motion.time_step, sense_every, latency, s.motion.rays, threads,
               world.time(), wall, world.time() / wall, arrivals, static_cast<unsigned long long>(world.contacts().total()),
-              world.min_clearance(), c.sense, c.steer, c.act, c.box2d, c.contacts, c.step, c.step / c.box2d,
+              world.min_clearance(), c.sense, c.steer, c.act, c.box2d, c.contacts, c.overlapped, c.step, c.step / c.box2d,
               world.time() / c.box2d, static_cast<double>(c.awake_body_steps) / steps);
   return 0;
 }
