@@ -75,6 +75,12 @@ std::vector<Obstacle> static_obstacles(const Scenario& s, const HexMap& map) {
   return out;
 }
 
+// Applying the commands and copying the bodies cost a few dozen nanoseconds a robot: below this many
+// robots (some 40 µs of work, ten times what waking a thread costs on an idle core) splitting them
+// saves little, and it costs far more when other processes hold the cores (ctest -j2 ran 2.7 times as
+// long with every loop split).
+constexpr int kSplitBodies = 1024;
+
 // Contacts are buffered while Box2D steps (nothing may change the world inside its callbacks) and
 // counted after the step.
 class MotionWorld::ContactBuffer final : public b2ContactListener {
@@ -235,7 +241,7 @@ void MotionWorld::place_robots() {
 void MotionWorld::copy_bodies() {
   const auto n = static_cast<std::int64_t>(box2d_->bodies.size());
   std::uint64_t awake = 0;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1) reduction(+ : awake)
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1 && n >= kSplitBodies) reduction(+ : awake)
   for (std::int64_t r = 0; r < n; ++r) {
     const b2Body* b = box2d_->bodies[r];
     positions_[r] = from_b2(b->GetPosition());
@@ -410,7 +416,7 @@ void MotionWorld::step() {
   // driving one that has no command yet (with actuation_latency, for the step after it was told to go).
   // Each robot touches only its own body; the time lost is summed afterwards, in id order.
   shortfall_.assign(static_cast<std::size_t>(n), -1.0);
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1 && n >= kSplitBodies)
   for (RobotId r = 0; r < n; ++r) {
     Robot& rb = robots_[r];
     if (rb.mode == Mode::Frozen) continue;
