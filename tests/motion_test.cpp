@@ -64,8 +64,8 @@ struct World {
   MotionConfig config;
   ReactivePilot pilot{pilot_params(MotionConfig{})};
   std::unique_ptr<MotionWorld> world;
-  explicit World(const std::vector<Obstacle>& obstacles = {}, const Pilot* use = nullptr)
-      : world(std::make_unique<MotionWorld>(config, obstacles, use ? *use : pilot, 1)) {}
+  explicit World(const std::vector<Obstacle>& obstacles = {}, const Pilot* use = nullptr, MotionConfig c = {})
+      : config(c), world(std::make_unique<MotionWorld>(config, obstacles, use ? *use : pilot, 1)) {}
   // Steps until every robot is within `tolerance` of its goal and at rest, or `seconds` have passed.
   bool run_until_all_at(const std::vector<Vector2d>& goals, double seconds, double tolerance = 0.1) {
     while (world->time() < seconds) {
@@ -122,6 +122,53 @@ TEST(MotionWorld, SixRobotsSwappingPlacesAcrossACircleNeverTouch) {
   for (RobotId r = 0; r < 6; ++r) w.world->drive(r, goals[r], true);
   ASSERT_TRUE(w.run_until_all_at(goals, 120));
   EXPECT_EQ(w.world->contacts().total(), 0u);
+}
+
+TEST(MotionWorld, ActingAStepLateStillStopsOnTheWaypointAndPassesWithoutTouching) {
+  // motion.actuation_latency 1: every command acts a step after its reading, steered from the pose the
+  // command acting now leads to. Without that prediction the robot would overshoot and circle.
+  MotionConfig late;
+  late.actuation_latency = 1;
+  World one({}, nullptr, late);
+  one.world->add_robot({0, 0}, 0);
+  one.world->drive(0, {3, 0}, true);
+  ASSERT_TRUE(one.run_until_all_at({{3, 0}}, 20, 0.05));
+  EXPECT_GT(one.world->time(), 6.0);
+  EXPECT_LT(one.world->time(), 7.5);
+  World six({}, nullptr, late);
+  std::vector<Vector2d> goals;
+  for (int i = 0; i < 6; ++i) {
+    const double a = kPi / 3 * i;
+    six.world->add_robot(1.5 * Vector2d(std::cos(a), std::sin(a)), a + kPi);
+    goals.push_back(-1.5 * Vector2d(std::cos(a), std::sin(a)));
+  }
+  for (RobotId r = 0; r < 6; ++r) six.world->drive(r, goals[r], true);
+  ASSERT_TRUE(six.run_until_all_at(goals, 120));
+  EXPECT_EQ(six.world->contacts().total(), 0u);
+  EXPECT_GT(six.world->min_clearance(), 0.0);
+}
+
+TEST(MotionWorld, ThousandsOfRobotsMoveAlikeOnOneAndTwoThreads) {
+  // From 1,024 robots applying the commands and copying the bodies are split over the threads too;
+  // with latency 1, sensing and steering run beside Box2D's step. Neither may change a trajectory.
+  for (const int latency : {0, 1}) {
+    MotionConfig c;
+    c.actuation_latency = latency;
+    std::vector<Vector2d> poses[2];
+    for (const int threads : {1, 2}) {
+      World w({}, nullptr, c);
+      w.world->set_threads(threads);
+      for (int r = 0; r < 1100; ++r) {  // a 1 m lattice, each driving to the point 2 m east and 1 m north
+        const Vector2d at(1.0 * (r % 40), 1.0 * (r / 40));
+        w.world->add_robot(at, 0.1 * (r % 7));
+        w.world->drive(r, at + Vector2d(2, 1), true);
+      }
+      for (int step = 0; step < 60; ++step) w.world->step();
+      for (RobotId r = 0; r < w.world->robot_count(); ++r) poses[threads - 1].push_back(w.world->pose(r).position);
+      EXPECT_EQ(w.world->contacts().total(), 0u) << "latency " << latency << ", " << threads << " threads";
+    }
+    EXPECT_EQ(poses[0], poses[1]) << "latency " << latency;
+  }
 }
 
 TEST(MotionWorld, WithoutAvoidanceTheContactIsCountedAndNamed) {
