@@ -79,6 +79,18 @@ struct World {
   }
 };
 
+// Six robots on a circle of 1.5 m, each sent to the point opposite: they all meet in the middle.
+std::vector<Vector2d> six_across_a_circle(World& w) {
+  std::vector<Vector2d> goals;
+  for (int i = 0; i < 6; ++i) {
+    const double a = kPi / 3 * i;
+    w.world->add_robot(1.5 * Vector2d(std::cos(a), std::sin(a)), a + kPi);
+    goals.push_back(-1.5 * Vector2d(std::cos(a), std::sin(a)));
+  }
+  for (RobotId r = 0; r < 6; ++r) w.world->drive(r, goals[r], true);
+  return goals;
+}
+
 TEST(MotionWorld, ARobotReachesAWaypointAndStopsThere) {
   World w;
   w.world->add_robot({0, 0}, 0);
@@ -113,13 +125,7 @@ TEST(MotionWorld, TwoRobotsMeetingHeadOnPassWithoutTouching) {
 
 TEST(MotionWorld, SixRobotsSwappingPlacesAcrossACircleNeverTouch) {
   World w;
-  std::vector<Vector2d> goals;
-  for (int i = 0; i < 6; ++i) {
-    const double a = kPi / 3 * i;
-    w.world->add_robot(1.5 * Vector2d(std::cos(a), std::sin(a)), a + kPi);
-    goals.push_back(-1.5 * Vector2d(std::cos(a), std::sin(a)));
-  }
-  for (RobotId r = 0; r < 6; ++r) w.world->drive(r, goals[r], true);
+  const std::vector<Vector2d> goals = six_across_a_circle(w);
   ASSERT_TRUE(w.run_until_all_at(goals, 120));
   EXPECT_EQ(w.world->contacts().total(), 0u);
 }
@@ -136,13 +142,7 @@ TEST(MotionWorld, ActingAStepLateStillStopsOnTheWaypointAndPassesWithoutTouching
   EXPECT_GT(one.world->time(), 6.0);
   EXPECT_LT(one.world->time(), 7.5);
   World six({}, nullptr, late);
-  std::vector<Vector2d> goals;
-  for (int i = 0; i < 6; ++i) {
-    const double a = kPi / 3 * i;
-    six.world->add_robot(1.5 * Vector2d(std::cos(a), std::sin(a)), a + kPi);
-    goals.push_back(-1.5 * Vector2d(std::cos(a), std::sin(a)));
-  }
-  for (RobotId r = 0; r < 6; ++r) six.world->drive(r, goals[r], true);
+  const std::vector<Vector2d> goals = six_across_a_circle(six);
   ASSERT_TRUE(six.run_until_all_at(goals, 120));
   EXPECT_EQ(six.world->contacts().total(), 0u);
   EXPECT_GT(six.world->min_clearance(), 0.0);
