@@ -10,6 +10,8 @@
 namespace hexswarm {
 namespace {
 
+using testing::scenario_from;
+
 std::vector<std::string> shipped_scenarios() {
   std::vector<std::string> out;
   for (const auto& e : std::filesystem::directory_iterator(std::string(HEXSWARM_SOURCE_DIR) + "/scenarios"))
@@ -61,6 +63,24 @@ TEST(EndToEnd, FrontierAndGlobalSharingNeverOverlap) {
     s.seed = seed;
     EXPECT_EQ(testing::run(s, "frontier").overlap_cells, 0);
     EXPECT_EQ(testing::run(s, "gebea").overlap_cells, 0);
+  }
+}
+
+TEST(EndToEnd, ARobotBoxedInAtItsStartWaitsWhileTheOthersFinish) {
+  // Cell (0, 0) is enclosed by blocked cells and robot 0 starts on it (the stall hunt's map 2064): it
+  // can go nowhere. Parallel alignment and cohesive once sent it along a path that does not exist,
+  // which the executor refuses ("a move whose path does not end at its target").
+  const Scenario s = scenario_from(R"(
+name: boxed-in
+seed: 2064
+map: {width: 10, height: 6, explore_time: [1, 30], blocked: [[0, 1], [0, 3], [1, 0], [3, 2], [4, 4], [5, 2], [5, 3], [5, 4], [7, 0], [8, 1]]}
+robots: {count: 17, start: line}
+comm: {range: 1, hop_latency: 0, loss: 0.0, hello_timeout: 5, share: network}
+)");
+  for (const char* strategy : {"gebea", "frontier", "parallel_alignment", "cohesive"}) {
+    const RunResult r = testing::run(s, strategy);
+    EXPECT_TRUE(r.completed) << strategy << ": " << r.status;
+    EXPECT_EQ(r.cells_explored, r.cells_total) << strategy;
   }
 }
 

@@ -148,9 +148,12 @@ class FreeCellSearch {
   LayoutCache free_;  // per belief: the cells free to anyone
 };
 
-// Go to `target` along a shortest path (reusing the search that found it, if it was the last one).
+// Go to `target` along a shortest path (reusing the search that found it, if it was the last one). A
+// target no path reaches (a robot boxed in by blocked cells from the start) is waited for.
 inline Command go_to(PathFinder& paths, CellId from, CellId target) {
-  return Command::move(target, paths.path_after_search(from, target));
+  std::vector<CellId> path = paths.path_after_search(from, target);
+  if (path.empty()) return Command::wait();
+  return Command::move(target, std::move(path));
 }
 
 }  // namespace hexswarm::detail
