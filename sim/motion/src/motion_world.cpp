@@ -268,12 +268,11 @@ void MotionWorld::sense(RobotId r) {
   const double body_radius = static_cast<float>(config_.robot_radius);  // as the b2CircleShape holds it
   proximity_->robots.near(here, [&](RobotId other) {
     if (other == r) return;
-    const double radius = body_radius;
     const double dist = (positions_[other] - here).norm();
-    if (dist > config_.sensor_range + radius) return;
-    rb.min_clearance = std::min(rb.min_clearance, dist - own - radius);
+    if (dist > config_.sensor_range + body_radius) return;
+    rb.min_clearance = std::min(rb.min_clearance, dist - own - body_radius);
     rb.robot_ids.push_back(other);
-    rb.robots.push_back({ahead(other), velocities_[other], radius, robots_[other].mode != Mode::Driving});
+    rb.robots.push_back({ahead(other), velocities_[other], body_radius, robots_[other].mode != Mode::Driving});
   });
   // Per ray, the nearest hit so far as a fraction of the range (rays <= 360, from the scenario's bounds).
   std::array<float, 360> ray_hit;
