@@ -10,9 +10,10 @@ BucketGrid::BucketGrid(const Eigen::Vector2d& low, const Eigen::Vector2d& high, 
     : low_(low) {
   const Eigen::Vector2d extent = (high - low).cwiseMax(0.0);
   // Buckets no smaller than `size`, and no more than about four per item (a few robots spread over a
-  // large map must not cost a large grid every step).
-  const double least = std::sqrt(extent.x() * extent.y() / (4.0 * static_cast<double>(items) + 64.0));
-  size_ = std::max({size, least, 1e-6});
+  // large map, or strung along one row of it, must not cost a large grid every step).
+  const double most = 4.0 * static_cast<double>(items) + 64.0;
+  size_ = std::max({size, std::sqrt(extent.x() * extent.y() / most), 1e-6});
+  while ((std::floor(extent.x() / size_) + 1) * (std::floor(extent.y() / size_) + 1) > 2 * most) size_ *= 1.5;
   columns_ = static_cast<int>(extent.x() / size_) + 1;
   rows_ = static_cast<int>(extent.y() / size_) + 1;
 }
