@@ -212,7 +212,7 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
   Twist out(0, 0);
   double slowest = kInf;
   for (const double turn : {w, in.twist.y(), 0.0}) {
-    const double limit = turn == w ? allowed : turn == 0 ? now_allowed : limit_turning(turn);
+    const double limit = turn == w ? allowed : turn == 0 ? now_allowed : limit_turning(turn);  // w, 0: known
     const Twist ask(std::min(v, limit), turn);
     const double reached = drive.limit(in.twist, ask, dt).x();
     if (reached <= limit + 1e-9) return {ask, reason};

@@ -267,7 +267,7 @@ class MotionLocomotion final : public Locomotion {
 
   void steer_to_next(RobotId r) {
     const Robot& rb = robots_[r];
-    world_.drive(r, centre(rb.path[rb.next]), rb.next + 1 == rb.path.size());
+    world_.drive(r, waypoint(r), rb.next + 1 == rb.path.size());
   }
 
   // After a physics step: which cell the body is in, and whether it reached its waypoint.

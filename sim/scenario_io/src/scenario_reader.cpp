@@ -12,8 +12,8 @@
 #include <limits>
 #include <map>
 #include <set>
-#include <utility>
 #include <sstream>
+#include <utility>
 
 #include "hexswarm/sim/registry.hpp"
 #include "yaml_reader.hpp"

@@ -90,8 +90,8 @@ class MotionWorld {
   // Wall seconds spent in each part of step() so far: sensing, steering, applying the commands,
   // Box2D's own step, and the contact events: where a motion step's time goes, against the engine's.
   // And the bodies Box2D kept awake, summed over the steps: a robot standing still falls asleep (Box2D
-  // sleeps a body at rest for half a second; act() sets a halted robot's velocity to zero, which does
-  // not wake it), so the engine's step costs what the driving robots cost.
+  // sleeps a body at rest for half a second; applying a halted robot's zero command does not wake
+  // it), so the engine's step costs what the driving robots cost.
   // With actuation_latency, sensing and steering run beside Box2D's step (see step()): then `sense` and
   // `steer` are thread-seconds, `overlapped` the wall seconds of the three together, and only `step`,
   // the whole of step(), is to be held against `box2d`.
