@@ -58,6 +58,9 @@ TEST(Crowd, NoRobotCirclesACentreAnotherRobotStandsOn) {
 }
 
 TEST(Crowd, TheLargestBodiesClearAOneCellBottleneckInRubble) {
+  // Cohesive seed 3 (once a robot off its row goes on to where it was bound) stranded two robots bound
+  // through the gap: the waiting robots in their way, asked to make room, were stood again at the next
+  // decision round (8 a grid step) before they had stepped aside.
   std::uint64_t rooms = 0;
   for (const char* strategy : {"gebea", "frontier", "parallel_alignment", "cohesive"})
     for (const int seed : {1, 2, 3}) {
@@ -112,6 +115,22 @@ TEST(Crowd, ARobotPushedOnIntoTheNextCellOfItsPathDrivesForTheOneAfter) {
                                     {"motion.robot_radius", "0.2"},
                                     {"motion.actuation_latency", "1"}});
   expect_clean(testing::run_motion(s, "parallel_alignment"), "parallel alignment seed 2");
+}
+
+TEST(Crowd, TheRobotInTheWayMakesRoomEvenFromItsCellsEdge) {
+  // Parallel alignment, 84 robots of the largest bodies in rubble, seed 1. Asking the nearest standing
+  // robot, robot 1 circled short of its waypoint, on which robot 76 stood behind a rubble piece, while
+  // robot 61, nearer, stepped aside in vain (the tick limit, 166 of 168 cells). Asking robot 76 (the
+  // one nearest the way) but stepping only off the way on its own side, robot 10 stranded instead:
+  // robot 9, in its way at its cell's edge, could not step further out (102 of 168 cells).
+  const Scenario s = scenario_from(testing::slurp(std::string(HEXSWARM_SOURCE_DIR) + "/bench/crowd/crowd.yaml"),
+                                   {{"seed", "1"},
+                                    {"robots.count", "84"},
+                                    {"motion.robot_radius", "0.25"},
+                                    {"motion.rubble_density", "0.6"}});
+  const RunResult r = testing::run_motion(s, "parallel_alignment");
+  expect_clean(r, "parallel alignment seed 1");
+  EXPECT_GT(r.motion->rooms_made, 0u);
 }
 
 TEST(Crowd, SteeringAStepAheadOfThePhysicsKeepsCrowdsCleanOnAnyNumberOfThreads) {

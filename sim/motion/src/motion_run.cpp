@@ -1,5 +1,6 @@
 #include "hexswarm/sim/motion_run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -112,6 +113,9 @@ class MotionLocomotion final : public Locomotion {
 
   void hold(RobotId r, CellId explore) override {
     Robot& rb = robots_[r];
+    // A waiting robot is told to wait again at every decision round: stepping aside for another, it
+    // goes on doing so (follow() stands it again), or it would never get out of anyone's way.
+    if (rb.making_room && rb.path.empty() && explore == rb.explore) return;
     rb.path.clear();
     rb.next = 0;
     rb.explore = explore;
@@ -220,6 +224,8 @@ class MotionLocomotion final : public Locomotion {
     bool failed = false;
     bool making_room = false;  // stepping aside to `room` (make_room) until room_until
     Eigen::Vector2d room = Eigen::Vector2d::Zero();
+    Eigen::Vector2d room_home = Eigen::Vector2d::Zero();  // the centre of the cell it keeps meanwhile
+    double room_limit = 0;  // how far from room_home it may go meanwhile
     double room_until = 0;
   };
 
@@ -238,31 +244,51 @@ class MotionLocomotion final : public Locomotion {
   }
 
   // The crowd protocol's second half (the first is body_tolerance). A robot that is stuck (it began an
-  // escape: MotionWorld::kStuckSeconds without progress) asks the nearest robot it senses standing still
-  // to make room, a message to a neighbour in sensor range: that one steps across the asker's way to
-  // its waypoint until the two centres are a passage apart, as far as it can while its body stays in
-  // its own cell's inscribed circle (an explorer keeps its cell, not its centre), then stands again.
+  // escape: MotionWorld::kStuckSeconds without progress) asks the robot it senses standing still nearest
+  // its straight way to the waypoint to make room, a message to a neighbour in sensor range: that one
+  // steps off the way (room_spot) as far as it can while its body stays in its own cell's inscribed
+  // circle (an explorer keeps its cell, not its centre), then stands again. Waiting robots and
+  // explorers alike finish stepping aside (hold), and stand early rather than leave that circle on a
+  // detour the pilot takes. The nearest robot would be asked in vain when it is not the one in the way
+  // (a robot standing on the asker's waypoint behind a rubble piece).
   void make_room() {
     for (RobotId r : world_.stuck()) {
-      const RobotId b = world_.nearest_halted(r);  // halted: neither failed (frozen) nor on a path
+      const RobotId b = world_.halted_in_the_way(r, waypoint(r));  // halted: neither failed nor on a path
       if (b == kNoRobot) continue;
       Robot& other = robots_[b];
       const Eigen::Vector2d asker = world_.pose(r).position, at = world_.pose(b).position;
       const Eigen::Vector2d way = waypoint(r) - asker;
       const Eigen::Vector2d along = way.norm() > 1e-9 ? Eigen::Vector2d(way.normalized()) : Eigen::Vector2d::UnitX();
-      const Eigen::Vector2d off = at - asker;
-      const Eigen::Vector2d lateral = off - off.dot(along) * along;
-      const double aside = lateral.norm();
-      const Eigen::Vector2d side = aside > 1e-6 ? Eigen::Vector2d(lateral / aside) : Eigen::Vector2d(along.y(), -along.x());
-      Eigen::Vector2d room = at + std::max(0.0, passage_ - aside) * side;
       const Eigen::Vector2d home = centre(other.cell);
-      if ((room - home).norm() > room_reach_) room = home + room_reach_ * (room - home).normalized();
+      const Eigen::Vector2d room = room_spot(asker, along, at, home);
       other.making_room = true;
       other.room = room;
+      other.room_home = home;
+      other.room_limit = std::max(room_reach_, (at - home).norm()) + kRoomReached;
       other.room_until = world_.time() + kRoomSeconds;
       ++rooms_made_;
       world_.drive(b, room, true, false);
     }
+  }
+
+  // Where a robot standing at `at`, keeping within room_reach_ of its cell's centre `home`, steps to
+  // leave a passage beside the line from `asker` along `along`: the nearest spot a passage off the line
+  // on the side where it stands, or else across the line (the circle may not reach far enough on its
+  // own side: a robot at its cell's edge), or else as far off the line as the circle reaches.
+  Eigen::Vector2d room_spot(const Eigen::Vector2d& asker, const Eigen::Vector2d& along, const Eigen::Vector2d& at,
+                            const Eigen::Vector2d& home) const {
+    const Eigen::Vector2d normal(-along.y(), along.x());
+    const double at_off = (at - asker).dot(normal), home_off = (home - asker).dot(normal);
+    const double own = at_off >= 0 ? 1.0 : -1.0;
+    if (own * at_off >= passage_) return at;
+    for (const double side : {own, -own}) {
+      const double lateral = side * passage_ - home_off;  // from home, across the line
+      if (std::abs(lateral) > room_reach_) continue;
+      const double chord = std::sqrt(room_reach_ * room_reach_ - lateral * lateral);
+      const double ahead = std::clamp((at - home).dot(along), -chord, chord);
+      return home + ahead * along + lateral * normal;
+    }
+    return home + (home_off >= 0 ? 1.0 : -1.0) * room_reach_ * normal;
   }
 
   void steer_to_next(RobotId r) {
@@ -278,7 +304,10 @@ class MotionLocomotion final : public Locomotion {
     if (map_.contains(o)) rb.cell = map_.id(o);
     if (rb.making_room) {
       const bool there = (p.position - rb.room).norm() < kRoomReached && std::abs(world_.twist(r).x()) < kAtRest;
-      if (there || world_.time() >= rb.room_until) {
+      // The pilot may take it round something on the way: it stands where it would leave the circle it
+      // may stand in, or get further out than it stood (braking then carries it v^2 / 2a further).
+      const bool leaving = (p.position - rb.room_home).norm() > rb.room_limit;
+      if (there || leaving || world_.time() >= rb.room_until) {
         rb.making_room = false;
         world_.halt(r);
       }

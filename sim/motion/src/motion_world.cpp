@@ -343,15 +343,19 @@ double MotionWorld::min_clearance() const {
   return m;
 }
 
-RobotId MotionWorld::nearest_halted(RobotId r) const {
+RobotId MotionWorld::halted_in_the_way(RobotId r, const Eigen::Vector2d& goal) const {
   const Robot& rb = robots_[r];
   RobotId best = kNoRobot;
-  double best_d = std::numeric_limits<double>::infinity();
-  const Eigen::Vector2d here = pose(r).position;
+  double best_way = std::numeric_limits<double>::infinity(), best_d = best_way;
+  const Eigen::Vector2d here = pose(r).position, way = goal - here;
+  const double length2 = way.squaredNorm();
   for (std::size_t i = 0; i < rb.robot_ids.size(); ++i) {
     if (robots_[rb.robot_ids[i]].mode != Mode::Halted) continue;
-    const double d = (rb.robots[i].position - here).norm();
-    if (d < best_d) {
+    const Eigen::Vector2d off = rb.robots[i].position - here;
+    const double t = length2 > 0 ? std::clamp(off.dot(way) / length2, 0.0, 1.0) : 0.0;
+    const double from_way = (off - t * way).norm(), d = off.norm();
+    if (from_way < best_way || (from_way == best_way && d < best_d)) {
+      best_way = from_way;
       best_d = d;
       best = rb.robot_ids[i];
     }

@@ -110,8 +110,9 @@ class MotionWorld {
   std::uint64_t escapes() const;
   // The robots that began such a detour in the last step, in id order.
   const std::vector<RobotId>& stuck() const { return stuck_; }
-  // The nearest robot r's sensors see standing still (halted, not failed); kNoRobot if none.
-  RobotId nearest_halted(RobotId r) const;
+  // Of the robots r's sensors see standing still (halted, not failed), the one nearest the straight
+  // way from r to `goal` (of two as near, the nearer to r); kNoRobot if none.
+  RobotId halted_in_the_way(RobotId r, const Eigen::Vector2d& goal) const;
   // Sensing and steering, each robot from the same snapshot, may run on several threads; results do
   // not depend on how many.
   void set_threads(int threads) { threads_ = std::max(1, threads); }
