@@ -213,7 +213,7 @@ TEST(Cohesive, CompletesEveryMapTheStallHuntOnceFoundStalling) {
     const RunResult r = testing::run(load_scenario(entry.path().string(), {}, testing::components()), "cohesive");
     EXPECT_EQ(r.status, "completed") << entry.path().filename();
   }
-  EXPECT_EQ(maps, 63);
+  EXPECT_EQ(maps, 78);
 }
 
 TEST(Cohesive, KeepsThePaperTeamOneNetwork) {

@@ -209,9 +209,16 @@ Command Cohesive::decide(const RobotView& v) {
   }
   const RowView mates = row_view(b, lane, k, v.self, unheard_waits_[v.self] < patience_);
   if (here.row != map_row(lane, k)) {
-    // Off its row, a detour round blocked cells cut short (its destination went stale on the way): back
-    // to the row's front, or, when its mates have finished the row, to the front's own cell (a row with
-    // a robot off it is never finished, and the lane would wait for it for ever).
+    // Off its row, a detour round blocked cells cut short (its destination went stale on the way): on to
+    // where it was bound, a cell of its row no other robot claims. Sent back to the row's front instead,
+    // a robot with no mate on the row went to the row's start and leapt the same detour for ever
+    // (bench/stall_hunt.py: 15 of 6,246 maps).
+    const CellId bound = b.entry(v.self).target;
+    if (v.in_transit && bound != kNoCell && map_->offset(bound).row == map_row(lane, k) &&
+        !b.claimed_by_other(bound, v.self))
+      return detail::go_to(*paths_, v.cell, bound);
+    // Otherwise back to the row's front, or, when its mates have finished the row, to the front's own
+    // cell (a row with a robot off it is never finished, and the lane would wait for it for ever).
     CellId back = next_passable(lane, k, mates.front + 1);
     if (back == kNoCell && mates.front >= 0) back = map_->id({column(lane, mates.front), map_row(lane, k)});
     if (back != kNoCell) return detail::go_to(*paths_, v.cell, back);
