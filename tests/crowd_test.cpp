@@ -38,9 +38,12 @@ comm: {range: 1, hop_latency: 0, loss: 0.0, hello_timeout: 5, share: network}
 motion: {robot_radius: 0.25, rubble_density: 0.6}
 )";
 
-std::string first_fault(const RunResult& r) {
-  return r.motion->faults.empty() ? r.status : r.motion->faults.front();
+// Issue 22's crowd (bench/crowd/crowd.yaml, the base of the validation sweep) with some keys set.
+Scenario crowd(const std::vector<Override>& overrides) {
+  return scenario_from(testing::slurp(std::string(HEXSWARM_SOURCE_DIR) + "/bench/crowd/crowd.yaml"), overrides);
 }
+
+std::string first_fault(const RunResult& r) { return r.motion->faults.empty() ? r.status : r.motion->faults.front(); }
 
 void expect_clean(const RunResult& r, const std::string& what) {
   ASSERT_TRUE(r.motion.has_value());
@@ -95,11 +98,10 @@ TEST(Crowd, CohesiveRowsLeaveALaneWhateverOrderTheirRobotsDecideIn) {
   // At the motion level row mates decide at different moments: the first to leave for the next lane
   // once made those behind find their row unfinished and wait for ever (67 of 168 cells, seed 2).
   for (const int seed : {1, 2, 3}) {
-    const Scenario s = scenario_from(testing::slurp(std::string(HEXSWARM_SOURCE_DIR) + "/bench/crowd/crowd.yaml"),
-                                     {{"seed", std::to_string(seed)},
-                                      {"robots.count", "17"},
-                                      {"motion.robot_radius", "0.2"},
-                                      {"motion.rubble_density", "0.6"}});
+    const Scenario s = crowd({{"seed", std::to_string(seed)},
+                              {"robots.count", "17"},
+                              {"motion.robot_radius", "0.2"},
+                              {"motion.rubble_density", "0.6"}});
     expect_clean(testing::run_motion(s, "cohesive"), "seed " + std::to_string(seed));
   }
 }
@@ -109,11 +111,10 @@ TEST(Crowd, ARobotPushedOnIntoTheNextCellOfItsPathDrivesForTheOneAfter) {
   // actuation latency) came into the next cell of its path before passing the waypoint before it. The
   // executor took the next one as its waypoint but never told the body, which circled the skipped one
   // until the tick limit (116 of 168 cells).
-  const Scenario s = scenario_from(testing::slurp(std::string(HEXSWARM_SOURCE_DIR) + "/bench/crowd/crowd.yaml"),
-                                   {{"seed", "2"},
-                                    {"strategy", "parallel_alignment"},
-                                    {"motion.robot_radius", "0.2"},
-                                    {"motion.actuation_latency", "1"}});
+  const Scenario s = crowd({{"seed", "2"},
+                            {"strategy", "parallel_alignment"},
+                            {"motion.robot_radius", "0.2"},
+                            {"motion.actuation_latency", "1"}});
   expect_clean(testing::run_motion(s, "parallel_alignment"), "parallel alignment seed 2");
 }
 
@@ -123,11 +124,8 @@ TEST(Crowd, TheRobotInTheWayMakesRoomEvenFromItsCellsEdge) {
   // robot 61, nearer, stepped aside in vain (the tick limit, 166 of 168 cells). Asking robot 76 (the
   // one nearest the way) but stepping only off the way on its own side, robot 10 stranded instead:
   // robot 9, in its way at its cell's edge, could not step further out (102 of 168 cells).
-  const Scenario s = scenario_from(testing::slurp(std::string(HEXSWARM_SOURCE_DIR) + "/bench/crowd/crowd.yaml"),
-                                   {{"seed", "1"},
-                                    {"robots.count", "84"},
-                                    {"motion.robot_radius", "0.25"},
-                                    {"motion.rubble_density", "0.6"}});
+  const Scenario s =
+      crowd({{"seed", "1"}, {"robots.count", "84"}, {"motion.robot_radius", "0.25"}, {"motion.rubble_density", "0.6"}});
   const RunResult r = testing::run_motion(s, "parallel_alignment");
   expect_clean(r, "parallel alignment seed 1");
   EXPECT_GT(r.motion->rooms_made, 0u);

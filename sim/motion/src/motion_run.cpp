@@ -225,7 +225,7 @@ class MotionLocomotion final : public Locomotion {
     bool making_room = false;  // stepping aside to `room` (make_room) until room_until
     Eigen::Vector2d room = Eigen::Vector2d::Zero();
     Eigen::Vector2d room_home = Eigen::Vector2d::Zero();  // the centre of the cell it keeps meanwhile
-    double room_limit = 0;  // how far from room_home it may go meanwhile
+    double room_limit = 0;                                // how far from room_home it may go meanwhile
     double room_until = 0;
   };
 
