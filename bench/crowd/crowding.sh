@@ -10,4 +10,7 @@ png=${3:-$here/../../docs/crowding.png}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 "$build/hexswarm" sweep "$here/crowding.yaml" --out "$out/sweep" >/dev/null 2>&1
-python3 "$here/crowding.py" "$out/sweep/runs.csv" --chart "$png" >"$csv"
+# Written aside and moved into place: a failure (a python3 without matplotlib) leaves the old table whole.
+python3 "$here/crowding.py" "$out/sweep/runs.csv" --chart "$out/crowding.png" >"$out/crowding.csv"
+mv "$out/crowding.csv" "$csv"
+mv "$out/crowding.png" "$png"

@@ -10,5 +10,6 @@ csv=${2:-$here/../results/epyc-2core-vm/crowd_validation.csv}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 "$build/hexswarm" sweep "$here/validation.yaml" --out "$out/sweep" >/dev/null
-python3 "$here/summarise.py" "$out/sweep/runs.csv" >"$csv"
+python3 "$here/summarise.py" "$out/sweep/runs.csv" >"$out/validation.csv"  # moved into place once whole
+mv "$out/validation.csv" "$csv"
 python3 "$here/summarise.py" --totals "$out/sweep/runs.csv"
