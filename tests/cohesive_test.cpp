@@ -39,16 +39,17 @@ bool one_network(const HexMap& map, const std::vector<CellId>& cells) {
   return true;
 }
 
-// A front of `rows` x `per_row` robots on a map `width` wide and `rows` high (one lane, eastward), every
-// robot already at its place once (as after the deployment).
+// A front of `rows` x `per_row` robots on a map `width` wide and `rows` high (one lane, eastward), with
+// the `blocked` cells (a YAML list), every robot already at its place once (as after the deployment).
 struct Front {
   Scenario scenario;
   HexMap map;
   Cohesive cohesive;
   int n;
-  Front(int width, int rows, int per_row)
+  Front(int width, int rows, int per_row, const std::string& blocked = "[]")
       : scenario(testing::scenario_from("map: {width: " + std::to_string(width) + ", height: " + std::to_string(rows) +
-                                        "}\nrobots: {count: " + std::to_string(rows * per_row) + "}\n")),
+                                        ", blocked: " + blocked + "}\nrobots: {count: " +
+                                        std::to_string(rows * per_row) + "}\n")),
         map(build_map(scenario)),
         n(rows * per_row) {
     std::vector<CellId> starts;
@@ -149,6 +150,28 @@ TEST(Cohesive, AMoveThatWouldCutARowOffIsNotTaken) {
   ASSERT_EQ(lead.kind, Command::Kind::Move);
   EXPECT_EQ(lead.target, f.map.id({4, 0}));
   EXPECT_EQ(f.map.distance(lead.target, r1), 1);
+}
+
+TEST(Cohesive, RowsBlockedAtAWallGoRoundItTogether) {
+  // Five rows of one robot each at column 2, a wall at column 3 over rows 0-2 (rows 3 and 4 pass). At
+  // range 1 rows 1 and 3 are linked only through row 2: its robot going round the wall while row 1's
+  // robot still explores would leave rows 0-1 cut off from the rest until it is back on its row.
+  Front f(8, 5, 1, "[[3, 0], [3, 1], [3, 2]]");
+  Belief b(f.map.cell_count(), 5);
+  for (RobotId r = 0; r < 5; ++r) {
+    TableEntry e = at(f.map.id({2, r}));
+    e.heard = 1;
+    b.learn(r, e);
+    for (int col = 0; col <= 2; ++col)
+      if (col < 2 || r != 1) b.mark_explored(f.map.id({col, r}));
+  }
+  FakeSensors sensors;
+  const CellId row2 = f.map.id({2, 2});
+  EXPECT_EQ(f.cohesive.decide({2, row2, false, b, sensors}).kind, Command::Kind::Wait);
+  b.mark_explored(f.map.id({2, 1}));  // row 1 is ready: rows 0-2 go round together
+  const Command round = f.cohesive.decide({2, row2, false, b, sensors});
+  ASSERT_EQ(round.kind, Command::Kind::Move);
+  EXPECT_EQ(round.target, f.map.id({4, 2}));
 }
 
 TEST(Cohesive, ARobotAloneWithNothingBelievedFreeHeadsBackToTheNetwork) {

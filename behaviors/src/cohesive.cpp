@@ -127,8 +127,27 @@ Cohesive::RowView Cohesive::row_view(const Belief& b, int lane, int k, RobotId e
     }
     view.front_cell = std::max(view.front_cell, a);
     view.front = std::max(view.front, dest);
+    ++view.on_row;
   }
   return view;
+}
+
+bool Cohesive::blocked_ahead(int lane, int k, int front) const {
+  return front + 1 < width_ && map_->blocked(map_->id({column(lane, front + 1), map_row(lane, k)}));
+}
+
+bool Cohesive::detour_group_ready(const Belief& b, int lane, int k, bool patient) const {
+  for (const int dir : {-1, 1})
+    for (int k2 = k + dir; k2 >= 0 && k2 < lane_height_; k2 += dir) {
+      if (row_left(b, lane, k2)) break;
+      const RowView other = row_view(b, lane, k2, kNoRobot, patient);
+      if (!other.present) break;
+      if (!other.arrived) return false;
+      // A row with a robot to spare, or one that goes straight on, keeps its neighbours linked.
+      if (other.on_row > 1 || !blocked_ahead(lane, k2, other.front)) break;
+      if (!b.explored(map_->id({column(lane, other.front_cell), map_row(lane, k2)}))) return false;
+    }
+  return true;
 }
 
 bool Cohesive::lane_done(const Belief& b, int lane) {
@@ -260,6 +279,15 @@ Command Cohesive::decide(const RobotView& v) {
     }
     ++front_waits_;
     if (!other.arrived) ++unheard_waits_[v.self];
+    return Command::wait();
+  }
+  // Alone on its row, a robot that goes round blocked cells cuts the rows either side apart (at range 1
+  // they are linked only through its row) until it is back on the row. Blocked rows next to each other
+  // (a wall) go round together, as a body, once all of them have explored their cells: gone one by one,
+  // each would leave the rest cut off.
+  if (!mates.present && blocked_ahead(lane, k, a) &&
+      !detour_group_ready(b, lane, k, unheard_waits_[v.self] < patience_)) {
+    ++front_waits_;
     return Command::wait();
   }
   ++leaps_;

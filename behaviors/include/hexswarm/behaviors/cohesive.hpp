@@ -73,9 +73,16 @@ class Cohesive final : public Strategy {
     RobotId back_robot = kNoRobot;
     int front_cell = -1;
     int front = -1;
+    int on_row = 0;  // how many of them stand on the row
   };
   // `patient`: robots never heard of count as on their way to the row (not arrived).
   RowView row_view(const Belief& b, int lane, int k, RobotId except, bool patient) const;
+  // Robot `self`, alone on row k of lane l, may go round the blocked cells ahead of it: every row next to
+  // it that its going would cut off, alone on its row and blocked ahead too, has explored its cell, and
+  // so on outwards, so that the whole group goes round together (see decide).
+  bool detour_group_ready(const Belief& b, int lane, int k, bool patient) const;
+  // The cell after row k's front `front` is blocked: its robot must go round.
+  bool blocked_ahead(int lane, int k, int front) const;
   // The entry's robot, of row k, is bound for its row of the lane after l (or stands on it, bound nowhere).
   bool left_lane(const TableEntry& e, int lane, int k) const;
   // Some robot of row k the belief lists has left lane l for the next.
