@@ -3,6 +3,6 @@
 # each motion run's contacts and faults. Run: hexswarm sweep scenarios/sweeps/rcrs_centre_motion.yaml
 sweep:
   scenario: ../rcrs/sakae_centre.yaml
-  strategies: [gebea, parallel_alignment, frontier]
+  strategies: [gebea, parallel_alignment, frontier, cohesive]
   levels: [grid, motion]
   runs: 10

@@ -1,11 +1,11 @@
-# A real city (docs/rcrs.md): the paper's strategy, its baseline and the reference on RoboCup Rescue's
-# Sakae, its 135 agents where the RoboCup scenario puts them and its 300 civilians as 231 tasks, under the
-# paper's sub-task period roaming and the oracle allocation, 30 paired seeds.
-# Run: hexswarm sweep scenarios/sweeps/rcrs_sakae.yaml (180 runs, about 4 minutes on 2 cores)
+# A real city (docs/rcrs.md): the paper's strategy, its baseline, the reference and cohesive on RoboCup
+# Rescue's Sakae, its 135 agents where the RoboCup scenario puts them and its 300 civilians as 231 tasks,
+# under the paper's sub-task period roaming and the oracle allocation, 30 paired seeds.
+# Run: hexswarm sweep scenarios/sweeps/rcrs_sakae.yaml (240 runs, about 5 minutes on 2 cores)
 sweep:
   scenario: ../rcrs/sakae.yaml
   axes:
     task_allocation: [roaming, oracle]
-  strategies: [gebea, parallel_alignment, frontier]
+  strategies: [gebea, parallel_alignment, frontier, cohesive]
   levels: [grid]
   runs: 30
