@@ -4,6 +4,8 @@ blocked cells, random blocked cells, or a wall with one or two gaps; corner, lin
 times up to 3, 10 or 30) and lists every map where the run does not complete. Each failing scenario is
 kept in OUT_DIR to be run again; maps with cells no start reaches are refused by the reader and skipped.
 Usage: bench/stall_hunt.py STRATEGY [FIRST LAST [BINARY [OUT_DIR]]]   (default seeds 0-299, build/hexswarm)
+Options for every run go in HUNT_SET, space-separated KEY=VALUE (each passed as --set), e.g.
+HUNT_SET="cohesive.robots_per_row=2".
 """
 import os
 import random
@@ -15,6 +17,7 @@ strategy = sys.argv[1]
 first, last = (int(sys.argv[2]), int(sys.argv[3])) if len(sys.argv) > 3 else (0, 300)
 binary = sys.argv[4] if len(sys.argv) > 4 else "build/hexswarm"
 out_dir = sys.argv[5] if len(sys.argv) > 5 else "out/stall_hunt"
+overrides = [arg for kv in os.environ.get("HUNT_SET", "").split() for arg in ("--set", kv)]
 os.makedirs(out_dir, exist_ok=True)
 
 
@@ -47,7 +50,7 @@ with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, f"hunt{seed}.yaml")
         with open(path, "w") as f:
             f.write(text)
-        r = subprocess.run([binary, "run", path, "--strategy", strategy, "--out", os.path.join(tmp, "run")],
+        r = subprocess.run([binary, "run", path, "--strategy", strategy, "--out", os.path.join(tmp, "run"), *overrides],
                            capture_output=True, text=True)
         if r.returncode == 2:
             continue  # refused: some cell cannot be reached

@@ -85,6 +85,45 @@ TEST(Cohesive, TheLanesLeaveTheSlowestRowsTheLeastWork) {
   EXPECT_EQ(c.row_of(400), 100);
 }
 
+TEST(Cohesive, RobotsPerRowLaysTheLanesAsAsked) {
+  const Scenario s = testing::shipped("paper_fig4.yaml");
+  const HexMap map = build_map(s);
+  Options two(Cohesive::option_schema());
+  two.set("robots_per_row", 2LL);
+  Cohesive c(two);
+  c.reset({map, std::vector<CellId>(10, 0)});
+  EXPECT_EQ(c.lanes(), 4);  // 10 robots, two a row: lanes of 5 rows
+  EXPECT_EQ(c.lane_height(), 5);
+  EXPECT_EQ(c.row_of(3), 1);
+  EXPECT_EQ(c.rank_of(3), 1);
+  Options many(Cohesive::option_schema());
+  many.set("robots_per_row", 50LL);  // more than the team: every robot on one row, a lane a row
+  Cohesive one_row(many);
+  one_row.reset({map, std::vector<CellId>(10, 0)});
+  EXPECT_EQ(one_row.lanes(), 20);
+  EXPECT_EQ(one_row.rank_of(9), 9);
+}
+
+TEST(Cohesive, WithTwoRobotsARowAFailedRobotDoesNotPartTheFront) {
+  // The paper's team loses robot 4 at tick 200. With one robot a row, rows 3 and 5 are two cells apart
+  // from then on and the front goes on as two networks; with two a row, robot 4's mate keeps the link.
+  // (Not every seed: a failure while the rows turn into the next lane, strung out, parts them; seeds 6
+  // and 19 of 1-20 do.)
+  for (std::uint64_t seed = 1; seed <= 5; ++seed)
+    for (const int per_row : {1, 2}) {
+      const Scenario s = testing::scenario_from(
+          "map: {width: 20, height: 20, explore_time: [1, 30]}\nrobots: {count: 10, start: line}\n"
+          "failures: [{robot: 4, at: 200}]\ncohesive: {robots_per_row: " + std::to_string(per_row) + "}\n",
+          {{"seed", std::to_string(seed)}});
+      const RunResult r = testing::run(s, "cohesive");
+      ASSERT_TRUE(r.completed) << seed;
+      if (per_row == 1)
+        EXPECT_LT(r.largest_network_share, 0.7) << seed;
+      else
+        EXPECT_GE(r.largest_network_share, 0.95) << seed;
+    }
+}
+
 // On fronts drawn at random (connected, each row a block of robots, every cell up to each robot's
 // explored): every leap that the rule allows, taken alone or all together in one tick, leaves the team
 // one network; and some robot may always leap.
@@ -203,12 +242,13 @@ TEST(Cohesive, NeverStallsOnAnyShippedScenario) {
   for (const char* name : {"paper_fig4.yaml", "blocked.yaml", "corner.yaml", "dense.yaml", "failures.yaml",
                            "large.yaml", "lossy_radio.yaml", "strays.yaml", "earthquake.yaml", "aftershock.yaml",
                            "motion_demo.yaml"})
-    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-      Scenario s = testing::shipped(name);
-      s.seed = seed;
-      const RunResult r = testing::run(s, "cohesive");
-      EXPECT_EQ(r.status, "completed") << name << " seed " << seed;
-    }
+    for (const char* per_row : {"0", "2"})
+      for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+        Scenario s = testing::shipped(name, {{"cohesive.robots_per_row", per_row}});
+        s.seed = seed;
+        const RunResult r = testing::run(s, "cohesive");
+        EXPECT_EQ(r.status, "completed") << name << " seed " << seed << " robots_per_row " << per_row;
+      }
 }
 
 TEST(Cohesive, NeverStallsOnOpenMapsOfAnyShapeTeamOrStart) {

@@ -9,10 +9,15 @@ OptionSchema Cohesive::option_schema() {
   s.integer("cell_steps", 15, 1, 1000000,
             "the grid steps a robot expects a cell to take to explore, for choosing the lanes (not a measurement: "
             "the strategy never sees the scenario's explore times)");
+  s.integer("robots_per_row", 0, 0, 1000000,
+            "robots side by side on each row of a lane (0: the lanes that leave the slowest rows the least work, "
+            "by cell_steps); more a row is slower but a row keeps its link when one of them fails or goes round");
   return s;
 }
 
-Cohesive::Cohesive(const Options& o) : cell_steps_(static_cast<int>(o.integer("cell_steps"))) {}
+Cohesive::Cohesive(const Options& o)
+    : cell_steps_(static_cast<int>(o.integer("cell_steps"))),
+      robots_per_row_(static_cast<int>(o.integer("robots_per_row"))) {}
 
 void Cohesive::reset(const StrategyContext& context) {
   map_ = &context.map;
@@ -32,6 +37,10 @@ void Cohesive::reset(const StrategyContext& context) {
       lanes_ = lanes;
       best = work;
     }
+  }
+  if (robots_per_row_ > 0) {
+    const int rows = std::clamp(n / robots_per_row_, 1, height);
+    lanes_ = (height + rows - 1) / rows;
   }
   lane_height_ = (height + lanes_ - 1) / lanes_;
   const int per_row = n / lane_height_, extra = n % lane_height_;

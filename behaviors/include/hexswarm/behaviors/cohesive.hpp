@@ -5,7 +5,8 @@
 // The team sweeps the map in lanes, boustrophedon, as parallel alignment does, but each row of the
 // front moves on its own. A lane is h rows high; every row of a lane has a block of m or m + 1 robots
 // side by side (m = robots / h), and the number of lanes is the one that leaves the slowest rows (those
-// with m) the least work, reckoned with cohesive.cell_steps, the steps a robot expects a cell to take.
+// with m) the least work, reckoned with cohesive.cell_steps, the steps a robot expects a cell to take,
+// unless cohesive.robots_per_row sets m (slower, but a row of two keeps its link when one robot fails).
 // A robot explores the cell it stands on; the robot at the back of its row's block, once its cell is
 // explored, leaps to the first cell beyond the block's front, so that the block advances one cell at a
 // time and stays contiguous. What keeps the team one network is the rule for that leap: it is taken
@@ -41,7 +42,7 @@ namespace hexswarm {
 
 class Cohesive final : public Strategy {
  public:
-  // The scenario's cohesive: section (cohesive.cell_steps), as option_schema() declares it.
+  // The scenario's cohesive: section (cell_steps, robots_per_row), as option_schema() declares it.
   static OptionSchema option_schema();
   explicit Cohesive(const Options& options = Options(option_schema()));
 
@@ -110,6 +111,7 @@ class Cohesive final : public Strategy {
   };
   std::unordered_map<std::uint64_t, LaneDone> lane_done_;  // by Belief::uid
   int cell_steps_;
+  int robots_per_row_;
   const HexMap* map_ = nullptr;
   int width_ = 0;
   int lanes_ = 0;
