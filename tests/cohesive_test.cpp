@@ -108,7 +108,7 @@ TEST(Cohesive, WithTwoRobotsARowAFailedRobotDoesNotPartTheFront) {
   // The paper's team loses robot 4 at tick 200. With one robot a row, rows 3 and 5 are two cells apart
   // from then on and the front goes on as two networks; with two a row, robot 4's mate keeps the link.
   // (Not every seed: a failure while the rows turn into the next lane, strung out, parts them; seeds 6
-  // and 19 of 1-20 do.)
+  // and 19 of 1-30 do.)
   for (std::uint64_t seed = 1; seed <= 5; ++seed)
     for (const int per_row : {1, 2}) {
       const Scenario s = testing::scenario_from(
