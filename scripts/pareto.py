@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """Speed against cohesion: the Pareto chart of docs/cohesive.md, from the sweeps
-scenarios/sweeps/pareto_paper.yaml and pareto_1000.yaml.
+scenarios/sweeps/pareto_paper.yaml, pareto_1000.yaml and pareto_blocked.yaml.
 
     python3 scripts/pareto.py SWEEP_DIR [SWEEP_DIR ...] [--out FILE.png]
 
 One panel per sweep: each strategy's completion / lower bound (x) against its largest_network_share
 (y), the sweep's means with their 95% intervals (table.csv, t quantile, as gather computes them) as
-bars; gebea once per router consult (the sweep's gebea.consult axis), the other strategies once (they
-do not read gebea.consult: the first point's row is theirs). Down-left is fast, up is one network. Also
+bars; gebea once per router consult (the sweep's gebea.consult axis), cohesive once per
+cohesive.robots_per_row where the sweep has that axis, the other strategies once (they read neither
+axis: the first point's row is theirs). Down-left is fast, up is one network. Also
 prints the points as a Markdown table.
 """
 import argparse
@@ -24,7 +25,11 @@ def points(sweep):
         rows = list(csv.DictReader(f))
     seen, out = set(), []
     for r in rows:
-        label = f"gebea, consult {r['gebea.consult']}" if r["strategy"] == "gebea" else r["strategy"]
+        label = r["strategy"]
+        if label == "gebea":
+            label += f", consult {r['gebea.consult']}"
+        elif label == "cohesive" and r.get("cohesive.robots_per_row", "0") != "0":
+            label += f", {r['cohesive.robots_per_row']} robots a row"
         if label in seen:
             continue
         seen.add(label)
@@ -46,12 +51,14 @@ def main():
     parser.add_argument("--out", default="pareto.png")
     args = parser.parse_args()
     fig, axes = plt.subplots(1, len(args.sweeps), figsize=(6.4 * len(args.sweeps), 4.8), squeeze=False)
+    colours = {}  # one colour per strategy and setting across the panels
     for ax, sweep in zip(axes[0], args.sweeps):
         name = sweep.rstrip("/").split("/")[-1]
         print(f"\n{name}\n\n| strategy | runs | completion / lower bound | largest_network_share | connected_fraction |")
         print("|---|---|---|---|---|")
-        for i, p in enumerate(points(sweep)):
-            ax.errorbar(p["x"], p["y"], xerr=p["dx"], yerr=p["dy"], fmt="o", capsize=3, color=f"C{i}",
+        for p in points(sweep):
+            colour = colours.setdefault(p["label"], f"C{len(colours)}")
+            ax.errorbar(p["x"], p["y"], xerr=p["dx"], yerr=p["dy"], fmt="o", capsize=3, color=colour,
                         label=p["label"])
             print(f"| {p['label']} | {p['runs']} | {p['x']:.3f} ± {p['dx']:.3f} | {p['y']:.3f} ± {p['dy']:.3f} | "
                   f"{p['connected']:.3f} |")
