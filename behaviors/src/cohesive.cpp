@@ -25,22 +25,24 @@ void Cohesive::reset(const StrategyContext& context) {
   range_ = context.radio_range;
   const int n = static_cast<int>(context.start_cells.size());
   const int height = context.map.height();
-  // The lanes that give the slowest rows (those with the fewest robots, m) the least work: with L lanes
-  // of h rows, each of their robots explores W x L / m cells and leaps m cells after each, about
-  // W x L x (cell_steps + m) / m steps. Of layouts level on that, the one with fewest lanes.
   lanes_ = 0;
-  double best = 0;
-  for (int lanes = (height + n - 1) / n; lanes <= height; ++lanes) {
-    const int m = n / ((height + lanes - 1) / lanes);
-    const double work = static_cast<double>(lanes) * (cell_steps_ + m) / m;
-    if (lanes_ == 0 || work < best) {
-      lanes_ = lanes;
-      best = work;
-    }
-  }
   if (robots_per_row_ > 0) {
+    // As many rows a lane as the team fills with robots_per_row each (all on one row if it cannot).
     const int rows = std::clamp(n / robots_per_row_, 1, height);
     lanes_ = (height + rows - 1) / rows;
+  } else {
+    // The lanes that give the slowest rows (those with the fewest robots, m) the least work: with L
+    // lanes of h rows, each of their robots explores W x L / m cells and leaps m cells after each, about
+    // W x L x (cell_steps + m) / m steps. Of layouts level on that, the one with fewest lanes.
+    double best = 0;
+    for (int lanes = (height + n - 1) / n; lanes <= height; ++lanes) {
+      const int m = n / ((height + lanes - 1) / lanes);
+      const double work = static_cast<double>(lanes) * (cell_steps_ + m) / m;
+      if (lanes_ == 0 || work < best) {
+        lanes_ = lanes;
+        best = work;
+      }
+    }
   }
   lane_height_ = (height + lanes_ - 1) / lanes_;
   const int per_row = n / lane_height_, extra = n % lane_height_;
