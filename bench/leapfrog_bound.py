@@ -14,11 +14,7 @@ Usage: bench/leapfrog_bound.py [LO HI [CELLS]]   (default 1 30, 200000 cells a r
 import random
 import sys
 
-lo, hi = (int(sys.argv[1]), int(sys.argv[2])) if len(sys.argv) > 2 else (1, 30)
-cells = int(sys.argv[3]) if len(sys.argv) > 3 else 200000
-
-
-def steps_per_cell(m, back_first):
+def steps_per_cell(m, back_first, lo=1, hi=30, cells=200000):
     rng = random.Random(1)
     leave = []
     for j in range(cells):
@@ -32,8 +28,16 @@ def steps_per_cell(m, back_first):
     return m * (leave[-1] - leave[half]) / (cells - 1 - half)
 
 
-bound = (lo + hi) / 2 + 1
-print("robots_per_row,back_first_steps_per_cell,any_first_steps_per_cell,back_first_over_bound,any_first_over_bound")
-for m in range(1, 13):
-    back, anyone = steps_per_cell(m, True), steps_per_cell(m, False)
-    print(f"{m},{back:.2f},{anyone:.2f},{back / bound:.3f},{anyone / bound:.3f}")
+def main():
+    lo, hi = (int(sys.argv[1]), int(sys.argv[2])) if len(sys.argv) > 2 else (1, 30)
+    cells = int(sys.argv[3]) if len(sys.argv) > 3 else 200000
+    bound = (lo + hi) / 2 + 1
+    print("robots_per_row,back_first_steps_per_cell,any_first_steps_per_cell,back_first_over_bound,"
+          "any_first_over_bound")
+    for m in range(1, 13):
+        back, anyone = steps_per_cell(m, True, lo, hi, cells), steps_per_cell(m, False, lo, hi, cells)
+        print(f"{m},{back:.2f},{anyone:.2f},{back / bound:.3f},{anyone / bound:.3f}")
+
+
+if __name__ == "__main__":
+    main()
