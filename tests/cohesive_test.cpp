@@ -102,6 +102,15 @@ TEST(Cohesive, RobotsPerRowLaysTheLanesAsAsked) {
   one_row.reset({map, std::vector<CellId>(10, 0)});
   EXPECT_EQ(one_row.lanes(), 20);
   EXPECT_EQ(one_row.rank_of(9), 9);
+  // No more a row than a row has cells: 10 robots on a map 5 wide take two rows of 5, whatever is asked
+  // (with 10 on one row, five would have no place and the run would never end).
+  const Scenario narrow = testing::scenario_from("map: {width: 5, height: 5}\nrobots: {count: 10, start: corner}\n"
+                                                 "cohesive: {robots_per_row: 10}\n");
+  const HexMap narrow_map = build_map(narrow);
+  one_row.reset({narrow_map, std::vector<CellId>(10, 0)});
+  EXPECT_EQ(one_row.lane_height(), 2);
+  EXPECT_EQ(one_row.rank_of(9), 4);
+  EXPECT_TRUE(testing::run(narrow, "cohesive").completed);
 }
 
 TEST(Cohesive, WithTwoRobotsARowAFailedRobotDoesNotPartTheFront) {
