@@ -96,20 +96,23 @@ TEST(Cohesive, RobotsPerRowLaysTheLanesAsAsked) {
   EXPECT_EQ(c.lane_height(), 5);
   EXPECT_EQ(c.row_of(3), 1);
   EXPECT_EQ(c.rank_of(3), 1);
+  // No more a row than a third of the map's width (with more, rows among blocked cells stalled on random
+  // maps, bench/stall_hunt.py; with more than a row has cells, some robots have no place and the run
+  // never ends): 50 asked on the paper's map, 20 wide, give rows of 5 (at most 6), two rows a lane.
   Options many(Cohesive::option_schema());
-  many.set("robots_per_row", 50LL);  // more than the team: every robot on one row, a lane a row
+  many.set("robots_per_row", 50LL);
   Cohesive one_row(many);
   one_row.reset({map, std::vector<CellId>(10, 0)});
-  EXPECT_EQ(one_row.lanes(), 20);
-  EXPECT_EQ(one_row.rank_of(9), 9);
-  // No more a row than a row has cells: 10 robots on a map 5 wide take two rows of 5, whatever is asked
-  // (with 10 on one row, five would have no place and the run would never end).
-  const Scenario narrow = testing::scenario_from("map: {width: 5, height: 5}\nrobots: {count: 10, start: corner}\n"
-                                                 "cohesive: {robots_per_row: 10}\n");
-  const HexMap narrow_map = build_map(narrow);
-  one_row.reset({narrow_map, std::vector<CellId>(10, 0)});
   EXPECT_EQ(one_row.lane_height(), 2);
+  EXPECT_EQ(one_row.lanes(), 10);
   EXPECT_EQ(one_row.rank_of(9), 4);
+  // On a map 9 wide, 12 robots asked to stand 12 a row take four rows of 3, and finish.
+  const Scenario narrow = testing::scenario_from("map: {width: 9, height: 8}\nrobots: {count: 12, start: corner}\n"
+                                                 "cohesive: {robots_per_row: 12}\n");
+  const HexMap narrow_map = build_map(narrow);
+  one_row.reset({narrow_map, std::vector<CellId>(12, 0)});
+  EXPECT_EQ(one_row.lane_height(), 4);
+  EXPECT_EQ(one_row.rank_of(11), 2);
   EXPECT_TRUE(testing::run(narrow, "cohesive").completed);
 }
 

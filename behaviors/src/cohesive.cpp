@@ -10,7 +10,7 @@ OptionSchema Cohesive::option_schema() {
             "the grid steps a robot expects a cell to take to explore, for choosing the lanes (not a measurement: "
             "the strategy never sees the scenario's explore times)");
   s.integer("robots_per_row", 0, 0, 1000000,
-            "robots side by side on each row of a lane, at most the map's width (0: the lanes that leave the "
+            "robots side by side on each row of a lane, at most a third of the map's width (0: the lanes that leave the "
             "slowest rows the least work, by cell_steps); more a row is slower but a row keeps its link when "
             "one of them fails or goes round");
   return s;
@@ -29,8 +29,11 @@ void Cohesive::reset(const StrategyContext& context) {
   lanes_ = 0;
   if (robots_per_row_ > 0) {
     // As many rows a lane as the team fills with robots_per_row each (all on one row if it cannot), but
-    // no more robots a row than the row has cells: a robot with no place on its row would wait for ever.
-    const int rows = std::clamp(n / robots_per_row_, std::max(1, (n + width_ - 1) / width_), height);
+    // no more robots a row than a third of the map's width, unless the team does not fit otherwise: a
+    // robot with no place on its row waits for ever, and rows of two thirds of the width among blocked
+    // cells stalled (bench/stall_hunt.py with HUNT_SET="cohesive.robots_per_row=4": 1 of 989 maps).
+    const int most = std::max(1, width_ / 3);
+    const int rows = std::clamp(n / std::min(robots_per_row_, most), std::max(1, (n + most - 1) / most), height);
     lanes_ = (height + rows - 1) / rows;
   } else {
     // The lanes that give the slowest rows (those with the fewest robots, m) the least work: with L
