@@ -114,6 +114,11 @@ TEST(Cohesive, RobotsPerRowLaysTheLanesAsAsked) {
   EXPECT_EQ(one_row.lane_height(), 4);
   EXPECT_EQ(one_row.rank_of(11), 2);
   EXPECT_TRUE(testing::run(narrow, "cohesive").completed);
+  // A team too large for rows of a third of the width takes every row: 10 robots on 5 x 5, two a row.
+  const HexMap small_map = build_map(testing::scenario_from("map: {width: 5, height: 5}\nrobots: {count: 10}\n"));
+  one_row.reset({small_map, std::vector<CellId>(10, 0)});
+  EXPECT_EQ(one_row.lane_height(), 5);
+  EXPECT_EQ(one_row.rank_of(9), 1);
 }
 
 TEST(Cohesive, WithTwoRobotsARowAFailedRobotDoesNotPartTheFront) {
