@@ -101,24 +101,24 @@ TEST(Cohesive, RobotsPerRowLaysTheLanesAsAsked) {
   // never ends): 50 asked on the paper's map, 20 wide, give rows of 5 (at most 6), two rows a lane.
   Options many(Cohesive::option_schema());
   many.set("robots_per_row", 50LL);
-  Cohesive one_row(many);
-  one_row.reset({map, std::vector<CellId>(10, 0)});
-  EXPECT_EQ(one_row.lane_height(), 2);
-  EXPECT_EQ(one_row.lanes(), 10);
-  EXPECT_EQ(one_row.rank_of(9), 4);
+  Cohesive capped(many);
+  capped.reset({map, std::vector<CellId>(10, 0)});
+  EXPECT_EQ(capped.lane_height(), 2);
+  EXPECT_EQ(capped.lanes(), 10);
+  EXPECT_EQ(capped.rank_of(9), 4);
   // On a map 9 wide, 12 robots asked to stand 12 a row take four rows of 3, and finish.
   const Scenario narrow = testing::scenario_from("map: {width: 9, height: 8}\nrobots: {count: 12, start: corner}\n"
                                                  "cohesive: {robots_per_row: 12}\n");
   const HexMap narrow_map = build_map(narrow);
-  one_row.reset({narrow_map, std::vector<CellId>(12, 0)});
-  EXPECT_EQ(one_row.lane_height(), 4);
-  EXPECT_EQ(one_row.rank_of(11), 2);
+  capped.reset({narrow_map, std::vector<CellId>(12, 0)});
+  EXPECT_EQ(capped.lane_height(), 4);
+  EXPECT_EQ(capped.rank_of(11), 2);
   EXPECT_TRUE(testing::run(narrow, "cohesive").completed);
   // A team too large for rows of a third of the width takes every row: 10 robots on 5 x 5, two a row.
   const HexMap small_map = build_map(testing::scenario_from("map: {width: 5, height: 5}\nrobots: {count: 10}\n"));
-  one_row.reset({small_map, std::vector<CellId>(10, 0)});
-  EXPECT_EQ(one_row.lane_height(), 5);
-  EXPECT_EQ(one_row.rank_of(9), 1);
+  capped.reset({small_map, std::vector<CellId>(10, 0)});
+  EXPECT_EQ(capped.lane_height(), 5);
+  EXPECT_EQ(capped.rank_of(9), 1);
 }
 
 TEST(Cohesive, WithTwoRobotsARowAFailedRobotDoesNotPartTheFront) {

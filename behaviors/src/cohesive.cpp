@@ -34,7 +34,7 @@ void Cohesive::reset(const StrategyContext& context) {
     // cells stalled (bench/stall_hunt.py with HUNT_SET="cohesive.robots_per_row=4": 1 of 989 maps).
     const int most = std::max(1, width_ / 3);
     const int fewest_rows = std::max(1, (n + most - 1) / most);  // may exceed the height: the team must fit
-    const int rows = std::min(height, std::max(fewest_rows, n / std::min(robots_per_row_, most)));
+    const int rows = std::min(height, std::max(fewest_rows, n / robots_per_row_));
     lanes_ = (height + rows - 1) / rows;
   } else {
     // The lanes that give the slowest rows (those with the fewest robots, m) the least work: with L

@@ -18,7 +18,7 @@ from leapfrog_bound import steps_per_cell  # noqa: E402
 
 robots, width, height, deploy = (int(a) for a in sys.argv[1:5]) if len(sys.argv) > 4 else (10000, 1000, 1000, 990)
 lower_bound = width * height * ((1 + 30) / 2 + 1) / robots
-most = 4 * robots // height
+most = 4 * robots // height  # the largest row the model staffs: four times the uniform one
 row_steps = {m: width * steps_per_cell(m, True, cells=60000) / m for m in range(1, most + 1)}
 start = [deploy * k / (height - 1) for k in range(height)]
 

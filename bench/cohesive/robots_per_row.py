@@ -2,8 +2,8 @@
 """cohesive's formation against its cohesion: the paper's team with 1 (the default's choice), 2, 3 and 5
 robots a row (cohesive.robots_per_row) on the paper's map, with rubble, with failures (the shipped one,
 and robot 4 alone failing at tick 200), over 30 paired seeds, beside parallel alignment on the same
-seeds (completion as the paired ratio over the seeds both complete). Writes one row per scenario and setting to OUT (a CSV), the table aside first then moved into
-place. Usage: bench/cohesive/robots_per_row.py [BINARY [OUT]]
+seeds (completion as the paired ratio over the seeds both complete). Writes one row per scenario and
+setting to OUT (a CSV), the table aside first then moved into place. Usage: bench/cohesive/robots_per_row.py [BINARY [OUT]]
 (defaults build/hexswarm, bench/results/epyc-2core-vm/cohesive_robots_per_row.csv)
 """
 import csv
