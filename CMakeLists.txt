@@ -49,6 +49,12 @@ if(HEXSWARM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The libraries, one a floor, bottom to top: each may use only those listed before it (its CMake
+# dependencies say which), and its headers are included as hexswarm/<floor>/... Behaviours and rendering
+# stand side by side on the api. docs/architecture.md's table of floors and the layering test are made
+# from these targets (cmake/layers.cmake).
+set(hexswarm_floors sim/core robots sim/radio sim/api behaviors render sim/engine sim/io)
+
 if(HEXSWARM_FUZZ)
   # Our code instrumented for coverage and checked by ASan and UBSan; the fuzzer links its own main.
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -56,23 +62,26 @@ if(HEXSWARM_FUZZ)
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
-  add_subdirectory(robots)
-  add_subdirectory(sim)
-  add_subdirectory(behaviors)
+  foreach(floor IN LISTS hexswarm_floors)
+    if(NOT floor STREQUAL "render")
+      add_subdirectory(${floor})
+    endif()
+  endforeach()
   add_subdirectory(tests/fuzz)
   return()
 endif()
 
-add_subdirectory(robots)
-add_subdirectory(sim)
-add_subdirectory(behaviors)
-add_subdirectory(render)
+foreach(floor IN LISTS hexswarm_floors)
+  add_subdirectory(${floor})
+endforeach()
 add_subdirectory(sim/app)
 # Not under the sanitizers: an extension built with ASan loads only into an interpreter started with
 # libasan preloaded, which is not what users run; the C++ under it is tested there by the C++ suites.
 if(NOT HEXSWARM_SANITIZE)
   add_subdirectory(python)
 endif()
+
+include(cmake/layers.cmake)
 
 if(PROJECT_IS_TOP_LEVEL)
   enable_testing()

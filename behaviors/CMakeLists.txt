@@ -10,5 +10,7 @@ add_library(hexswarm_behaviors
   src/patrol.cpp
   src/roaming_allocation.cpp)
 add_library(hexswarm::behaviors ALIAS hexswarm_behaviors)
+set_target_properties(hexswarm_behaviors PROPERTIES HEXSWARM_FLOOR
+  "decisions: the strategies, task allocators and pilots, each registered with its options")
 target_include_directories(hexswarm_behaviors PUBLIC include)
-target_link_libraries(hexswarm_behaviors PUBLIC hexswarm::model PRIVATE hexswarm_warnings)
+target_link_libraries(hexswarm_behaviors PUBLIC hexswarm::api PRIVATE hexswarm_warnings)

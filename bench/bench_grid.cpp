@@ -6,9 +6,9 @@
 #include <thread>
 
 #include "hexswarm/behaviors/components.hpp"
-#include "hexswarm/sim/batch.hpp"
-#include "hexswarm/sim/grid_run.hpp"
-#include "hexswarm/sim/scenario_reader.hpp"
+#include "hexswarm/engine/batch.hpp"
+#include "hexswarm/engine/grid_run.hpp"
+#include "hexswarm/io/scenario_reader.hpp"
 
 namespace hs = hexswarm;
 

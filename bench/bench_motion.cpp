@@ -17,9 +17,9 @@
 #include <string>
 
 #include "hexswarm/behaviors/reactive_pilot.hpp"
-#include "hexswarm/sim/motion_run.hpp"
-#include "hexswarm/sim/motion_world.hpp"
-#include "hexswarm/sim/rng.hpp"
+#include "hexswarm/engine/motion_run.hpp"
+#include "hexswarm/engine/motion_world.hpp"
+#include "hexswarm/core/rng.hpp"
 
 namespace hs = hexswarm;
 

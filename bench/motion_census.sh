@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The census of a motion step against Box2D's own (issue 22, docs/benchmarks.md): hexswarm_bench_motion at
+# The census of a motion step against Box2D's own (docs/benchmarks.md): hexswarm_bench_motion at
 # 1,000 robots (60 simulated s) and 10,000 (20 s), all driving or 90% standing, on 1 and 2 threads, acting
 # in the step of each reading (actuation latency 0) or a step later with sensing and steering beside
 # Box2D's step (1); REPS runs of each (about a minute a repetition on 2 cores), every row kept.

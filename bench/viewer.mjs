@@ -1,4 +1,4 @@
-// The replay viewer's speed in headless Chromium (issue 21's targets): for each traced run given, the
+// The replay viewer's speed in headless Chromium (docs/viewer.md's targets): for each traced run given, the
 // trace's size, the time from opening the page to the first frame drawn, the time until every keyframe
 // is built (from then on any seek replays at most 63 frames), a seek to the last frame and back to the
 // middle after that, and the frames drawn per second while playing at the fastest speed for 5 s, and the

@@ -11,9 +11,11 @@ add_custom_command(OUTPUT "${viewer_assets_cpp}"
 add_library(hexswarm_render src/osmesa_canvas.cpp src/png.cpp src/scene.cpp src/chart.cpp src/viewer.cpp
             "${viewer_assets_cpp}")
 add_library(hexswarm::render ALIAS hexswarm_render)
+set_target_properties(hexswarm_render PROPERTIES HEXSWARM_FLOOR
+  "frames and charts from a Frame and plain series, PNG files, the replay viewer's files: a leaf nothing else uses")
 target_include_directories(hexswarm_render PUBLIC include)
 target_link_libraries(hexswarm_render
-  PUBLIC hexswarm::model
+  PUBLIC hexswarm::api
   PRIVATE PNG::PNG ${CMAKE_DL_LIBS} hexswarm_warnings)
 # OSMesa's headers at build time, its library by dlopen at the first canvas (osmesa_canvas.cpp says why):
 # by its soname (libOSMesa.so.8), which the runtime package provides.

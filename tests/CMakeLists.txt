@@ -1,10 +1,10 @@
 find_package(GTest REQUIRED)
 add_executable(hexswarm_tests
   task_test.cpp
-  roaming_test.cpp motion_test.cpp hex_test.cpp belief_test.cpp topology_test.cpp knowledge_test.cpp gebea_test.cpp parallel_alignment_test.cpp scenario_test.cpp cli_test.cpp end_to_end_test.cpp render_test.cpp failure_test.cpp report_test.cpp registry_test.cpp observer_test.cpp mutant_test.cpp
+  roaming_test.cpp motion_test.cpp hex_test.cpp belief_test.cpp topology_test.cpp knowledge_test.cpp gebea_test.cpp parallel_alignment_test.cpp scenario_test.cpp cli_test.cpp end_to_end_test.cpp render_test.cpp failure_test.cpp report_test.cpp registry_test.cpp observer_test.cpp grid_level_test.cpp frontier_test.cpp
   fuzz_regression_test.cpp fuzz/scenario_input.cpp signal_test.cpp memory_test.cpp guide_test.cpp sweep_test.cpp rcrs_test.cpp trace_test.cpp
   cohesive_test.cpp crowd_test.cpp)
-target_link_libraries(hexswarm_tests PRIVATE hexswarm::motion hexswarm::scenario_io hexswarm::report hexswarm::sweep hexswarm::rcrs hexswarm::behaviors
+target_link_libraries(hexswarm_tests PRIVATE hexswarm::io hexswarm::behaviors
                       hexswarm::render nlohmann_json::nlohmann_json GTest::gtest_main
                       ${STB_LIBRARIES} hexswarm_warnings)
 target_include_directories(hexswarm_tests SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
@@ -15,12 +15,16 @@ add_dependencies(hexswarm_tests hexswarm)
 include(GoogleTest)
 gtest_discover_tests(hexswarm_tests DISCOVERY_TIMEOUT 60)
 
-# The layering of the libraries, checked on the sources (no library includes one above it).
+# The floors as the targets define them (build/layers.json, cmake/layers.cmake): no library includes a
+# floor it does not use, and docs/architecture.md's table of floors is the build's.
 add_test(NAME Layering.NoLibraryIncludesOneAboveIt COMMAND Python3::Interpreter
-         "${PROJECT_SOURCE_DIR}/tests/check_layers.py" "${PROJECT_SOURCE_DIR}")
-# The docs' benchmark tables are made from bench/results/ (scripts/bench_tables.py).
+         "${PROJECT_SOURCE_DIR}/tests/check_layers.py" "${PROJECT_BINARY_DIR}/layers.json" "${PROJECT_SOURCE_DIR}")
+add_test(NAME Docs.ArchitectureShowsTheBuildsFloors COMMAND Python3::Interpreter
+         "${PROJECT_SOURCE_DIR}/tests/check_layers.py" "${PROJECT_BINARY_DIR}/layers.json" --check-doc
+         "${PROJECT_SOURCE_DIR}/docs/architecture.md")
+# The docs' benchmark tables are made from bench/results/ (tools/bench_tables.py).
 add_test(NAME Docs.BenchmarkTablesAreTheResultsData COMMAND Python3::Interpreter
-         "${PROJECT_SOURCE_DIR}/scripts/bench_tables.py" --check "${PROJECT_SOURCE_DIR}/docs/benchmarks.md")
+         "${PROJECT_SOURCE_DIR}/tools/bench_tables.py" --check "${PROJECT_SOURCE_DIR}/docs/benchmarks.md")
 # The shipped RoboCup Rescue cities are what the importer makes of their sources (scenarios/rcrs/).
 add_test(NAME Rcrs.ShippedCitiesAreTheImportOfTheirSources
          COMMAND "${PROJECT_SOURCE_DIR}/scenarios/rcrs/convert.sh" "$<TARGET_FILE:hexswarm>" --check)

@@ -11,8 +11,8 @@
 #include <string>
 
 #include "helpers.hpp"
-#include "hexswarm/sim/rng.hpp"
-#include "hexswarm/sim/trace.hpp"
+#include "hexswarm/core/rng.hpp"
+#include "hexswarm/io/trace.hpp"
 
 namespace hexswarm {
 namespace {
@@ -97,7 +97,7 @@ TEST(Cohesive, RobotsPerRowLaysTheLanesAsAsked) {
   EXPECT_EQ(c.row_of(3), 1);
   EXPECT_EQ(c.rank_of(3), 1);
   // No more a row than a third of the map's width (with more, rows among blocked cells stalled on random
-  // maps, bench/stall_hunt.py; with more than a row has cells, some robots have no place and the run
+  // maps, studies/stall_hunt.py; with more than a row has cells, some robots have no place and the run
   // never ends): 50 asked on the paper's map, 20 wide, give rows of 5 (at most 6), two rows a lane.
   Options many(Cohesive::option_schema());
   many.set("robots_per_row", 50LL);
@@ -270,7 +270,7 @@ TEST(Cohesive, NeverStallsOnAnyShippedScenario) {
 
 TEST(Cohesive, NeverStallsOnOpenMapsOfAnyShapeTeamOrStart) {
   // Rows whose mates decide at different moments: the first to leave a finished lane held the others
-  // there for ever (4 of these 100 maps stalled so; bench/stall_hunt.py finds such maps).
+  // there for ever (4 of these 100 maps stalled so; studies/stall_hunt.py finds such maps).
   RandomStream rng(7, "open-maps");
   for (int i = 0; i < 100; ++i) {
     const std::int64_t w = rng.uniform_int(6, 16), h = rng.uniform_int(5, 14);

@@ -38,9 +38,9 @@ comm: {range: 1, hop_latency: 0, loss: 0.0, hello_timeout: 5, share: network}
 motion: {robot_radius: 0.25, rubble_density: 0.6}
 )";
 
-// Issue 22's crowd (bench/crowd/crowd.yaml, the base of the validation sweep) with some keys set.
+// The crowd of studies/crowd/crowd.yaml, the base of the validation sweep, with some keys set.
 Scenario crowd(const std::vector<Override>& overrides) {
-  return scenario_from(testing::slurp(std::string(HEXSWARM_SOURCE_DIR) + "/bench/crowd/crowd.yaml"), overrides);
+  return scenario_from(testing::slurp(std::string(HEXSWARM_SOURCE_DIR) + "/studies/crowd/crowd.yaml"), overrides);
 }
 
 std::string first_fault(const RunResult& r) { return r.motion->faults.empty() ? r.status : r.motion->faults.front(); }
@@ -107,7 +107,7 @@ TEST(Crowd, CohesiveRowsLeaveALaneWhateverOrderTheirRobotsDecideIn) {
 }
 
 TEST(Crowd, ARobotPushedOnIntoTheNextCellOfItsPathDrivesForTheOneAfter) {
-  // Robot 7 of parallel alignment on issue 22's crowd at 0.20 cell radii (seed 2, one step of
+  // Robot 7 of parallel alignment on the crowd of studies/crowd/crowd.yaml at 0.20 cell radii (seed 2, one step of
   // actuation latency) came into the next cell of its path before passing the waypoint before it. The
   // executor took the next one as its waypoint but never told the body, which circled the skipped one
   // until the tick limit (116 of 168 cells).

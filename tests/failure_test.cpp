@@ -3,10 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
-#include "hexswarm/sim/observer.hpp"
+#include "hexswarm/api/observer.hpp"
 #include "hexswarm/behaviors/gebea.hpp"
-#include "hexswarm/sim/knowledge.hpp"
-#include "hexswarm/sim/report.hpp"
+#include "hexswarm/radio/knowledge.hpp"
+#include "hexswarm/io/report.hpp"
 
 namespace hexswarm {
 namespace {

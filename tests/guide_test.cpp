@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "helpers.hpp"
-#include "hexswarm/sim/batch.hpp"
+#include "hexswarm/engine/batch.hpp"
 
 namespace hexswarm {
 

@@ -11,11 +11,11 @@
 #include <string>
 
 #include "hexswarm/behaviors/components.hpp"
-#include "hexswarm/sim/grid_run.hpp"
-#include "hexswarm/sim/knowledge.hpp"
-#include "hexswarm/sim/motion_run.hpp"
-#include "hexswarm/sim/report.hpp"
-#include "hexswarm/sim/scenario_reader.hpp"
+#include "hexswarm/engine/grid_run.hpp"
+#include "hexswarm/radio/knowledge.hpp"
+#include "hexswarm/engine/motion_run.hpp"
+#include "hexswarm/io/report.hpp"
+#include "hexswarm/io/scenario_reader.hpp"
 
 namespace hexswarm::testing {
 

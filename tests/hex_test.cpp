@@ -1,4 +1,4 @@
-#include "hexswarm/sim/hex.hpp"
+#include "hexswarm/core/hex.hpp"
 
 #include <gtest/gtest.h>
 
@@ -181,6 +181,20 @@ TEST(Hex, NearestBreaksTiesByLowestCellId) {
                 },
                 2),
             kNoCell);  // too far
+}
+
+TEST(Hex, PathLengthEqualsHexDistanceOnAnOpenMap) {
+  // What lets GEBEA rank far candidates by hex distance when no cell is blocked.
+  for (int w : {1, 2, 5, 9}) {
+    for (int h : {1, 3, 8}) {
+      HexMap m(w, h);
+      PathFinder pf(m);
+      for (CellId a = 0; a < m.cell_count(); ++a) {
+        const auto dist = pf.distances_from({a});
+        for (CellId b = 0; b < m.cell_count(); ++b) ASSERT_EQ(dist[b], m.distance(a, b)) << w << "x" << h;
+      }
+    }
+  }
 }
 
 }  // namespace

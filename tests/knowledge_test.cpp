@@ -1,4 +1,4 @@
-#include "hexswarm/sim/knowledge.hpp"
+#include "hexswarm/radio/knowledge.hpp"
 
 #include <gtest/gtest.h>
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "helpers.hpp"
-#include "hexswarm/sim/memory_estimate.hpp"
+#include "hexswarm/engine/memory_estimate.hpp"
 
 namespace hexswarm {
 namespace {

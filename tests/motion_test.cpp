@@ -8,9 +8,9 @@
 #include "helpers.hpp"
 #include "hexswarm/behaviors/reactive_pilot.hpp"
 #include "hexswarm/robots/diff_drive.hpp"
-#include "hexswarm/sim/motion_run.hpp"
-#include "hexswarm/sim/motion_world.hpp"
-#include "hexswarm/sim/report.hpp"
+#include "hexswarm/engine/motion_run.hpp"
+#include "hexswarm/engine/motion_world.hpp"
+#include "hexswarm/io/report.hpp"
 
 namespace hexswarm {
 namespace {

@@ -1,5 +1,5 @@
 // Observers of the mission loop: what they are told, and that the run's profile adds up.
-#include "hexswarm/sim/observer.hpp"
+#include "hexswarm/api/observer.hpp"
 
 #include <gtest/gtest.h>
 

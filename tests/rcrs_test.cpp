@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "helpers.hpp"
-#include "hexswarm/sim/rcrs_import.hpp"
+#include "hexswarm/io/rcrs_import.hpp"
 
 namespace fs = std::filesystem;
 

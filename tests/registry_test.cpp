@@ -1,6 +1,6 @@
 // The registry: components own their options, the scenario reader validates them, and a strategy added
 // here (a test fixture, registered nowhere else) runs without a line of sim/ knowing it.
-#include "hexswarm/sim/registry.hpp"
+#include "hexswarm/api/registry.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The statistics compare.json reports: mean, sample standard deviation and the half-width of the 95%
 // confidence interval of the mean, with Student's t quantile at n-1 degrees of freedom.
-#include "hexswarm/sim/report.hpp"
+#include "hexswarm/io/report.hpp"
 
 #include <gtest/gtest.h>
 

@@ -7,8 +7,8 @@
 
 #include "helpers.hpp"
 #include "hexswarm/behaviors/roaming_allocation.hpp"
-#include "hexswarm/sim/courier.hpp"
-#include "hexswarm/sim/report.hpp"
+#include "hexswarm/radio/courier.hpp"
+#include "hexswarm/io/report.hpp"
 
 namespace hexswarm {
 namespace {

@@ -13,8 +13,8 @@
 #include <thread>
 
 #include "helpers.hpp"
-#include "hexswarm/sim/sweep_reader.hpp"
-#include "hexswarm/sim/trace.hpp"
+#include "hexswarm/io/sweep_reader.hpp"
+#include "hexswarm/io/trace.hpp"
 
 namespace fs = std::filesystem;
 using hexswarm::testing::hexswarm_cli;

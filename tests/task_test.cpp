@@ -6,8 +6,9 @@
 #include <set>
 
 #include "helpers.hpp"
+#include "hexswarm/api/observer.hpp"
 #include "hexswarm/behaviors/oracle_allocation.hpp"
-#include "hexswarm/sim/report.hpp"
+#include "hexswarm/io/report.hpp"
 
 namespace hexswarm {
 namespace {
@@ -169,6 +170,54 @@ TEST(Tasks, EarthquakeSolvesEveryTaskTheSameWayTwice) {
   EXPECT_TRUE(a.completed) << a.status;
   EXPECT_EQ(testing::summary(a)["tasks_solved"], 12);
   EXPECT_EQ(testing::results_json(a), testing::results_json(b));
+}
+
+// Counts the ticks at which at least `needed` live robots of one type stand waiting on distinct cells of
+// a task's site.
+class CrewWatch final : public MissionObserver {
+ public:
+  CrewWatch(std::vector<CellId> site, std::set<RobotId> crew_type, int needed)
+      : site_(std::move(site)), of_type_(std::move(crew_type)), needed_(needed) {}
+  int full_crew_ticks = 0;
+  void after_tick(Tick, const WorldState& w) override {
+    std::set<CellId> cells;
+    for (RobotId r : of_type_)
+      if (w.alive[r] && w.robots[r].activity == Activity::Waiting &&
+          std::find(site_.begin(), site_.end(), w.robots[r].cell) != site_.end())
+        cells.insert(w.robots[r].cell);
+    if (static_cast<int>(cells.size()) >= needed_) ++full_crew_ticks;
+  }
+
+ private:
+  std::vector<CellId> site_;
+  std::set<RobotId> of_type_;
+  int needed_;
+};
+
+TEST(Tasks, WorkStartsOnlyOnceTheWholeCrewIsOnSite) {
+  // Two diggers, one on the task's cell (it finds the task at once), one far east: the task's 15 steps of work may
+  // start only when the second digger has arrived, so the full crew stands on the site for at least 15 steps before it
+  // is solved.
+  const Scenario s = testing::scenario_from(
+      "map: {width: 14, height: 3, explore_time: [1, 2]}\n"
+      "robots: {count: 2, type: digger, start: [[1, 1], [13, 1]]}\n"
+      "tasks: [{cell: [1, 1], needs: {digger: 2}, duration: 15}]\n");
+  const HexMap map = build_map(s);
+  std::vector<CellId> site = {map.id({1, 1})};
+  map.for_each_within(site[0], 1, [&](CellId c) {
+    if (c != site[0] && map.passable(c)) site.push_back(c);
+  });
+  CrewWatch watch(site, {0, 1}, 2);
+  RunOptions options;
+  options.observers = {&watch};
+  const RunResult r = testing::run(s, "gebea", options);
+  ASSERT_TRUE(r.completed) << r.status;
+  ASSERT_TRUE(r.tasks && r.tasks->tasks.size() == 1U);
+  const TaskOutcome& task = r.tasks->tasks[0];
+  ASSERT_GE(task.solved_at, 0);
+  EXPECT_GE(watch.full_crew_ticks, 15);
+  // The far digger needs 11 moves to come at least: work begun with one digger would end before that.
+  EXPECT_GE(task.solved_at - task.found_at, 11 + 15) << "found " << task.found_at << ", solved " << task.solved_at;
 }
 
 }  // namespace

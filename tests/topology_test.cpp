@@ -1,4 +1,4 @@
-#include "hexswarm/sim/topology.hpp"
+#include "hexswarm/radio/topology.hpp"
 
 #include <gtest/gtest.h>
 

@@ -6,8 +6,8 @@
 #include <set>
 
 #include "helpers.hpp"
-#include "hexswarm/sim/motion_run.hpp"
-#include "hexswarm/sim/trace.hpp"
+#include "hexswarm/engine/motion_run.hpp"
+#include "hexswarm/io/trace.hpp"
 
 namespace fs = std::filesystem;
 

@@ -31,7 +31,7 @@ void Cohesive::reset(const StrategyContext& context) {
     // As many rows a lane as the team fills with robots_per_row each (all on one row if it cannot), but
     // no more robots a row than a third of the map's width, unless the team does not fit otherwise: a
     // robot with no place on its row waits for ever, and rows of two thirds of the width among blocked
-    // cells stalled (bench/stall_hunt.py with HUNT_SET="cohesive.robots_per_row=4": 1 of 989 maps).
+    // cells stalled (studies/stall_hunt.py with HUNT_SET="cohesive.robots_per_row=4": 1 of 989 maps).
     const int most = std::max(1, width_ / 3);
     const int fewest_rows = std::max(1, (n + most - 1) / most);  // may exceed the height: the team must fit
     const int rows = std::min(height, std::max(fewest_rows, n / robots_per_row_));
@@ -248,7 +248,7 @@ Command Cohesive::decide(const RobotView& v) {
     // Off its row, a detour round blocked cells cut short (its destination went stale on the way): on to
     // where it was bound, a cell of its row no other robot claims. Sent back to the row's front instead,
     // a robot with no mate on the row went to the row's start and leapt the same detour for ever
-    // (bench/stall_hunt.py: 15 of 6,246 maps).
+    // (studies/stall_hunt.py: 15 of 6,246 maps).
     const CellId bound = b.entry(v.self).target;
     if (v.in_transit && bound != kNoCell && map_->offset(bound).row == map_row(lane, k) &&
         !b.claimed_by_other(bound, v.self))

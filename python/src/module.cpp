@@ -15,12 +15,12 @@
 #include "hexswarm/behaviors/components.hpp"
 #include "hexswarm/render/chart.hpp"
 #include "hexswarm/render/scene.hpp"
-#include "hexswarm/sim/batch.hpp"
-#include "hexswarm/sim/grid_run.hpp"
-#include "hexswarm/sim/report.hpp"
-#include "hexswarm/sim/runner.hpp"
-#include "hexswarm/sim/scenario_reader.hpp"
-#include "hexswarm/sim/sweep.hpp"
+#include "hexswarm/engine/batch.hpp"
+#include "hexswarm/engine/grid_run.hpp"
+#include "hexswarm/io/report.hpp"
+#include "hexswarm/engine/runner.hpp"
+#include "hexswarm/io/scenario_reader.hpp"
+#include "hexswarm/io/sweep.hpp"
 
 namespace py = pybind11;
 namespace hs = hexswarm;

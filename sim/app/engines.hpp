@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "hexswarm/sim/sweep.hpp"
+#include "hexswarm/io/sweep.hpp"
 
 namespace hexswarm::app {
 

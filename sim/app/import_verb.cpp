@@ -6,7 +6,7 @@
 #include <map>
 
 #include "hexswarm/behaviors/components.hpp"
-#include "hexswarm/sim/scenario_reader.hpp"
+#include "hexswarm/io/scenario_reader.hpp"
 
 namespace hexswarm::app {
 namespace {

@@ -3,7 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "hexswarm/sim/rcrs_import.hpp"
+#include "hexswarm/io/rcrs_import.hpp"
 
 namespace hexswarm::app {
 

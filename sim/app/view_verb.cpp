@@ -13,7 +13,7 @@
 #include <thread>
 
 #include "hexswarm/render/viewer.hpp"
-#include "hexswarm/sim/scenario.hpp"
+#include "hexswarm/api/scenario.hpp"
 
 namespace hexswarm::app {
 namespace {

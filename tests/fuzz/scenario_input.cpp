@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "hexswarm/behaviors/components.hpp"
-#include "hexswarm/sim/grid_run.hpp"
-#include "hexswarm/sim/scenario_reader.hpp"
+#include "hexswarm/engine/grid_run.hpp"
+#include "hexswarm/io/scenario_reader.hpp"
 
 namespace hexswarm::fuzz {
 

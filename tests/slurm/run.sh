@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The Slurm engine for real (issue: sweeps): installs Debian's slurm-wlm and munge if missing, starts a
+# The Slurm engine for real: installs Debian's slurm-wlm and munge if missing, starts a
 # one-node cluster on this machine (munged, slurmctld, slurmd; no cgroups, no accounting) from a
 # configuration of its own in a temporary directory, submits tests/sweeps/small.yaml as a job array
 # with `hexswarm sweep --engine slurm`, and checks that its runs.csv and table.csv are the local

@@ -4,8 +4,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "hexswarm/sim/hex.hpp"
-#include "hexswarm/sim/strategy.hpp"
+#include "hexswarm/core/hex.hpp"
+#include "hexswarm/api/strategy.hpp"
 
 namespace hexswarm::detail {
 

@@ -35,8 +35,8 @@
 #include <vector>
 
 #include "hexswarm/behaviors/cell_choice.hpp"
-#include "hexswarm/sim/options.hpp"
-#include "hexswarm/sim/strategy.hpp"
+#include "hexswarm/api/options.hpp"
+#include "hexswarm/api/strategy.hpp"
 
 namespace hexswarm {
 

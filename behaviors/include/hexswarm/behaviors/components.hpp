@@ -3,7 +3,7 @@
 // To add a strategy: write it in behaviors/ (a Strategy, its option schema if it has options) and add
 // one registration to that file; nothing in sim/ changes. A test or a plug-in copies this registry and
 // adds its own.
-#include "hexswarm/sim/registry.hpp"
+#include "hexswarm/api/registry.hpp"
 
 namespace hexswarm {
 

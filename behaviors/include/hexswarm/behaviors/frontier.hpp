@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "hexswarm/behaviors/cell_choice.hpp"
-#include "hexswarm/sim/strategy.hpp"
+#include "hexswarm/api/strategy.hpp"
 
 namespace hexswarm {
 

@@ -1,5 +1,5 @@
 #pragma once
-// The reference allocation (issue 4): global communication and perfect knowledge. Every tick, for each
+// The reference allocation: global communication and perfect knowledge. Every tick, for each
 // open task (earliest found first) whose whole crew can be hired from the free robots now, it hires the
 // nearest free robots of the needed types (path length to the task's cell, ties to the lowest id) and
 // gives each a free cell of the site. Robots that fail are replaced the same way. No messages, no hiring
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "hexswarm/behaviors/patrol.hpp"
-#include "hexswarm/sim/tasks.hpp"
+#include "hexswarm/api/tasks.hpp"
 
 namespace hexswarm {
 

@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "hexswarm/behaviors/cell_choice.hpp"
-#include "hexswarm/sim/strategy.hpp"
+#include "hexswarm/api/strategy.hpp"
 
 namespace hexswarm {
 

@@ -3,12 +3,12 @@
 // cells already searched, and nobody knows whether more will ("no one can predict ... the time the tasks
 // will appear", paper 4.4), so a free robot that believes every cell explored keeps walking: to a passable
 // cell drawn from its own stream "patrol", and on reaching it, to the next one. A task that appears in a
-// searched cell is found by the first robot on that cell (sim/mission/src/task_board.hpp).
+// searched cell is found by the first robot on that cell (sim/engine/src/task_board.hpp).
 #include <cstdint>
 #include <map>
 
-#include "hexswarm/sim/rng.hpp"
-#include "hexswarm/sim/tasks.hpp"
+#include "hexswarm/core/rng.hpp"
+#include "hexswarm/api/tasks.hpp"
 
 namespace hexswarm {
 

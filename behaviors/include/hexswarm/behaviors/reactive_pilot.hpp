@@ -10,7 +10,7 @@
 //   another robot (which keeps the other half). With every robot doing this, no two ever touch.
 // - StraightPilot drives at the waypoint and ignores everything: the baseline that shows what avoidance
 //   does, and the way to produce a deliberate collision for `hexswarm validate`.
-#include "hexswarm/sim/pilot.hpp"
+#include "hexswarm/api/pilot.hpp"
 
 namespace hexswarm {
 

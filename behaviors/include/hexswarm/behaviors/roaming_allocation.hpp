@@ -66,7 +66,7 @@
 #include <vector>
 
 #include "hexswarm/behaviors/patrol.hpp"
-#include "hexswarm/sim/tasks.hpp"
+#include "hexswarm/api/tasks.hpp"
 
 namespace hexswarm {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "hexswarm/render/canvas.hpp"
-#include "hexswarm/sim/series.hpp"
+#include "hexswarm/api/series.hpp"
 
 namespace hexswarm::render {
 

@@ -6,7 +6,7 @@
 
 #include "hexswarm/render/canvas.hpp"
 #include "hexswarm/render/png.hpp"
-#include "hexswarm/sim/frame.hpp"
+#include "hexswarm/api/frame.hpp"
 
 namespace hexswarm::render {
 

@@ -12,9 +12,9 @@
 #include <memory>
 #include <vector>
 
-#include "hexswarm/robots/ids.hpp"
+#include "hexswarm/core/ids.hpp"
 #include "hexswarm/robots/presence_log.hpp"
-#include "hexswarm/robots/shared_blocks.hpp"
+#include "hexswarm/core/shared_blocks.hpp"
 
 namespace hexswarm {
 

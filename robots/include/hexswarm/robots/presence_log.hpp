@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-#include "hexswarm/robots/ids.hpp"
+#include "hexswarm/core/ids.hpp"
 
 namespace hexswarm {
 

@@ -1,0 +1,38 @@
+# Writes the floors as the build defines them into build/layers.json: for each library, bottom to top,
+# its folder, what it is (its HEXSWARM_FLOOR property), the floors it uses directly, and the other
+# libraries it links, public or private. tests/check_layers.py checks every include line against it and
+# makes docs/architecture.md's table of floors from it, so the layering is written once: here, in the
+# targets' own target_link_libraries.
+set(layers_json "{\n  \"floors\": [")
+set(floor_separator "")
+foreach(folder IN LISTS hexswarm_floors)
+  get_filename_component(floor "${folder}" NAME)
+  set(target "hexswarm_${floor}")
+  get_target_property(what ${target} HEXSWARM_FLOOR)
+  get_target_property(linked ${target} LINK_LIBRARIES)
+  get_target_property(interface ${target} INTERFACE_LINK_LIBRARIES)
+  set(uses "")
+  set(public "")
+  set(private "")
+  foreach(library IN LISTS linked)
+    if(library STREQUAL "hexswarm_warnings")
+      continue()
+    endif()
+    if(library MATCHES "^hexswarm::(.+)$")
+      list(APPEND uses "\"${CMAKE_MATCH_1}\"")
+    elseif(library IN_LIST interface)
+      list(APPEND public "\"${library}\"")
+    else()
+      list(APPEND private "\"${library}\"")
+    endif()
+  endforeach()
+  list(JOIN uses ", " uses)
+  list(JOIN public ", " public)
+  list(JOIN private ", " private)
+  string(REPLACE "\"" "\\\"" what "${what}")
+  string(APPEND layers_json "${floor_separator}\n    {\"name\": \"${floor}\", \"folder\": \"${folder}\", \"what\": \"${what}\", "
+                            "\"uses\": [${uses}], \"public\": [${public}], \"private\": [${private}]}")
+  set(floor_separator ",")
+endforeach()
+string(APPEND layers_json "\n  ]\n}\n")
+file(CONFIGURE OUTPUT "${PROJECT_BINARY_DIR}/layers.json" CONTENT "${layers_json}" @ONLY)

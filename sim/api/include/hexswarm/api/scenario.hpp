@@ -1,0 +1,163 @@
+#pragma once
+// A scenario as the simulation uses it: validated and typed (scenario_reader.hpp reads it from YAML).
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "hexswarm/core/hex.hpp"
+#include "hexswarm/api/options.hpp"
+#include "hexswarm/core/words.hpp"
+#include "hexswarm/radio/comm_config.hpp"
+
+namespace hexswarm {
+
+class Registry;
+class Strategy;
+class TaskAllocator;
+
+enum class StartMode { Line, Corner, Center, Cells };
+
+// The defaults of every config below are those of the scenario's schema (scenario_schema), which the
+// reader fills them from; a test checks that the two agree.
+struct RenderConfig {
+  int every = 10;  // between frames: grid steps at the grid level, simulated seconds at the motion level
+  int width = 1280;
+  int height = 720;
+  bool cell_ids = false;  // print each cell's id on it
+};
+
+// A robot that stops for good at a tick: it no longer moves, explores or transmits, and nobody is told.
+struct ScheduledFailure {
+  RobotId robot = kNoRobot;
+  Tick at = 0;
+};
+
+struct FailureConfig {
+  std::vector<ScheduledFailure> scheduled;
+  double rate = 0.0;  // chance per live robot per tick, from the robot's own stream "failure"
+};
+
+// The motion level (docs/model.md): metres, seconds, and the robots' bodies. A grid step (one move, one tick
+// of exploring) lasts seconds_per_step; the decision layer runs decisions_per_step rounds per step.
+struct MotionConfig {
+  double cell_radius = 1.0;    // m, centre to corner
+  double robot_radius = 0.15;  // m
+  double wheel_base = 0.25;    // m between the wheels
+  double max_speed = 0.5;      // m/s, per wheel and forward
+  double max_accel = 1.0;      // m/s^2, per wheel
+  double time_step = 0.05;     // s, the fixed physics step
+  // s; 0: the time to cross one cell (centre to centre) at max_speed.
+  double seconds_per_step = 0;
+  int decisions_per_step = 8;
+  double sensor_range = 1.0;    // m, for rays and for sensing other robots
+  int rays = 8;                 // range-finder rays, spread evenly around the robot
+  int sense_every = 1;          // physics steps between sensor readings
+  // Physics steps from a reading to the wheel command made from it: 0, the same step; 1, the next one,
+  // which lets sensing and steering run beside Box2D's step on another core (docs/crowds.md).
+  int actuation_latency = 0;
+  double safety_margin = 0.03;  // m the avoidance keeps clear beyond touching
+  std::string avoidance;        // the registered pilot that steers the bodies; empty: the first registered
+  double rubble_density = 0.0;  // chance per passable cell of a rubble piece, from the seed
+  std::vector<Offset> rubble;   // cells that get a rubble piece whatever the density
+
+  double step_seconds() const;  // seconds_per_step, resolved
+};
+
+struct RobotGroup {
+  std::string type;
+  int count = 0;
+  // A group may choose where it starts; otherwise it starts as the team does (Scenario::start).
+  bool own_start = false;
+  StartMode start = StartMode::Corner;
+  std::vector<Offset> start_cells = {};  // with StartMode::Cells, one per robot of the group
+};
+
+// A task (paper 4.4): found only by exploring its cell; solved when robots of the needed types stand on
+// its site (the cell and its neighbours, one robot per cell) together for `duration` steps. It is there
+// from step `appears` on (the paper's dynamic environment: 0, from the start).
+struct TaskSpec {
+  Offset cell;
+  std::vector<std::pair<std::string, int>> needs;  // type, count; in the order the scenario lists them
+  int duration = 1;
+  int appears = 0;
+  int size() const;
+};
+
+// Tasks drawn from the seed (stream "tasks"): `count` distinct passable cells, each task with `needs`
+// and a duration uniform in [duration_min, duration_max]; each appears at a step uniform in
+// [appears_min, appears_max] (its own stream "task_appearances", so the cells and durations do not
+// depend on it).
+struct RandomTasks {
+  int count = 0;
+  std::vector<std::pair<std::string, int>> needs;
+  int duration_min = 1;
+  int duration_max = 1;
+  int appears_min = 0;
+  int appears_max = 0;
+};
+
+// The grid steps exploring a cell takes, drawn uniformly from [min, max] per cell.
+struct ExploreRange {
+  int min = 1;
+  int max = 30;
+};
+
+struct Scenario {
+  std::string source;  // the file it came from
+  std::string name;
+  std::uint64_t seed = 1;
+  int width = 20;
+  int height = 20;
+  int explore_min = 1;  // map.explore_time: every cell's range, unless terrain gives the cell its own
+  int explore_max = 30;
+  // map.terrain: one range per cell, indexed by cell id (row-major); empty without terrain. A terrain's
+  // blocked cells are in `blocked`, with the others.
+  std::vector<ExploreRange> terrain;
+  std::vector<Offset> blocked;
+  std::vector<RobotGroup> groups;
+  StartMode start = StartMode::Corner;
+  std::vector<Offset> start_cells;  // with StartMode::Cells
+  std::string strategy;             // a registered strategy; the reader sets the first registered by default
+  CommConfig comm;
+  RenderConfig render;
+  FailureConfig failures;
+  MotionConfig motion;
+  std::vector<TaskSpec> tasks;
+  RandomTasks random_tasks;
+  std::string task_allocation;  // a registered allocator; the reader sets the first registered by default
+  int max_ticks = 0;            // 0: a generous bound derived from the map (see default_max_ticks)
+  // Each registered component's options (its section, `gebea:` for gebea), defaults where not given.
+  std::map<std::string, Options> components;
+  // Throws std::logic_error for a component without options.
+  const Options& options(const std::string& component) const;
+
+  int robot_count() const;
+  // Cell c's explore-time range: its terrain's, or map.explore_time's.
+  ExploreRange explore_range(CellId c) const;
+  // The slowest explore time any cell can draw.
+  int slowest_explore_time() const;
+  // Robot r's group (ids run through the groups in the order they are listed) and that group's type.
+  int robot_group(RobotId r) const;
+  const std::string& robot_type(RobotId r) const { return groups[robot_group(r)].type; }
+};
+
+// A bad scenario or a bad name on the command line; the message is the whole error line
+// (`FILE:LINE:COL: error: ...`, or `--set key: error: ...`).
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The registered strategy `name`, made with the scenario's options for it. Throws ScenarioError for a
+// name the registry does not have.
+std::unique_ptr<Strategy> make_strategy(const Registry& registry, const Scenario& s, const std::string& name);
+// The scenario's task allocator (task_allocation), or none when the scenario has no tasks.
+std::unique_ptr<TaskAllocator> make_allocator(const Registry& registry, const Scenario& s);
+
+HexMap build_map(const Scenario& s);
+int default_max_ticks(const Scenario& s);
+
+}  // namespace hexswarm

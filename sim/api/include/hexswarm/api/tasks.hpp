@@ -1,0 +1,90 @@
+#pragma once
+// Tasks (paper 4.4) as the world knows them, and the seam for whoever allocates robots to them. A task
+// is found only when a robot explores its cell; it is worked on while robots hired for it, of every needed
+// type, stand on its site (the cell and its passable neighbours, one robot per cell), until they have
+// worked its duration.
+#include <algorithm>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hexswarm/robots/belief.hpp"
+#include "hexswarm/radio/courier.hpp"
+#include "hexswarm/core/hex.hpp"
+#include "hexswarm/radio/knowledge.hpp"
+#include "hexswarm/api/scenario.hpp"
+#include "hexswarm/radio/topology.hpp"
+
+namespace hexswarm {
+
+struct Task {
+  CellId cell = kNoCell;
+  std::vector<CellId> site;  // the cell, then its passable neighbours
+  std::vector<std::pair<std::string, int>> needs;
+  int duration = 1;  // grid steps
+  int appears = 0;   // grid step from which it is there to be found
+  Tick found_at = -1;
+  RobotId finder = kNoRobot;
+  Tick solved_at = -1;
+  bool unsolvable = false;  // a needed type has fewer live robots than the task needs
+  int progress = 0;         // ticks a full group has worked on site, in all
+
+  bool open() const { return found_at >= 0 && solved_at < 0 && !unsolvable; }
+  bool appeared(Tick now, int ticks_per_step) const { return now >= static_cast<Tick>(appears) * ticks_per_step; }
+  int size() const;
+  int needs_of(const std::string& type) const;
+  bool on_site(CellId c) const { return std::find(site.begin(), site.end(), c) != site.end(); }
+};
+
+// A task on `cell`, its site built from the map; not found yet.
+Task make_task(const HexMap& map, CellId cell, std::vector<std::pair<std::string, int>> needs, int duration,
+               int appears = 0);
+
+// The scenario's tasks, then random_tasks drawn from the stream "tasks" (distinct passable cells that
+// hold no listed task), their appearances from the stream "task_appearances".
+std::vector<Task> make_tasks(const Scenario& s, const HexMap& map);
+
+// A robot's part in the tasks, as its allocator decided: its sub-task period and, while it works for a
+// task, which one, on which cell of the site, and who leads it there. A free robot (task -1) given a
+// slot goes there instead of following its strategy (to look for others, say).
+struct Assignment {
+  Period period = Period::Exploring;
+  int task = -1;
+  CellId slot = kNoCell;
+  RobotId leader = kNoRobot;
+  bool hired() const { return task >= 0; }
+};
+
+// What an allocator is given each tick. `tasks` is the world's truth: an allocator that models robots
+// deciding on their own view reads of it only what they sense (a task in the cell one explored, the
+// state of a task whose site one stands on); the robots' beliefs and the network are in `knowledge`,
+// `topology` and `courier`.
+struct TaskView {
+  Tick now;
+  int ticks_per_step;
+  const HexMap& map;
+  const std::vector<Task>& tasks;
+  const std::vector<CellId>& robot_cells;
+  const std::vector<char>& alive;
+  const std::vector<std::string>& robot_types;
+  const Topology& topology;
+  const Knowledge& knowledge;
+  Courier& courier;
+  Tick hop_latency;  // ticks per hop
+  std::uint64_t seed;
+};
+
+class TaskAllocator {
+ public:
+  virtual ~TaskAllocator() = default;
+  virtual std::string name() const = 0;
+  // Called every tick, before the robots act: brings `assignments` (one per robot) up to date. A failed
+  // robot's entry no longer matters. The world checks each hire: a slot on its task's site.
+  virtual void plan(const TaskView& view, std::vector<Assignment>& assignments) = 0;
+  // Counts of the allocator's own events for the summary (e.g. hand-overs, pre-emptions).
+  virtual std::map<std::string, std::uint64_t> counters() const { return {}; }
+};
+
+}  // namespace hexswarm

@@ -1,0 +1,211 @@
+#pragma once
+// The world's side of the tasks during a run (private to sim/): discovery, the allocator's assignments
+// (checked), the hired robots' commands, work on site, and the figures for the summary.
+#include <algorithm>
+#include <array>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "hexswarm/engine/grid_run.hpp"
+#include "hexswarm/api/strategy.hpp"
+#include "hexswarm/api/tasks.hpp"
+
+namespace hexswarm {
+
+class TaskBoard {
+ public:
+  // `comm` as the run uses it, with its timings in ticks.
+  TaskBoard(const Scenario& sc, const HexMap& map, TaskAllocator* allocator, int ticks_per_step, const CommConfig& comm)
+      : map_(map),
+        tasks_(make_tasks(sc, map)),
+        allocator_(allocator),
+        k_(ticks_per_step),
+        hop_latency_(comm.share == Share::Global ? 0 : comm.hop_latency),
+        paths_(map),
+        courier_(comm, sc.seed),
+        seed_(sc.seed) {
+    if (!tasks_.empty() && !allocator_)
+      throw std::logic_error("the scenario has tasks, but the run was given no task allocator");
+    const int n = sc.robot_count();
+    for (RobotId r = 0; r < n; ++r) types_.push_back(sc.robot_type(r));
+    assignments_.resize(static_cast<std::size_t>(n));
+    task_at_.assign(static_cast<std::size_t>(map.cell_count()), -1);
+    for (int i = 0; i < static_cast<int>(tasks_.size()); ++i) task_at_[tasks_[i].cell] = i;
+  }
+
+  bool empty() const { return tasks_.empty(); }
+
+  // For frames: each task that has appeared by tick `now`, its state, and how many robots hired for it
+  // stand on its site.
+  std::vector<TaskMark> marks(Tick now, const std::vector<CellId>& cells) const {
+    std::vector<TaskMark> out;
+    for (int i = 0; i < static_cast<int>(tasks_.size()); ++i) {
+      const Task& t = tasks_[i];
+      if (!t.appeared(now, k_)) continue;
+      const TaskState state = t.unsolvable       ? TaskState::Unsolvable
+                              : t.solved_at >= 0 ? TaskState::Solved
+                              : t.found_at >= 0  ? TaskState::Found
+                                                 : TaskState::Hidden;
+      int on_site = 0;
+      for (std::size_t r = 0; r < assignments_.size(); ++r)
+        on_site += assignments_[r].task == i && cells[r] != kNoCell && t.on_site(cells[r]);
+      out.push_back({t.cell, state, on_site, t.size()});
+    }
+    return out;
+  }
+  bool hired(RobotId r) const { return assignments_[r].hired(); }
+  // Hired, or sent somewhere by the allocator: either way it follows command(), not the strategy.
+  bool directed(RobotId r) const { return assignments_[r].slot != kNoCell; }
+  CellId slot(RobotId r) const { return assignments_[r].slot; }
+  Period period(RobotId r) const { return assignments_[r].period; }
+
+  // Robot r finished exploring `cell` at tick t: a task that is there is found.
+  void explored(RobotId r, CellId cell, Tick t) {
+    const int i = task_at_[cell];
+    if (i < 0 || tasks_[i].found_at >= 0 || !tasks_[i].appeared(t, k_)) return;
+    tasks_[i].found_at = t;
+    tasks_[i].finder = r;
+  }
+
+  // After tick t's actions: a task that appeared in a cell already searched (`searched[c]` > 0) is found
+  // by the lowest-id live robot standing on that cell. A searched cell is not searched again; whoever
+  // stands on it sees what is new there.
+  void sense(Tick t, const std::vector<CellId>& cells, const std::vector<int>& searched) {
+    for (Task& task : tasks_) {
+      if (task.found_at >= 0 || searched[task.cell] == 0 || !task.appeared(t, k_)) continue;
+      const auto on = std::find(cells.begin(), cells.end(), task.cell);
+      if (on == cells.end()) continue;
+      task.found_at = t;
+      task.finder = static_cast<RobotId>(on - cells.begin());
+    }
+  }
+
+  // Once per tick, before decisions: tasks that can no longer be solved, then the allocator's turn.
+  void plan(Tick t, const std::vector<CellId>& cells, const std::vector<char>& alive, const Topology& topology,
+            const Knowledge& knowledge) {
+    if (tasks_.empty()) return;
+    std::map<std::string, int> live;
+    for (std::size_t r = 0; r < types_.size(); ++r) live[types_[r]] += alive[r];
+    for (Task& task : tasks_)
+      if (task.open())
+        for (const auto& [type, count] : task.needs)
+          if (live[type] < count) task.unsolvable = true;
+    allocator_->plan({t, k_, map_, tasks_, cells, alive, types_, topology, knowledge, courier_, hop_latency_, seed_},
+                     assignments_);
+    for (std::size_t r = 0; r < assignments_.size(); ++r) {
+      const Assignment& a = assignments_[r];
+      if (!a.hired() || !alive[r]) {
+        if (alive[r] && a.slot != kNoCell && !map_.passable(a.slot))
+          throw std::logic_error("allocator " + allocator_->name() + " sent robot " + std::to_string(r) +
+                                 " to a cell it cannot stand on");
+        continue;
+      }
+      if (a.task >= static_cast<int>(tasks_.size()) || !tasks_[a.task].on_site(a.slot))
+        throw std::logic_error("allocator " + allocator_->name() + " hired robot " + std::to_string(r) +
+                               " for a cell off its task's site");
+    }
+  }
+
+  // What a directed robot does instead of exploring: go to its slot, then wait there.
+  Command command(RobotId r, CellId here) {
+    const CellId slot = this->slot(r);
+    if (here == slot) return Command::wait(slot);
+    return Command::move(slot, paths_.path(here, slot));
+  }
+
+  // After the tick's actions: every open task works one tick while robots hired for it stand waiting on
+  // distinct cells of its site, as many of every needed type as it needs.
+  void work(Tick t, const std::vector<CellId>& cells, const std::vector<char>& waiting) {
+    for (int i = 0; i < static_cast<int>(tasks_.size()); ++i) {
+      Task& task = tasks_[i];
+      if (!task.open()) continue;
+      std::map<std::string, int> present;
+      std::vector<CellId> taken;
+      for (std::size_t r = 0; r < assignments_.size(); ++r) {
+        const CellId c = cells[r];
+        if (assignments_[r].task != i || c == kNoCell || !waiting[r] || !task.on_site(c)) continue;
+        if (std::find(taken.begin(), taken.end(), c) != taken.end()) continue;
+        taken.push_back(c);
+        ++present[types_[r]];
+      }
+      const bool whole = std::all_of(task.needs.begin(), task.needs.end(),
+                                     [&](const auto& need) { return present[need.first] >= need.second; });
+      if (whole && ++task.progress >= task.duration * k_) task.solved_at = t + 1;
+    }
+  }
+
+  // What robots sense of the tasks after tick t, for their status maps ("tasks seen"): every live robot
+  // on the site of a task that has been found sees it, and sees whether it is solved.
+  std::vector<std::pair<RobotId, TaskSeen>> sensed(const std::vector<CellId>& cells) const {
+    std::vector<std::pair<RobotId, TaskSeen>> out;
+    for (const Task& task : tasks_) {
+      if (task.found_at < 0) continue;
+      for (std::size_t r = 0; r < cells.size(); ++r)
+        if (cells[r] != kNoCell && task.on_site(cells[r]))
+          out.emplace_back(static_cast<RobotId>(r), TaskSeen{task.cell, task.found_at, task.solved_at >= 0});
+    }
+    return out;
+  }
+
+  // Per live robot-tick: its period; and, for robots approaching a live leader, whether they are in the
+  // leader's network (what hiring through the network does to connectivity, measured).
+  void count_periods(const std::vector<char>& alive, const Topology& topology) {
+    for (std::size_t r = 0; r < assignments_.size(); ++r) {
+      if (!alive[r]) continue;
+      const Assignment& a = assignments_[r];
+      ++period_ticks_[static_cast<int>(a.period)];
+      if (a.period != Period::Approaching || a.leader == kNoRobot || !alive[a.leader]) continue;
+      ++approach_ticks_;
+      approach_connected_ += topology.component(static_cast<RobotId>(r)) == topology.component(a.leader);
+    }
+  }
+
+  // Nothing left to do: every task solved or unsolvable (tasks not found yet are not finished).
+  bool finished() const {
+    return std::all_of(tasks_.begin(), tasks_.end(), [](const Task& t) { return t.solved_at >= 0 || t.unsolvable; });
+  }
+  bool any_unsolvable() const {
+    return std::any_of(tasks_.begin(), tasks_.end(), [](const Task& t) { return t.unsolvable; });
+  }
+
+  void report(RunResult& res) const {
+    if (tasks_.empty()) return;
+    TaskResult out;
+    out.allocator = allocator_->name();
+    for (const Task& t : tasks_) {
+      TaskOutcome o{map_.offset(t.cell), t.size(),    t.duration,   t.appears,
+                    t.found_at,          t.solved_at, t.unsolvable, t.finder};
+      // In grid steps, at both levels.
+      if (o.found_at >= 0) o.found_at /= k_;
+      if (o.solved_at >= 0) o.solved_at = (o.solved_at + k_ - 1) / k_;
+      out.tasks.push_back(o);
+    }
+    double total = 0;
+    for (const double n : period_ticks_) total += n;
+    for (int p = 0; p < kPeriods; ++p)
+      out.period_share[period_name(static_cast<Period>(p))] = total > 0 ? period_ticks_[p] / total : 0.0;
+    out.approach_connected_fraction = approach_ticks_ > 0 ? approach_connected_ / approach_ticks_ : 1.0;
+    out.messages = courier_.counts();
+    out.counters = allocator_->counters();
+    res.tasks = std::move(out);
+  }
+
+ private:
+  const HexMap& map_;
+  std::vector<Task> tasks_;
+  TaskAllocator* allocator_;
+  int k_;
+  Tick hop_latency_;
+  PathFinder paths_;
+  Courier courier_;
+  std::uint64_t seed_;
+  std::vector<std::string> types_;
+  std::vector<Assignment> assignments_;
+  std::vector<int> task_at_;
+  std::array<double, kPeriods> period_ticks_{};  // live robot-ticks per period
+  double approach_ticks_ = 0, approach_connected_ = 0;
+};
+
+}  // namespace hexswarm

@@ -1,0 +1,91 @@
+#pragma once
+// Importing a RoboCup Rescue city (rcrs-server's maps/<city>/map/map.gml and scenario.xml) as a hex
+// scenario: a grid laid over the map, its cells sorted into roads, buildings to search and blocked
+// ground, the agents as typed robot groups and the civilians and fires as tasks (docs/rcrs.md has the
+// rules). The result is plain data that scenario_text() writes as a scenario file the ordinary reader
+// loads.
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hexswarm/core/hex.hpp"
+
+namespace hexswarm {
+
+// Where the robots start: where scenario.xml puts the agents, by its refuges, or one of the reader's
+// start modes for the whole team (parallel alignment's line, a corner, the centre).
+enum class RcrsStart { Agents, Refuges, Line, Corner, Center };
+
+// A window of the map, in its own coordinates (m, y north).
+struct MapWindow {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+struct RcrsOptions {
+  double cell = 10.0;                  // m between neighbouring cell centres
+  std::optional<MapWindow> clip;       // only this part of the map; entities outside it are left out
+  double floor_area_per_step = 5.0;    // m^2 of floor one robot searches in a grid step
+  int road_time = 1;                   // grid steps to explore a road or open cell
+  RcrsStart start = RcrsStart::Agents;
+  int civilian_time = 10;              // grid steps of work per civilian in a building
+  int rescuers = 2;                    // at most this many ambulance teams per civilian task
+  int fire_time = 30;                  // grid steps to put out a fire
+  int fire_crew = 2;                   // fire brigades a fire needs (at most the team's)
+};
+
+// One character class of the terrain: the cells drawn with `symbol`.
+struct TerrainClass {
+  char symbol;
+  bool blocked = false;
+  int min = 1;  // explore-time range, unless blocked
+  int max = 1;
+  std::string meaning;  // for the legend's comment: "road or open area", "building, floor area ..."
+};
+
+struct ImportedGroup {
+  std::string type;            // fire_brigade, police_force, ambulance_team
+  int count = 0;
+  std::vector<Offset> start;   // one distinct cell per robot; empty with a team start mode
+};
+
+struct ImportedTask {
+  Offset cell;
+  std::vector<std::pair<std::string, int>> needs;
+  int duration = 1;
+  std::string origin;  // "3 civilians and a fire in building 1234"
+};
+
+struct RcrsImport {
+  std::string name;
+  double cell = 10.0;  // m between neighbouring cell centres, for the motion level's cell_radius
+  int width = 0;
+  int height = 0;
+  std::vector<TerrainClass> legend;
+  std::vector<std::string> rows;  // row 0 (north) first, one character per cell
+  std::vector<ImportedGroup> groups;
+  std::string team_start;  // line, corner or center: the whole team's start; empty: the groups' cells
+  std::vector<ImportedTask> tasks;
+  // What the import changed, dropped or did not understand, one line each (also written to the file).
+  std::vector<std::string> notes;
+  // Counts for the report.
+  int buildings = 0, roads = 0, spaces = 0;
+  int road_cells = 0, building_cells = 0, blocked_cells = 0, dropped_cells = 0;
+};
+
+// A malformed or unusable input; the message is the whole line, `FILE:LINE: error: ...`.
+class ImportError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Reads the map (and the scenario, when `scenario_path` is not empty) and lays the grid over them.
+// Throws ImportError.
+RcrsImport import_rcrs(const std::string& gml_path, const std::string& scenario_path, const RcrsOptions& options);
+
+// The scenario file: a comment block naming the sources, the licence notice and what the import noted,
+// then the keys. `provenance` lines go into the comment block as they are.
+std::string scenario_text(const RcrsImport& city, const std::vector<std::string>& provenance);
+
+}  // namespace hexswarm

@@ -1,0 +1,281 @@
+// gather: runs.csv (one row per run) and table.csv (per point, strategy and level), reading the jobs'
+// summaries one point at a time; what the charts draw is kept as running sums.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "hexswarm/io/report.hpp"
+#include "hexswarm/io/sweep.hpp"
+
+namespace hexswarm::sweep {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::size_t kMaxHeatMaps = 16;
+
+// Summary keys runs.csv has columns of its own for, or leaves out (text, wall times).
+const std::set<std::string> kNotMetrics = {"scenario", "strategy", "strategy_note", "level", "seed", "profile"};
+
+using Flat = std::vector<std::pair<std::string, std::string>>;
+
+// A summary's scalars by dotted path (collisions.robot_robot), as summary.json writes them; lists are left
+// out (they are per task or per stray, not per run).
+void flatten(const nlohmann::ordered_json& j, const std::string& prefix, Flat& out) {
+  for (const auto& [key, value] : j.items()) {
+    if (prefix.empty() && kNotMetrics.count(key)) continue;
+    const std::string path = prefix.empty() ? key : prefix + "." + key;
+    if (value.is_object())
+      flatten(value, path, out);
+    else if (value.is_string())
+      out.emplace_back(path, value.get<std::string>());
+    else if (!value.is_array())
+      out.emplace_back(path, value.dump());
+  }
+}
+
+nlohmann::ordered_json read_summary(const Plan& plan, const Job& job) {
+  std::ifstream in(fs::path(job_dir(plan, job)) / "summary.json");
+  try {
+    return nlohmann::ordered_json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(job_dir(plan, job) + "/summary.json: " + e.what());
+  }
+}
+
+std::string csv(const std::string& field) {
+  if (field.find_first_of(",\"\n") == std::string::npos) return field;
+  std::string out = "\"";
+  for (char c : field) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string number(double v) { return std::isnan(v) ? "" : nlohmann::json(v).dump(); }
+
+// The axes' values of a job: the last overrides, one per axis.
+std::vector<std::string> axis_values(const Plan& plan, const Job& job) {
+  std::vector<std::string> out;
+  for (std::size_t i = job.overrides.size() - plan.axes.size(); i < job.overrides.size(); ++i)
+    out.push_back(job.overrides[i].value);
+  return out;
+}
+
+// What table.csv and the charts take from one run.
+struct Run {
+  std::uint64_t seed = 0;
+  bool completed = false;
+  double steps = 0;  // completion in grid steps (at the motion level, seconds / seconds per step)
+  double over_bound = 0, overlap = 0, connected = 0, largest = 0, messages = 0;
+};
+
+Run run_of(const nlohmann::ordered_json& s) {
+  Run r;
+  r.seed = s.at("seed").get<std::uint64_t>();
+  r.completed = s.at("completed").get<bool>();
+  r.steps = s.contains("completion_seconds")
+                ? s.at("completion_seconds").get<double>() / s.at("motion").at("seconds_per_step").get<double>()
+                : s.at("completion_time").get<double>();
+  r.over_bound = s.at("completion_over_lower_bound").get<double>();
+  r.overlap = s.at("overlap_cells").get<double>();
+  r.connected = s.at("connected_fraction").get<double>();
+  r.largest = s.at("largest_network_share").get<double>();
+  r.messages = s.at("messages").get<double>();
+  return r;
+}
+
+struct Metric {
+  const char* name;
+  double Run::*field;
+  bool completed_only;  // completion figures are over the runs that completed, as in compare.json
+};
+const Metric kMetrics[] = {
+    {"completion_time", &Run::steps, true},          {"completion_over_lower_bound", &Run::over_bound, true},
+    {"overlap_cells", &Run::overlap, false},         {"connected_fraction", &Run::connected, false},
+    {"largest_network_share", &Run::largest, false}, {"messages", &Run::messages, false}};
+
+Stat stat_of(const std::vector<Run>& runs, const Metric& m) {
+  std::vector<double> v;
+  for (const Run& r : runs)
+    if (r.completed || !m.completed_only) v.push_back(r.*m.field);
+  return describe(v);
+}
+
+// Per seed a / b over the seeds both completed, as compare.json's ratios.
+Stat paired_ratio(const std::vector<Run>& a, const std::vector<Run>& b) {
+  std::map<std::uint64_t, double> by_seed;
+  for (const Run& r : b)
+    if (r.completed) by_seed[r.seed] = r.steps;
+  std::vector<double> ratios;
+  for (const Run& r : a)
+    if (r.completed && by_seed.count(r.seed)) ratios.push_back(r.steps / std::max(1.0, by_seed[r.seed]));
+  return describe(ratios);
+}
+
+struct Sums {
+  int n = 0;
+  double sum = 0, sum_sq = 0;
+  void add(double v) {
+    ++n;
+    sum += v;
+    sum_sq += v * v;
+  }
+};
+
+std::string variant_name(const std::string& strategy, const std::string& level) {
+  return Variant{strategy, level}.label();
+}
+
+}  // namespace
+
+Gathered gather(const Plan& plan) {
+  Gathered g;
+  // Pass 1: the metrics' columns, in the order the summaries first give them.
+  std::vector<std::string> columns;
+  std::set<std::string> seen;
+  for (const Job& job : plan.jobs) {
+    const JobState state = job_state(plan, job);
+    g.done += state == JobState::Done;
+    g.failed += state == JobState::Failed;
+    g.pending += state == JobState::Pending;
+    if (state != JobState::Done) continue;
+    Flat flat;
+    flatten(read_summary(plan, job), "", flat);
+    // A summary scalar an axis sets (task_allocation) has the axis's column already.
+    for (const auto& [key, value] : flat)
+      if (std::find(plan.axes.begin(), plan.axes.end(), key) == plan.axes.end() && seen.insert(key).second)
+        columns.push_back(key);
+  }
+
+  // The axes' distinct values, in order, for the charts.
+  std::vector<std::vector<std::string>> values(plan.axes.size());
+  for (const Job& job : plan.jobs) {
+    const auto v = axis_values(plan, job);
+    for (std::size_t a = 0; a < v.size(); ++a)
+      if (std::find(values[a].begin(), values[a].end(), v[a]) == values[a].end()) values[a].push_back(v[a]);
+  }
+  std::vector<std::string> variants;
+  for (const auto& s : plan.strategies)
+    for (const auto& l : plan.levels) variants.push_back(variant_name(s, l));
+  // chart_sums[axis][value][variant]: completion / lower bound over the completed runs at that value.
+  std::vector<std::vector<std::vector<Sums>>> chart_sums(plan.axes.size());
+  for (std::size_t a = 0; a < plan.axes.size(); ++a)
+    chart_sums[a].assign(values[a].size(), std::vector<Sums>(variants.size()));
+  const bool ratio_map = plan.strategies.size() >= 2;
+  std::map<std::vector<std::string>, HeatMap> heat;  // by the values of the axes after the first two
+
+  std::string runs_csv = "job,strategy,level,seed";
+  for (const auto& a : plan.axes) runs_csv += "," + csv(a);
+  for (const auto& c : columns) runs_csv += "," + csv(c);
+  runs_csv += "\n";
+  std::string table_csv;
+  for (const auto& a : plan.axes) table_csv += csv(a) + ",";
+  table_csv += "strategy,level,runs,completed";
+  for (const Metric& m : kMetrics)
+    for (const char* part : {"_mean", "_std", "_ci95"}) table_csv += std::string(",") + m.name + part;
+  for (const auto& other : plan.strategies)
+    for (const char* part : {"_mean", "_ci95", "_pairs"}) table_csv += ",completion_ratio_to_" + other + part;
+  table_csv += "\n";
+
+  // Pass 2, point by point (the plan lists each point's jobs together).
+  for (std::size_t begin = 0; begin < plan.jobs.size();) {
+    std::size_t end = begin;
+    while (end < plan.jobs.size() && plan.jobs[end].point == plan.jobs[begin].point) ++end;
+    const std::vector<std::string> point_values = axis_values(plan, plan.jobs[begin]);
+    std::map<std::pair<std::string, std::string>, std::vector<Run>> runs;  // by strategy and level
+    for (std::size_t k = begin; k < end; ++k) {
+      const Job& job = plan.jobs[k];
+      if (job_state(plan, job) != JobState::Done) continue;
+      const auto summary = read_summary(plan, job);
+      Flat flat;
+      flatten(summary, "", flat);
+      const std::map<std::string, std::string> by_key(flat.begin(), flat.end());
+      runs_csv += csv(job.id) + "," + csv(job.strategy) + "," + csv(job.level) + "," + std::to_string(job.seed);
+      for (const auto& v : point_values) runs_csv += "," + csv(v);
+      for (const auto& c : columns) {
+        const auto it = by_key.find(c);
+        runs_csv += "," + (it == by_key.end() ? std::string() : csv(it->second));
+      }
+      runs_csv += "\n";
+      runs[{job.strategy, job.level}].push_back(run_of(summary));
+    }
+    for (std::size_t s = 0; s < plan.strategies.size(); ++s)
+      for (std::size_t l = 0; l < plan.levels.size(); ++l) {
+        const auto& mine = runs[{plan.strategies[s], plan.levels[l]}];
+        std::string row;
+        for (const auto& v : point_values) row += csv(v) + ",";
+        const auto completed = std::count_if(mine.begin(), mine.end(), [](const Run& r) { return r.completed; });
+        row += csv(plan.strategies[s]) + "," + csv(plan.levels[l]) + "," + std::to_string(mine.size()) + "," +
+               std::to_string(completed);
+        for (const Metric& m : kMetrics) {
+          const Stat st = stat_of(mine, m);
+          row += st.n == 0 ? ",,," : "," + number(st.mean) + "," + number(st.std) + "," + number(st.ci95);
+        }
+        for (const auto& other : plan.strategies) {
+          const Stat st = other == plan.strategies[s] ? Stat{} : paired_ratio(mine, runs[{other, plan.levels[l]}]);
+          row += st.n == 0 ? ",,," : "," + number(st.mean) + "," + number(st.ci95) + "," + std::to_string(st.n);
+        }
+        table_csv += row + "\n";
+        const std::size_t variant = s * plan.levels.size() + l;
+        for (std::size_t a = 0; a < plan.axes.size(); ++a) {
+          const std::size_t at = static_cast<std::size_t>(
+              std::find(values[a].begin(), values[a].end(), point_values[a]) - values[a].begin());
+          for (const Run& r : mine)
+            if (r.completed) chart_sums[a][at][variant].add(r.over_bound);
+        }
+      }
+    if (plan.axes.size() >= 2) {
+      const std::vector<std::string> rest(point_values.begin() + 2, point_values.end());
+      if (heat.count(rest) || heat.size() < kMaxHeatMaps) {
+        HeatMap& h = heat[rest];
+        if (h.cells.empty()) {
+          h.x_axis = plan.axes[0];
+          h.y_axis = plan.axes[1];
+          h.x_values = values[0];
+          h.y_values = values[1];
+          h.cells.assign(values[1].size(), std::vector<double>(values[0].size(), kNaN));
+          h.metric = ratio_map ? "completion, " + plan.strategies[0] + " / " + plan.strategies[1] + " (paired)"
+                               : "completion / lower bound";
+          h.title = h.metric + (plan.levels.size() > 1 ? " at the " + plan.levels[0] + " level" : "");
+          for (std::size_t a = 2; a < plan.axes.size(); ++a) h.title += ", " + plan.axes[a] + " = " + rest[a - 2];
+        }
+        const auto& first = runs[{plan.strategies[0], plan.levels[0]}];
+        const Stat st =
+            ratio_map ? paired_ratio(first, runs[{plan.strategies[1], plan.levels[0]}]) : stat_of(first, kMetrics[1]);
+        const auto x = std::find(values[0].begin(), values[0].end(), point_values[0]) - values[0].begin();
+        const auto y = std::find(values[1].begin(), values[1].end(), point_values[1]) - values[1].begin();
+        h.cells[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)] = st.n == 0 ? kNaN : st.mean;
+      }
+    }
+    begin = end;
+  }
+  write_outputs(plan.dir, {{"runs.csv", runs_csv}, {"table.csv", table_csv}});
+
+  for (std::size_t a = 0; a < plan.axes.size(); ++a) {
+    AxisChart c;
+    c.axis = plan.axes[a];
+    c.metric = "completion / lower bound";
+    c.values = values[a];
+    c.title = c.metric + " against " + c.axis +
+              (plan.axes.size() > 1 ? " (mean over the other axes' values, 95% CI)" : " (mean, 95% CI)");
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      AxisSeries s{variants[v], {}, {}};
+      for (std::size_t i = 0; i < values[a].size(); ++i) {
+        const Sums& sums = chart_sums[a][i][v];
+        const Stat st = describe_sums(sums.n, sums.sum, sums.sum_sq);
+        s.mean.push_back(st.n == 0 ? kNaN : st.mean);
+        s.ci95.push_back(st.n == 0 ? kNaN : st.ci95);
+      }
+      c.series.push_back(std::move(s));
+    }
+    g.charts.push_back(std::move(c));
+  }
+  for (auto& [rest, h] : heat) g.heat_maps.push_back(std::move(h));
+  return g;
+}
+
+}  // namespace hexswarm::sweep

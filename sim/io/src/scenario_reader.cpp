@@ -1,0 +1,659 @@
+#include "hexswarm/io/scenario_reader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <initializer_list>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <utility>
+
+#include "hexswarm/api/registry.hpp"
+#include "yaml_reader.hpp"
+
+namespace hexswarm {
+namespace {
+
+// The scenario's own sections. Ranges and defaults live here once: the reader reads every scalar key
+// through its spec, and `hexswarm keys` prints the same specs.
+std::vector<SchemaSection> core_schema(const Registry& registry) {
+  const auto strategies = registry.strategy_names(), allocators = registry.allocator_names(),
+             pilots = registry.pilot_names();
+  if (strategies.empty() || allocators.empty() || pilots.empty())
+    throw std::logic_error("the registry needs at least one strategy, one allocator and one pilot");
+  std::vector<SchemaSection> out;
+  OptionSchema top;
+  top.structured("name", "text", "the file's path", "", "the scenario's name in outputs and frame captions")
+      .integer("seed", 1, 0, 1LL << 62, "the seed of every random stream; run i of a compare uses seed + i")
+      .section("map", "the hex map")
+      .section("robots", "the team: {count, start, type}, or a list of typed groups [{type, count}, ...]")
+      .choice("strategy", strategies.front(), strategies, "the exploring strategy (hexswarm list)")
+      .section("comm", "the radio and how knowledge travels")
+      .section("render", "PNG frames (run --frames)")
+      .integer("max_ticks", 0, 0, 2000000000,
+               "grid steps after which a run stops unfinished; 0: a generous bound from the map's size")
+      .structured("failures", "list", "[]", "",
+                  "robots that stop for good: [{robot: ID, at: STEP}, ...] and at most one {rate: P}")
+      .structured("tasks", "list", "[]", "", "tasks found by exploring their cell: [{cell, needs, duration, appears}]")
+      .section("motion", "the motion level's bodies, physics and sensors")
+      .section("random_tasks", "tasks drawn from the seed")
+      .choice("task_allocation", allocators.front(), allocators, "who hires robots for tasks (hexswarm list)");
+  out.push_back({"", std::move(top)});
+  OptionSchema map;
+  map.integer("width", 20, 1, 4096, "columns of pointy-top hexagons, odd rows shifted right").required();
+  map.integer("height", 20, 1, 4096, "rows").required();
+  map.structured("explore_time", "[min, max]", "[1, 30]", "1..1000000, min <= max",
+                 "grid steps to explore a cell, drawn uniformly per cell from the seed and the cell id");
+  map.structured("blocked", "list of [col, row]", "[]", "cells on the map",
+                 "impassable cells; not counted for coverage");
+  map.structured("terrain", "{legend, rows}", "none", "-",
+                 "cells drawn as text, one character per cell: its explore time, or blocked (docs/guide-first-scenario.md)");
+  out.push_back({"map", std::move(map)});
+  OptionSchema terrain;
+  terrain
+      .structured("legend", "{character: [min, max] | blocked}", "required", "single characters",
+                  "what each character of rows stands for")
+      .structured("rows", "list of text", "required", "height rows of width characters",
+                  "row 0 first, column 0 first; each character a cell");
+  out.push_back({"map.terrain", std::move(terrain)});
+  OptionSchema robots;
+  robots.integer("count", 1, 1, 1000000, "robots in the team (required unless groups is given)");
+  robots.structured("groups", "list of {type, count, start}", "", "",
+                    "a typed team: its groups, with start giving the whole team's start");
+  robots.structured("start", "line|corner|center|list of [col, row]", "corner", "one cell per robot for a list",
+                    "where the robots start: a line at the west edge, a cluster in a corner or the centre, or cells");
+  robots.text("type", "robot", "the robots' type, as tasks' needs name it");
+  out.push_back({"robots", std::move(robots)});
+  OptionSchema group;
+  group.text("type", "robot", "the group's robot type, as tasks' needs name it")
+      .integer("count", 1, 1, 1000000, "robots in the group")
+      .required();
+  group.structured("start", "line|corner|center|list of [col, row]", "the team's", "one cell per robot for a list",
+                   "where this group starts, after the groups listed before it have taken their cells");
+  out.push_back({"robots[]", std::move(group)});
+  OptionSchema comm;
+  comm.integer("range", 1, 1, 64, "hex distance within which two robots hear each other (1: the six neighbours)")
+      .integer("hop_latency", 0, 0, 1000, "grid steps per radio hop; 0: across the whole network within the step")
+      .real("loss", 0.0, 0.0, 1.0, "chance that one hop of a message is lost")
+      .integer("hello_timeout", 5, 1, 1000000, "grid steps without a hello after which a robot is de-listed")
+      .choice("share", "network", {"network", "global"},
+              "network: knowledge travels only over the ad hoc network; global: an ideal channel to everyone");
+  out.push_back({"comm", std::move(comm)});
+  OptionSchema render;
+  render
+      .integer("every", 10, 1, 1000000000, "between frames: grid steps at the grid level, seconds at the motion level")
+      .structured("size", "[width, height]", "[1280, 720]", "64..8192", "frame size in pixels")
+      .boolean("cell_ids", false, "print each cell's id on it");
+  out.push_back({"render", std::move(render)});
+  OptionSchema failure;
+  failure.integer("robot", 0, 0, 999999, "the robot's id (ids run 0..n-1 in the order robots are listed)")
+      .integer("at", 0, 0, 2000000000, "the grid step at which it fails")
+      .real("rate", 0.0, 0.0, 1.0, "chance per live robot per grid step, from the robot's own stream");
+  out.push_back({"failures[]", std::move(failure)});
+  OptionSchema task;
+  task.structured("cell", "[col, row]", "required", "a passable cell", "where the task is")
+      .structured("needs", "{type: count}", "required", "1..7 robots in all",
+                  "robots of each type that must stand on the site (the cell and its neighbours) together")
+      .integer("duration", 1, 1, 1000000, "grid steps the full group works on site")
+      .integer("appears", 0, 0, 100000000, "the grid step from which the task is there to be found");
+  out.push_back({"tasks[]", std::move(task)});
+  OptionSchema random;
+  random.integer("count", 0, 0, 100000000, "tasks on distinct passable cells drawn from the seed").required();
+  random.structured("needs", "{type: count}", "required", "1..7 robots in all", "as tasks[].needs, for every task")
+      .structured("duration", "[min, max]", "[1, 1]", "1..1000000", "grid steps, uniform per task")
+      .structured("appears", "[min, max]", "[0, 0]", "0..100000000", "the grid step it appears, uniform per task");
+  out.push_back({"random_tasks", std::move(random)});
+  OptionSchema motion;
+  motion.real("cell_radius", 1.0, 0.05, 1000.0, "m, a cell's centre to its corner")
+      .real("robot_radius", 0.15, 0.001, 1000.0, "m; at most a quarter of cell_radius")
+      .real("wheel_base", 0.25, 0.001, 1000.0, "m between the wheels")
+      .real("max_speed", 0.5, 0.001, 1000.0, "m/s, per wheel and forward")
+      .real("max_accel", 1.0, 0.001, 10000.0, "m/s^2, per wheel")
+      .real("time_step", 0.05, 0.001, 1.0, "s, the fixed physics step")
+      .real("seconds_per_step", 0.0, 0.0, 1e6, "s one grid step lasts; 0: the time to cross a cell at max_speed")
+      .integer("decisions_per_step", 8, 1, 1000, "decision rounds per grid step")
+      .real("sensor_range", 1.0, 0.01, 1000.0, "m, for the range rays and for sensing other robots")
+      .integer("rays", 8, 0, 360, "range-finder rays, spread evenly around the robot")
+      .integer("sense_every", 1, 1, 1000, "physics steps between sensor readings")
+      .integer("actuation_latency", 0, 0, 1,
+               "physics steps from a reading to the command made from it; 1 runs sensing beside the physics")
+      .real("safety_margin", 0.03, 0.0, 1000.0, "m the avoidance keeps clear beyond touching")
+      .choice("avoidance", pilots.front(), pilots, "the pilot that steers the bodies (hexswarm list)")
+      .real_upto("rubble_density", 0.0, 0.0, 1.0, "chance per passable cell of a rubble piece, from the seed")
+      .structured("rubble", "list of [col, row]", "[]", "cells on the map",
+                  "cells that get a rubble piece whatever the density");
+  out.push_back({"motion", std::move(motion)});
+  return out;
+}
+
+}  // namespace
+
+namespace reading {
+
+void apply_override(YAML::Node& root, const Override& o) {
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(o.error(o.path, "value is not valid YAML: " + e.msg));
+  }
+  YAML::Node node;
+  node.reset(root);
+  std::stringstream parts(o.path);
+  std::string part;
+  std::vector<std::string> keys;
+  while (std::getline(parts, part, '.')) keys.push_back(part);
+  // A key under a list cannot be named by a path; say which part is a list, and for the robots how a
+  // typed team gives its start.
+  auto not_a_mapping = [&](std::size_t depth) {
+    std::string parent;
+    for (std::size_t k = 0; k < depth; ++k) parent += (k ? "." : "") + keys[k];
+    std::string msg = parent + " is " + (node.IsSequence() ? "a list" : "a single value") + ", so it has no key '" +
+                      keys[depth] + "'";
+    if (parent == "robots" && node.IsSequence())
+      msg += "; a typed team gives its start as robots: {start: line, groups: [...]}, or a start in each group";
+    return ScenarioError(o.error(o.path, msg));
+  };
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+    if (node.IsDefined() && !node.IsNull() && !node.IsMap()) throw not_a_mapping(i);
+    YAML::Node child = node[keys[i]];
+    if (!child.IsDefined() || child.IsNull()) {
+      node[keys[i]] = YAML::Node(YAML::NodeType::Map);
+      child = node[keys[i]];
+    }
+    node.reset(child);
+  }
+  if (!node.IsMap()) throw not_a_mapping(keys.size() - 1);
+  node[keys.back()] = value;
+}
+
+}  // namespace reading
+
+namespace {
+
+using reading::item_schema;
+using reading::Reader;
+
+// A site is the task's cell and its six neighbours: at most 7 robots can work on a task.
+constexpr int kSiteCells = 7;
+
+// A task's needs: robot types the team declares, each at most as many as the team has.
+std::vector<std::pair<std::string, int>> read_needs(const Reader& rd, const YAML::Node& n, const std::string& key,
+                                                    const Scenario& s) {
+  if (!n || !n.IsMap() || n.size() == 0) rd.fail(n, key, "expected a mapping of robot type to count, e.g. {digger: 2}");
+  rd.check_unique(n, key);
+  std::map<std::string, int> team;
+  std::vector<std::string> types;
+  for (const RobotGroup& g : s.groups) {
+    if (team[g.type] == 0) types.push_back(g.type);
+    team[g.type] += g.count;
+  }
+  std::vector<std::pair<std::string, int>> out;
+  int total = 0;
+  for (const auto& kv : n) {
+    const std::string type = kv.first.Scalar();
+    const int count = rd.integer32(kv.second, key, 1, kSiteCells);
+    if (team.count(type) == 0) {
+      rd.fail(
+          kv.first, key,
+          "no robot group has the type '" + type + "'" + suggestion(type, types, "; the team's types: " + join(types)));
+    }
+    if (count > team[type])
+      rd.fail(kv.second, key,
+              "needs " + std::to_string(count) + " robots of type '" + type + "', but the team has " +
+                  std::to_string(team[type]) + ": the task could never be solved");
+    out.emplace_back(type, count);
+    total += count;
+  }
+  if (total > kSiteCells)
+    rd.fail(n, key,
+            "needs " + std::to_string(total) + " robots, but a site (the cell and its neighbours) holds at most " +
+                std::to_string(kSiteCells));
+  return out;
+}
+
+void read_tasks(const Reader& rd, const YAML::Node& root, Scenario& s, const HexMap& m) {
+  if (const YAML::Node t = root["tasks"]) {
+    if (!t.IsSequence())
+      rd.fail(t, "tasks", "expected a list of {cell: [col, row], needs: {type: count}, duration: N}");
+    for (const auto& item : t) {
+      rd.check_keys(item, "tasks", "tasks[]");
+      if (!item["cell"] || !item["needs"]) rd.fail(item, "tasks", "a task needs cell and needs");
+      TaskSpec task;
+      task.cell = rd.cell(item["cell"], "tasks.cell", s.width, s.height);
+      if (m.blocked(m.id(task.cell))) rd.fail(item["cell"], "tasks.cell", "the task's cell is blocked");
+      task.needs = read_needs(rd, item["needs"], "tasks.needs", s);
+      std::array<CellId, 6> nb{};
+      const int k = m.neighbours(m.id(task.cell), nb);
+      const int site =
+          1 + static_cast<int>(std::count_if(nb.begin(), nb.begin() + k, [&](CellId c) { return m.passable(c); }));
+      if (task.size() > site)
+        rd.fail(item["needs"], "tasks.needs",
+                "needs " + std::to_string(task.size()) + " robots, but the site of this cell (the cell and its " +
+                    "passable neighbours) holds " + std::to_string(site));
+      const Options given = rd.section(item, "tasks", "tasks[]");
+      task.duration = static_cast<int>(given.integer("duration"));
+      task.appears = static_cast<int>(given.integer("appears"));
+      for (const TaskSpec& other : s.tasks)
+        if (other.cell == task.cell) rd.fail(item["cell"], "tasks.cell", "two tasks in one cell");
+      s.tasks.push_back(std::move(task));
+    }
+  }
+  if (const YAML::Node r = root["random_tasks"]) {
+    rd.check_keys(r, "random_tasks", "random_tasks");
+    RandomTasks& g = s.random_tasks;
+    if (!r["count"] || !r["needs"]) rd.fail(r, "random_tasks", "needs count and needs");
+    g.count = rd.integer32(r["count"], "random_tasks.count", 0, m.passable_count());
+    g.needs = read_needs(rd, r["needs"], "random_tasks.needs", s);
+    if (const YAML::Node d = r["duration"]) {
+      if (!d.IsSequence() || d.size() != 2) rd.fail(d, "random_tasks.duration", "expected [min, max]");
+      g.duration_min = rd.integer32(d[0], "random_tasks.duration", 1, 1000000);
+      g.duration_max = rd.ordered_max(d[1], "random_tasks.duration", g.duration_min, 1000000);
+    }
+    if (const YAML::Node a = r["appears"]) {
+      if (!a.IsSequence() || a.size() != 2) rd.fail(a, "random_tasks.appears", "expected [min, max] in steps");
+      g.appears_min = rd.integer32(a[0], "random_tasks.appears", 0, 100000000);
+      g.appears_max = rd.ordered_max(a[1], "random_tasks.appears", g.appears_min, 100000000);
+    }
+    if (g.count + static_cast<int>(s.tasks.size()) > m.passable_count())
+      rd.fail(r["count"], "random_tasks.count", "more tasks than passable cells");
+  }
+}
+
+// map.terrain: a legend of characters and the map drawn with them, one character per cell. Cells drawn
+// blocked join map.blocked; every other cell takes its character's explore-time range.
+void read_terrain(const Reader& rd, const YAML::Node& t, Scenario& s) {
+  rd.check_keys(t, "map.terrain", "map.terrain");
+  if (!t["legend"] || !t["rows"]) rd.fail(t, "map.terrain", "needs legend and rows");
+  const YAML::Node legend = t["legend"];
+  if (!legend.IsMap() || legend.size() == 0)
+    rd.fail(legend, "map.terrain.legend", "expected a mapping of character to [min, max] or blocked, e.g. {'.': [1, 1]}");
+  rd.check_unique(legend, "map.terrain.legend");
+  constexpr ExploreRange kBlocked{0, 0};
+  std::map<char, ExploreRange> meaning;
+  for (const auto& kv : legend) {
+    const std::string ch = kv.first.Scalar();
+    if (ch.size() != 1 || ch[0] < '!' || ch[0] > '~')
+      rd.fail(kv.first, "map.terrain.legend", "'" + ch + "' is not one printable character");
+    const YAML::Node v = kv.second;
+    if (v.IsScalar()) {
+      rd.word(v, "map.terrain.legend", {"blocked"});
+      meaning[ch[0]] = kBlocked;
+      continue;
+    }
+    if (!v.IsSequence() || v.size() != 2) rd.fail(v, "map.terrain.legend", "expected [min, max] or blocked");
+    ExploreRange r;
+    r.min = rd.integer32(v[0], "map.terrain.legend", 1, 1000000);
+    r.max = rd.ordered_max(v[1], "map.terrain.legend", r.min, 1000000);
+    meaning[ch[0]] = r;
+  }
+  const YAML::Node rows = t["rows"];
+  if (!rows.IsSequence() || static_cast<int>(rows.size()) != s.height)
+    rd.fail(rows, "map.terrain.rows",
+            "expected a list of " + std::to_string(s.height) + " rows (map.height)" +
+                (rows.IsSequence() ? ", got " + std::to_string(rows.size()) : ""));
+  s.terrain.assign(static_cast<std::size_t>(s.width) * s.height, ExploreRange{});
+  for (int row = 0; row < s.height; ++row) {
+    const std::string line = rd.text(rows[row], "map.terrain.rows");
+    if (static_cast<int>(line.size()) != s.width)
+      rd.fail(rows[row], "map.terrain.rows",
+              "row " + std::to_string(row) + " has " + std::to_string(line.size()) + " characters, expected " +
+                  std::to_string(s.width) + " (map.width)");
+    for (int col = 0; col < s.width; ++col) {
+      const auto it = meaning.find(line[col]);
+      if (it == meaning.end())
+        rd.fail(rows[row], "map.terrain.rows",
+                "row " + std::to_string(row) + ", column " + std::to_string(col) + ": '" + line[col] +
+                    "' is not in the legend");
+      if (it->second.max == 0)
+        s.blocked.push_back({col, row});
+      else
+        s.terrain[static_cast<std::size_t>(row) * s.width + col] = it->second;
+    }
+  }
+}
+
+// Bounds on robot_radius + safety_margin, in cell radii (check_drivable).
+constexpr double kMaxBody = 0.35;
+constexpr double kMaxBodyInRubble = 0.32;
+void check_drivable(const Reader& rd, const YAML::Node& m, const Scenario& s);
+
+void read_motion(const Reader& rd, const YAML::Node& m, Scenario& s) {
+  const Options o = rd.section(m, "motion", "motion");
+  MotionConfig& c = s.motion;
+  auto real = [&](const char* key) { return o.real(key); };
+  auto integer = [&](const char* key) { return static_cast<int>(o.integer(key)); };
+  c.cell_radius = real("cell_radius");
+  c.robot_radius = real("robot_radius");
+  c.wheel_base = real("wheel_base");
+  c.max_speed = real("max_speed");
+  c.max_accel = real("max_accel");
+  c.time_step = real("time_step");
+  c.seconds_per_step = real("seconds_per_step");
+  c.decisions_per_step = integer("decisions_per_step");
+  c.sensor_range = real("sensor_range");
+  c.rays = integer("rays");
+  c.sense_every = integer("sense_every");
+  c.actuation_latency = integer("actuation_latency");
+  c.safety_margin = real("safety_margin");
+  c.avoidance = o.word("avoidance");
+  c.rubble_density = real("rubble_density");
+  if (!m) return;
+  if (const YAML::Node r = m["rubble"]) {
+    if (!r.IsSequence()) rd.fail(r, "motion.rubble", "expected a list of [col, row] cells");
+    for (const auto& cell : r) s.motion.rubble.push_back(rd.cell(cell, "motion.rubble", s.width, s.height));
+  }
+  // A robot must fit beside another one inside a cell, or passing and exploring side by side is impossible.
+  if (c.robot_radius > 0.25 * c.cell_radius)
+    rd.fail(m["robot_radius"] ? m["robot_radius"] : m, "motion.robot_radius",
+            "must be at most a quarter of motion.cell_radius so that two robots fit in one cell");
+  if (c.sensor_range < 2 * c.robot_radius + c.safety_margin)
+    rd.fail(m["sensor_range"] ? m["sensor_range"] : m, "motion.sensor_range",
+            "must reach beyond a neighbouring robot's body (2 robot radii plus the safety margin)");
+  check_drivable(rd, m, s);
+}
+
+// What the motion level needs to drive any crowd without contact or a stranded robot (docs/crowds.md):
+// combinations outside these bounds are refused here, not discovered an hour into a run.
+void check_drivable(const Reader& rd, const YAML::Node& m, const Scenario& s) {
+  const MotionConfig& c = s.motion;
+  // The key to point at: the first of `keys` the section gives, else the section.
+  auto at = [&](std::initializer_list<const char*> keys) -> std::pair<YAML::Node, std::string> {
+    for (const char* k : keys)
+      if (m[k]) return {m[k], std::string("motion.") + k};
+    return {m, std::string("motion.") + *keys.begin()};
+  };
+  auto fail = [&](std::initializer_list<const char*> keys, const std::string& msg) {
+    const auto [node, key] = at(keys);
+    rd.fail(node, key, msg);
+  };
+  auto num = [](double v) {
+    std::ostringstream os;
+    os << std::setprecision(3) << v;
+    return os.str();
+  };
+  const double body = c.robot_radius + c.safety_margin;
+  // A robot passes one standing on a cell's centre within 2 (radius + margin) + 0.1 cell radii of it
+  // (the crowd protocol), and that must stay well inside the cell (its inscribed circle is 0.87 radii).
+  if (body > kMaxBody * c.cell_radius)
+    fail({"safety_margin", "robot_radius"},
+         "robot_radius + safety_margin is " + num(body) + " m, more than " + num(kMaxBody) + " of motion.cell_radius (" +
+             num(kMaxBody * c.cell_radius) +
+             " m): a robot could not pass another one standing on a cell's centre without leaving the cell");
+  // Rubble pieces sit between the lanes from a cell's centre to its neighbours', clear of them by a body.
+  if ((c.rubble_density > 0 || !c.rubble.empty()) && body > kMaxBodyInRubble * c.cell_radius)
+    fail({"rubble_density", "rubble"},
+         "rubble needs robot_radius + safety_margin (" + num(body) + " m) of at most " + num(kMaxBodyInRubble) +
+             " of motion.cell_radius (" + num(kMaxBodyInRubble * c.cell_radius) +
+             " m): a rubble piece would not fit between a cell's lanes");
+  // The governor's guarantee: two robots driving at each other at full speed, first sensed when their
+  // centres are sensor_range + robot_radius apart, each brake to a stop within half the gap left
+  // between them (a robot new in view is sensed up to sense_every physics steps late, and acted on
+  // actuation_latency steps after that).
+  const int reaction_steps = c.sense_every + c.actuation_latency;
+  const double stop = c.max_speed * reaction_steps * c.time_step + c.max_speed * c.max_speed / (2 * c.max_accel);
+  const double half_gap = (c.sensor_range - body) / 2;
+  if (stop > half_gap)
+    fail({"max_speed"}, "a robot at " + num(c.max_speed) + " m/s needs " + num(stop) +
+                            " m to stop (reacting within sense_every + actuation_latency physics steps, braking at max_accel), more than " +
+                            num(half_gap) +
+                            " m, half the gap at which it first senses another robot: lower motion.max_speed or "
+                            "raise motion.max_accel or motion.sensor_range");
+}
+
+}  // namespace
+
+std::string Override::error(const std::string& key, const std::string& msg) const {
+  return where.empty() ? "--set " + key + ": error: " + msg : where + ": error: " + key + ": " + msg;
+}
+
+Override parse_override(const std::string& arg) {
+  const auto eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0) throw ScenarioError("--set " + arg + ": error: expected key.path=value");
+  Override o{arg.substr(0, eq), arg.substr(eq + 1)};
+  if (o.path.front() == '.' || o.path.back() == '.' || o.path.find("..") != std::string::npos)
+    throw ScenarioError("--set " + o.path + ": error: malformed key path");
+  return o;
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides, const Registry& registry) {
+  return parse_scenario(reading::read_file(path), path, overrides, registry);
+}
+
+std::vector<SchemaSection> scenario_schema(const Registry& registry) {
+  std::vector<SchemaSection> out = core_schema(registry);
+  for (const Registry::Section& c : registry.sections()) {
+    out.front().schema.section(c.name, "options of " + c.name + " (hexswarm list)");
+    out.push_back({c.name, *c.schema});
+  }
+  return out;
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& source, const std::vector<Override>& overrides,
+                        const Registry& registry) {
+  return reading::read_scenario(reading::load_yaml(text, source), source, overrides, registry);
+}
+
+Scenario reading::read_scenario(YAML::Node root, const std::string& source, const std::vector<Override>& overrides,
+                                const Registry& registry) {
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  for (const auto& o : overrides) reading::apply_override(root, o);
+  const Reader rd(source, overrides, scenario_schema(registry));
+  const Options top = rd.section(root, "", "");
+
+  Scenario s;
+  s.source = source;
+  s.name = root["name"] ? rd.text(root["name"], "name") : source;
+  s.seed = static_cast<std::uint64_t>(top.integer("seed"));
+  s.strategy = top.word("strategy");
+  s.task_allocation = top.word("task_allocation");
+  s.max_ticks = static_cast<int>(top.integer("max_ticks"));
+
+  if (!root["map"]) rd.fail(root, "map", "missing required key 'map'");
+  const YAML::Node map = root["map"];
+  const Options m_opts = rd.section(map, "map", "map");
+  s.width = static_cast<int>(m_opts.integer("width"));
+  s.height = static_cast<int>(m_opts.integer("height"));
+  if (const YAML::Node et = map["explore_time"]) {
+    if (!et.IsSequence() || et.size() != 2) rd.fail(et, "map.explore_time", "expected [min, max]");
+    s.explore_min = rd.integer32(et[0], "map.explore_time", 1, 1000000);
+    s.explore_max = rd.ordered_max(et[1], "map.explore_time", s.explore_min, 1000000);
+  }
+  if (const YAML::Node bl = map["blocked"]) {
+    if (!bl.IsSequence()) rd.fail(bl, "map.blocked", "expected a list of [col, row] cells");
+    for (const auto& c : bl) s.blocked.push_back(rd.cell(c, "map.blocked", s.width, s.height));
+  }
+  if (const YAML::Node t = map["terrain"]) {
+    if (map["explore_time"])
+      rd.fail(map["explore_time"], "map.explore_time",
+              "map.terrain's legend gives every cell its explore time; drop one of the two");
+    read_terrain(rd, t, s);
+  }
+
+  if (!root["robots"]) rd.fail(root, "robots", "missing required key 'robots'");
+  const YAML::Node robots = root["robots"];
+  // Three forms: one untyped or typed group {count, type, start}; a list of groups, each with its own
+  // start or none; or {groups: [...], start: ...}, a list of groups with the whole team's start.
+  std::vector<YAML::Node> group_nodes;
+  YAML::Node team_start;  // a default Node is a null one, which tests true: has_team_start says
+  bool has_team_start = false;
+  if (robots.IsSequence()) {
+    for (const auto& g : robots) group_nodes.push_back(g);
+  } else {
+    rd.check_keys(robots, "robots", "robots");
+    if (robots["groups"]) {
+      if (robots["count"] || robots["type"])
+        rd.fail(robots, "robots", "give either count and type, or groups, not both");
+      const YAML::Node groups = robots["groups"];
+      if (!groups.IsSequence()) rd.fail(groups, "robots.groups", "expected a list of {type, count} groups");
+      for (const auto& g : groups) group_nodes.push_back(g);
+    } else {
+      if (!robots["count"]) rd.fail(robots, "robots.count", "missing required key");
+      group_nodes.push_back(robots);
+    }
+    // reset, not operator=: yaml-cpp's = would write into the tree; and reset refuses a missing key.
+    has_team_start = static_cast<bool>(robots["start"]);
+    if (has_team_start) team_start.reset(robots["start"]);
+  }
+  if (group_nodes.empty()) rd.fail(robots, "robots", "needs at least one robot group");
+  const bool single = !robots.IsSequence() && !robots["groups"];
+  for (const YAML::Node& g : group_nodes) {
+    const Options group = rd.section(g, "robots", single ? "robots" : "robots[]");
+    RobotGroup read;
+    read.type = group.word("type");
+    read.count = static_cast<int>(group.integer("count"));
+    s.groups.push_back(std::move(read));
+  }
+  const HexMap m = build_map(s);
+  // A start: a mode, or one cell per robot it places.
+  auto read_start = [&](const YAML::Node& node, int robots_placed, StartMode& mode, std::vector<Offset>& cells) {
+    if (node.IsSequence()) {
+      mode = StartMode::Cells;
+      for (const auto& c : node) {
+        const Offset o = rd.cell(c, "robots.start", s.width, s.height);
+        if (m.blocked(m.id(o))) rd.fail(c, "robots.start", "start cell is blocked");
+        cells.push_back(o);
+      }
+      if (static_cast<int>(cells.size()) != robots_placed)
+        rd.fail(node, "robots.start",
+                "lists " + std::to_string(cells.size()) + " cells for " + std::to_string(robots_placed) + " robots");
+      return;
+    }
+    const std::string w = rd.word(node, "robots.start", {"line", "corner", "center"});
+    mode = w == "line" ? StartMode::Line : w == "center" ? StartMode::Center : StartMode::Corner;
+  };
+  if (has_team_start) read_start(team_start, s.robot_count(), s.start, s.start_cells);
+  if (!single)
+    for (std::size_t i = 0; i < group_nodes.size(); ++i)
+      if (const YAML::Node own = group_nodes[i]["start"]) {
+        RobotGroup& g = s.groups[i];
+        g.own_start = true;
+        read_start(own, g.count, g.start, g.start_cells);
+      }
+  if (s.robot_count() > m.passable_count())
+    rd.fail(robots, "robots.count",
+            std::to_string(s.robot_count()) + " robots do not fit on " + std::to_string(m.passable_count()) +
+                " passable cells");
+
+  const Options comm = rd.section(root["comm"], "comm", "comm");
+  s.comm.range = static_cast<int>(comm.integer("range"));
+  s.comm.hop_latency = static_cast<int>(comm.integer("hop_latency"));
+  s.comm.loss = comm.real("loss");
+  s.comm.hello_timeout = static_cast<int>(comm.integer("hello_timeout"));
+  s.comm.share = comm.word("share") == "global" ? Share::Global : Share::Network;
+
+  const YAML::Node r = root["render"];
+  const Options render = rd.section(r, "render", "render");
+  s.render.every = static_cast<int>(render.integer("every"));
+  s.render.cell_ids = render.boolean("cell_ids");
+  if (r && r["size"]) {
+    const YAML::Node size = r["size"];
+    if (!size.IsSequence() || size.size() != 2) rd.fail(size, "render.size", "expected [width, height] in pixels");
+    s.render.width = rd.integer32(size[0], "render.size", 64, 8192);
+    s.render.height = rd.integer32(size[1], "render.size", 64, 8192);
+  }
+
+  if (const YAML::Node f = root["failures"]) {
+    // A list of {robot, at} (scheduled) and at most one {rate} (random), e.g. [{robot: 3, at: 120}, {rate: 0.001}].
+    if (!f.IsSequence()) rd.fail(f, "failures", "expected a list of {robot: ID, at: TICK} and {rate: P}");
+    bool has_rate = false;
+    for (const auto& item : f) {
+      const Options failure = rd.section(item, "failures", "failures[]");
+      if (item["rate"]) {
+        if (has_rate || item["robot"] || item["at"]) rd.fail(item, "failures.rate", "give one {rate: P} on its own");
+        s.failures.rate = failure.real("rate");
+        has_rate = true;
+        continue;
+      }
+      if (!item["robot"] || !item["at"]) rd.fail(item, "failures", "a scheduled failure needs robot and at");
+      s.failures.scheduled.push_back({rd.integer32(item["robot"], "failures.robot", 0, s.robot_count() - 1),
+                                      static_cast<Tick>(failure.integer("at"))});
+    }
+  }
+  read_motion(rd, root["motion"], s);
+  read_tasks(rd, root, s, m);
+  for (const Registry::Section& c : registry.sections())
+    s.components.emplace(c.name, rd.section(root[c.name], c.name, c.name));
+  return s;
+}
+
+namespace {
+
+// A key's path as `hexswarm keys` prints it: "comm.range", "tasks[].cell", "seed".
+std::string key_path(const std::string& section, const std::string& key) {
+  return section.empty() ? key : section + "." + key;
+}
+
+struct KeyRow {
+  std::string path, type, fallback, range, doc;
+};
+
+std::vector<KeyRow> key_rows(const Registry& registry, const std::string& only) {
+  std::vector<KeyRow> rows;
+  bool found = only.empty();
+  for (const SchemaSection& sec : scenario_schema(registry)) {
+    // A list's items belong to the list's section: `keys tasks` lists tasks[].cell.
+    const std::string name = item_schema(sec.path) ? sec.path.substr(0, sec.path.size() - 2) : sec.path;
+    if (!only.empty() && name != only) continue;
+    found = true;
+    for (const OptionSpec& spec : sec.schema.specs()) {
+      if (spec.type == OptionType::Section) continue;  // its keys follow under its own name
+      rows.push_back(
+          {key_path(sec.path, spec.key), spec.type_text(), spec.default_as_text(), spec.range_as_text(), spec.doc});
+    }
+  }
+  if (!found) {
+    std::vector<std::string> names;
+    for (const SchemaSection& sec : scenario_schema(registry))
+      if (!sec.path.empty() && !item_schema(sec.path)) names.push_back(sec.path);
+    throw ScenarioError("keys: error: no section '" + only + "'" + suggestion(only, names));
+  }
+  return rows;
+}
+
+}  // namespace
+
+std::string keys_listing(const Registry& registry, const std::string& section) {
+  const auto rows = key_rows(registry, section);
+  std::size_t w[4] = {0, 0, 0, 0};
+  for (const KeyRow& r : rows) {
+    w[0] = std::max(w[0], r.path.size());
+    w[1] = std::max(w[1], r.type.size());
+    w[2] = std::max(w[2], r.fallback.size());
+    w[3] = std::max(w[3], r.range.size());
+  }
+  std::string out;
+  for (const KeyRow& r : rows) {
+    const std::string* cols[4] = {&r.path, &r.type, &r.fallback, &r.range};
+    for (int i = 0; i < 4; ++i) out += *cols[i] + std::string(w[i] - cols[i]->size() + 2, ' ');
+    out += r.doc + "\n";
+  }
+  return out;
+}
+
+std::string keys_markdown(const Registry& registry) {
+  std::string out =
+      "# Scenario keys\n\n"
+      "Every key a scenario file may hold, with its type, default, range or choices. Generated by\n"
+      "`hexswarm keys --markdown`; a test fails when this page and the program differ. A key written\n"
+      "`tasks[].cell` is a key of each item of the list `tasks`. Unknown keys are an error.\n\n"
+      "| key | type | default | range or choices | meaning |\n|---|---|---|---|---|\n";
+  auto cell = [](std::string text) {
+    std::string escaped;
+    for (char c : text) escaped += c == '|' ? std::string("\\|") : std::string(1, c);
+    return escaped;
+  };
+  for (const KeyRow& r : key_rows(registry, ""))
+    out += "| `" + r.path + "` | " + cell(r.type) + " | " + cell(r.fallback) + " | " + cell(r.range) + " | " +
+           cell(r.doc) + " |\n";
+  return out;
+}
+
+}  // namespace hexswarm

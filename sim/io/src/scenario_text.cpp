@@ -1,0 +1,65 @@
+// The imported city as a scenario file (docs/scenario-keys.md): flow-style lists so that a city of a
+// hundred robots and tasks stays readable, the terrain as its rows of characters.
+#include <iomanip>
+#include <numbers>
+#include <sstream>
+
+#include "hexswarm/io/rcrs_import.hpp"
+
+namespace hexswarm {
+namespace {
+
+std::string cell(Offset o) { return "[" + std::to_string(o.col) + ", " + std::to_string(o.row) + "]"; }
+
+// A YAML key for a legend character: quoted, since '.', '#' and others mean something to YAML.
+std::string symbol_key(char c) { return std::string("'") + c + "'"; }
+
+}  // namespace
+
+std::string scenario_text(const RcrsImport& city, const std::vector<std::string>& provenance) {
+  std::ostringstream os;
+  for (const std::string& line : provenance) os << "# " << line << "\n";
+  os << "#\n# What the import noted:\n";
+  if (city.notes.empty()) os << "#   nothing\n";
+  for (const std::string& note : city.notes) os << "#   " << note << "\n";
+  os << "# Areas: " << city.buildings << " buildings, " << city.roads << " roads, " << city.spaces << " spaces. Cells: "
+     << city.road_cells << " road, " << city.building_cells << " building, " << city.blocked_cells << " blocked ("
+     << city.dropped_cells << " of them cut off).\n";
+  os << "name: " << city.name << "\n";
+  os << "map:\n  width: " << city.width << "\n  height: " << city.height << "\n  terrain:\n    legend:\n";
+  for (const TerrainClass& t : city.legend) {
+    os << "      " << symbol_key(t.symbol) << ": ";
+    if (t.blocked)
+      os << "blocked";
+    else
+      os << "[" << t.min << ", " << t.max << "]";
+    os << "  # " << t.meaning << "\n";
+  }
+  os << "    rows:\n";
+  for (const std::string& row : city.rows) os << "      - \"" << row << "\"\n";
+  // The motion level in the city's own metres: a cell's centre to its corner.
+  os << "motion:\n  cell_radius: " << std::setprecision(6) << city.cell / std::numbers::sqrt3 << "\n";
+  if (!city.groups.empty()) {
+    os << "robots:\n";
+    if (!city.team_start.empty()) os << "  start: " << city.team_start << "\n  groups:\n";
+    for (const ImportedGroup& g : city.groups) {
+      os << "  - type: " << g.type << "\n    count: " << g.count << "\n";
+      if (g.start.empty()) continue;
+      os << "    start: [";
+      for (std::size_t i = 0; i < g.start.size(); ++i) os << (i ? ", " : "") << cell(g.start[i]);
+      os << "]\n";
+    }
+  }
+  if (!city.tasks.empty()) {
+    os << "tasks:\n";
+    for (const ImportedTask& t : city.tasks) {
+      os << "  - {cell: " << cell(t.cell) << ", needs: {";
+      for (std::size_t i = 0; i < t.needs.size(); ++i)
+        os << (i ? ", " : "") << t.needs[i].first << ": " << t.needs[i].second;
+      os << "}, duration: " << t.duration << "}  # " << t.origin << "\n";
+    }
+  }
+  return os.str();
+}
+
+}  // namespace hexswarm
