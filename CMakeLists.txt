@@ -53,7 +53,7 @@ endif()
 # dependencies say which), and its headers are included as hexswarm/<floor>/... Behaviours and rendering
 # stand side by side on the api. docs/architecture.md's table of floors and the layering test are made
 # from these targets (cmake/layers.cmake).
-set(hexswarm_floors sim/core robots sim/radio sim/api behaviors render sim/engine sim/io)
+set(hexswarm_floors sim/core robots sim/radio sim/api behaviors render sim/engine sim/io sim/usecases)
 
 if(HEXSWARM_FUZZ)
   # Our code instrumented for coverage and checked by ASan and UBSan; the fuzzer links its own main.
@@ -63,7 +63,7 @@ if(HEXSWARM_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
   foreach(floor IN LISTS hexswarm_floors)
-    if(NOT floor STREQUAL "render")
+    if(NOT floor MATCHES "render|usecases")
       add_subdirectory(${floor})
     endif()
   endforeach()

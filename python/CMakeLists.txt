@@ -7,8 +7,8 @@
 pybind11_add_module(hexswarm_python MODULE NO_EXTRAS src/module.cpp)
 set_target_properties(hexswarm_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY
                       "${PROJECT_BINARY_DIR}/python/hexswarm")
-target_link_libraries(hexswarm_python PRIVATE hexswarm::behaviors hexswarm::io
-                      hexswarm::render hexswarm_warnings)
+target_link_libraries(hexswarm_python PRIVATE hexswarm::behaviors hexswarm::usecases
+                      hexswarm_warnings)
 # The package's Python files beside the extension, copied whenever they change.
 file(GLOB python_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/hexswarm/*.py")
 foreach(source IN LISTS python_sources)

@@ -12,7 +12,7 @@ add_library(hexswarm_render src/osmesa_canvas.cpp src/png.cpp src/scene.cpp src/
             "${viewer_assets_cpp}")
 add_library(hexswarm::render ALIAS hexswarm_render)
 set_target_properties(hexswarm_render PROPERTIES HEXSWARM_FLOOR
-  "frames and charts from a Frame and plain series, PNG files, the replay viewer's files: a leaf nothing else uses")
+  "frames and charts from a Frame and plain series, PNG files, the replay viewer's files")
 target_include_directories(hexswarm_render PUBLIC include)
 target_link_libraries(hexswarm_render
   PUBLIC hexswarm::api

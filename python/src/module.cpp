@@ -13,14 +13,13 @@
 #include <vector>
 
 #include "hexswarm/behaviors/components.hpp"
-#include "hexswarm/render/chart.hpp"
-#include "hexswarm/render/scene.hpp"
-#include "hexswarm/engine/batch.hpp"
 #include "hexswarm/engine/grid_run.hpp"
 #include "hexswarm/io/report.hpp"
-#include "hexswarm/engine/runner.hpp"
 #include "hexswarm/io/scenario_reader.hpp"
-#include "hexswarm/io/sweep.hpp"
+#include "hexswarm/usecases/checks.hpp"
+#include "hexswarm/usecases/compare.hpp"
+#include "hexswarm/usecases/run.hpp"
+#include "hexswarm/usecases/sweep.hpp"
 
 namespace py = pybind11;
 namespace hs = hexswarm;
@@ -222,48 +221,24 @@ RunOutput output_of(const hs::RunResult& r) {
 // One run: a registered strategy by name, or a Python strategy object, with the GIL released.
 RunOutput run(const hs::Scenario& base, const py::object& strategy, const std::string& level,
               std::optional<std::uint64_t> seed, std::optional<std::string> frames_dir) {
-  if (std::find(hs::run_levels().begin(), hs::run_levels().end(), level) == hs::run_levels().end())
-    throw hs::ScenarioError("level: error: unknown level '" + level +
-                            "'; expected one of: " + hs::join(hs::run_levels()));
+  hs::usecases::check_level("level", level);
   hs::Scenario sc = base;
   if (seed) sc.seed = *seed;
   std::unique_ptr<PyStrategy> own;
-  std::string name;
   if (strategy.is_none() || py::isinstance<py::str>(strategy)) {
-    name = strategy.is_none() ? sc.strategy : strategy.cast<std::string>();
-    if (!registry().strategy(name))
-      throw hs::ScenarioError("strategy: error: unknown strategy '" + name + "'" +
-                              hs::suggestion(name, registry().strategy_names(),
-                                             "; expected one of: " + hs::join(registry().strategy_names())));
+    if (!strategy.is_none()) sc.strategy = strategy.cast<std::string>();
+    hs::usecases::check_strategy(registry(), "strategy", sc.strategy);
   } else {
     own = std::make_unique<PyStrategy>(strategy, name_of(strategy), global_of(strategy));
+    sc.strategy = own->name();
   }
-  sc.strategy = own ? own->name() : name;
-  std::unique_ptr<hs::render::PngFrameRecorder> recorder;
-  if (frames_dir)
-    recorder = std::make_unique<hs::render::PngFrameRecorder>(*frames_dir, sc.render.width, sc.render.height,
-                                                              sc.name + " / " + sc.strategy, sc.render.cell_ids);
-  RunOutput out;
-  {
-    py::gil_scoped_release release;
-    hs::RunOptions options;
-    options.frames = recorder.get();
-    const hs::RunResult r = own ? hs::run_strategy(registry(), level, sc, *own, options)
-                                : hs::run_registered(registry(), level, sc, name, options);
-    out = output_of(r);
-    if (recorder) out.frames = recorder->finish();
-  }
+  hs::usecases::Recording recording;
+  if (frames_dir) recording.frames_dir = *frames_dir;
+  py::gil_scoped_release release;
+  const hs::usecases::RunOutcome o = hs::usecases::run_recorded(registry(), sc, level, own.get(), recording, {});
+  RunOutput out = output_of(o.result);
+  out.frames = o.frames;
   return out;
-}
-
-// A comparison's run: a registered strategy at a level; a sweep job's, with the trace when it has one.
-hs::RunResult run_variant(const hs::Scenario& s, const hs::Variant& v) {
-  return hs::run_registered(registry(), v.level, s, v.strategy);
-}
-hs::RunResult run_job_variant(const hs::Scenario& s, const hs::Variant& v, hs::FrameSink* trace) {
-  hs::RunOptions options;
-  options.trace = trace;
-  return hs::run_registered(registry(), v.level, s, v.strategy, options);
 }
 
 }  // namespace
@@ -450,36 +425,26 @@ PYBIND11_MODULE(_core, m) {
       "compare",
       [](const hs::Scenario& sc, const std::vector<std::string>& strategies, const std::vector<std::string>& levels,
          int runs, unsigned threads) {
-        std::vector<hs::Variant> variants;
-        std::vector<std::string> labels;
-        for (const auto& s : strategies) {
-          if (!registry().strategy(s))
-            throw hs::ScenarioError("strategies: error: unknown strategy '" + s + "'" +
-                                    hs::suggestion(s, registry().strategy_names()));
-          for (const auto& l : levels) {
-            variants.push_back({s, l});
-            labels.push_back(variants.back().label());
-          }
-        }
-        std::string compare_json, coverage_csv;
+        hs::usecases::CompareRequest request;
+        request.strategies = strategies;
+        request.levels = levels;
+        request.runs = runs;
+        request.threads = threads;
+        hs::usecases::check_compare(registry(), request);
+        hs::usecases::Comparison c;
         {
           py::gil_scoped_release release;
-          const auto results = hs::run_paired(sc, variants, runs, run_variant, threads);
-          compare_json = hs::compare_json(sc.name, labels, results);
-          coverage_csv = hs::compare_coverage_csv(labels, hs::coverage_bands(results));
+          c = hs::usecases::compare(registry(), sc, request);
         }
-        return py::make_tuple(compare_json, coverage_csv);
+        return py::make_tuple(c.json, c.coverage_csv);
       },
       py::arg("scenario"), py::arg("strategies"), py::arg("levels"), py::arg("runs"), py::arg("threads"));
 
   m.def(
       "plan_sweep",
       [](const std::string& file, const std::string& out, bool retry_failed) {
-        const hs::SweepSpec spec = hs::read_sweep(file, registry(), hs::run_levels());
-        const hs::sweep::Plan plan = hs::sweep::make_plan(spec, out);
-        hs::sweep::write_plan(plan);
         std::vector<std::string> todo;
-        for (const auto& job : hs::sweep::jobs_to_run(plan, retry_failed)) todo.push_back(job.id);
+        for (const auto& job : hs::usecases::plan_sweep(registry(), file, out, retry_failed).todo) todo.push_back(job.id);
         return todo;
       },
       py::arg("file"), py::arg("out"), py::arg("retry_failed"),
@@ -490,21 +455,20 @@ PYBIND11_MODULE(_core, m) {
         const hs::sweep::Plan plan = hs::sweep::read_plan(dir);
         const hs::sweep::Job& job = hs::sweep::find_job(plan, id);
         py::gil_scoped_release release;
-        return hs::sweep::run_job(plan, job, registry(), run_job_variant);
+        return hs::usecases::run_planned_job(registry(), plan, job, nullptr) != hs::usecases::JobEnd::Failed;
       },
       py::arg("dir"), py::arg("id"), "runs one job of a planned sweep; False when it failed (see its error.json)");
   m.def(
       "gather",
       [](const std::string& dir) {
-        const hs::sweep::Plan plan = hs::sweep::read_plan(dir);
-        hs::sweep::Gathered g;
+        hs::usecases::GatherOutcome o;
         {
           py::gil_scoped_release release;
-          g = hs::sweep::gather(plan);
+          o = hs::usecases::gather_into(dir);
         }
-        return py::make_tuple(g.done, g.failed, g.pending);
+        return py::make_tuple(o.gathered.done, o.gathered.failed, o.gathered.pending);
       },
-      py::arg("dir"), "writes DIR/runs.csv and DIR/table.csv; returns (done, failed, pending)");
+      py::arg("dir"), "writes DIR/runs.csv, DIR/table.csv and DIR/charts/; returns (done, failed, pending)");
 
   m.def("listing", [] { return registry().listing(); });
   m.def("strategy_names", [] { return registry().strategy_names(); });

@@ -121,12 +121,12 @@ void draw_coverage_chart(Canvas& canvas, const std::vector<CoverageSeries>& seri
 namespace {
 
 template <class Draw>
-void write_chart(const std::string& path, Draw draw) {
+std::string chart_png(Draw draw) {
   auto canvas = make_offscreen_canvas(1280, 720);
   draw(*canvas);
   std::vector<std::uint8_t> rgba;
   canvas->read(rgba);
-  write_png(path, rgba, canvas->width(), canvas->height());
+  return encode_png(rgba, canvas->width(), canvas->height());
 }
 
 std::string short_number(double v) {
@@ -150,9 +150,8 @@ void legend(Canvas& canvas, const std::vector<std::string>& names, float right, 
 
 }  // namespace
 
-void write_coverage_chart(const std::string& path, const std::vector<CoverageSeries>& series,
-                          const std::string& title) {
-  write_chart(path, [&](Canvas& c) { draw_coverage_chart(c, series, title); });
+std::string coverage_chart_png(const std::vector<CoverageSeries>& series, const std::string& title) {
+  return chart_png([&](Canvas& c) { draw_coverage_chart(c, series, title); });
 }
 
 void draw_axis_chart(Canvas& canvas, const AxisChart& chart) {
@@ -275,12 +274,12 @@ void draw_heat_map(Canvas& canvas, const HeatMap& map) {
   canvas.text(10, top - 24, map.y_axis, 1.8f, ink);
 }
 
-void write_axis_chart(const std::string& path, const AxisChart& chart) {
-  write_chart(path, [&](Canvas& c) { draw_axis_chart(c, chart); });
+std::string axis_chart_png(const AxisChart& chart) {
+  return chart_png([&](Canvas& c) { draw_axis_chart(c, chart); });
 }
 
-void write_heat_map(const std::string& path, const HeatMap& map) {
-  write_chart(path, [&](Canvas& c) { draw_heat_map(c, map); });
+std::string heat_map_png(const HeatMap& map) {
+  return chart_png([&](Canvas& c) { draw_heat_map(c, map); });
 }
 
 }  // namespace hexswarm::render

@@ -2,29 +2,30 @@
 
 #include <png.h>
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <stdexcept>
+
+#include "hexswarm/core/files.hpp"
 
 namespace hexswarm::render {
 
-void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, int width, int height) {
-  // Written under a temporary name and renamed when complete: a failure (a full disk) leaves no half a
-  // picture under the final name, and removes its temporary.
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+namespace {
+
+void append_bytes(png_structp png, png_bytep data, png_size_t length) {
+  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), length);
+}
+
+}  // namespace
+
+std::string encode_png(const std::vector<std::uint8_t>& rgba, int width, int height) {
+  std::string out;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info || setjmp(png_jmpbuf(png))) {
-    const int error = errno;
     png_destroy_write_struct(&png, &info);
-    std::fclose(f);
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + path + ": " + std::strerror(error));
+    throw std::runtime_error("cannot encode a PNG image");
   }
-  png_init_io(png, f);
+  png_set_write_fn(png, &out, append_bytes, nullptr);
   // Fast settings: frames are many and big; their size matters less than the time to write them.
   png_set_compression_level(png, 1);
   png_set_filter(png, 0, PNG_FILTER_NONE);
@@ -35,11 +36,11 @@ void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, i
     png_write_row(png, const_cast<png_bytep>(rgba.data() + static_cast<std::size_t>(y) * width * 4));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fclose(f) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + path + ": " + std::strerror(error));
-  }
+  return out;
+}
+
+void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, int width, int height) {
+  write_file_atomically(path, encode_png(rgba, width, height));
 }
 
 PngSequence::PngSequence(std::string dir, std::size_t queue)

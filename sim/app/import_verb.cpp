@@ -1,20 +1,19 @@
-#include "import_verb.hpp"
-
+// `hexswarm import rcrs MAP.gml`: a RoboCup Rescue city as a scenario file (docs/rcrs.md).
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 
-#include "hexswarm/behaviors/components.hpp"
-#include "hexswarm/io/scenario_reader.hpp"
+#include "hexswarm/usecases/import.hpp"
+#include "verbs.hpp"
 
 namespace hexswarm::app {
 namespace {
 
 // The comment block's first lines: how the file was made, from which files, and under which licence.
-std::vector<std::string> provenance(const ImportArgs& a, int argc, char** argv) {
+std::vector<std::string> made_by(const usecases::RcrsRequest& a, const std::vector<std::string>& argv) {
   std::string command = "hexswarm";
-  for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+  for (std::size_t i = 1; i < argv.size(); ++i) command += " " + argv[i];
   auto file = [](const std::string& path) {
     std::error_code ec;
     const auto size = std::filesystem::file_size(path, ec);
@@ -31,9 +30,28 @@ std::vector<std::string> provenance(const ImportArgs& a, int argc, char** argv) 
   return lines;
 }
 
+int run(const usecases::RcrsRequest& a) {
+  const usecases::ImportedCity imported = usecases::import_rcrs_city(registry(), a);
+  const RcrsImport& city = imported.city;
+  for (const std::string& note : city.notes) std::cerr << "import: " << note << "\n";
+  int robots = 0;
+  for (const ImportedGroup& g : city.groups) robots += g.count;
+  std::cerr << "import: " << city.name << ": " << city.width << " x " << city.height << " cells (" << city.road_cells
+            << " road, " << city.building_cells << " building, " << city.blocked_cells << " blocked), " << robots
+            << " robots in " << city.groups.size() << " groups, " << city.tasks.size()
+            << (city.tasks.size() == 1 ? " task\n" : " tasks\n");
+  if (a.out.empty())
+    std::cout << imported.text;
+  else
+    std::cerr << "wrote " << a.out << "\n";
+  return 0;
+}
+
 }  // namespace
 
-CLI::App* add_import(CLI::App& app, ImportArgs& a) {
+Verb add_import(CLI::App& app, const std::vector<std::string>& argv) {
+  auto request = std::make_shared<usecases::RcrsRequest>();
+  usecases::RcrsRequest& a = *request;
   CLI::App* import = app.add_subcommand("import", "make a scenario from another simulator's map");
   import->require_subcommand(1);
   CLI::App* rcrs = import->add_subcommand("rcrs", "a RoboCup Rescue map.gml (and scenario.xml) as a scenario file");
@@ -78,39 +96,10 @@ CLI::App* add_import(CLI::App& app, ImportArgs& a) {
       ->capture_default_str();
   rcrs->add_option("--name", a.name, "the scenario's name (default: the city's folder, maps/<city>/map/map.gml)");
   rcrs->add_option("--out", a.out, "the scenario file to write (default: standard output)")->type_name("FILE.yaml");
-  return rcrs;
-}
-
-int run_import(const ImportArgs& a, int argc, char** argv) {
-  RcrsImport city = import_rcrs(a.map, a.scenario, a.options);
-  if (!a.name.empty()) city.name = a.name;
-  const std::string text = scenario_text(city, provenance(a, argc, argv));
-  // Loaded as any scenario would be, so that a file the reader would refuse is never written.
-  if (!city.groups.empty()) parse_scenario(text, a.out.empty() ? "<import>" : a.out, {}, shipped_components());
-  for (const std::string& note : city.notes) std::cerr << "import: " << note << "\n";
-  int robots = 0;
-  for (const ImportedGroup& g : city.groups) robots += g.count;
-  std::cerr << "import: " << city.name << ": " << city.width << " x " << city.height << " cells (" << city.road_cells
-            << " road, " << city.building_cells << " building, " << city.blocked_cells << " blocked), " << robots
-            << " robots in " << city.groups.size() << " groups, " << city.tasks.size()
-            << (city.tasks.size() == 1 ? " task\n" : " tasks\n");
-  if (a.out.empty()) {
-    std::cout << text;
-    return 0;
-  }
-  const std::filesystem::path out(a.out), tmp = a.out + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f.flush()) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + tmp.string());
-    }
-  }
-  std::filesystem::rename(tmp, out);
-  std::cerr << "wrote " << a.out << "\n";
-  return 0;
+  return {rcrs, [request, argv] {
+    request->made_by = made_by(*request, argv);
+    return run(*request);
+  }};
 }
 
 }  // namespace hexswarm::app

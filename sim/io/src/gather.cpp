@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "hexswarm/core/files.hpp"
 #include "hexswarm/io/report.hpp"
 #include "hexswarm/io/sweep.hpp"
 
@@ -253,7 +254,7 @@ Gathered gather(const Plan& plan) {
     }
     begin = end;
   }
-  write_outputs(plan.dir, {{"runs.csv", runs_csv}, {"table.csv", table_csv}});
+  write_files_atomically(plan.dir, {{"runs.csv", runs_csv}, {"table.csv", table_csv}});
 
   for (std::size_t a = 0; a < plan.axes.size(); ++a) {
     AxisChart c;

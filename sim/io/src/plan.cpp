@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "hexswarm/core/files.hpp"
 #include "hexswarm/engine/grid_run.hpp"
 #include "hexswarm/io/report.hpp"
 #include "hexswarm/io/sweep.hpp"
@@ -18,13 +19,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int kFormat = 1;
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string padded(std::size_t value, std::size_t width) {
   std::string s = std::to_string(value);
@@ -92,12 +86,7 @@ void write_job_dir(const Plan& plan, const Job& job, const fs::path& tmp,
                    const std::vector<std::pair<std::string, std::string>>& files) {
   const fs::path final_dir = fs::path(plan.dir) / "runs" / job.id;
   try {
-    for (const auto& [name, text] : files) {
-      std::ofstream out(tmp / name, std::ios::binary);
-      out << text;
-      out.close();
-      if (!out) throw std::runtime_error("cannot write " + (tmp / name).string());
-    }
+    write_files_atomically(tmp, std::map<std::string, std::string>(files.begin(), files.end()));
     std::error_code ec;
     if (fs::exists(final_dir / "error.json", ec)) fs::remove_all(final_dir);
     fs::rename(tmp, final_dir, ec);
@@ -153,7 +142,7 @@ void write_plan(const Plan& plan) {
   std::error_code ec;
   if (fs::exists(dir / "plan.jsonl", ec)) {
     for (const auto& [name, text] : files)
-      if (read_text(dir / name) != text)
+      if (!fs::is_regular_file(dir / name, ec) || read_file(dir / name) != text)
         throw ScenarioError(plan.dir +
                             ": error: holds the plan of another sweep, or of this one before it was "
                             "edited (" +
@@ -161,7 +150,7 @@ void write_plan(const Plan& plan) {
     return;
   }
   std::map<std::string, std::string> out(files.begin(), files.end());
-  write_outputs(plan.dir, out);
+  write_files_atomically(plan.dir, out);
 }
 
 Plan read_plan(const std::string& dir) {
@@ -172,7 +161,7 @@ Plan read_plan(const std::string& dir) {
   Plan plan;
   plan.dir = dir;
   try {
-    const auto meta = nlohmann::ordered_json::parse(read_text(d / "sweep.json"));
+    const auto meta = nlohmann::ordered_json::parse(read_file(d / "sweep.json"));
     if (meta.at("format").get<int>() != kFormat)
       throw ScenarioError((d / "sweep.json").string() + ": error: written by another version of hexswarm");
     plan.scenario_source = meta.at("scenario").get<std::string>();
@@ -185,7 +174,7 @@ Plan read_plan(const std::string& dir) {
   } catch (const nlohmann::json::exception& e) {
     throw ScenarioError((d / "sweep.json").string() + ": error: " + e.what());
   }
-  plan.scenario_text = read_text(d / "scenario.yaml");
+  plan.scenario_text = read_file(d / "scenario.yaml");
   std::ifstream in(d / "plan.jsonl");
   int line_no = 0;
   for (std::string line; std::getline(in, line);) {

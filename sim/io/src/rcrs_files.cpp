@@ -9,6 +9,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "hexswarm/core/files.hpp"
 #include "hexswarm/io/rcrs_import.hpp"
 
 namespace hexswarm::rcrs {
@@ -19,11 +20,11 @@ namespace {
 class XmlFile {
  public:
   explicit XmlFile(std::string path) : path_(std::move(path)) {
-    std::ifstream in(path_, std::ios::binary);
-    if (!in) throw ImportError(path_ + ": error: cannot open the file");
-    std::stringstream text;
-    text << in.rdbuf();
-    text_ = text.str();
+    try {
+      text_ = read_file(path_);
+    } catch (const FileError& e) {
+      throw ImportError(e.what());
+    }
     for (std::size_t i = 0; i < text_.size(); ++i)
       if (text_[i] == '\n') newlines_.push_back(static_cast<std::ptrdiff_t>(i));
     const pugi::xml_parse_result r = doc_.load_buffer(text_.data(), text_.size());

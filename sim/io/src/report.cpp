@@ -270,6 +270,41 @@ std::string coverage_csv(const RunResult& r) {
   return out;
 }
 
+CompareHeadlines compare_headlines(const std::vector<std::string>& strategies,
+                                   const std::vector<std::vector<RunResult>>& runs) {
+  CompareHeadlines out;
+  for (std::size_t s = 0; s < strategies.size(); ++s) {
+    const auto& rs = runs[s];
+    VariantHeadline h;
+    h.label = strategies[s];
+    h.runs = static_cast<int>(rs.size());
+    // Completion figures are over the runs that completed (with failures, some may end all_failed).
+    std::vector<RunResult> done;
+    std::copy_if(rs.begin(), rs.end(), std::back_inserter(done), [](const RunResult& r) { return r.completed; });
+    h.completed = static_cast<int>(done.size());
+    // In grid steps; at the motion level completion_seconds / seconds_per_step, the timing the grid model assumes.
+    h.completion = describe(field(done, completion_steps));
+    h.over_bound = describe(field(done, ratio_to_bound));
+    h.connected = describe(field(rs, [](const RunResult& r) { return r.connected_fraction; }));
+    out.variants.push_back(h);
+  }
+  for (std::size_t a = 0; a < strategies.size(); ++a) {
+    for (std::size_t b = a + 1; b < strategies.size(); ++b) {
+      std::vector<double> per_seed;
+      double sa = 0, sb = 0;
+      for (std::size_t i = 0; i < runs[a].size(); ++i) {
+        if (!runs[a][i].completed || !runs[b][i].completed) continue;
+        per_seed.push_back(completion_steps(runs[a][i]) / std::max(1.0, completion_steps(runs[b][i])));
+        sa += completion_steps(runs[a][i]);
+        sb += completion_steps(runs[b][i]);
+      }
+      out.ratios.push_back({strategies[a] + "/" + strategies[b], describe(per_seed), static_cast<int>(per_seed.size()),
+                            sb > 0 ? sa / sb : 0.0});
+    }
+  }
+  return out;
+}
+
 std::string compare_json(const std::string& scenario, const std::vector<std::string>& strategies,
                          const std::vector<std::vector<RunResult>>& runs) {
   nlohmann::ordered_json j;
@@ -278,22 +313,22 @@ std::string compare_json(const std::string& scenario, const std::vector<std::str
   // The paired seeds, every one from first to last.
   if (!runs.empty() && !runs.front().empty())
     j["seeds"] = {{"first", runs.front().front().seed}, {"last", runs.front().back().seed}};
+  const CompareHeadlines headlines = compare_headlines(strategies, runs);
   nlohmann::ordered_json per;
   for (std::size_t s = 0; s < strategies.size(); ++s) {
     const auto& rs = runs[s];
+    const VariantHeadline& h = headlines.variants[s];
     nlohmann::ordered_json e;
     if (!rs.empty() && !rs.front().strategy_note.empty()) e["note"] = rs.front().strategy_note;
-    e["runs"] = rs.size();
-    e["completed"] = std::count_if(rs.begin(), rs.end(), [](const RunResult& r) { return r.completed; });
+    e["runs"] = h.runs;
+    e["completed"] = h.completed;
     e["level"] = rs.empty() || !rs.front().motion ? "grid" : "motion";
     e["comm_share"] = rs.empty() ? "" : rs.front().share;
-    // Completion figures are over the runs that completed (with failures, some may end all_failed).
     std::vector<RunResult> done;
     std::copy_if(rs.begin(), rs.end(), std::back_inserter(done), [](const RunResult& r) { return r.completed; });
-    // In grid steps; at the motion level completion_seconds / seconds_per_step, the timing the grid model assumes.
-    e["completion_time"] = stat_json(describe(field(done, completion_steps)));
+    e["completion_time"] = stat_json(h.completion);
     e["lower_bound"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.lower_bound); })));
-    e["completion_over_lower_bound"] = stat_json(describe(field(done, ratio_to_bound)));
+    e["completion_over_lower_bound"] = stat_json(h.over_bound);
     e["runs_below_lower_bound"] =
         std::count_if(done.begin(), done.end(), [](const RunResult& r) { return completion_steps(r) < r.lower_bound; });
     e["robots_failed"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.robots_failed); })));
@@ -308,7 +343,7 @@ std::string compare_json(const std::string& scenario, const std::vector<std::str
     e["false_delistings"] =
         stat_json(describe(field(rs, [](const RunResult& r) { return double(r.false_delistings); })));
     e["overlap_cells"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.overlap_cells); })));
-    e["connected_fraction"] = stat_json(describe(field(rs, [](const RunResult& r) { return r.connected_fraction; })));
+    e["connected_fraction"] = stat_json(h.connected);
     e["largest_network_share"] =
         stat_json(describe(field(rs, [](const RunResult& r) { return r.largest_network_share; })));
     e["messages"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.messages); })));
@@ -333,21 +368,11 @@ std::string compare_json(const std::string& scenario, const std::vector<std::str
   // Paired ratios: per seed a/b over the seeds both completed, then their mean and CI; and the ratio of
   // the means beside it.
   nlohmann::ordered_json ratios;
-  for (std::size_t a = 0; a < strategies.size(); ++a) {
-    for (std::size_t b = a + 1; b < strategies.size(); ++b) {
-      std::vector<double> per_seed;
-      double sa = 0, sb = 0;
-      for (std::size_t i = 0; i < runs[a].size(); ++i) {
-        if (!runs[a][i].completed || !runs[b][i].completed) continue;
-        per_seed.push_back(completion_steps(runs[a][i]) / std::max(1.0, completion_steps(runs[b][i])));
-        sa += completion_steps(runs[a][i]);
-        sb += completion_steps(runs[b][i]);
-      }
-      auto e = stat_json(describe(per_seed));
-      e["pairs"] = per_seed.size();
-      e["ratio_of_means"] = sb > 0 ? sa / sb : 0.0;
-      ratios[strategies[a] + "/" + strategies[b]] = e;
-    }
+  for (const PairedRatio& r : headlines.ratios) {
+    auto e = stat_json(r.ratio);
+    e["pairs"] = r.pairs;
+    e["ratio_of_means"] = r.ratio_of_means;
+    ratios[r.name] = e;
   }
   j["ratios"] = ratios;
   return j.dump(2) + "\n";
@@ -389,37 +414,6 @@ std::string compare_coverage_csv(const std::vector<std::string>& strategies, con
     out += "\n";
   }
   return out;
-}
-
-void write_outputs(const std::string& dir, const std::map<std::string, std::string>& files) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create the output directory " + dir + ": " + ec.message());
-  // Every file to a temporary name first; only when all are complete are they renamed into place, so a
-  // failure (a full disk, say) leaves the previous outputs as they were and no temporary behind.
-  std::vector<fs::path> written;
-  auto discard = [&] {
-    for (const fs::path& p : written) fs::remove(p, ec);
-  };
-  for (const auto& [name, text] : files) {
-    const fs::path tmp = fs::path(dir) / ("." + name + ".tmp");
-    written.push_back(tmp);
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      discard();
-      throw std::runtime_error("cannot write " + (fs::path(dir) / name).string() + ": " + std::strerror(errno));
-    }
-  }
-  for (const auto& [name, text] : files) {
-    fs::rename(fs::path(dir) / ("." + name + ".tmp"), fs::path(dir) / name, ec);
-    if (ec) {
-      discard();
-      throw std::runtime_error("cannot write " + (fs::path(dir) / name).string() + ": " + ec.message());
-    }
-  }
 }
 
 }  // namespace hexswarm

@@ -424,7 +424,7 @@ Override parse_override(const std::string& arg) {
 }
 
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides, const Registry& registry) {
-  return parse_scenario(reading::read_file(path), path, overrides, registry);
+  return parse_scenario(reading::read_input(path), path, overrides, registry);
 }
 
 std::vector<SchemaSection> scenario_schema(const Registry& registry) {

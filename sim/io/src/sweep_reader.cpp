@@ -130,7 +130,7 @@ std::string point_text(const std::vector<Override>& axis_overrides) {
 }  // namespace
 
 SweepSpec read_sweep(const std::string& path, const Registry& registry, const std::vector<std::string>& levels) {
-  return parse_sweep(reading::read_file(path), path, registry, levels);
+  return parse_sweep(reading::read_input(path), path, registry, levels);
 }
 
 SweepSpec parse_sweep(const std::string& text, const std::string& path, const Registry& registry,
@@ -158,7 +158,7 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path, const Re
     std::error_code ec;
     if (!std::filesystem::is_regular_file(spec.scenario_source, ec))
       rd.fail(scn, "sweep.scenario", "no scenario file " + spec.scenario_source);
-    spec.scenario_text = reading::read_file(spec.scenario_source);
+    spec.scenario_text = reading::read_input(spec.scenario_source);
     base = [&spec] { return reading::load_yaml(spec.scenario_text, spec.scenario_source); };
   } else if (scn.IsMap()) {
     spec.scenario_source = path;

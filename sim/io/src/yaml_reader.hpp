@@ -15,6 +15,7 @@
 
 #include "hexswarm/api/options.hpp"
 #include "hexswarm/api/scenario.hpp"
+#include "hexswarm/core/files.hpp"
 #include "hexswarm/io/scenario_reader.hpp"
 
 namespace hexswarm::reading {
@@ -233,16 +234,13 @@ class Reader {
   std::vector<SchemaSection> schema_;
 };
 
-// A file's whole text, or a ScenarioError naming it.
-inline std::string read_file(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw ScenarioError(path + ": error: " + (std::filesystem::exists(path, ec) ? "not a file" : "no such file"));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path + ": error: cannot open the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+// A scenario or sweep file's whole text: one that cannot be read is a bad scenario.
+inline std::string read_input(const std::string& path) {
+  try {
+    return read_file(path);
+  } catch (const FileError& e) {
+    throw ScenarioError(e.what());
+  }
 }
 
 // `text` parsed, or a ScenarioError naming `source`, the line and column, and an unclosed bracket.

@@ -18,13 +18,13 @@ struct CoverageSeries {
 
 Rgb series_colour(std::size_t i);
 void draw_coverage_chart(Canvas& canvas, const std::vector<CoverageSeries>& series, const std::string& title);
-// Draws the chart at 1280 x 720 and writes it as a PNG.
-void write_coverage_chart(const std::string& path, const std::vector<CoverageSeries>& series, const std::string& title);
+// The chart drawn at 1280 x 720, as a PNG file's bytes.
+std::string coverage_chart_png(const std::vector<CoverageSeries>& series, const std::string& title);
 
 void draw_axis_chart(Canvas& canvas, const AxisChart& chart);
 void draw_heat_map(Canvas& canvas, const HeatMap& map);
-// Each drawn at 1280 x 720 and written as a PNG.
-void write_axis_chart(const std::string& path, const AxisChart& chart);
-void write_heat_map(const std::string& path, const HeatMap& map);
+// Each drawn at 1280 x 720, as a PNG file's bytes.
+std::string axis_chart_png(const AxisChart& chart);
+std::string heat_map_png(const HeatMap& map);
 
 }  // namespace hexswarm::render

@@ -13,7 +13,10 @@
 
 namespace hexswarm::render {
 
-// Throws std::runtime_error naming the file when it cannot be written.
+// The PNG file's bytes.
+std::string encode_png(const std::vector<std::uint8_t>& rgba, int width, int height);
+// Written whole or not at all (core/files.hpp). Throws std::runtime_error naming the file when it
+// cannot be written.
 void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, int width, int height);
 
 class PngSequence {

@@ -1,7 +1,6 @@
 #pragma once
 // Output files (docs/outputs.md): summary.json and coverage.csv for a run, compare.json for a
-// batch of paired runs. Everything is rendered to text first and written only once all of it exists, so
-// a failure never leaves half an output behind.
+// batch of paired runs, each rendered to text (io/files.hpp writes them).
 #include <map>
 #include <string>
 #include <vector>
@@ -32,6 +31,30 @@ double completion_steps(const RunResult& r);
 std::string coverage_csv(const RunResult& r);
 
 // runs[s][i] is variant s (named strategies[s]) on seed base + i: pairs share an index.
+
+// A comparison's headline figures, as compare.json holds them and the console prints them.
+struct VariantHeadline {
+  std::string label;
+  int runs = 0;
+  int completed = 0;
+  Stat completion;  // grid steps (completion_steps), over the runs that completed
+  Stat over_bound;  // completion / lower bound, over the runs that completed
+  Stat connected;   // connected_fraction, over every run
+};
+// a/b per seed over the seeds where both completed, and the ratio of the means over the same seeds.
+struct PairedRatio {
+  std::string name;  // "a/b"
+  Stat ratio;
+  int pairs = 0;
+  double ratio_of_means = 0;
+};
+struct CompareHeadlines {
+  std::vector<VariantHeadline> variants;
+  std::vector<PairedRatio> ratios;  // every pair a/b with a listed before b
+};
+CompareHeadlines compare_headlines(const std::vector<std::string>& strategies,
+                                   const std::vector<std::vector<RunResult>>& runs);
+
 // compare.json's text (indented, with a final newline).
 std::string compare_json(const std::string& scenario, const std::vector<std::string>& strategies,
                          const std::vector<std::vector<RunResult>>& runs);
@@ -40,9 +63,5 @@ std::string compare_json(const std::string& scenario, const std::vector<std::str
 std::vector<CoverageBand> coverage_bands(const std::vector<std::vector<RunResult>>& runs);
 // One row per tick: time, then mean, min and max for each strategy.
 std::string compare_coverage_csv(const std::vector<std::string>& strategies, const std::vector<CoverageBand>& bands);
-
-// Writes every (name, text) into dir, creating dir; each file goes to a temporary name first and is
-// renamed into place, so readers never see a partial file.
-void write_outputs(const std::string& dir, const std::map<std::string, std::string>& files);
 
 }  // namespace hexswarm

@@ -1,4 +1,4 @@
-#include "engines.hpp"
+#include "hexswarm/usecases/engines.hpp"
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -14,7 +14,7 @@
 #include <sstream>
 #include <thread>
 
-namespace hexswarm::app {
+namespace hexswarm::usecases {
 namespace fs = std::filesystem;
 namespace {
 
@@ -223,4 +223,4 @@ bool run_slurm(const sweep::Plan& plan, const std::vector<sweep::Job>& jobs, con
   return options.wait;
 }
 
-}  // namespace hexswarm::app
+}  // namespace hexswarm::usecases

@@ -8,7 +8,7 @@
 
 #include "hexswarm/io/sweep.hpp"
 
-namespace hexswarm::app {
+namespace hexswarm::usecases {
 
 // Runs `jobs` in this process on `threads` threads, with a progress line (runs done, failed, ETA) on
 // stderr. Throws RunStopped when `stop` was set; the jobs that finished keep their results.
@@ -44,4 +44,4 @@ bool run_slurm(const sweep::Plan& plan, const std::vector<sweep::Job>& jobs, con
 // Whether `program` is an executable file on PATH.
 bool on_path(const std::string& program);
 
-}  // namespace hexswarm::app
+}  // namespace hexswarm::usecases

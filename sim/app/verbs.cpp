@@ -1,0 +1,96 @@
+#include "verbs.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "hexswarm/behaviors/components.hpp"
+#include "hexswarm/core/words.hpp"
+#include "hexswarm/engine/grid_run.hpp"
+#include "hexswarm/io/report.hpp"
+#include "hexswarm/io/scenario_reader.hpp"
+#include "hexswarm/usecases/checks.hpp"
+
+namespace hexswarm::app {
+
+const Registry& registry() { return shipped_components(); }
+
+void add_scenario_args(CLI::App* cmd, ScenarioArgs& args, const char* out_suffix) {
+  cmd->add_option("FILE", args.file, "scenario file (YAML)")->required();
+  cmd->add_option("--set", args.sets, "override a scenario key, e.g. --set robots.count=50 (repeatable)")
+      ->type_name("KEY.PATH=VALUE");
+  if (out_suffix)
+    cmd->add_option("--out", args.out,
+                    std::string("output directory (default: out/<scenario file stem>") + out_suffix + ")");
+  cmd->add_flag("--force", args.force, "run even when the memory estimate exceeds the memory available");
+}
+
+Scenario load(const ScenarioArgs& args) {
+  std::vector<Override> overrides;
+  for (const auto& s : args.sets) overrides.push_back(parse_override(s));
+  Scenario sc = load_scenario(args.file, overrides, registry());
+  check_runnable(sc);
+  return sc;
+}
+
+std::string out_dir(const ScenarioArgs& args, const std::string& suffix) {
+  if (!args.out.empty()) return args.out;
+  return (std::filesystem::path("out") / (std::filesystem::path(args.file).stem().string() + suffix)).string();
+}
+
+void add_strategy_and_seed(CLI::App* cmd, std::string& strategy, std::vector<long long>& seed) {
+  cmd->add_option("--strategy", strategy, "strategy, overriding the scenario's: " + join(registry().strategy_names()));
+  // Signed, so that a negative seed is an error rather than a wrapped-around 18446744073709551615; the
+  // same range as the scenario's seed key.
+  cmd->add_option("--seed", seed, "seed, overriding the scenario's")->expected(1)->check(CLI::Range(0LL, 1LL << 62));
+}
+
+void override_strategy_and_seed(Scenario& sc, const std::string& strategy, const std::vector<long long>& seed) {
+  if (!strategy.empty()) {
+    usecases::check_strategy(registry(), "--strategy", strategy);
+    sc.strategy = strategy;
+  }
+  if (!seed.empty()) sc.seed = static_cast<std::uint64_t>(seed.front());
+}
+
+int all_cores() { return static_cast<int>(std::max(1U, std::thread::hardware_concurrency())); }
+
+namespace {
+
+// A line on stderr every few seconds while a long run lasts.
+std::function<void(Tick, double)> progress_line() {
+  auto start = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+  auto last = std::make_shared<double>(0.0);
+  return [start, last](Tick t, double explored) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - *start).count();
+    if (s - *last < 5.0) return;
+    *last = s;
+    std::cerr << "run: tick " << t << ", " << explored * 100 << "% explored, " << s << " s\n";
+  };
+}
+
+}  // namespace
+
+RunOptions long_run_options() {
+  RunOptions options;
+  options.progress = progress_line();
+  options.threads = all_cores();
+  options.stop = &stop_requested();
+  return options;
+}
+
+void print_run(const RunResult& r) {
+  std::cout << r.strategy << " on " << r.scenario << " (seed " << r.seed << ", comm.share " << r.share
+            << "): " << r.status << " at step " << r.completion_time << ", lower bound " << r.lower_bound << ", "
+            << r.cells_explored << "/" << r.cells_total << " cells, connected " << r.connected_fraction * 100
+            << "% of ticks, overlap " << r.overlap_cells << " cells\n";
+  if (!r.motion) return;
+  const MotionResult& m = *r.motion;
+  std::cout << "motion level: " << m.completion_seconds << " s = " << completion_steps(r) << " steps of "
+            << m.seconds_per_step << " s; contacts robot-robot " << m.robot_robot << ", robot-obstacle "
+            << m.robot_obstacle << ", robot-wall " << m.robot_wall << "; min clearance " << m.min_clearance << " m\n";
+}
+
+}  // namespace hexswarm::app

@@ -1,0 +1,87 @@
+#include "hexswarm/usecases/run.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "hexswarm/engine/motion_run.hpp"
+#include "hexswarm/engine/runner.hpp"
+#include "hexswarm/core/files.hpp"
+#include "hexswarm/io/report.hpp"
+#include "hexswarm/io/trace.hpp"
+#include "hexswarm/render/scene.hpp"
+
+namespace hexswarm::usecases {
+namespace fs = std::filesystem;
+
+RunOutcome run_recorded(const Registry& registry, const Scenario& sc, const std::string& level, Strategy* own,
+                        const Recording& recording, RunOptions options) {
+  const std::string strategy = own ? own->name() : sc.strategy;
+  std::optional<render::PngFrameRecorder> recorder;
+  std::optional<TraceWriter> trace;
+  if (!recording.frames_dir.empty()) {
+    recorder.emplace(recording.frames_dir, sc.render.width, sc.render.height, sc.name + " / " + strategy,
+                     sc.render.cell_ids);
+    options.frames = &*recorder;
+  }
+  if (!recording.trace_file.empty()) {
+    trace.emplace(recording.trace_file,
+                  TraceInfo{sc.name, strategy, level, sc.seed, recording.traced_beliefs, recording.trace_every});
+    options.trace = &*trace;
+    options.trace_every = recording.trace_every;
+  }
+  RunOutcome out;
+  out.result = own ? run_strategy(registry, level, sc, *own, options)
+                   : run_registered(registry, level, sc, sc.strategy, options);
+  if (recorder) out.frames = recorder->finish();
+  if (trace) trace->close();
+  return out;
+}
+
+RunOutcome run_into(const Registry& registry, const Scenario& sc, const std::string& level, const std::string& out,
+                    const RunOutputs& want, RunOptions options) {
+  const fs::path dir(out);
+  std::optional<StagingDir> frames_dir, trace_dir;
+  Recording recording;
+  if (want.frames) {
+    frames_dir.emplace(dir / ".frames.tmp");
+    recording.frames_dir = frames_dir->path().string();
+  }
+  if (want.trace) {
+    trace_dir.emplace(dir / ".trace.tmp");
+    recording.trace_file = (trace_dir->path() / "trace.jsonl.gz").string();
+    recording.traced_beliefs =
+        want.traced_beliefs.empty() ? default_traced_beliefs(sc.robot_count()) : want.traced_beliefs;
+    recording.trace_every = want.trace_every;
+  }
+  RunOutcome outcome = run_recorded(registry, sc, level, nullptr, recording, std::move(options));
+  write_files_atomically(dir, {{"summary.json", summary_json(outcome.result)},
+                               {"coverage.csv", coverage_csv(outcome.result)}});
+  if (frames_dir) frames_dir->move_to(dir / "frames");
+  if (trace_dir) fs::rename(trace_dir->path() / "trace.jsonl.gz", dir / "trace.jsonl.gz");
+  return outcome;
+}
+
+std::vector<RobotId> traced_beliefs(const std::vector<int>& listed, const Scenario& sc) {
+  if (listed.empty()) return default_traced_beliefs(sc.robot_count());
+  std::vector<RobotId> out;
+  for (const int r : listed) {
+    if (r >= sc.robot_count())
+      throw ScenarioError("--trace-beliefs: error: robot " + std::to_string(r) + " is not in the team (ids 0.." +
+                          std::to_string(sc.robot_count() - 1) + ")");
+    out.push_back(r);
+  }
+  return out;
+}
+
+Validation validate(const Registry& registry, const Scenario& sc, RunOptions options) {
+  Validation v;
+  v.result = run_registered(registry, "motion", sc, sc.strategy, std::move(options));
+  const MotionResult& m = *v.result.motion;
+  v.faults = m.faults;
+  v.fault_count = m.fault_count;
+  v.timed_out = !v.result.completed && v.result.status != "all_failed";
+  return v;
+}
+
+}  // namespace hexswarm::usecases
