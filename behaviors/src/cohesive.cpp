@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "hexswarm/api/registry.hpp"
+
 namespace hexswarm {
 
 OptionSchema Cohesive::option_schema() {
@@ -318,6 +320,11 @@ std::map<std::string, std::int64_t> Cohesive::counters() const {
           {"lane_waits", lane_waits_},
           {"gap_leaps", gap_leaps_},
           {"regroups", regroups_}};
+}
+
+StrategyInfo cohesive_info() {
+  return {"cohesive", "ours: a flexible front in lanes that keeps the team one network (docs/cohesive.md)",
+          Cohesive::option_schema(), [](const Options& o) { return std::make_unique<Cohesive>(o); }};
 }
 
 }  // namespace hexswarm

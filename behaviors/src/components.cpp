@@ -1,45 +1,32 @@
 #include "hexswarm/behaviors/components.hpp"
 
-#include "hexswarm/behaviors/cohesive.hpp"
-#include "hexswarm/behaviors/frontier.hpp"
-#include "hexswarm/behaviors/gebea.hpp"
-#include "hexswarm/behaviors/oracle_allocation.hpp"
-#include "hexswarm/behaviors/parallel_alignment.hpp"
-#include "hexswarm/behaviors/reactive_pilot.hpp"
-#include "hexswarm/behaviors/roaming_allocation.hpp"
-
 namespace hexswarm {
+
+// Each component's own file says all of what it is, in one function: its name, its description, its
+// options and how to make it. This list says only which components ship and in which order; the first
+// of each kind is a scenario's default, and `hexswarm list` keeps the order. A new component is one file
+// and one line here (docs/architecture.md says why not a registration in the component's file alone).
+StrategyInfo gebea_info();               // gebea.cpp
+StrategyInfo parallel_alignment_info();  // parallel_alignment.cpp
+StrategyInfo cohesive_info();            // cohesive.cpp
+StrategyInfo frontier_info();            // frontier.cpp
+AllocatorInfo roaming_info();            // roaming_allocation.cpp
+AllocatorInfo oracle_info();             // oracle_allocation.cpp
+PilotInfo reactive_info();               // reactive_pilot.cpp
+PilotInfo straight_info();               // reactive_pilot.cpp
+
 namespace {
 
 Registry make_shipped() {
   Registry r;
-  // The first of each kind is a scenario's default.
-  r.add(StrategyInfo{"gebea",
-                     "the paper's gradual expansion-based exploring approach, its gaps filled as docs/model.md says",
-                     Gebea::option_schema(), [](const Options& o) { return std::make_unique<Gebea>(o); }});
-  r.add(StrategyInfo{"parallel_alignment",
-                     "reconstruction: the original text (Schlecht, Altenburg et al. 2003) is not available; see "
-                     "docs/model.md",
-                     {},
-                     [](const Options&) { return std::make_unique<ParallelAlignment>(); }});
-  r.add(StrategyInfo{"cohesive",
-                     "ours: a flexible front in lanes that keeps the team one network (docs/cohesive.md)",
-                     Cohesive::option_schema(), [](const Options& o) { return std::make_unique<Cohesive>(o); }});
-  r.add(StrategyInfo{"frontier", "reference: nearest frontier with global communication", {}, [](const Options&) {
-                       return std::make_unique<Frontier>();
-                     }});
-  r.add(AllocatorInfo{"roaming",
-                      "the paper's sub-task period roaming: robots hire each other for tasks over the ad hoc network",
-                      {},
-                      [](const Options&) { return std::make_unique<RoamingAllocation>(); }});
-  r.add(AllocatorInfo{
-      "oracle", "reference: hires with global knowledge of robots and tasks, without messages", {}, [](const Options&) {
-        return std::make_unique<OracleAllocation>();
-      }});
-  r.add(PilotInfo{"reactive", "waypoint following with obstacle avoidance and a safety governor",
-                  [](const PilotParams& p) { return std::make_unique<ReactivePilot>(p); }});
-  r.add(PilotInfo{"none", "drives straight at the waypoint without avoidance: what avoidance buys",
-                  [](const PilotParams& p) { return std::make_unique<StraightPilot>(p); }});
+  r.add(gebea_info());
+  r.add(parallel_alignment_info());
+  r.add(cohesive_info());
+  r.add(frontier_info());
+  r.add(roaming_info());
+  r.add(oracle_info());
+  r.add(reactive_info());
+  r.add(straight_info());
   return r;
 }
 

@@ -1,5 +1,6 @@
 #include "hexswarm/behaviors/frontier.hpp"
 
+#include "hexswarm/api/registry.hpp"
 #include "hexswarm/behaviors/cell_choice.hpp"
 
 namespace hexswarm {
@@ -15,6 +16,11 @@ Command Frontier::decide(const RobotView& v) {
   const CellId target = free_cells_->nearest(*paths_, v.belief, v.self, v.cell);
   if (target == kNoCell) return Command::wait();
   return detail::go_to(*paths_, v.cell, target);
+}
+
+StrategyInfo frontier_info() {
+  return {"frontier", "reference: nearest frontier with global communication", {},
+          [](const Options&) { return std::make_unique<Frontier>(); }};
 }
 
 }  // namespace hexswarm

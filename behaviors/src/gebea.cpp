@@ -1,5 +1,6 @@
 #include "hexswarm/behaviors/gebea.hpp"
 
+#include "hexswarm/api/registry.hpp"
 #include "hexswarm/behaviors/cell_choice.hpp"
 
 namespace hexswarm {
@@ -207,6 +208,11 @@ std::map<std::string, std::int64_t> Gebea::counters() const {
           {"idle_waits", idle_waits_},
           {"regroups", regroups_},
           {"asterisk_moves", asterisk_moves_}};
+}
+
+StrategyInfo gebea_info() {
+  return {"gebea", "the paper's gradual expansion-based exploring approach, its gaps filled as docs/model.md says",
+          Gebea::option_schema(), [](const Options& o) { return std::make_unique<Gebea>(o); }};
 }
 
 }  // namespace hexswarm

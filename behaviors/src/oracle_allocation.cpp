@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "hexswarm/api/registry.hpp"
+
 namespace hexswarm {
 
 const std::vector<int>& OracleAllocation::distances(const HexMap& map, CellId cell) {
@@ -63,6 +65,11 @@ void OracleAllocation::plan(const TaskView& v, std::vector<Assignment>& as) {
 std::map<std::string, std::uint64_t> OracleAllocation::counters() const {
   if (patrol_.legs() == 0) return {};
   return {{"patrols", patrol_.legs()}};
+}
+
+AllocatorInfo oracle_info() {
+  return {"oracle", "reference: hires with global knowledge of robots and tasks, without messages", {},
+          [](const Options&) { return std::make_unique<OracleAllocation>(); }};
 }
 
 }  // namespace hexswarm

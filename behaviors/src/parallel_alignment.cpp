@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hexswarm/api/registry.hpp"
 #include "hexswarm/behaviors/cell_choice.hpp"
 
 namespace hexswarm {
@@ -73,6 +74,13 @@ double expected_lockstep_time(int width, int height, int n, int lo, int hi) {
     total += width * (expected_max_uniform(members, lo, hi) + 1.0) - 1.0;
   }
   return total + (lanes - 1) * lane_height;
+}
+
+StrategyInfo parallel_alignment_info() {
+  return {"parallel_alignment",
+          "reconstruction: the original text (Schlecht, Altenburg et al. 2003) is not available; see docs/model.md",
+          {},
+          [](const Options&) { return std::make_unique<ParallelAlignment>(); }};
 }
 
 }  // namespace hexswarm

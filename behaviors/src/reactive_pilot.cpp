@@ -8,6 +8,8 @@
 #include <numbers>
 #include <vector>
 
+#include "hexswarm/api/registry.hpp"
+
 namespace hexswarm {
 namespace {
 
@@ -233,6 +235,16 @@ PilotOutput StraightPilot::steer(const PilotInput& in) const {
   const double v = std::abs(error) < kDriveWhileTurning ? speed * std::cos(error) : 0.0;
   return {Twist(v, std::clamp(kTurnGain * error, -max_turn, max_turn)),
           std::abs(error) > kPi / 18 ? SteerReason::Turn : SteerReason::Cruise};
+}
+
+PilotInfo reactive_info() {
+  return {"reactive", "waypoint following with obstacle avoidance and a safety governor",
+          [](const PilotParams& p) { return std::make_unique<ReactivePilot>(p); }};
+}
+
+PilotInfo straight_info() {
+  return {"none", "drives straight at the waypoint without avoidance: what avoidance buys",
+          [](const PilotParams& p) { return std::make_unique<StraightPilot>(p); }};
 }
 
 }  // namespace hexswarm

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "hexswarm/api/registry.hpp"
+
 namespace hexswarm {
 
 namespace {
@@ -535,6 +537,12 @@ RoamingAllocation::Post* RoamingAllocation::post_of(RobotId r, int task, RobotId
 void RoamingAllocation::send(Message::Kind kind, RobotId from, RobotId to, int task, CellId slot, bool lead,
                              bool leads) {
   v_->courier.send(v_->now, {kind, from, to, task, slot, lead, leads});
+}
+
+AllocatorInfo roaming_info() {
+  return {"roaming", "the paper's sub-task period roaming: robots hire each other for tasks over the ad hoc network",
+          {},
+          [](const Options&) { return std::make_unique<RoamingAllocation>(); }};
 }
 
 }  // namespace hexswarm

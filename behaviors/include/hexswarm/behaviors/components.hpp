@@ -1,8 +1,8 @@
 #pragma once
-// The shipped strategies, task allocators and pilots, registered once each (behaviors/src/components.cpp).
-// To add a strategy: write it in behaviors/ (a Strategy, its option schema if it has options) and add
-// one registration to that file; nothing in sim/ changes. A test or a plug-in copies this registry and
-// adds its own.
+// The shipped strategies, task allocators and pilots, in the order behaviors/src/components.cpp lists
+// them. To add a strategy: one file in behaviors/src/ with the Strategy and its NAME_info() (name,
+// description, options, factory), and one line in components.cpp; nothing in sim/ changes
+// (docs/guide-own-strategy.md). A test or a plug-in copies this registry and adds its own.
 #include "hexswarm/api/registry.hpp"
 
 namespace hexswarm {
