@@ -12,10 +12,10 @@
 
 #include "hexswarm/behaviors/components.hpp"
 #include "hexswarm/engine/grid_run.hpp"
-#include "hexswarm/radio/knowledge.hpp"
 #include "hexswarm/engine/motion_run.hpp"
 #include "hexswarm/io/report.hpp"
 #include "hexswarm/io/scenario_reader.hpp"
+#include "hexswarm/radio/knowledge.hpp"
 
 namespace hexswarm::testing {
 

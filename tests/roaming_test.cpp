@@ -7,8 +7,8 @@
 
 #include "helpers.hpp"
 #include "hexswarm/behaviors/roaming_allocation.hpp"
-#include "hexswarm/radio/courier.hpp"
 #include "hexswarm/io/report.hpp"
+#include "hexswarm/radio/courier.hpp"
 
 namespace hexswarm {
 namespace {

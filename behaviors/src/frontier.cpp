@@ -19,8 +19,9 @@ Command Frontier::decide(const RobotView& v) {
 }
 
 StrategyInfo frontier_info() {
-  return {"frontier", "reference: nearest frontier with global communication", {},
-          [](const Options&) { return std::make_unique<Frontier>(); }};
+  return {"frontier", "reference: nearest frontier with global communication", {}, [](const Options&) {
+            return std::make_unique<Frontier>();
+          }};
 }
 
 }  // namespace hexswarm

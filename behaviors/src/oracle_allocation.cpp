@@ -68,8 +68,10 @@ std::map<std::string, std::uint64_t> OracleAllocation::counters() const {
 }
 
 AllocatorInfo oracle_info() {
-  return {"oracle", "reference: hires with global knowledge of robots and tasks, without messages", {},
-          [](const Options&) { return std::make_unique<OracleAllocation>(); }};
+  return {
+      "oracle", "reference: hires with global knowledge of robots and tasks, without messages", {}, [](const Options&) {
+        return std::make_unique<OracleAllocation>();
+      }};
 }
 
 }  // namespace hexswarm

@@ -94,24 +94,9 @@ double preferred_speed(const PilotInput& in, double dist, const DriveLimits& dri
   return std::min(drive.max_speed, std::sqrt(2 * drive.max_accel * std::max(0.0, dist - 0.01)));
 }
 
-}  // namespace
-
-PilotOutput ReactivePilot::steer(const PilotInput& in) const {
-  const double vmax = p_.drive.max_speed, dt = p_.time_step;
-  const double own = p_.robot_radius + p_.safety_margin;
-  const Vector2d to = in.waypoint - in.position;
-  const double dist = to.norm();
-  // Preferred velocity: at the waypoint, slowing down to stop on it when it is the last one.
-  const double speed = preferred_speed(in, dist, p_.drive);
-  const double goal_angle = dist > 1e-9 ? std::atan2(to.y(), to.x()) : in.heading;
-  const Vector2d goal_dir = unit(goal_angle);
-  const Vector2d heading_dir = unit(in.heading);
-  const Vector2d preferred = speed * goal_dir;
-
-  // Steering: score candidate velocities.
-  Vector2d best = Vector2d::Zero();
-  double best_cost = kInf;
-  thread_local std::vector<Sensed> sensed;
+// Every sensed robot and obstacle point, prepared once for what looks at it; `own` is the robot's radius
+// with its safety margin.
+void sense(const PilotInput& in, double own, std::vector<Sensed>& sensed) {
   sensed.clear();
   for (const SensedRobot& o : in.robots) {
     const Vector2d w = o.position - in.position;
@@ -126,12 +111,24 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
     sensed.push_back({w, Vector2d::Zero(), w.squaredNorm() - own * own, gap, d > 0 ? Vector2d(w / d) : Vector2d::Zero(),
                       std::max(0.0, gap), true});
   }
+}
+
+// Where the robot wants to go: at `speed` along the unit `goal_dir`, from its heading `heading_dir`.
+struct Preference {
+  double speed;
+  Vector2d goal_dir, heading_dir, preferred;
+};
+
+// Steering: the best of the candidate velocities, scored against the preference and the sensed bodies.
+Vector2d choose_velocity(const Preference& want, const std::vector<Sensed>& sensed, double vmax) {
+  Vector2d best = Vector2d::Zero();
+  double best_cost = kInf;
   auto score = [&](const Vector2d& u, double side, double extra = 0.0) {
     // Progress towards the waypoint forgone, and the deviation from the preferred velocity: waiting
     // costs as much as a detour, so a robot goes round a robot that stands in its way.
-    double cost = (speed - u.dot(goal_dir)) / vmax + kDeviationCost * (u - preferred).norm() / vmax;
+    double cost = (want.speed - u.dot(want.goal_dir)) / vmax + kDeviationCost * (u - want.preferred).norm() / vmax;
     // Turning away from the heading: (1 - cos) / 2 grows from 0 straight ahead to 1 straight behind.
-    if (const double n = u.norm(); n > 0) cost += kTurnCost * (1 - u.dot(heading_dir) / n) / 2;
+    if (const double n = u.norm(); n > 0) cost += kTurnCost * (1 - u.dot(want.heading_dir) / n) / 2;
     if (side > 0) cost += kLeftCost;
     cost += extra;
     // The urgency of the soonest contact only adds: a candidate that is no better than the best one is
@@ -148,34 +145,62 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
       best = u;
     }
   };
+  if (sensed.empty()) return want.preferred;  // nothing in sensor range: straight on
   // The closest body (a robot, or an obstacle point) within kSlideRange of touching.
   const Sensed* nearest = nullptr;
   for (const Sensed& o : sensed)
     if (o.gap < (nearest ? nearest->gap : kSlideRange)) nearest = &o;
-  if (sensed.empty()) {
-    best = preferred;  // nothing in sensor range: straight on
-  } else {
-    // Queueing behind a robot that moves gets somewhere; waiting at one that stands (it may be exploring
-    // for a long while, or have nothing left to do) never does: then going round is worth backing off.
-    score(Vector2d::Zero(), 0, nearest && nearest->at_rest ? kWaitAtStandingCost : 0.0);
-    for (const double fraction : {1.0, 0.5}) {
-      const double s = std::max(speed, 0.2 * vmax) * fraction;
-      score(s * goal_dir, 0);
-      for (const Turn& turn : kTurns) {
-        score(s * turn.right_of(goal_dir), -1);  // clockwise: the right-hand side
-        score(s * turn.left_of(goal_dir), 1);
-      }
-      score(-s * goal_dir, 0);
-      // Sliding along whatever is closest: a robot pressed against a body that stands between it and its
-      // waypoint has no other way round when every fixed direction closes in on that body.
-      if (nearest) {
-        const Vector2d bearing = nearest->w.normalized();
-        score(s * kSlide.right_of(bearing), -1);
-        score(s * kSlide.left_of(bearing), 1);
-      }
+  // Queueing behind a robot that moves gets somewhere; waiting at one that stands (it may be exploring
+  // for a long while, or have nothing left to do) never does: then going round is worth backing off.
+  score(Vector2d::Zero(), 0, nearest && nearest->at_rest ? kWaitAtStandingCost : 0.0);
+  for (const double fraction : {1.0, 0.5}) {
+    const double s = std::max(want.speed, 0.2 * vmax) * fraction;
+    score(s * want.goal_dir, 0);
+    for (const Turn& turn : kTurns) {
+      score(s * turn.right_of(want.goal_dir), -1);  // clockwise: the right-hand side
+      score(s * turn.left_of(want.goal_dir), 1);
+    }
+    score(-s * want.goal_dir, 0);
+    // Sliding along whatever is closest: a robot pressed against a body that stands between it and its
+    // waypoint has no other way round when every fixed direction closes in on that body.
+    if (nearest) {
+      const Vector2d bearing = nearest->w.normalized();
+      score(s * kSlide.right_of(bearing), -1);
+      score(s * kSlide.left_of(bearing), 1);
     }
   }
-  if (best.squaredNorm() > preferred.squaredNorm()) best = best.normalized() * speed;
+  return best;
+}
+
+// Why the robot drives as it does, for the counters: `allowed` is the governor's limit, `v` the speed
+// asked, `error` the heading error, `deviation` the chosen direction's from the waypoint's.
+SteerReason reason_for(double allowed, double v, double chosen_speed, double speed, double deviation, double error,
+                       double vmax) {
+  if (allowed < v && allowed < 0.1 * vmax) return SteerReason::Queue;
+  if (allowed < v || deviation > kPi / 36 || chosen_speed < speed * 0.99)
+    return chosen_speed < 1e-9 && speed > 1e-9 ? SteerReason::Queue : SteerReason::Avoid;
+  if (speed < vmax * 0.99) return SteerReason::Arrive;
+  if (std::abs(error) > kPi / 18) return SteerReason::Turn;
+  return SteerReason::Cruise;
+}
+
+}  // namespace
+
+PilotOutput ReactivePilot::steer(const PilotInput& in) const {
+  const double vmax = p_.drive.max_speed, dt = p_.time_step;
+  const Vector2d to = in.waypoint - in.position;
+  const double dist = to.norm();
+  // Preferred velocity: at the waypoint, slowing down to stop on it when it is the last one.
+  const double speed = preferred_speed(in, dist, p_.drive);
+  const double goal_angle = dist > 1e-9 ? std::atan2(to.y(), to.x()) : in.heading;
+  const Vector2d goal_dir = unit(goal_angle);
+  const Vector2d heading_dir = unit(in.heading);
+  const Preference want{speed, goal_dir, heading_dir, speed * goal_dir};
+
+  thread_local std::vector<Sensed> sensed;
+  sense(in, p_.robot_radius + p_.safety_margin, sensed);
+  Vector2d best = choose_velocity(want, sensed, vmax);
+  if (best.squaredNorm() > want.preferred.squaredNorm()) best = best.normalized() * speed;
 
   // From the chosen velocity to a twist: turn towards it, drive only while roughly facing it.
   const double chosen_speed = best.norm();
@@ -197,16 +222,8 @@ PilotOutput ReactivePilot::steer(const PilotInput& in) const {
   const double allowed = limit_turning(w);
   const DiffDrive drive(p_.drive);
 
-  SteerReason reason = SteerReason::Cruise;
   const double deviation = chosen_speed > 1e-9 ? std::abs(wrap(chosen_angle - goal_angle)) : kPi;
-  if (allowed < v && allowed < 0.1 * vmax)
-    reason = SteerReason::Queue;
-  else if (allowed < v || deviation > kPi / 36 || chosen_speed < speed * 0.99)
-    reason = chosen_speed < 1e-9 && speed > 1e-9 ? SteerReason::Queue : SteerReason::Avoid;
-  else if (speed < vmax * 0.99)
-    reason = SteerReason::Arrive;
-  else if (std::abs(error) > kPi / 18)
-    reason = SteerReason::Turn;
+  const SteerReason reason = reason_for(allowed, v, chosen_speed, speed, deviation, error, vmax);
   // Braking comes first. The wheels' acceleration limits couple v and w: a wheel that must speed up for a
   // new turn rate slows the braking down. When the turn asked for would keep the robot faster than its
   // limit, it keeps the current turn rate (both wheels then brake alike), or stops turning; failing all,

@@ -540,7 +540,8 @@ void RoamingAllocation::send(Message::Kind kind, RobotId from, RobotId to, int t
 }
 
 AllocatorInfo roaming_info() {
-  return {"roaming", "the paper's sub-task period roaming: robots hire each other for tasks over the ad hoc network",
+  return {"roaming",
+          "the paper's sub-task period roaming: robots hire each other for tasks over the ad hoc network",
           {},
           [](const Options&) { return std::make_unique<RoamingAllocation>(); }};
 }

@@ -444,7 +444,8 @@ PYBIND11_MODULE(_core, m) {
       "plan_sweep",
       [](const std::string& file, const std::string& out, bool retry_failed) {
         std::vector<std::string> todo;
-        for (const auto& job : hs::usecases::plan_sweep(registry(), file, out, retry_failed).todo) todo.push_back(job.id);
+        for (const auto& job : hs::usecases::plan_sweep(registry(), file, out, retry_failed).todo)
+          todo.push_back(job.id);
         return todo;
       },
       py::arg("file"), py::arg("out"), py::arg("retry_failed"),

@@ -144,76 +144,92 @@ Vec2 Layout::centre(int col, int row) const {
 
 Vec2 Layout::point(float x, float y) const { return {x0_ + (x + kSqrt3 / 2) * scale_, y0_ + (y + 1.0f) * scale_}; }
 
-void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool cell_ids) {
-  canvas.clear(palette::background);
-  const Layout layout(canvas.width(), canvas.height(), f.width, f.height);
-  const float r = layout.cell_radius();
-  auto centre_of = [&](CellId c) { return layout.centre(c % f.width, c / f.width); };
-  // Where a robot is drawn: its body's pose at the motion level, its cell's centre at the grid level.
-  auto robot_at = [&](const RobotMark& m) { return m.placed ? layout.point(m.x, m.y) : centre_of(m.cell); };
+namespace {
 
+// A frame laid out on a canvas: where each cell and robot is drawn, and at which sizes.
+struct Placement {
+  const Frame& f;
+  Layout layout;
+  float r;  // a cell's radius in pixels
+  Placement(const Canvas& canvas, const Frame& frame)
+      : f(frame), layout(canvas.width(), canvas.height(), frame.width, frame.height), r(layout.cell_radius()) {}
+  Vec2 centre_of(CellId c) const { return layout.centre(c % f.width, c / f.width); }
+  // Where a robot is drawn: its body's pose at the motion level, its cell's centre at the grid level.
+  Vec2 robot_at(const RobotMark& m) const { return m.placed ? layout.point(m.x, m.y) : centre_of(m.cell); }
+};
+
+// A ring of 12 segments round `c`, as line pairs.
+void ring(std::vector<Vec2>& v, std::vector<Rgb>& cs, Vec2 c, float radius, Rgb colour) {
+  for (int i = 0; i < 12; ++i) {
+    const float a0 = 2 * kPi * static_cast<float>(i) / 12, a1 = 2 * kPi * static_cast<float>(i + 1) / 12;
+    v.push_back({c.x + radius * std::cos(a0), c.y + radius * std::sin(a0)});
+    v.push_back({c.x + radius * std::cos(a1), c.y + radius * std::sin(a1)});
+    cs.insert(cs.end(), 2, colour);
+  }
+}
+
+void draw_cells_and_rubble(Canvas& canvas, const Placement& p) {
   std::vector<Vec2> v;
   std::vector<Rgb> cs;
-  v.reserve(f.cells.size() * 18);
-  cs.reserve(f.cells.size() * 18);
-  for (CellId c = 0; c < static_cast<CellId>(f.cells.size()); ++c)
-    polygon(v, cs, centre_of(c), r * 0.94f, 6, -kPi / 2, cell_colour(f.cells[c]));
-  for (const Outline& o : f.rubble)
+  v.reserve(p.f.cells.size() * 18);
+  cs.reserve(p.f.cells.size() * 18);
+  for (CellId c = 0; c < static_cast<CellId>(p.f.cells.size()); ++c)
+    polygon(v, cs, p.centre_of(c), p.r * 0.94f, 6, -kPi / 2, cell_colour(p.f.cells[c]));
+  for (const Outline& o : p.f.rubble)
     for (std::size_t i = 1; i + 1 < o.size(); ++i) {
-      for (const std::size_t k : {std::size_t{0}, i, i + 1}) v.push_back(layout.point(o[k].first, o[k].second));
+      for (const std::size_t k : {std::size_t{0}, i, i + 1}) v.push_back(p.layout.point(o[k].first, o[k].second));
       cs.insert(cs.end(), 3, palette::rubble);
     }
   canvas.triangles(v, cs);
+}
 
-  // Tasks: a ring inside the cell, coloured by state, with the crew on site out of the crew needed.
-  v.clear();
-  cs.clear();
-  for (const TaskMark& m : f.tasks) {
-    const Vec2 c = centre_of(m.cell);
-    for (int i = 0; i < 12; ++i) {
-      const float a0 = 2 * kPi * static_cast<float>(i) / 12, a1 = 2 * kPi * static_cast<float>(i + 1) / 12;
-      v.push_back({c.x + 0.75f * r * std::cos(a0), c.y + 0.75f * r * std::sin(a0)});
-      v.push_back({c.x + 0.75f * r * std::cos(a1), c.y + 0.75f * r * std::sin(a1)});
-      cs.insert(cs.end(), 2, palette::task(m.state));
-    }
-  }
-  if (!v.empty()) canvas.lines(v, cs, std::max(1.5f, r * 0.15f));
-  for (const TaskMark& m : f.tasks) {
+// Tasks: a ring inside the cell, coloured by state, with the crew on site out of the crew needed.
+void draw_tasks(Canvas& canvas, const Placement& p) {
+  std::vector<Vec2> v;
+  std::vector<Rgb> cs;
+  for (const TaskMark& m : p.f.tasks) ring(v, cs, p.centre_of(m.cell), 0.75f * p.r, palette::task(m.state));
+  if (!v.empty()) canvas.lines(v, cs, std::max(1.5f, p.r * 0.15f));
+  for (const TaskMark& m : p.f.tasks) {
     if (m.state != TaskState::Found) continue;
-    const Vec2 c = centre_of(m.cell);
+    const Vec2 c = p.centre_of(m.cell);
     const std::string crew = std::to_string(m.crew_on_site) + "/" + std::to_string(m.needs);
-    canvas.text(c.x - 0.6f * r, c.y + 0.45f * r, crew, std::max(1.0f, r / 12), palette::text);
+    canvas.text(c.x - 0.6f * p.r, c.y + 0.45f * p.r, crew, std::max(1.0f, p.r / 12), palette::text);
   }
+}
 
-  v.clear();
-  cs.clear();
-  for (const auto& [a, b] : f.links) {
-    v.push_back(robot_at(f.robots[a]));
-    v.push_back(robot_at(f.robots[b]));
+void draw_links(Canvas& canvas, const Placement& p) {
+  std::vector<Vec2> v;
+  std::vector<Rgb> cs;
+  for (const auto& [a, b] : p.f.links) {
+    v.push_back(p.robot_at(p.f.robots[a]));
+    v.push_back(p.robot_at(p.f.robots[b]));
     cs.insert(cs.end(), 2, palette::link);
   }
-  canvas.lines(v, cs, std::max(1.0f, r * 0.12f));
+  canvas.lines(v, cs, std::max(1.0f, p.r * 0.12f));
+}
 
-  v.clear();
-  cs.clear();
+void draw_robots(Canvas& canvas, const Placement& p) {
+  const Frame& f = p.f;
+  std::vector<Vec2> v;
+  std::vector<Rgb> cs;
   // At the motion level bodies are drawn to scale, but never below 4 pixels, so that their state reads;
   // an enlarged body gets a ring at its true size.
-  const float true_body = f.robot_radius > 0 ? r * f.robot_radius : 0;
-  const float body = f.robot_radius > 0 ? std::max(true_body, 4.0f) : r * 0.5f;
+  const float true_body = f.robot_radius > 0 ? p.r * f.robot_radius : 0;
+  const float body = f.robot_radius > 0 ? std::max(true_body, 4.0f) : p.r * 0.5f;
   // Several robot types: a ring in the type's colour under each robot's body.
   if (f.groups.size() > 1)
     for (const RobotMark& m : f.robots)
-      if (!m.failed) polygon(v, cs, robot_at(m), body * 1.35f, 12, 0.785f, palette::group(m.group));
+      if (!m.failed) polygon(v, cs, p.robot_at(m), body * 1.35f, 12, 0.785f, palette::group(m.group));
   for (const RobotMark& m : f.robots) {
-    if (m.failed) polygon(v, cs, robot_at(m), body * 1.25f, 4, 0.785f, palette::failed_outline);
-    polygon(v, cs, robot_at(m), body, m.failed ? 4 : 12, 0.785f,
+    if (m.failed) polygon(v, cs, p.robot_at(m), body * 1.25f, 4, 0.785f, palette::failed_outline);
+    polygon(v, cs, p.robot_at(m), body, m.failed ? 4 : 12, 0.785f,
             m.failed ? palette::failed : palette::robot(m.activity));
   }
   // A robot busy with a task: its period as a dot in a dark rim, so that it reads on any body colour.
   for (const RobotMark& m : f.robots) {
     if (m.failed || m.period == Period::Exploring) continue;
-    polygon(v, cs, robot_at(m), body * 0.75f, 12, 0.785f, palette::background);
-    polygon(v, cs, robot_at(m), body * 0.6f, 12, 0.785f, palette::period(m.period));
+    polygon(v, cs, p.robot_at(m), body * 0.75f, 12, 0.785f, palette::background);
+    polygon(v, cs, p.robot_at(m), body * 0.6f, 12, 0.785f, palette::period(m.period));
   }
   canvas.triangles(v, cs);
   // Headings, at the motion level: a dark line from the body's centre to its front.
@@ -221,7 +237,7 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
   cs.clear();
   for (const RobotMark& m : f.robots) {
     if (!m.placed || m.failed) continue;
-    const Vec2 c = robot_at(m);
+    const Vec2 c = p.robot_at(m);
     v.push_back(c);
     v.push_back({c.x + body * std::cos(m.heading), c.y + body * std::sin(m.heading)});
     cs.insert(cs.end(), 2, palette::background);
@@ -230,15 +246,7 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
   if (true_body > 0 && true_body < body) {  // the true size, where the drawing enlarged it
     v.clear();
     cs.clear();
-    for (const RobotMark& m : f.robots) {
-      const Vec2 c = robot_at(m);
-      for (int i = 0; i < 12; ++i) {
-        const float a0 = 2 * kPi * static_cast<float>(i) / 12, a1 = 2 * kPi * static_cast<float>(i + 1) / 12;
-        v.push_back({c.x + true_body * std::cos(a0), c.y + true_body * std::sin(a0)});
-        v.push_back({c.x + true_body * std::cos(a1), c.y + true_body * std::sin(a1)});
-        cs.insert(cs.end(), 2, palette::background);
-      }
-    }
+    for (const RobotMark& m : f.robots) ring(v, cs, p.robot_at(m), true_body, palette::background);
     canvas.lines(v, cs, 1.0f);
   }
   // At the grid level robots on one cell are drawn on top of each other: the cell says how many.
@@ -247,28 +255,31 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
     for (const RobotMark& m : f.robots) ++on_cell[m.cell];
     for (const auto& [cell, count] : on_cell) {
       if (count < 2) continue;
-      const Vec2 c = centre_of(cell);
-      canvas.text(c.x + 0.35f * r, c.y - 0.9f * r, std::to_string(count), std::max(1.0f, r / 10), palette::text);
+      const Vec2 c = p.centre_of(cell);
+      canvas.text(c.x + 0.35f * p.r, c.y - 0.9f * p.r, std::to_string(count), std::max(1.0f, p.r / 10), palette::text);
     }
   }
+}
 
-  if (cell_ids) {
-    // Each cell as "col,row", the way scenarios name cells, in seven-segment digits: stb_easy_font's
-    // small 8 and 9 look alike, these do not. The longest label fits into 1.5 cell radii (a cell is 1.73
-    // wide); every label is drawn at that size.
-    const std::size_t longest = std::to_string(f.width - 1).size() + 1 + std::to_string(f.height - 1).size();
-    const float height = std::max(5.0f, 1.5f * r / (0.7f * static_cast<float>(longest)));
-    v.clear();
-    cs.clear();
-    for (CellId c = 0; c < static_cast<CellId>(f.cells.size()); ++c) {
-      const std::string id = std::to_string(c % f.width) + "," + std::to_string(c / f.width);
-      const Vec2 p = centre_of(c);
-      segment_digits(v, cs, {p.x - 0.35f * height * static_cast<float>(id.size()), p.y - height / 2}, id, height,
-                     palette::text);
-    }
-    canvas.lines(v, cs, std::max(1.0f, height / 9));
+// Each cell as "col,row", the way scenarios name cells, in seven-segment digits: stb_easy_font's small 8
+// and 9 look alike, these do not. The longest label fits into 1.5 cell radii (a cell is 1.73 wide); every
+// label is drawn at that size.
+void draw_cell_ids(Canvas& canvas, const Placement& p) {
+  const Frame& f = p.f;
+  const std::size_t longest = std::to_string(f.width - 1).size() + 1 + std::to_string(f.height - 1).size();
+  const float height = std::max(5.0f, 1.5f * p.r / (0.7f * static_cast<float>(longest)));
+  std::vector<Vec2> v;
+  std::vector<Rgb> cs;
+  for (CellId c = 0; c < static_cast<CellId>(f.cells.size()); ++c) {
+    const std::string id = std::to_string(c % f.width) + "," + std::to_string(c / f.width);
+    const Vec2 at = p.centre_of(c);
+    segment_digits(v, cs, {at.x - 0.35f * height * static_cast<float>(id.size()), at.y - height / 2}, id, height,
+                   palette::text);
   }
+  canvas.lines(v, cs, std::max(1.0f, height / 9));
+}
 
+void draw_header(Canvas& canvas, const Frame& f, const std::string& title) {
   const auto failed = std::count_if(f.robots.begin(), f.robots.end(), [](const RobotMark& m) { return m.failed; });
   char when[64];
   if (f.seconds >= 0)
@@ -279,44 +290,51 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
   std::snprintf(line, sizeof line, "%s   %s   explored %.1f%%   networks %d   robots %zu   failed %td", title.c_str(),
                 when, f.explored_fraction * 100, f.networks, f.robots.size(), failed);
   canvas.text(10, 6, line, 2.0f, palette::text);
-  // The legend: a swatch of each colour and mark, then its name in light text, legible on the background.
-  // A line that would not fit the canvas is drawn smaller, down to two thirds of its size.
-  struct Entry {
-    std::string label;
-    Rgb colour;
-    bool robot, outlined;
-  };
+}
+
+struct LegendEntry {
+  std::string label;
+  Rgb colour;
+  bool robot, outlined;
+};
+
+// A legend line: a swatch of each colour and mark, then its name in light text, legible on the
+// background. A line that would not fit the canvas is drawn smaller, down to two thirds of its size.
+void legend_line(Canvas& canvas, std::vector<Vec2>& sv, std::vector<Rgb>& scs, float y,
+                 const std::vector<LegendEntry>& entries) {
+  // An entry is a swatch and gaps of 30 pixels at full size, and 6.3 pixels a letter per unit of scale;
+  // all of it is proportional to the scale, so the full-size width says what scale fits.
+  float full = 0;
+  for (const LegendEntry& e : entries) full += 30 + 6.3f * 1.5f * static_cast<float>(e.label.size());
+  const float room = static_cast<float>(canvas.width()) - 20;
+  const float scale = full > 0 ? std::max(1.0f, std::min(1.5f, 1.5f * room / full)) : 1.5f;
+  const float k = scale / 1.5f;  // swatches and gaps shrink with the text
+  float at = 10;
+  for (const LegendEntry& e : entries) {
+    const Vec2 c{at + 6 * k, y + 6 * k};
+    if (e.outlined) polygon(sv, scs, c, 7.5f * k, e.robot ? 12 : 4, 0.785f, palette::failed_outline);
+    polygon(sv, scs, c, 6 * k, e.robot ? 12 : 4, 0.785f, e.colour);
+    canvas.text(at + 16 * k, y, e.label, scale, palette::text);
+    at += (16 + 14) * k + 6.3f * scale * static_cast<float>(e.label.size());
+  }
+}
+
+void draw_legend(Canvas& canvas, const Frame& f) {
   std::vector<Vec2> sv;
   std::vector<Rgb> scs;
-  auto legend_line = [&](float y, const std::vector<Entry>& entries) {
-    // An entry is a swatch and gaps of 30 pixels at full size, and 6.3 pixels a letter per unit of scale;
-    // all of it is proportional to the scale, so the full-size width says what scale fits.
-    float full = 0;
-    for (const Entry& e : entries) full += 30 + 6.3f * 1.5f * static_cast<float>(e.label.size());
-    const float room = static_cast<float>(canvas.width()) - 20;
-    const float scale = full > 0 ? std::max(1.0f, std::min(1.5f, 1.5f * room / full)) : 1.5f;
-    const float k = scale / 1.5f;  // swatches and gaps shrink with the text
-    float at = 10;
-    for (const Entry& e : entries) {
-      const Vec2 c{at + 6 * k, y + 6 * k};
-      if (e.outlined) polygon(sv, scs, c, 7.5f * k, e.robot ? 12 : 4, 0.785f, palette::failed_outline);
-      polygon(sv, scs, c, 6 * k, e.robot ? 12 : 4, 0.785f, e.colour);
-      canvas.text(at + 16 * k, y, e.label, scale, palette::text);
-      at += (16 + 14) * k + 6.3f * scale * static_cast<float>(e.label.size());
-    }
-  };
-  legend_line(26, {{"unknown", palette::unknown, false, true},
-                   {"exploring", palette::exploring, false, false},
-                   {"explored", palette::explored, false, false},
-                   {"exploring again", palette::reexploring, false, false},
-                   {"blocked", palette::blocked, false, false},
-                   {"robot idle", palette::robot(Activity::Idle), true, false},
-                   {"moving", palette::robot(Activity::Moving), true, false},
-                   {"exploring", palette::robot(Activity::Exploring), true, false},
-                   {"waiting", palette::robot(Activity::Waiting), true, false},
-                   {"failed", palette::failed, false, true}});
+  legend_line(canvas, sv, scs, 26,
+              {{"unknown", palette::unknown, false, true},
+               {"exploring", palette::exploring, false, false},
+               {"explored", palette::explored, false, false},
+               {"exploring again", palette::reexploring, false, false},
+               {"blocked", palette::blocked, false, false},
+               {"robot idle", palette::robot(Activity::Idle), true, false},
+               {"moving", palette::robot(Activity::Moving), true, false},
+               {"exploring", palette::robot(Activity::Exploring), true, false},
+               {"waiting", palette::robot(Activity::Waiting), true, false},
+               {"failed", palette::failed, false, true}});
   // The third line: the robot types, then the tasks' states and the sub-task periods.
-  std::vector<Entry> third;
+  std::vector<LegendEntry> third;
   if (f.groups.size() > 1)
     for (std::size_t g = 0; g < f.groups.size(); ++g)
       third.push_back({"type " + f.groups[g], palette::group(static_cast<int>(g)), true, false});
@@ -327,13 +345,27 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
                                        {"unsolvable", TaskState::Unsolvable}})
       third.push_back({label, palette::task(state), false, state == TaskState::Unsolvable});
     for (int i = 1; i < kPeriods; ++i) {  // every period but exploring, which robots show by their activity
-      const auto p = static_cast<Period>(i);
-      third.push_back(
-          {(p == Period::Arriving ? "period " : "") + std::string(period_name(p)), palette::period(p), true, false});
+      const auto period = static_cast<Period>(i);
+      third.push_back({(period == Period::Arriving ? "period " : "") + std::string(period_name(period)),
+                       palette::period(period), true, false});
     }
   }
-  legend_line(44, third);
+  legend_line(canvas, sv, scs, 44, third);
   canvas.triangles(sv, scs);
+}
+
+}  // namespace
+
+void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool cell_ids) {
+  canvas.clear(palette::background);
+  const Placement p(canvas, f);
+  draw_cells_and_rubble(canvas, p);
+  draw_tasks(canvas, p);
+  draw_links(canvas, p);
+  draw_robots(canvas, p);
+  if (cell_ids) draw_cell_ids(canvas, p);
+  draw_header(canvas, f, title);
+  draw_legend(canvas, f);
 }
 
 PngFrameRecorder::PngFrameRecorder(const std::string& dir, int width, int height, std::string title, bool cell_ids)

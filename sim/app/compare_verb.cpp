@@ -36,8 +36,8 @@ std::function<void(int, int)> progress_tenths() {
 void print_comparison(const usecases::Comparison& c, int runs) {
   for (const VariantHeadline& h : c.headlines.variants)
     std::cout << h.label << ": completion " << h.completion.mean << " +- " << h.completion.ci95
-              << " (95% CI) grid steps over " << runs << " runs, /lower bound " << h.over_bound.mean
-              << ", connected " << h.connected.mean * 100 << "%\n";
+              << " (95% CI) grid steps over " << runs << " runs, /lower bound " << h.over_bound.mean << ", connected "
+              << h.connected.mean * 100 << "%\n";
   for (const PairedRatio& r : c.headlines.ratios)
     std::cout << r.name << ": " << r.ratio.mean << " +- " << r.ratio.ci95 << " (95% CI, paired)\n";
 }

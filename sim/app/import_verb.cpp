@@ -61,8 +61,11 @@ Verb add_import(CLI::App& app, const std::vector<std::string>& argv) {
       ->check(CLI::Range(0.1, 10000.0))
       ->capture_default_str();
   rcrs->add_option_function<std::vector<double>>(
-           "--clip", [&a](const std::vector<double>& w) { a.options.clip = MapWindow{w[0], w[1], w[2], w[3]}; },
-           "only this window of the map, X0,Y0,X1,Y1 in its own metres (y north)")
+          "--clip",
+          [&a](const std::vector<double>& w) {
+            a.options.clip = MapWindow{w[0], w[1], w[2], w[3]};
+          },
+          "only this window of the map, X0,Y0,X1,Y1 in its own metres (y north)")
       ->delimiter(',')
       ->expected(4);
   rcrs->add_option("--floor-area-per-step", a.options.floor_area_per_step,
@@ -97,9 +100,9 @@ Verb add_import(CLI::App& app, const std::vector<std::string>& argv) {
   rcrs->add_option("--name", a.name, "the scenario's name (default: the city's folder, maps/<city>/map/map.gml)");
   rcrs->add_option("--out", a.out, "the scenario file to write (default: standard output)")->type_name("FILE.yaml");
   return {rcrs, [request, argv] {
-    request->made_by = made_by(*request, argv);
-    return run(*request);
-  }};
+            request->made_by = made_by(*request, argv);
+            return run(*request);
+          }};
 }
 
 }  // namespace hexswarm::app

@@ -34,8 +34,9 @@ void make_video(const std::string& out, const std::string& video) {
 int run(const RunArgs& a) {
   usecases::check_level("--level", a.level);
   if (!a.video.empty() && !usecases::on_path("ffmpeg"))
-    throw ScenarioError("--video: error: ffmpeg is not installed (apt-get install ffmpeg); the frames alone "
-                        "need only --frames");
+    throw ScenarioError(
+        "--video: error: ffmpeg is not installed (apt-get install ffmpeg); the frames alone "
+        "need only --frames");
   Scenario sc = load(a.scenario);
   override_strategy_and_seed(sc, a.strategy, a.seed);
   usecases::RunOutputs want;
@@ -67,9 +68,9 @@ Verb add_run(CLI::App& app) {
   add_strategy_and_seed(cmd, a->strategy, a->seed);
   cmd->add_flag("--frames", a->frames, "write DIR/frames/frame_NNNNNN.png every render.every grid steps");
   cmd->add_option("--video", a->video, "also make an MP4 of the frames (needs ffmpeg)")->type_name("FILE.mp4");
-  CLI::Option* trace = cmd->add_flag(
-      "--trace", a->trace,
-      "write DIR/trace.jsonl.gz, every step and the robots' beliefs, for hexswarm view (docs/trace.md)");
+  CLI::Option* trace =
+      cmd->add_flag("--trace", a->trace,
+                    "write DIR/trace.jsonl.gz, every step and the robots' beliefs, for hexswarm view (docs/trace.md)");
   cmd->add_option("--trace-beliefs", a->trace_beliefs,
                   "the robots whose beliefs the trace holds (default: all, up to 64 robots; none beyond)")
       ->delimiter(',')

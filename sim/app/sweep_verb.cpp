@@ -22,8 +22,8 @@ std::string count(std::size_t n, const std::string& one, const std::string& many
 int gather(const std::string& dir) {
   const usecases::GatherOutcome o = usecases::gather_into(dir);
   const sweep::Gathered& g = o.gathered;
-  std::cout << "gathered " << g.done << " of " << o.jobs << " runs (" << g.failed << " failed, "
-            << g.pending << " not run) into " << dir << "/runs.csv and " << dir << "/table.csv";
+  std::cout << "gathered " << g.done << " of " << o.jobs << " runs (" << g.failed << " failed, " << g.pending
+            << " not run) into " << dir << "/runs.csv and " << dir << "/table.csv";
   if (o.charts > 0) std::cout << "; " << o.charts << " charts in " << dir << "/charts/";
   std::cout << "\n";
   if (g.failed > 0)
@@ -116,9 +116,9 @@ std::vector<Verb> add_sweep_verbs(CLI::App& app) {
       app.add_subcommand("gather", "(re)write DIR/runs.csv, DIR/table.csv and DIR/charts/ of a sweep");
   gather_cmd->add_option("DIR", *dir, "the sweep directory")->required();
 
-  return {{cmd, [a] { return run_sweep(*a); }},
-          {job, [j] { return run_jobs(j->dir, j->ids); }},
-          {gather_cmd, [dir] { return gather(*dir); }}};
+  return {{cmd, [a] { return run_sweep(*a); }}, {job, [j] { return run_jobs(j->dir, j->ids); }}, {gather_cmd, [dir] {
+                                                                                                    return gather(*dir);
+                                                                                                  }}};
 }
 
 }  // namespace hexswarm::app

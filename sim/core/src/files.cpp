@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <vector>
 
-
 namespace hexswarm {
 namespace fs = std::filesystem;
 

@@ -10,11 +10,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "hexswarm/engine/grid_run.hpp"
-#include "hexswarm/radio/knowledge.hpp"
-#include "hexswarm/engine/locomotion.hpp"
 #include "hexswarm/api/observer.hpp"
 #include "hexswarm/core/rng.hpp"
+#include "hexswarm/engine/grid_run.hpp"
+#include "hexswarm/engine/locomotion.hpp"
+#include "hexswarm/radio/knowledge.hpp"
 #include "hexswarm/radio/topology.hpp"
 #include "loop_observers.hpp"
 #include "task_board.hpp"

@@ -385,39 +385,42 @@ void MotionWorld::steer(RobotId r) {
   planned_[r] = 1;
 }
 
-void MotionWorld::step() {
-  using Clock = std::chrono::steady_clock;
-  const auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
-  const auto began = Clock::now();
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+}  // namespace
+
+void MotionWorld::read(RobotId r, bool full) {
+  if (full)
+    sense(r);
+  else
+    refresh_neighbours(r);
+}
+
+void MotionWorld::sense_and_steer(bool full) {
+  // Sense, then steer: every robot from the same snapshot of the world, every command before any is
+  // applied. Each iteration writes only its own robot's state, so threads cannot change the results;
+  // the two are separate loops so that the census can tell them apart.
+  const int n = robot_count();
+  auto phase = Clock::now();
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+  for (RobotId r = 0; r < n; ++r)
+    if (robots_[r].mode == Mode::Driving) read(r, full);
+  census_.sense += seconds_since(phase);
+  phase = Clock::now();
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+  for (RobotId r = 0; r < n; ++r)
+    if (robots_[r].mode == Mode::Driving) steer(r);
+  census_.steer += seconds_since(phase);
+}
+
+void MotionWorld::act() {
+  // The body moves along its heading only (no lateral slip). A halted robot brakes; so does a driving
+  // one that has no command yet (with actuation_latency, for the step after it was told to go). Each
+  // robot touches only its own body; the time lost is summed afterwards, in id order.
+  const auto phase = Clock::now();
   const int n = robot_count();
   const double dt = config_.time_step;
-  const bool full = steps_ % config_.sense_every == 0;
-  if (full) place_robots();
-  const auto read = [&](RobotId r) {
-    if (full)
-      sense(r);
-    else
-      refresh_neighbours(r);
-  };
-  auto phase = Clock::now();
-  if (config_.actuation_latency == 0) {
-    // Sense, then steer: every robot from the same snapshot of the world, every command before any is
-    // applied. Each iteration writes only its own robot's state, so threads cannot change the results;
-    // the two are separate loops so that the census can tell them apart.
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
-    for (RobotId r = 0; r < n; ++r)
-      if (robots_[r].mode == Mode::Driving) read(r);
-    census_.sense += seconds_since(phase);
-    phase = Clock::now();
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
-    for (RobotId r = 0; r < n; ++r)
-      if (robots_[r].mode == Mode::Driving) steer(r);
-    census_.steer += seconds_since(phase);
-    phase = Clock::now();
-  }
-  // Act: the body moves along its heading only (no lateral slip). A halted robot brakes; so does a
-  // driving one that has no command yet (with actuation_latency, for the step after it was told to go).
-  // Each robot touches only its own body; the time lost is summed afterwards, in id order.
   shortfall_.assign(static_cast<std::size_t>(n), -1.0);
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1 && n >= kSplitBodies)
   for (RobotId r = 0; r < n; ++r) {
@@ -443,50 +446,51 @@ void MotionWorld::step() {
     driving_seconds_ += dt;
   }
   census_.act += seconds_since(phase);
-  phase = Clock::now();
-  if (config_.actuation_latency == 0) {
-    box2d_->world.Step(static_cast<float>(dt), 8, 3);
-    census_.box2d += seconds_since(phase);
-  } else {
-    // The next step's commands are made while Box2D takes this one: the first thread steps the world
-    // and then joins the others, which sense and steer from the copy of the bodies made after the last
-    // step (sensing never reads the b2World). Robots are taken in chunks, whoever is free; each writes
-    // only its own robot's state, so threads cannot change the results.
-    constexpr int kChunk = 32;
-    std::atomic<int> next{0};
-    double box2d = 0, sensing = 0, steering = 0;
+}
+
+void MotionWorld::step_physics() {
+  const auto phase = Clock::now();
+  box2d_->world.Step(static_cast<float>(config_.time_step), 8, 3);
+  census_.box2d += seconds_since(phase);
+}
+
+void MotionWorld::step_physics_beside_commands(bool full) {
+  // The next step's commands are made while Box2D takes this one: the first thread steps the world and
+  // then joins the others, which sense and steer from the copy of the bodies made after the last step
+  // (sensing never reads the b2World). Robots are taken in chunks, whoever is free; each writes only its
+  // own robot's state, so threads cannot change the results.
+  const auto phase = Clock::now();
+  const int n = robot_count();
+  constexpr int kChunk = 32;
+  std::atomic<int> next{0};
+  double box2d = 0, sensing = 0, steering = 0;
 #pragma omp parallel num_threads(threads_) if (threads_ > 1) reduction(+ : sensing, steering)
-    {
-      if (omp_get_thread_num() == 0) {
-        const auto t = Clock::now();
-        box2d_->world.Step(static_cast<float>(dt), 8, 3);
-        box2d = seconds_since(t);
-      }
-      for (int first; (first = next.fetch_add(kChunk)) < n;) {
-        const int last = std::min(n, first + kChunk);
-        auto t = Clock::now();
-        for (RobotId r = first; r < last; ++r)
-          if (robots_[r].mode == Mode::Driving) read(r);
-        sensing += seconds_since(t);
-        t = Clock::now();
-        for (RobotId r = first; r < last; ++r)
-          if (robots_[r].mode == Mode::Driving) steer(r);
-        steering += seconds_since(t);
-      }
+  {
+    if (omp_get_thread_num() == 0) {
+      const auto t = Clock::now();
+      box2d_->world.Step(static_cast<float>(config_.time_step), 8, 3);
+      box2d = seconds_since(t);
     }
-    census_.box2d += box2d;
-    census_.sense += sensing;
-    census_.steer += steering;
-    census_.overlapped += seconds_since(phase);
+    for (int first; (first = next.fetch_add(kChunk)) < n;) {
+      const int last = std::min(n, first + kChunk);
+      auto t = Clock::now();
+      for (RobotId r = first; r < last; ++r)
+        if (robots_[r].mode == Mode::Driving) read(r, full);
+      sensing += seconds_since(t);
+      t = Clock::now();
+      for (RobotId r = first; r < last; ++r)
+        if (robots_[r].mode == Mode::Driving) steer(r);
+      steering += seconds_since(t);
+    }
   }
-  stuck_.clear();
-  for (RobotId r = 0; r < n; ++r)
-    if (std::exchange(robots_[r].escaped, false)) stuck_.push_back(r);
-  copy_bodies();
-  phase = Clock::now();
-  time_ += dt;
-  ++steps_;
-  // Contact events.
+  census_.box2d += box2d;
+  census_.sense += sensing;
+  census_.steer += steering;
+  census_.overlapped += seconds_since(phase);
+}
+
+void MotionWorld::record_contacts() {
+  const auto phase = Clock::now();
   for (const auto& c : box2d_->contacts.begun) {
     const bool a_robot = c.a < kStaticTag, b_robot = c.b < kStaticTag;
     ContactEvent e{time_, kNoRobot, kNoRobot, ObstacleKind::Rubble, c.where};
@@ -503,6 +507,26 @@ void MotionWorld::step() {
   }
   box2d_->contacts.begun.clear();
   census_.contacts += seconds_since(phase);
+}
+
+void MotionWorld::step() {
+  const auto began = Clock::now();
+  // Sensing in full every motion.sense_every steps; in between, only the neighbours' moves.
+  const bool full = steps_ % config_.sense_every == 0;
+  if (full) place_robots();
+  if (config_.actuation_latency == 0) sense_and_steer(full);
+  act();
+  if (config_.actuation_latency == 0)
+    step_physics();
+  else
+    step_physics_beside_commands(full);
+  stuck_.clear();
+  for (RobotId r = 0; r < robot_count(); ++r)
+    if (std::exchange(robots_[r].escaped, false)) stuck_.push_back(r);
+  copy_bodies();
+  time_ += config_.time_step;
+  ++steps_;
+  record_contacts();
   census_.step += seconds_since(began);
 }
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "hexswarm/engine/grid_run.hpp"
 #include "hexswarm/api/strategy.hpp"
 #include "hexswarm/api/tasks.hpp"
+#include "hexswarm/engine/grid_run.hpp"
 
 namespace hexswarm {
 

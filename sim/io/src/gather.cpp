@@ -131,151 +131,214 @@ std::string variant_name(const std::string& strategy, const std::string& level) 
   return Variant{strategy, level}.label();
 }
 
-}  // namespace
+// The runs of one point, by strategy and level.
+using PointRuns = std::map<std::pair<std::string, std::string>, std::vector<Run>>;
 
-Gathered gather(const Plan& plan) {
-  Gathered g;
-  // Pass 1: the metrics' columns, in the order the summaries first give them.
-  std::vector<std::string> columns;
-  std::set<std::string> seen;
-  for (const Job& job : plan.jobs) {
-    const JobState state = job_state(plan, job);
-    g.done += state == JobState::Done;
-    g.failed += state == JobState::Failed;
-    g.pending += state == JobState::Pending;
-    if (state != JobState::Done) continue;
-    Flat flat;
-    flatten(read_summary(plan, job), "", flat);
-    // A summary scalar an axis sets (task_allocation) has the axis's column already.
-    for (const auto& [key, value] : flat)
-      if (std::find(plan.axes.begin(), plan.axes.end(), key) == plan.axes.end() && seen.insert(key).second)
-        columns.push_back(key);
+// What gather builds as it reads the plan's points one at a time: the two tables' text and the sums
+// behind the charts.
+class Gatherer {
+ public:
+  explicit Gatherer(const Plan& plan) : plan_(plan) {
+    count_jobs_and_columns();
+    collect_axis_values();
+    for (const auto& s : plan.strategies)
+      for (const auto& l : plan.levels) variants_.push_back(variant_name(s, l));
+    chart_sums_.resize(plan.axes.size());
+    for (std::size_t a = 0; a < plan.axes.size(); ++a)
+      chart_sums_[a].assign(values_[a].size(), std::vector<Sums>(variants_.size()));
+    write_headers();
+  }
+
+  // Pass 2, point by point (the plan lists each point's jobs together).
+  void read_points() {
+    for (std::size_t begin = 0; begin < plan_.jobs.size();) {
+      std::size_t end = begin;
+      while (end < plan_.jobs.size() && plan_.jobs[end].point == plan_.jobs[begin].point) ++end;
+      const std::vector<std::string> point_values = axis_values(plan_, plan_.jobs[begin]);
+      PointRuns runs = read_point(begin, end, point_values);
+      add_table_rows(runs, point_values);
+      if (plan_.axes.size() >= 2) add_to_heat_map(runs, point_values);
+      begin = end;
+    }
+  }
+
+  const std::string& runs_csv() const { return runs_csv_; }
+  const std::string& table_csv() const { return table_csv_; }
+
+  // Completion / lower bound against each axis, per variant.
+  std::vector<AxisChart> charts() const {
+    std::vector<AxisChart> out;
+    for (std::size_t a = 0; a < plan_.axes.size(); ++a) {
+      AxisChart c;
+      c.axis = plan_.axes[a];
+      c.metric = "completion / lower bound";
+      c.values = values_[a];
+      c.title = c.metric + " against " + c.axis +
+                (plan_.axes.size() > 1 ? " (mean over the other axes' values, 95% CI)" : " (mean, 95% CI)");
+      for (std::size_t v = 0; v < variants_.size(); ++v) {
+        AxisSeries s{variants_[v], {}, {}};
+        for (std::size_t i = 0; i < values_[a].size(); ++i) {
+          const Sums& sums = chart_sums_[a][i][v];
+          const Stat st = describe_sums(sums.n, sums.sum, sums.sum_sq);
+          s.mean.push_back(st.n == 0 ? kNaN : st.mean);
+          s.ci95.push_back(st.n == 0 ? kNaN : st.ci95);
+        }
+        c.series.push_back(std::move(s));
+      }
+      out.push_back(std::move(c));
+    }
+    return out;
+  }
+
+  std::vector<HeatMap> heat_maps() const {
+    std::vector<HeatMap> out;
+    for (const auto& [rest, h] : heat_) out.push_back(h);
+    return out;
+  }
+
+  int done = 0, failed = 0, pending = 0;
+
+ private:
+  // Pass 1: the jobs' states, and the metrics' columns in the order the summaries first give them.
+  void count_jobs_and_columns() {
+    std::set<std::string> seen;
+    for (const Job& job : plan_.jobs) {
+      const JobState state = job_state(plan_, job);
+      done += state == JobState::Done;
+      failed += state == JobState::Failed;
+      pending += state == JobState::Pending;
+      if (state != JobState::Done) continue;
+      Flat flat;
+      flatten(read_summary(plan_, job), "", flat);
+      // A summary scalar an axis sets (task_allocation) has the axis's column already.
+      for (const auto& [key, value] : flat)
+        if (std::find(plan_.axes.begin(), plan_.axes.end(), key) == plan_.axes.end() && seen.insert(key).second)
+          columns_.push_back(key);
+    }
   }
 
   // The axes' distinct values, in order, for the charts.
-  std::vector<std::vector<std::string>> values(plan.axes.size());
-  for (const Job& job : plan.jobs) {
-    const auto v = axis_values(plan, job);
-    for (std::size_t a = 0; a < v.size(); ++a)
-      if (std::find(values[a].begin(), values[a].end(), v[a]) == values[a].end()) values[a].push_back(v[a]);
+  void collect_axis_values() {
+    values_.resize(plan_.axes.size());
+    for (const Job& job : plan_.jobs) {
+      const auto v = axis_values(plan_, job);
+      for (std::size_t a = 0; a < v.size(); ++a)
+        if (std::find(values_[a].begin(), values_[a].end(), v[a]) == values_[a].end()) values_[a].push_back(v[a]);
+    }
   }
-  std::vector<std::string> variants;
-  for (const auto& s : plan.strategies)
-    for (const auto& l : plan.levels) variants.push_back(variant_name(s, l));
-  // chart_sums[axis][value][variant]: completion / lower bound over the completed runs at that value.
-  std::vector<std::vector<std::vector<Sums>>> chart_sums(plan.axes.size());
-  for (std::size_t a = 0; a < plan.axes.size(); ++a)
-    chart_sums[a].assign(values[a].size(), std::vector<Sums>(variants.size()));
-  const bool ratio_map = plan.strategies.size() >= 2;
-  std::map<std::vector<std::string>, HeatMap> heat;  // by the values of the axes after the first two
 
-  std::string runs_csv = "job,strategy,level,seed";
-  for (const auto& a : plan.axes) runs_csv += "," + csv(a);
-  for (const auto& c : columns) runs_csv += "," + csv(c);
-  runs_csv += "\n";
-  std::string table_csv;
-  for (const auto& a : plan.axes) table_csv += csv(a) + ",";
-  table_csv += "strategy,level,runs,completed";
-  for (const Metric& m : kMetrics)
-    for (const char* part : {"_mean", "_std", "_ci95"}) table_csv += std::string(",") + m.name + part;
-  for (const auto& other : plan.strategies)
-    for (const char* part : {"_mean", "_ci95", "_pairs"}) table_csv += ",completion_ratio_to_" + other + part;
-  table_csv += "\n";
+  void write_headers() {
+    runs_csv_ = "job,strategy,level,seed";
+    for (const auto& a : plan_.axes) runs_csv_ += "," + csv(a);
+    for (const auto& c : columns_) runs_csv_ += "," + csv(c);
+    runs_csv_ += "\n";
+    for (const auto& a : plan_.axes) table_csv_ += csv(a) + ",";
+    table_csv_ += "strategy,level,runs,completed";
+    for (const Metric& m : kMetrics)
+      for (const char* part : {"_mean", "_std", "_ci95"}) table_csv_ += std::string(",") + m.name + part;
+    for (const auto& other : plan_.strategies)
+      for (const char* part : {"_mean", "_ci95", "_pairs"}) table_csv_ += ",completion_ratio_to_" + other + part;
+    table_csv_ += "\n";
+  }
 
-  // Pass 2, point by point (the plan lists each point's jobs together).
-  for (std::size_t begin = 0; begin < plan.jobs.size();) {
-    std::size_t end = begin;
-    while (end < plan.jobs.size() && plan.jobs[end].point == plan.jobs[begin].point) ++end;
-    const std::vector<std::string> point_values = axis_values(plan, plan.jobs[begin]);
-    std::map<std::pair<std::string, std::string>, std::vector<Run>> runs;  // by strategy and level
+  // The finished jobs [begin, end) of one point: a runs.csv row each, and their runs.
+  PointRuns read_point(std::size_t begin, std::size_t end, const std::vector<std::string>& point_values) {
+    PointRuns runs;
     for (std::size_t k = begin; k < end; ++k) {
-      const Job& job = plan.jobs[k];
-      if (job_state(plan, job) != JobState::Done) continue;
-      const auto summary = read_summary(plan, job);
+      const Job& job = plan_.jobs[k];
+      if (job_state(plan_, job) != JobState::Done) continue;
+      const auto summary = read_summary(plan_, job);
       Flat flat;
       flatten(summary, "", flat);
       const std::map<std::string, std::string> by_key(flat.begin(), flat.end());
-      runs_csv += csv(job.id) + "," + csv(job.strategy) + "," + csv(job.level) + "," + std::to_string(job.seed);
-      for (const auto& v : point_values) runs_csv += "," + csv(v);
-      for (const auto& c : columns) {
+      runs_csv_ += csv(job.id) + "," + csv(job.strategy) + "," + csv(job.level) + "," + std::to_string(job.seed);
+      for (const auto& v : point_values) runs_csv_ += "," + csv(v);
+      for (const auto& c : columns_) {
         const auto it = by_key.find(c);
-        runs_csv += "," + (it == by_key.end() ? std::string() : csv(it->second));
+        runs_csv_ += "," + (it == by_key.end() ? std::string() : csv(it->second));
       }
-      runs_csv += "\n";
+      runs_csv_ += "\n";
       runs[{job.strategy, job.level}].push_back(run_of(summary));
     }
-    for (std::size_t s = 0; s < plan.strategies.size(); ++s)
-      for (std::size_t l = 0; l < plan.levels.size(); ++l) {
-        const auto& mine = runs[{plan.strategies[s], plan.levels[l]}];
+    return runs;
+  }
+
+  // A table.csv row per strategy and level of the point, and their runs into the charts' sums.
+  void add_table_rows(PointRuns& runs, const std::vector<std::string>& point_values) {
+    for (std::size_t s = 0; s < plan_.strategies.size(); ++s)
+      for (std::size_t l = 0; l < plan_.levels.size(); ++l) {
+        const auto& mine = runs[{plan_.strategies[s], plan_.levels[l]}];
         std::string row;
         for (const auto& v : point_values) row += csv(v) + ",";
         const auto completed = std::count_if(mine.begin(), mine.end(), [](const Run& r) { return r.completed; });
-        row += csv(plan.strategies[s]) + "," + csv(plan.levels[l]) + "," + std::to_string(mine.size()) + "," +
+        row += csv(plan_.strategies[s]) + "," + csv(plan_.levels[l]) + "," + std::to_string(mine.size()) + "," +
                std::to_string(completed);
         for (const Metric& m : kMetrics) {
           const Stat st = stat_of(mine, m);
           row += st.n == 0 ? ",,," : "," + number(st.mean) + "," + number(st.std) + "," + number(st.ci95);
         }
-        for (const auto& other : plan.strategies) {
-          const Stat st = other == plan.strategies[s] ? Stat{} : paired_ratio(mine, runs[{other, plan.levels[l]}]);
+        for (const auto& other : plan_.strategies) {
+          const Stat st = other == plan_.strategies[s] ? Stat{} : paired_ratio(mine, runs[{other, plan_.levels[l]}]);
           row += st.n == 0 ? ",,," : "," + number(st.mean) + "," + number(st.ci95) + "," + std::to_string(st.n);
         }
-        table_csv += row + "\n";
-        const std::size_t variant = s * plan.levels.size() + l;
-        for (std::size_t a = 0; a < plan.axes.size(); ++a) {
+        table_csv_ += row + "\n";
+        const std::size_t variant = s * plan_.levels.size() + l;
+        for (std::size_t a = 0; a < plan_.axes.size(); ++a) {
           const std::size_t at = static_cast<std::size_t>(
-              std::find(values[a].begin(), values[a].end(), point_values[a]) - values[a].begin());
+              std::find(values_[a].begin(), values_[a].end(), point_values[a]) - values_[a].begin());
           for (const Run& r : mine)
-            if (r.completed) chart_sums[a][at][variant].add(r.over_bound);
+            if (r.completed) chart_sums_[a][at][variant].add(r.over_bound);
         }
       }
-    if (plan.axes.size() >= 2) {
-      const std::vector<std::string> rest(point_values.begin() + 2, point_values.end());
-      if (heat.count(rest) || heat.size() < kMaxHeatMaps) {
-        HeatMap& h = heat[rest];
-        if (h.cells.empty()) {
-          h.x_axis = plan.axes[0];
-          h.y_axis = plan.axes[1];
-          h.x_values = values[0];
-          h.y_values = values[1];
-          h.cells.assign(values[1].size(), std::vector<double>(values[0].size(), kNaN));
-          h.metric = ratio_map ? "completion, " + plan.strategies[0] + " / " + plan.strategies[1] + " (paired)"
-                               : "completion / lower bound";
-          h.title = h.metric + (plan.levels.size() > 1 ? " at the " + plan.levels[0] + " level" : "");
-          for (std::size_t a = 2; a < plan.axes.size(); ++a) h.title += ", " + plan.axes[a] + " = " + rest[a - 2];
-        }
-        const auto& first = runs[{plan.strategies[0], plan.levels[0]}];
-        const Stat st =
-            ratio_map ? paired_ratio(first, runs[{plan.strategies[1], plan.levels[0]}]) : stat_of(first, kMetrics[1]);
-        const auto x = std::find(values[0].begin(), values[0].end(), point_values[0]) - values[0].begin();
-        const auto y = std::find(values[1].begin(), values[1].end(), point_values[1]) - values[1].begin();
-        h.cells[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)] = st.n == 0 ? kNaN : st.mean;
-      }
-    }
-    begin = end;
   }
-  write_files_atomically(plan.dir, {{"runs.csv", runs_csv}, {"table.csv", table_csv}});
 
-  for (std::size_t a = 0; a < plan.axes.size(); ++a) {
-    AxisChart c;
-    c.axis = plan.axes[a];
-    c.metric = "completion / lower bound";
-    c.values = values[a];
-    c.title = c.metric + " against " + c.axis +
-              (plan.axes.size() > 1 ? " (mean over the other axes' values, 95% CI)" : " (mean, 95% CI)");
-    for (std::size_t v = 0; v < variants.size(); ++v) {
-      AxisSeries s{variants[v], {}, {}};
-      for (std::size_t i = 0; i < values[a].size(); ++i) {
-        const Sums& sums = chart_sums[a][i][v];
-        const Stat st = describe_sums(sums.n, sums.sum, sums.sum_sq);
-        s.mean.push_back(st.n == 0 ? kNaN : st.mean);
-        s.ci95.push_back(st.n == 0 ? kNaN : st.ci95);
-      }
-      c.series.push_back(std::move(s));
+  // The point's cell of the heat map over the first two axes that the values of the others pick.
+  void add_to_heat_map(PointRuns& runs, const std::vector<std::string>& point_values) {
+    const std::vector<std::string> rest(point_values.begin() + 2, point_values.end());
+    if (!heat_.count(rest) && heat_.size() >= kMaxHeatMaps) return;
+    const bool ratio_map = plan_.strategies.size() >= 2;
+    HeatMap& h = heat_[rest];
+    if (h.cells.empty()) {
+      h.x_axis = plan_.axes[0];
+      h.y_axis = plan_.axes[1];
+      h.x_values = values_[0];
+      h.y_values = values_[1];
+      h.cells.assign(values_[1].size(), std::vector<double>(values_[0].size(), kNaN));
+      h.metric = ratio_map ? "completion, " + plan_.strategies[0] + " / " + plan_.strategies[1] + " (paired)"
+                           : "completion / lower bound";
+      h.title = h.metric + (plan_.levels.size() > 1 ? " at the " + plan_.levels[0] + " level" : "");
+      for (std::size_t a = 2; a < plan_.axes.size(); ++a) h.title += ", " + plan_.axes[a] + " = " + rest[a - 2];
     }
-    g.charts.push_back(std::move(c));
+    const auto& first = runs[{plan_.strategies[0], plan_.levels[0]}];
+    const Stat st =
+        ratio_map ? paired_ratio(first, runs[{plan_.strategies[1], plan_.levels[0]}]) : stat_of(first, kMetrics[1]);
+    const auto x = std::find(values_[0].begin(), values_[0].end(), point_values[0]) - values_[0].begin();
+    const auto y = std::find(values_[1].begin(), values_[1].end(), point_values[1]) - values_[1].begin();
+    h.cells[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)] = st.n == 0 ? kNaN : st.mean;
   }
-  for (auto& [rest, h] : heat) g.heat_maps.push_back(std::move(h));
+
+  const Plan& plan_;
+  std::vector<std::string> columns_;
+  std::vector<std::vector<std::string>> values_;  // values_[axis]: its distinct values in order
+  std::vector<std::string> variants_;
+  // chart_sums_[axis][value][variant]: completion / lower bound over the completed runs at that value.
+  std::vector<std::vector<std::vector<Sums>>> chart_sums_;
+  std::map<std::vector<std::string>, HeatMap> heat_;  // by the values of the axes after the first two
+  std::string runs_csv_, table_csv_;
+};
+
+}  // namespace
+
+Gathered gather(const Plan& plan) {
+  Gatherer gatherer(plan);
+  gatherer.read_points();
+  write_files_atomically(plan.dir, {{"runs.csv", gatherer.runs_csv()}, {"table.csv", gatherer.table_csv()}});
+  Gathered g;
+  g.done = gatherer.done;
+  g.failed = gatherer.failed;
+  g.pending = gatherer.pending;
+  g.charts = gatherer.charts();
+  g.heat_maps = gatherer.heat_maps();
   return g;
 }
 

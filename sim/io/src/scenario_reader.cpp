@@ -7,8 +7,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
 #include <initializer_list>
+#include <iomanip>
 #include <limits>
 #include <map>
 #include <set>
@@ -441,21 +441,9 @@ Scenario parse_scenario(const std::string& text, const std::string& source, cons
   return reading::read_scenario(reading::load_yaml(text, source), source, overrides, registry);
 }
 
-Scenario reading::read_scenario(YAML::Node root, const std::string& source, const std::vector<Override>& overrides,
-                                const Registry& registry) {
-  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  for (const auto& o : overrides) reading::apply_override(root, o);
-  const Reader rd(source, overrides, scenario_schema(registry));
-  const Options top = rd.section(root, "", "");
+namespace {
 
-  Scenario s;
-  s.source = source;
-  s.name = root["name"] ? rd.text(root["name"], "name") : source;
-  s.seed = static_cast<std::uint64_t>(top.integer("seed"));
-  s.strategy = top.word("strategy");
-  s.task_allocation = top.word("task_allocation");
-  s.max_ticks = static_cast<int>(top.integer("max_ticks"));
-
+void read_map(const Reader& rd, const YAML::Node& root, Scenario& s) {
   if (!root["map"]) rd.fail(root, "map", "missing required key 'map'");
   const YAML::Node map = root["map"];
   const Options m_opts = rd.section(map, "map", "map");
@@ -477,7 +465,10 @@ Scenario reading::read_scenario(YAML::Node root, const std::string& source, cons
     read_terrain(rd, t, s);
   }
 
-  if (!root["robots"]) rd.fail(root, "robots", "missing required key 'robots'");
+}
+
+// The team: its groups, then where they start, on the map `m` their cells must be passable in.
+void read_robots(const Reader& rd, const YAML::Node& root, Scenario& s, const HexMap& m) {
   const YAML::Node robots = root["robots"];
   // Three forms: one untyped or typed group {count, type, start}; a list of groups, each with its own
   // start or none; or {groups: [...], start: ...}, a list of groups with the whole team's start.
@@ -511,7 +502,6 @@ Scenario reading::read_scenario(YAML::Node root, const std::string& source, cons
     read.count = static_cast<int>(group.integer("count"));
     s.groups.push_back(std::move(read));
   }
-  const HexMap m = build_map(s);
   // A start: a mode, or one cell per robot it places.
   auto read_start = [&](const YAML::Node& node, int robots_placed, StartMode& mode, std::vector<Offset>& cells) {
     if (node.IsSequence()) {
@@ -542,6 +532,9 @@ Scenario reading::read_scenario(YAML::Node root, const std::string& source, cons
             std::to_string(s.robot_count()) + " robots do not fit on " + std::to_string(m.passable_count()) +
                 " passable cells");
 
+}
+
+void read_comm(const Reader& rd, const YAML::Node& root, Scenario& s) {
   const Options comm = rd.section(root["comm"], "comm", "comm");
   s.comm.range = static_cast<int>(comm.integer("range"));
   s.comm.hop_latency = static_cast<int>(comm.integer("hop_latency"));
@@ -549,6 +542,9 @@ Scenario reading::read_scenario(YAML::Node root, const std::string& source, cons
   s.comm.hello_timeout = static_cast<int>(comm.integer("hello_timeout"));
   s.comm.share = comm.word("share") == "global" ? Share::Global : Share::Network;
 
+}
+
+void read_render(const Reader& rd, const YAML::Node& root, Scenario& s) {
   const YAML::Node r = root["render"];
   const Options render = rd.section(r, "render", "render");
   s.render.every = static_cast<int>(render.integer("every"));
@@ -560,23 +556,51 @@ Scenario reading::read_scenario(YAML::Node root, const std::string& source, cons
     s.render.height = rd.integer32(size[1], "render.size", 64, 8192);
   }
 
-  if (const YAML::Node f = root["failures"]) {
-    // A list of {robot, at} (scheduled) and at most one {rate} (random), e.g. [{robot: 3, at: 120}, {rate: 0.001}].
-    if (!f.IsSequence()) rd.fail(f, "failures", "expected a list of {robot: ID, at: TICK} and {rate: P}");
-    bool has_rate = false;
-    for (const auto& item : f) {
-      const Options failure = rd.section(item, "failures", "failures[]");
-      if (item["rate"]) {
-        if (has_rate || item["robot"] || item["at"]) rd.fail(item, "failures.rate", "give one {rate: P} on its own");
-        s.failures.rate = failure.real("rate");
-        has_rate = true;
-        continue;
-      }
-      if (!item["robot"] || !item["at"]) rd.fail(item, "failures", "a scheduled failure needs robot and at");
-      s.failures.scheduled.push_back({rd.integer32(item["robot"], "failures.robot", 0, s.robot_count() - 1),
-                                      static_cast<Tick>(failure.integer("at"))});
+}
+
+void read_failures(const Reader& rd, const YAML::Node& root, Scenario& s) {
+  const YAML::Node f = root["failures"];
+  if (!f) return;
+  // A list of {robot, at} (scheduled) and at most one {rate} (random), e.g. [{robot: 3, at: 120}, {rate: 0.001}].
+  if (!f.IsSequence()) rd.fail(f, "failures", "expected a list of {robot: ID, at: TICK} and {rate: P}");
+  bool has_rate = false;
+  for (const auto& item : f) {
+    const Options failure = rd.section(item, "failures", "failures[]");
+    if (item["rate"]) {
+      if (has_rate || item["robot"] || item["at"]) rd.fail(item, "failures.rate", "give one {rate: P} on its own");
+      s.failures.rate = failure.real("rate");
+      has_rate = true;
+      continue;
     }
+    if (!item["robot"] || !item["at"]) rd.fail(item, "failures", "a scheduled failure needs robot and at");
+    s.failures.scheduled.push_back({rd.integer32(item["robot"], "failures.robot", 0, s.robot_count() - 1),
+                                    static_cast<Tick>(failure.integer("at"))});
   }
+}
+
+}  // namespace
+
+Scenario reading::read_scenario(YAML::Node root, const std::string& source, const std::vector<Override>& overrides,
+                                const Registry& registry) {
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  for (const auto& o : overrides) reading::apply_override(root, o);
+  const Reader rd(source, overrides, scenario_schema(registry));
+  const Options top = rd.section(root, "", "");
+
+  Scenario s;
+  s.source = source;
+  s.name = root["name"] ? rd.text(root["name"], "name") : source;
+  s.seed = static_cast<std::uint64_t>(top.integer("seed"));
+  s.strategy = top.word("strategy");
+  s.task_allocation = top.word("task_allocation");
+  s.max_ticks = static_cast<int>(top.integer("max_ticks"));
+  read_map(rd, root, s);
+  if (!root["robots"]) rd.fail(root, "robots", "missing required key 'robots'");
+  const HexMap m = build_map(s);
+  read_robots(rd, root, s, m);
+  read_comm(rd, root, s);
+  read_render(rd, root, s);
+  read_failures(rd, root, s);
   read_motion(rd, root["motion"], s);
   read_tasks(rd, root, s, m);
   for (const Registry::Section& c : registry.sections())

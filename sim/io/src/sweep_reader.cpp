@@ -127,6 +127,120 @@ std::string point_text(const std::vector<Override>& axis_overrides) {
   return out.empty() ? "the base scenario" : out;
 }
 
+// sweep.set: overrides for every run, no two of which overlap.
+std::vector<Override> read_set(const Reader& rd, const YAML::Node& sw, const std::string& path) {
+  std::vector<Override> set;
+  if (const YAML::Node s = sw["set"]) {
+    if (!s.IsMap()) rd.fail(s, "sweep.set", "expected a mapping of key.path: value");
+    rd.check_unique(s, "sweep.set");
+    for (const auto& kv : s) {
+      const std::string key = rd.key_text(kv.first, "sweep.set");
+      for (const Override& other : set)
+        if (overlapping(key, other.path)) rd.fail(kv.first, "sweep.set." + key, "overlaps '" + other.path + "'");
+      set.push_back({key, flow(kv.second), where(path, kv.second)});
+    }
+  }
+
+  return set;
+}
+
+// sweep.axes, none overlapping another or sweep.set.
+std::vector<Axis> read_axes(const Reader& rd, const YAML::Node& sw, const std::vector<Override>& set,
+                            const std::string& path) {
+  std::vector<Axis> axes;
+  if (const YAML::Node a = sw["axes"]) {
+    if (!a.IsMap() && !a.IsNull()) rd.fail(a, "sweep.axes", "expected a mapping of key.path: values");
+    if (a.IsMap()) rd.check_unique(a, "sweep.axes");
+    for (const auto& kv : a) {
+      Axis axis = read_axis(rd, kv.first, kv.second, path);
+      for (const Override& s : set)
+        if (overlapping(axis.key, s.path))
+          rd.fail(kv.first, "sweep.axes." + axis.key, "overlaps '" + s.path + "' of sweep.set");
+      for (const Axis& other : axes)
+        if (overlapping(axis.key, other.key))
+          rd.fail(kv.first, "sweep.axes." + axis.key, "overlaps the axis '" + other.key + "'");
+      axes.push_back(std::move(axis));
+    }
+  }
+  return axes;
+}
+
+// The axes in groups that move together (sweep.zip; every other axis a group of its own), in the file's
+// order of each group's first axis.
+std::vector<std::vector<std::size_t>> axis_groups(const Reader& rd, const YAML::Node& sw, const std::vector<Axis>& axes,
+                                                  const std::vector<std::string>& axis_names) {
+  // group_of[a]: a's group.
+  std::vector<std::vector<std::size_t>> groups;
+  std::vector<int> group_of(axes.size(), -1);
+  if (const YAML::Node z = sw["zip"]) {
+    if (!z.IsSequence()) rd.fail(z, "sweep.zip", "expected a list of groups of axes, e.g. [[comm.range, comm.loss]]");
+    for (const auto& g : z) {
+      if (!g.IsSequence() || g.size() < 2) rd.fail(g, "sweep.zip", "a group zips at least two axes: [a, b]");
+      std::vector<std::size_t> group;
+      for (const auto& n : g) {
+        const std::string name = rd.word(n, "sweep.zip", axis_names);
+        const std::size_t i =
+            static_cast<std::size_t>(std::find(axis_names.begin(), axis_names.end(), name) - axis_names.begin());
+        if (group_of[i] >= 0) rd.fail(n, "sweep.zip", "'" + name + "' is zipped twice");
+        group_of[i] = static_cast<int>(groups.size());
+        group.push_back(i);
+      }
+      for (std::size_t i : group)
+        if (axes[i].values.size() != axes[group.front()].values.size())
+          rd.fail(g, "sweep.zip",
+                  "zips axes of different lengths: " + axes[group.front()].key + " has " +
+                      std::to_string(axes[group.front()].values.size()) + " values, " + axes[i].key + " has " +
+                      std::to_string(axes[i].values.size()));
+      groups.push_back(std::move(group));
+    }
+  }
+  std::vector<std::vector<std::size_t>> order;
+  for (std::size_t i = 0; i < axes.size(); ++i) {
+    if (group_of[i] < 0)
+      order.push_back({i});
+    else if (groups[static_cast<std::size_t>(group_of[i])].front() == i)
+      order.push_back(groups[static_cast<std::size_t>(group_of[i])]);
+  }
+  return order;
+}
+
+// Every point of the product of the groups, first group slowest, each read as a scenario now so that a
+// bad value fails here.
+void add_points(const Reader& rd, const YAML::Node& sw, const std::vector<Axis>& axes,
+                const std::vector<std::vector<std::size_t>>& order, const std::vector<Override>& set,
+                const std::function<YAML::Node()>& base, const Registry& registry, const std::string& path,
+                SweepSpec& spec) {
+  std::size_t points = 1;
+  for (const auto& g : order) {
+    points *= axes[g.front()].values.size();
+    if (points > kMaxPoints) rd.fail(sw["axes"], "sweep.axes", "more than " + std::to_string(kMaxPoints) + " points");
+  }
+
+  std::vector<std::size_t> at(order.size(), 0);
+  for (std::size_t p = 0; p < points; ++p) {
+    std::vector<Override> chosen(axes.size());
+    for (std::size_t g = 0; g < order.size(); ++g)
+      for (std::size_t i : order[g]) chosen[i] = axes[i].values[at[g]];
+    SweepPoint point;
+    point.overrides = set;
+    point.overrides.insert(point.overrides.end(), chosen.begin(), chosen.end());
+    for (const Override& c : chosen) point.axis_values.push_back(c.value);
+    try {
+      point.scenario = reading::read_scenario(base(), spec.scenario_source, point.overrides, registry);
+    } catch (const ScenarioError& e) {
+      const std::string msg = e.what();
+      // An error a value of this file caused names that value; any other is the combination's.
+      if (msg.rfind(path + ":", 0) == 0) throw;
+      throw ScenarioError(path + ": error: at " + point_text(chosen) + ": " + msg);
+    }
+    spec.points.push_back(std::move(point));
+    for (std::size_t g = order.size(); g-- > 0;) {
+      if (++at[g] < axes[order[g].front()].values.size()) break;
+      at[g] = 0;
+    }
+  }
+}
+
 }  // namespace
 
 SweepSpec read_sweep(const std::string& path, const Registry& registry, const std::vector<std::string>& levels) {
@@ -176,98 +290,10 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path, const Re
   spec.levels =
       sw["levels"] ? names(rd, sw["levels"], "sweep.levels", levels) : std::vector<std::string>{levels.front()};
 
-  std::vector<Override> set;
-  if (const YAML::Node s = sw["set"]) {
-    if (!s.IsMap()) rd.fail(s, "sweep.set", "expected a mapping of key.path: value");
-    rd.check_unique(s, "sweep.set");
-    for (const auto& kv : s) {
-      const std::string key = rd.key_text(kv.first, "sweep.set");
-      for (const Override& other : set)
-        if (overlapping(key, other.path)) rd.fail(kv.first, "sweep.set." + key, "overlaps '" + other.path + "'");
-      set.push_back({key, flow(kv.second), where(path, kv.second)});
-    }
-  }
-
-  std::vector<Axis> axes;
-  if (const YAML::Node a = sw["axes"]) {
-    if (!a.IsMap() && !a.IsNull()) rd.fail(a, "sweep.axes", "expected a mapping of key.path: values");
-    if (a.IsMap()) rd.check_unique(a, "sweep.axes");
-    for (const auto& kv : a) {
-      Axis axis = read_axis(rd, kv.first, kv.second, path);
-      for (const Override& s : set)
-        if (overlapping(axis.key, s.path))
-          rd.fail(kv.first, "sweep.axes." + axis.key, "overlaps '" + s.path + "' of sweep.set");
-      for (const Axis& other : axes)
-        if (overlapping(axis.key, other.key))
-          rd.fail(kv.first, "sweep.axes." + axis.key, "overlaps the axis '" + other.key + "'");
-      axes.push_back(std::move(axis));
-    }
-  }
+  const std::vector<Override> set = read_set(rd, sw, path);
+  const std::vector<Axis> axes = read_axes(rd, sw, set, path);
   for (const Axis& a : axes) spec.axes.push_back(a.key);
-
-  // Groups of axes that move together; every other axis is a group of its own. group_of[a]: a's group.
-  std::vector<std::vector<std::size_t>> groups;
-  std::vector<int> group_of(axes.size(), -1);
-  if (const YAML::Node z = sw["zip"]) {
-    if (!z.IsSequence()) rd.fail(z, "sweep.zip", "expected a list of groups of axes, e.g. [[comm.range, comm.loss]]");
-    for (const auto& g : z) {
-      if (!g.IsSequence() || g.size() < 2) rd.fail(g, "sweep.zip", "a group zips at least two axes: [a, b]");
-      std::vector<std::size_t> group;
-      for (const auto& n : g) {
-        const std::string name = rd.word(n, "sweep.zip", spec.axes);
-        const std::size_t i =
-            static_cast<std::size_t>(std::find(spec.axes.begin(), spec.axes.end(), name) - spec.axes.begin());
-        if (group_of[i] >= 0) rd.fail(n, "sweep.zip", "'" + name + "' is zipped twice");
-        group_of[i] = static_cast<int>(groups.size());
-        group.push_back(i);
-      }
-      for (std::size_t i : group)
-        if (axes[i].values.size() != axes[group.front()].values.size())
-          rd.fail(g, "sweep.zip",
-                  "zips axes of different lengths: " + axes[group.front()].key + " has " +
-                      std::to_string(axes[group.front()].values.size()) + " values, " + axes[i].key + " has " +
-                      std::to_string(axes[i].values.size()));
-      groups.push_back(std::move(group));
-    }
-  }
-  // In the file's order of each group's first axis.
-  std::vector<std::vector<std::size_t>> order;
-  for (std::size_t i = 0; i < axes.size(); ++i) {
-    if (group_of[i] < 0)
-      order.push_back({i});
-    else if (groups[static_cast<std::size_t>(group_of[i])].front() == i)
-      order.push_back(groups[static_cast<std::size_t>(group_of[i])]);
-  }
-  std::size_t points = 1;
-  for (const auto& g : order) {
-    points *= axes[g.front()].values.size();
-    if (points > kMaxPoints) rd.fail(sw["axes"], "sweep.axes", "more than " + std::to_string(kMaxPoints) + " points");
-  }
-
-  // The product, first group slowest; every point read as a scenario now, so that a bad value fails here.
-  std::vector<std::size_t> at(order.size(), 0);
-  for (std::size_t p = 0; p < points; ++p) {
-    std::vector<Override> chosen(axes.size());
-    for (std::size_t g = 0; g < order.size(); ++g)
-      for (std::size_t i : order[g]) chosen[i] = axes[i].values[at[g]];
-    SweepPoint point;
-    point.overrides = set;
-    point.overrides.insert(point.overrides.end(), chosen.begin(), chosen.end());
-    for (const Override& c : chosen) point.axis_values.push_back(c.value);
-    try {
-      point.scenario = reading::read_scenario(base(), spec.scenario_source, point.overrides, registry);
-    } catch (const ScenarioError& e) {
-      const std::string msg = e.what();
-      // An error a value of this file caused names that value; any other is the combination's.
-      if (msg.rfind(path + ":", 0) == 0) throw;
-      throw ScenarioError(path + ": error: at " + point_text(chosen) + ": " + msg);
-    }
-    spec.points.push_back(std::move(point));
-    for (std::size_t g = order.size(); g-- > 0;) {
-      if (++at[g] < axes[order[g].front()].values.size()) break;
-      at[g] = 0;
-    }
-  }
+  add_points(rd, sw, axes, axis_groups(rd, sw, axes, spec.axes), set, base, registry, path, spec);
   return spec;
 }
 

@@ -79,7 +79,8 @@ Comparison compare_into(const Registry& registry, const Scenario& sc, const Comp
   Comparison c = compare(registry, sc, request, traces ? traces->path().string() : "");
   const std::string chart = render::coverage_chart_png(
       chart_series(registry, c), sc.name + ": coverage over " + std::to_string(request.runs) + " paired runs");
-  write_files_atomically(out, {{"compare.json", c.json}, {"coverage_mean.csv", c.coverage_csv}, {"coverage.png", chart}});
+  write_files_atomically(out,
+                         {{"compare.json", c.json}, {"coverage_mean.csv", c.coverage_csv}, {"coverage.png", chart}});
   if (traces) traces->move_to(fs::path(out) / "traces");
   return c;
 }

@@ -10,8 +10,7 @@ ImportedCity import_rcrs_city(const Registry& registry, const RcrsRequest& reque
   out.city = import_rcrs(request.map, request.scenario, request.options);
   if (!request.name.empty()) out.city.name = request.name;
   out.text = scenario_text(out.city, request.made_by);
-  if (!out.city.groups.empty())
-    parse_scenario(out.text, request.out.empty() ? "<import>" : request.out, {}, registry);
+  if (!out.city.groups.empty()) parse_scenario(out.text, request.out.empty() ? "<import>" : request.out, {}, registry);
   if (!request.out.empty()) write_file_atomically(request.out, out.text);
   return out;
 }

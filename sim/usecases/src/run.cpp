@@ -4,9 +4,9 @@
 #include <memory>
 #include <optional>
 
+#include "hexswarm/core/files.hpp"
 #include "hexswarm/engine/motion_run.hpp"
 #include "hexswarm/engine/runner.hpp"
-#include "hexswarm/core/files.hpp"
 #include "hexswarm/io/report.hpp"
 #include "hexswarm/io/trace.hpp"
 #include "hexswarm/render/scene.hpp"
@@ -55,8 +55,8 @@ RunOutcome run_into(const Registry& registry, const Scenario& sc, const std::str
     recording.trace_every = want.trace_every;
   }
   RunOutcome outcome = run_recorded(registry, sc, level, nullptr, recording, std::move(options));
-  write_files_atomically(dir, {{"summary.json", summary_json(outcome.result)},
-                               {"coverage.csv", coverage_csv(outcome.result)}});
+  write_files_atomically(
+      dir, {{"summary.json", summary_json(outcome.result)}, {"coverage.csv", coverage_csv(outcome.result)}});
   if (frames_dir) frames_dir->move_to(dir / "frames");
   if (trace_dir) fs::rename(trace_dir->path() / "trace.jsonl.gz", dir / "trace.jsonl.gz");
   return outcome;

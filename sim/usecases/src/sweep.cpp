@@ -40,10 +40,10 @@ bool run_sweep(const Registry& registry, const PlannedSweep& planned, const Swee
     const std::uint64_t at_once = std::min<std::uint64_t>(threads, std::max<std::size_t>(1, planned.todo.size()));
     constexpr std::uint64_t kMiB = 1024 * 1024;
     if (!request.force)
-      check_memory(planned.file, planned.largest_run * at_once,
-                   std::to_string(at_once) + " runs at once, the largest " +
-                       std::to_string(planned.largest_run / kMiB) + " MiB",
-                   "--threads 1, or --force");
+      check_memory(
+          planned.file, planned.largest_run * at_once,
+          std::to_string(at_once) + " runs at once, the largest " + std::to_string(planned.largest_run / kMiB) + " MiB",
+          "--threads 1, or --force");
     if (request.dry_run) return false;
     run_local(plan, planned.todo, threads, registry, job_runner(registry, &stop), stop);
     return true;

@@ -11,9 +11,9 @@
 #include <sstream>
 #include <thread>
 
+#include "hexswarm/api/scenario.hpp"
 #include "hexswarm/core/files.hpp"
 #include "hexswarm/render/viewer.hpp"
-#include "hexswarm/api/scenario.hpp"
 
 namespace hexswarm::usecases {
 namespace {
@@ -103,14 +103,14 @@ std::string self_contained(const std::string& trace) {
 // A file sent in pieces as the client reads it: a trace of a large run is hundreds of megabytes.
 void stream_file(httplib::Response& res, const fs::path& file) {
   auto in = std::make_shared<std::ifstream>(file, std::ios::binary);
-  res.set_content_provider(
-      fs::file_size(file), content_type(file.filename().string()),
-      [in](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
-        std::vector<char> piece(std::min<std::size_t>(length, 1 << 16));
-        in->seekg(static_cast<std::streamoff>(offset));
-        in->read(piece.data(), static_cast<std::streamsize>(piece.size()));
-        return in->gcount() > 0 && sink.write(piece.data(), static_cast<std::size_t>(in->gcount()));
-      });
+  res.set_content_provider(fs::file_size(file), content_type(file.filename().string()),
+                           [in](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+                             std::vector<char> piece(std::min<std::size_t>(length, 1 << 16));
+                             in->seekg(static_cast<std::streamoff>(offset));
+                             in->read(piece.data(), static_cast<std::streamsize>(piece.size()));
+                             return in->gcount() > 0 &&
+                                    sink.write(piece.data(), static_cast<std::size_t>(in->gcount()));
+                           });
 }
 
 }  // namespace
@@ -130,11 +130,11 @@ std::size_t write_view_html(const std::string& dir, const std::string& path) {
   const fs::path root = view_root(dir);
   const std::vector<std::string> traces = traces_under(root);
   if (traces.size() != 1)
-    throw ScenarioError(root.string() + ": error: " +
-                        (traces.empty() ? "no " + kTraceName + " in it: run with --trace"
-                                        : std::to_string(traces.size()) + " traces in it; --html takes one run's: " +
-                                              "hexswarm view " + (root / fs::path(traces.front()).parent_path()).string() +
-                                              " --html FILE"));
+    throw ScenarioError(
+        root.string() + ": error: " +
+        (traces.empty() ? "no " + kTraceName + " in it: run with --trace"
+                        : std::to_string(traces.size()) + " traces in it; --html takes one run's: " + "hexswarm view " +
+                              (root / fs::path(traces.front()).parent_path()).string() + " --html FILE"));
   const std::string html = self_contained(read_file(root / traces.front()));
   write_file_atomically(path, html);
   return html.size();
@@ -149,7 +149,8 @@ void serve_view(const std::string& dir, int port_asked, const std::atomic<bool>&
   auto send = [](httplib::Response& res, const std::string& body, const std::string& type) {
     res.set_content(body, type.c_str());
   };
-  server.Get("/", [&](const httplib::Request&, httplib::Response& res) { send(res, asset("index.html"), "text/html"); });
+  server.Get("/",
+             [&](const httplib::Request&, httplib::Response& res) { send(res, asset("index.html"), "text/html"); });
   for (const char* name : {"index.html", "viewer.js", "viewer.css"})
     server.Get(std::string("/") + name, [name, &send](const httplib::Request&, httplib::Response& res) {
       send(res, asset(name), content_type(name));

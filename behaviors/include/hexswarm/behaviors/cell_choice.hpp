@@ -4,8 +4,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "hexswarm/core/hex.hpp"
 #include "hexswarm/api/strategy.hpp"
+#include "hexswarm/core/hex.hpp"
 
 namespace hexswarm::detail {
 

@@ -5,8 +5,8 @@
 // costs GEBEA is measured against this.
 #include <memory>
 
-#include "hexswarm/behaviors/cell_choice.hpp"
 #include "hexswarm/api/strategy.hpp"
+#include "hexswarm/behaviors/cell_choice.hpp"
 
 namespace hexswarm {
 

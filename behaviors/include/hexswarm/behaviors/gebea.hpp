@@ -31,9 +31,9 @@
 #include <memory>
 #include <vector>
 
-#include "hexswarm/behaviors/cell_choice.hpp"
 #include "hexswarm/api/options.hpp"
 #include "hexswarm/api/strategy.hpp"
+#include "hexswarm/behaviors/cell_choice.hpp"
 
 namespace hexswarm {
 

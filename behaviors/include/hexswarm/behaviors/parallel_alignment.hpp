@@ -20,8 +20,8 @@
 #include <memory>
 #include <vector>
 
-#include "hexswarm/behaviors/cell_choice.hpp"
 #include "hexswarm/api/strategy.hpp"
+#include "hexswarm/behaviors/cell_choice.hpp"
 
 namespace hexswarm {
 

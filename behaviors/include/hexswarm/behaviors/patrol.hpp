@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <map>
 
-#include "hexswarm/core/rng.hpp"
 #include "hexswarm/api/tasks.hpp"
+#include "hexswarm/core/rng.hpp"
 
 namespace hexswarm {
 

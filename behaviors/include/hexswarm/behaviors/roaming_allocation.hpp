@@ -65,8 +65,8 @@
 #include <map>
 #include <vector>
 
-#include "hexswarm/behaviors/patrol.hpp"
 #include "hexswarm/api/tasks.hpp"
+#include "hexswarm/behaviors/patrol.hpp"
 
 namespace hexswarm {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "hexswarm/render/canvas.hpp"
 #include "hexswarm/api/series.hpp"
+#include "hexswarm/render/canvas.hpp"
 
 namespace hexswarm::render {
 

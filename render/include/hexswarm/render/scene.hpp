@@ -4,9 +4,9 @@
 #include <memory>
 #include <string>
 
+#include "hexswarm/api/frame.hpp"
 #include "hexswarm/render/canvas.hpp"
 #include "hexswarm/render/png.hpp"
-#include "hexswarm/api/frame.hpp"
 
 namespace hexswarm::render {
 

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "hexswarm/core/ids.hpp"
-#include "hexswarm/robots/presence_log.hpp"
 #include "hexswarm/core/shared_blocks.hpp"
+#include "hexswarm/robots/presence_log.hpp"
 
 namespace hexswarm {
 

@@ -6,10 +6,10 @@
 // observers; RunOptions::observers adds more (a trace, say).
 #include <vector>
 
-#include "hexswarm/robots/belief.hpp"
 #include "hexswarm/core/hex.hpp"
 #include "hexswarm/radio/knowledge.hpp"
 #include "hexswarm/radio/topology.hpp"
+#include "hexswarm/robots/belief.hpp"
 
 namespace hexswarm {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "hexswarm/robots/belief.hpp"
 #include "hexswarm/core/hex.hpp"
+#include "hexswarm/robots/belief.hpp"
 
 namespace hexswarm {
 

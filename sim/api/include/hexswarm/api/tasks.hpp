@@ -10,12 +10,12 @@
 #include <utility>
 #include <vector>
 
-#include "hexswarm/robots/belief.hpp"
-#include "hexswarm/radio/courier.hpp"
-#include "hexswarm/core/hex.hpp"
-#include "hexswarm/radio/knowledge.hpp"
 #include "hexswarm/api/scenario.hpp"
+#include "hexswarm/core/hex.hpp"
+#include "hexswarm/radio/courier.hpp"
+#include "hexswarm/radio/knowledge.hpp"
 #include "hexswarm/radio/topology.hpp"
+#include "hexswarm/robots/belief.hpp"
 
 namespace hexswarm {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "hexswarm/engine/run_result.hpp"
 #include "hexswarm/api/scenario.hpp"
+#include "hexswarm/engine/run_result.hpp"
 
 namespace hexswarm {
 

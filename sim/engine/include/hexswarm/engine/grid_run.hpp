@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "hexswarm/engine/run_result.hpp"
 #include "hexswarm/api/scenario.hpp"
 #include "hexswarm/api/strategy.hpp"
+#include "hexswarm/engine/run_result.hpp"
 
 namespace hexswarm {
 

@@ -4,9 +4,9 @@
 #include <vector>
 
 #include "hexswarm/api/frame.hpp"
-#include "hexswarm/engine/run_result.hpp"
 #include "hexswarm/api/scenario.hpp"
 #include "hexswarm/api/strategy.hpp"
+#include "hexswarm/engine/run_result.hpp"
 
 namespace hexswarm {
 

@@ -5,8 +5,8 @@
 #include <functional>
 #include <memory>
 
-#include "hexswarm/engine/grid_run.hpp"
 #include "hexswarm/api/pilot.hpp"
+#include "hexswarm/engine/grid_run.hpp"
 
 namespace hexswarm {
 

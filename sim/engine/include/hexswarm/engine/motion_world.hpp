@@ -156,6 +156,15 @@ class MotionWorld {
   void place_robots();  // buckets the robots' positions for sensing, unless they are so already
   void copy_bodies();   // after a physics step
   void refresh_neighbours(RobotId r);
+  // The phases of a step (step() says their order): sensing (in full when `full`, else only the
+  // neighbours' moves) and steering; the bodies driven by their commands; Box2D's step, alone or with
+  // the next step's sensing and steering beside it (motion.actuation_latency); the contacts it began.
+  void read(RobotId r, bool full);
+  void sense_and_steer(bool full);
+  void act();
+  void step_physics();
+  void step_physics_beside_commands(bool full);
+  void record_contacts();
   // Where the pilot steers r this step: its waypoint, or an escape point (see kStuckSeconds).
   Eigen::Vector2d goal(RobotId r, const Eigen::Vector2d& position, bool& stop);
 

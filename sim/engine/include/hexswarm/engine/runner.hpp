@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "hexswarm/api/registry.hpp"
-#include "hexswarm/engine/run_result.hpp"
 #include "hexswarm/api/scenario.hpp"
+#include "hexswarm/engine/run_result.hpp"
 
 namespace hexswarm {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "hexswarm/engine/run_result.hpp"
 #include "hexswarm/api/series.hpp"
+#include "hexswarm/engine/run_result.hpp"
 
 namespace hexswarm {
 

@@ -18,9 +18,9 @@
 #include <cstdint>
 #include <memory>
 
-#include "hexswarm/robots/belief.hpp"
 #include "hexswarm/radio/comm_config.hpp"
 #include "hexswarm/radio/topology.hpp"
+#include "hexswarm/robots/belief.hpp"
 
 namespace hexswarm {
 

@@ -4,8 +4,8 @@
 // their network (articulation points), which is what the router consult asks about.
 #include <vector>
 
-#include "hexswarm/core/ids.hpp"
 #include "hexswarm/core/hex.hpp"
+#include "hexswarm/core/ids.hpp"
 
 namespace hexswarm {
 

@@ -33,7 +33,7 @@ struct Comparison {
   std::vector<std::string> labels;
   std::vector<std::vector<RunResult>> results;  // results[v][i]: variants[v] on seed + i
   CompareHeadlines headlines;
-  std::string json;          // compare.json
+  std::string json;  // compare.json
   std::vector<CoverageBand> bands;
   std::string coverage_csv;  // coverage_mean.csv
 };

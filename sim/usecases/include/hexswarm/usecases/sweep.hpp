@@ -15,8 +15,8 @@ namespace hexswarm::usecases {
 struct PlannedSweep {
   std::string file;  // the sweep file
   sweep::Plan plan;
-  std::vector<sweep::Job> todo;      // the jobs without a result (and the failed ones, when retried)
-  std::uint64_t largest_run = 0;     // the largest estimated peak of one run over the points and levels
+  std::vector<sweep::Job> todo;   // the jobs without a result (and the failed ones, when retried)
+  std::uint64_t largest_run = 0;  // the largest estimated peak of one run over the points and levels
 };
 // Reads the sweep file and writes DIR/plan.jsonl; DIR is `out`, else the file's own out, else
 // out/<file stem>.
@@ -25,7 +25,7 @@ PlannedSweep plan_sweep(const Registry& registry, const std::string& file, const
 struct SweepRequest {
   std::string engine = "local";  // local, parallel or slurm
   bool dry_run = false;
-  bool force = false;   // run even when the memory estimate exceeds what the machine has
+  bool force = false;    // run even when the memory estimate exceeds what the machine has
   unsigned threads = 0;  // local: runs at once; 0, every core
   ParallelOptions parallel;
   SlurmOptions slurm;
