@@ -27,7 +27,6 @@ TEST(EndToEnd, EveryShippedScenarioCompletesWithEveryConsult) {
     for (const char* consult : {"off", "alarm", "alarm_at_target"}) {
       for (const auto& strategy : testing::components().strategy_names()) {
         const Scenario s = testing::shipped(file, {{"gebea.consult", consult}});
-        check_runnable(s);
         const RunResult r = testing::run(s, strategy);
         EXPECT_TRUE(r.completed) << file << " " << strategy << " " << consult << ": " << r.status;
         EXPECT_EQ(r.cells_explored, r.cells_total) << file << " " << strategy;

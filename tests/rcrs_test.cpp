@@ -247,7 +247,6 @@ TEST(RcrsImport, ShippedCitiesCompleteWithEveryStrategy) {
   for (const char* city : {"rcrs/test.yaml", "rcrs/sakae.yaml"}) {
     for (const auto& strategy : testing::components().strategy_names()) {
       const Scenario s = testing::shipped(city);
-      check_runnable(s);
       const RunResult r = testing::run(s, strategy);
       EXPECT_TRUE(r.completed) << city << " " << strategy << ": " << r.status;
       EXPECT_EQ(r.cells_explored, r.cells_total) << city << " " << strategy;

@@ -160,10 +160,10 @@ TEST(Scenario, OverridesApplyAndAreNamedInErrors) {
 }
 
 TEST(Scenario, UnreachableCellsAreRejected) {
-  // Cell (0,0) walled in by its two neighbours.
-  const Scenario s = testing::scenario_from(
-      "map: {width: 6, height: 6, blocked: [[1, 0], [0, 1]]}\nrobots: {count: 2, start: center}\n");
-  EXPECT_THROW(check_runnable(s), ScenarioError);
+  // Cell (0,0) walled in by its two neighbours: such a scenario is not read at all.
+  EXPECT_THROW(testing::scenario_from(
+                   "map: {width: 6, height: 6, blocked: [[1, 0], [0, 1]]}\nrobots: {count: 2, start: center}\n"),
+               ScenarioError);
 }
 
 TEST(Scenario, StartModes) {

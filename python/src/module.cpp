@@ -252,18 +252,14 @@ PYBIND11_MODULE(_core, m) {
       .def_static(
           "load",
           [](const std::string& path, const std::vector<std::pair<std::string, std::string>>& overrides) {
-            hs::Scenario s = hs::load_scenario(path, overrides_of(overrides), registry());
-            hs::check_runnable(s);
-            return s;
+            return hs::load_scenario(path, overrides_of(overrides), registry());
           },
           py::arg("path"), py::arg("overrides"))
       .def_static(
           "parse",
           [](const std::string& text, const std::string& source,
              const std::vector<std::pair<std::string, std::string>>& overrides) {
-            hs::Scenario s = hs::parse_scenario(text, source, overrides_of(overrides), registry());
-            hs::check_runnable(s);
-            return s;
+            return hs::parse_scenario(text, source, overrides_of(overrides), registry());
           },
           py::arg("text"), py::arg("source"), py::arg("overrides"))
       .def_readonly("name", &hs::Scenario::name)

@@ -6,7 +6,6 @@
 #include <thread>
 
 #include "hexswarm/core/words.hpp"
-#include "hexswarm/usecases/checks.hpp"
 #include "hexswarm/usecases/compare.hpp"
 #include "verbs.hpp"
 
@@ -43,16 +42,10 @@ void print_comparison(const usecases::Comparison& c, int runs) {
 }
 
 int run(CompareArgs a) {
-  usecases::check_compare(registry(), a.request);
-  const Scenario sc = load(a.scenario);
-  const bool motion = std::find(a.request.levels.begin(), a.request.levels.end(), "motion") != a.request.levels.end();
-  if (!a.scenario.force)
-    usecases::check_run_memory(a.scenario.file, sc, motion ? "motion" : "grid", false,
-                               usecases::runs_at_once(a.request));
   a.request.stop = &stop_requested();
   a.request.progress = progress_tenths();
   const std::string out = out_dir(a.scenario, kCompareSuffix);
-  const usecases::Comparison c = usecases::compare_into(registry(), sc, a.request, out);
+  const usecases::Comparison c = usecases::compare_into(registry(), a.scenario.resolved(), a.request, out);
   print_comparison(c, a.request.runs);
   std::cout << "wrote " << out << "/compare.json, " << out << "/coverage_mean.csv and " << out << "/coverage.png\n";
   if (a.request.traces)
@@ -69,7 +62,7 @@ Verb add_compare(CLI::App& app) {
   a->request.strategies = {"gebea", "parallel_alignment", "frontier"};
   a->request.threads = std::max(1U, std::thread::hardware_concurrency());
   CLI::App* cmd = app.add_subcommand("compare", "paired seeds across strategies; writes DIR/compare.json");
-  add_scenario_args(cmd, a->scenario, kCompareSuffix.c_str());
+  add_scenario_args(cmd, a->scenario, kCompareSuffix.c_str(), false);
   cmd->add_option("--strategies", a->request.strategies,
                   "comma-separated strategies: " + join(registry().strategy_names()))
       ->delimiter(',')

@@ -8,51 +8,38 @@
 
 #include "hexswarm/behaviors/components.hpp"
 #include "hexswarm/core/words.hpp"
-#include "hexswarm/engine/grid_run.hpp"
 #include "hexswarm/io/report.hpp"
-#include "hexswarm/io/scenario_reader.hpp"
-#include "hexswarm/usecases/checks.hpp"
 
 namespace hexswarm::app {
 
 const Registry& registry() { return shipped_components(); }
 
-void add_scenario_args(CLI::App* cmd, ScenarioArgs& args, const char* out_suffix) {
-  cmd->add_option("FILE", args.file, "scenario file (YAML)")->required();
-  cmd->add_option("--set", args.sets, "override a scenario key, e.g. --set robots.count=50 (repeatable)")
+void add_scenario_args(CLI::App* cmd, ScenarioArgs& args, const char* out_suffix, bool strategy_and_seed) {
+  cmd->add_option("FILE", args.request.file, "scenario file (YAML)")->required();
+  cmd->add_option("--set", args.request.sets, "override a scenario key, e.g. --set robots.count=50 (repeatable)")
       ->type_name("KEY.PATH=VALUE");
   if (out_suffix)
     cmd->add_option("--out", args.out,
                     std::string("output directory (default: out/<scenario file stem>") + out_suffix + ")");
-  cmd->add_flag("--force", args.force, "run even when the memory estimate exceeds the memory available");
+  cmd->add_flag("--force", args.request.force, "run even when the memory estimate exceeds the memory available");
+  if (!strategy_and_seed) return;
+  cmd->add_option("--strategy", args.request.strategy,
+                  "strategy, overriding the scenario's: " + join(registry().strategy_names()));
+  // The same range as the scenario's seed key.
+  cmd->add_option("--seed", args.seed, "seed, overriding the scenario's")
+      ->expected(1)
+      ->check(CLI::Range(0LL, 1LL << 62));
 }
 
-Scenario load(const ScenarioArgs& args) {
-  std::vector<Override> overrides;
-  for (const auto& s : args.sets) overrides.push_back(parse_override(s));
-  Scenario sc = load_scenario(args.file, overrides, registry());
-  check_runnable(sc);
-  return sc;
+usecases::ScenarioRequest ScenarioArgs::resolved() const {
+  usecases::ScenarioRequest r = request;
+  if (!seed.empty()) r.seed = static_cast<std::uint64_t>(seed.front());
+  return r;
 }
 
 std::string out_dir(const ScenarioArgs& args, const std::string& suffix) {
   if (!args.out.empty()) return args.out;
-  return (std::filesystem::path("out") / (std::filesystem::path(args.file).stem().string() + suffix)).string();
-}
-
-void add_strategy_and_seed(CLI::App* cmd, std::string& strategy, std::vector<long long>& seed) {
-  cmd->add_option("--strategy", strategy, "strategy, overriding the scenario's: " + join(registry().strategy_names()));
-  // Signed, so that a negative seed is an error rather than a wrapped-around 18446744073709551615; the
-  // same range as the scenario's seed key.
-  cmd->add_option("--seed", seed, "seed, overriding the scenario's")->expected(1)->check(CLI::Range(0LL, 1LL << 62));
-}
-
-void override_strategy_and_seed(Scenario& sc, const std::string& strategy, const std::vector<long long>& seed) {
-  if (!strategy.empty()) {
-    usecases::check_strategy(registry(), "--strategy", strategy);
-    sc.strategy = strategy;
-  }
-  if (!seed.empty()) sc.seed = static_cast<std::uint64_t>(seed.front());
+  return (std::filesystem::path("out") / (std::filesystem::path(args.request.file).stem().string() + suffix)).string();
 }
 
 int all_cores() { return static_cast<int>(std::max(1U, std::thread::hardware_concurrency())); }

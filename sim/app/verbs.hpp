@@ -12,6 +12,7 @@
 #include "hexswarm/api/registry.hpp"
 #include "hexswarm/api/scenario.hpp"
 #include "hexswarm/engine/run_result.hpp"
+#include "hexswarm/usecases/run.hpp"
 
 namespace hexswarm::app {
 
@@ -35,21 +36,17 @@ const Registry& registry();
 // Set by SIGINT and SIGTERM (main.cpp): a run stops at its next tick.
 const std::atomic<bool>& stop_requested();
 
+// FILE, --set, --force, --strategy and --seed (when `strategy_and_seed`), and --out unless `out_suffix`
+// is null. The default out is out/<scenario file stem><out_suffix>.
 struct ScenarioArgs {
-  std::string file;
-  std::vector<std::string> sets;
+  usecases::ScenarioRequest request;
+  std::vector<long long> seed;  // signed, so that CLI11 refuses a negative one
   std::string out;
-  bool force = false;
+  // The request with --seed in it.
+  usecases::ScenarioRequest resolved() const;
 };
-// FILE, --set and --force, and --out unless `out_suffix` is null; the default out is
-// out/<scenario file stem><out_suffix>.
-void add_scenario_args(CLI::App* cmd, ScenarioArgs& args, const char* out_suffix);
-// The scenario with its --set overrides, checked to be runnable.
-Scenario load(const ScenarioArgs& args);
+void add_scenario_args(CLI::App* cmd, ScenarioArgs& args, const char* out_suffix, bool strategy_and_seed);
 std::string out_dir(const ScenarioArgs& args, const std::string& suffix);
-// --strategy and --seed: the scenario's own, overridden (the strategy checked against the registry).
-void add_strategy_and_seed(CLI::App* cmd, std::string& strategy, std::vector<long long>& seed);
-void override_strategy_and_seed(Scenario& sc, const std::string& strategy, const std::vector<long long>& seed);
 
 // A run the user waits for: a progress line, every core for the motion level's sensing and steering,
 // and a stop on SIGINT or SIGTERM.

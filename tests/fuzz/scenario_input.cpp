@@ -22,7 +22,6 @@ void scenario_input(const std::uint8_t* data, std::size_t size) {
     }
     const Registry& registry = shipped_components();
     const Scenario s = parse_scenario(text, "fuzz.yaml", overrides, registry);
-    check_runnable(s);
     (void)make_strategy(registry, s, s.strategy);
     (void)make_allocator(registry, s);
   } catch (const ScenarioError&) {

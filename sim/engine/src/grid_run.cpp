@@ -104,11 +104,6 @@ void check_reachable(const Scenario& s, const HexMap& map, const std::vector<Cel
                         " passable cells cannot be reached from any start cell, so no run could finish");
 }
 
-void check_runnable(const Scenario& s) {
-  const HexMap map = build_map(s);
-  check_reachable(s, map, start_cells(s, map));
-}
-
 Tick lower_bound(const HexMap& map, const std::vector<int>& times, const std::vector<CellId>& starts) {
   const std::vector<int> dist = PathFinder(map).distances_from(starts);
   long long work = 0;

@@ -114,11 +114,6 @@ Plan make_plan(const SweepSpec& spec, const std::string& dir) {
   const std::size_t width = std::max<std::size_t>(4, std::to_string(spec.points.size() - 1).size());
   for (std::size_t p = 0; p < spec.points.size(); ++p) {
     const SweepPoint& point = spec.points[p];
-    try {
-      check_runnable(point.scenario);
-    } catch (const ScenarioError& e) {
-      throw ScenarioError(spec.file + ": error: point " + std::to_string(p) + ": " + e.what());
-    }
     for (const std::string& strategy : spec.strategies)
       for (const std::string& level : spec.levels)
         for (int i = 0; i < spec.runs; ++i) {
@@ -231,7 +226,6 @@ bool run_job(const Plan& plan, const Job& job, const Registry& registry, const J
   const fs::path tmp = fresh_temp_dir(plan, job);
   try {
     Scenario sc = parse_scenario(plan.scenario_text, plan.scenario_source, job.overrides, registry);
-    check_runnable(sc);
     sc.seed = job.seed;
     sc.strategy = job.strategy;
     std::optional<TraceWriter> trace;

@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "hexswarm/api/registry.hpp"
+#include "hexswarm/engine/grid_run.hpp"
 #include "yaml_reader.hpp"
 
 namespace hexswarm {
@@ -605,6 +606,8 @@ Scenario reading::read_scenario(YAML::Node root, const std::string& source, cons
   read_tasks(rd, root, s, m);
   for (const Registry::Section& c : registry.sections())
     s.components.emplace(c.name, rd.section(root[c.name], c.name, c.name));
+  // Read means runnable: passable cells no start reaches would make every run end at max_ticks.
+  check_reachable(s, m, start_cells(s, m));
   return s;
 }
 

@@ -71,9 +71,12 @@ std::vector<render::CoverageSeries> chart_series(const Registry& registry, const
 
 }  // namespace
 
-Comparison compare_into(const Registry& registry, const Scenario& sc, const CompareRequest& request,
+Comparison compare_into(const Registry& registry, const ScenarioRequest& scenario, const CompareRequest& request,
                         const std::string& out) {
   check_compare(registry, request);
+  const Scenario sc = load(registry, scenario);
+  const bool motion = std::find(request.levels.begin(), request.levels.end(), "motion") != request.levels.end();
+  if (!scenario.force) check_run_memory(scenario.file, sc, motion ? "motion" : "grid", false, runs_at_once(request));
   std::optional<StagingDir> traces;
   if (request.traces) traces.emplace(fs::path(out) / ".traces.tmp");
   Comparison c = compare(registry, sc, request, traces ? traces->path().string() : "");

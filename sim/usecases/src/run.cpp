@@ -8,8 +8,10 @@
 #include "hexswarm/engine/motion_run.hpp"
 #include "hexswarm/engine/runner.hpp"
 #include "hexswarm/io/report.hpp"
+#include "hexswarm/io/scenario_reader.hpp"
 #include "hexswarm/io/trace.hpp"
 #include "hexswarm/render/scene.hpp"
+#include "hexswarm/usecases/checks.hpp"
 
 namespace hexswarm::usecases {
 namespace fs = std::filesystem;
@@ -38,23 +40,38 @@ RunOutcome run_recorded(const Registry& registry, const Scenario& sc, const std:
   return out;
 }
 
-RunOutcome run_into(const Registry& registry, const Scenario& sc, const std::string& level, const std::string& out,
-                    const RunOutputs& want, RunOptions options) {
-  const fs::path dir(out);
-  std::optional<StagingDir> frames_dir, trace_dir;
+Scenario load(const Registry& registry, const ScenarioRequest& request) {
+  std::vector<Override> overrides;
+  for (const auto& s : request.sets) overrides.push_back(parse_override(s));
+  Scenario sc = load_scenario(request.file, overrides, registry);
+  if (!request.strategy.empty()) {
+    check_strategy(registry, "--strategy", request.strategy);
+    sc.strategy = request.strategy;
+  }
+  if (request.seed) sc.seed = *request.seed;
+  return sc;
+}
+
+RunOutcome run_into(const Registry& registry, const RunRequest& request, RunOptions options) {
+  check_level("--level", request.level);
+  const Scenario sc = load(registry, request.scenario);
   Recording recording;
-  if (want.frames) {
+  if (request.trace) {
+    recording.traced_beliefs = traced_beliefs(request.trace_beliefs, sc);
+    recording.trace_every = request.trace_every;
+  }
+  if (!request.scenario.force) check_run_memory(request.scenario.file, sc, request.level, request.frames, 1);
+  const fs::path dir(request.out);
+  std::optional<StagingDir> frames_dir, trace_dir;
+  if (request.frames) {
     frames_dir.emplace(dir / ".frames.tmp");
     recording.frames_dir = frames_dir->path().string();
   }
-  if (want.trace) {
+  if (request.trace) {
     trace_dir.emplace(dir / ".trace.tmp");
     recording.trace_file = (trace_dir->path() / "trace.jsonl.gz").string();
-    recording.traced_beliefs =
-        want.traced_beliefs.empty() ? default_traced_beliefs(sc.robot_count()) : want.traced_beliefs;
-    recording.trace_every = want.trace_every;
   }
-  RunOutcome outcome = run_recorded(registry, sc, level, nullptr, recording, std::move(options));
+  RunOutcome outcome = run_recorded(registry, sc, request.level, nullptr, recording, std::move(options));
   write_files_atomically(
       dir, {{"summary.json", summary_json(outcome.result)}, {"coverage.csv", coverage_csv(outcome.result)}});
   if (frames_dir) frames_dir->move_to(dir / "frames");
@@ -74,7 +91,9 @@ std::vector<RobotId> traced_beliefs(const std::vector<int>& listed, const Scenar
   return out;
 }
 
-Validation validate(const Registry& registry, const Scenario& sc, RunOptions options) {
+Validation validate(const Registry& registry, const ScenarioRequest& request, RunOptions options) {
+  const Scenario sc = load(registry, request);
+  if (!request.force) check_run_memory(request.file, sc, "motion", false, 1);
   Validation v;
   v.result = run_registered(registry, "motion", sc, sc.strategy, std::move(options));
   const MotionResult& m = *v.result.motion;

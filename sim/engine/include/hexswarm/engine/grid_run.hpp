@@ -23,9 +23,8 @@ std::vector<CellId> start_cells(const Scenario& s, const HexMap& map);
 //     max over cells of (distance from the nearest start cell + explore time)).
 Tick lower_bound(const HexMap& map, const std::vector<int>& times, const std::vector<CellId>& starts);
 
-// Throws ScenarioError when no run of the scenario could finish (passable cells no start reaches).
-void check_runnable(const Scenario& s);
-// The same, for a map and start cells already built.
+// Throws ScenarioError when no run of the scenario could finish (passable cells no start reaches); the
+// scenario reader calls it, so a scenario read is runnable.
 void check_reachable(const Scenario& s, const HexMap& map, const std::vector<CellId>& starts);
 
 RunResult run_grid(const Scenario& scenario, Strategy& strategy, const RunOptions& options = {});

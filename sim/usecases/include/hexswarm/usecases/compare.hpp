@@ -10,6 +10,7 @@
 #include "hexswarm/api/series.hpp"
 #include "hexswarm/engine/batch.hpp"
 #include "hexswarm/io/report.hpp"
+#include "hexswarm/usecases/run.hpp"
 
 namespace hexswarm::usecases {
 
@@ -43,9 +44,10 @@ struct Comparison {
 Comparison compare(const Registry& registry, const Scenario& sc, const CompareRequest& request,
                    const std::string& traces_dir = "");
 
-// Into `out`: compare.json, coverage_mean.csv and the chart coverage.png, and traces/ when asked; the
-// traces are staged in `out` while the runs last, and nothing is written when they do not all end.
-Comparison compare_into(const Registry& registry, const Scenario& sc, const CompareRequest& request,
+// `hexswarm compare`: loads, checks the names and the memory, compares, and writes into `out`:
+// compare.json, coverage_mean.csv and the chart coverage.png, and traces/ when asked; the traces are
+// staged in `out` while the runs last, and nothing is written when they do not all end.
+Comparison compare_into(const Registry& registry, const ScenarioRequest& scenario, const CompareRequest& request,
                         const std::string& out);
 
 }  // namespace hexswarm::usecases

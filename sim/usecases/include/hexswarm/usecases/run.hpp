@@ -2,6 +2,7 @@
 // One run, as `hexswarm run` and `validate` and Python's hexswarm.run make it: a strategy at a level,
 // with frames and a trace recorded beside the result when asked.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,19 +30,33 @@ struct RunOutcome {
 RunOutcome run_recorded(const Registry& registry, const Scenario& sc, const std::string& level, Strategy* own,
                         const Recording& recording, RunOptions options);
 
-// The outputs of `hexswarm run` besides summary.json and coverage.csv.
-struct RunOutputs {
+// A scenario file as a user names it: the file, its --set overrides, and the strategy and seed that
+// replace its own (empty: the file's).
+struct ScenarioRequest {
+  std::string file;
+  std::vector<std::string> sets;  // KEY.PATH=VALUE
+  std::string strategy;
+  std::optional<std::uint64_t> seed;
+  bool force = false;  // run even when the memory estimate exceeds the memory available
+};
+// The scenario read (a scenario read is runnable), its overrides applied and checked.
+Scenario load(const Registry& registry, const ScenarioRequest& request);
+
+// `hexswarm run`: one scenario, its outputs into a directory.
+struct RunRequest {
+  ScenarioRequest scenario;
+  std::string level = "grid";
+  std::string out;  // the directory
   bool frames = false;
   bool trace = false;
-  std::vector<RobotId> traced_beliefs;  // empty: default_traced_beliefs
+  std::vector<int> trace_beliefs;  // empty: default_traced_beliefs
   int trace_every = 1;
 };
-
-// The registered strategy sc.strategy at `level`, into `out`: summary.json and coverage.csv, and
-// frames/ and trace.jsonl.gz as asked. Frames and the trace are staged in `out` while the run lasts and
-// moved into place once every other output is written, so a stopped or failed run writes nothing.
-RunOutcome run_into(const Registry& registry, const Scenario& sc, const std::string& level, const std::string& out,
-                    const RunOutputs& want, RunOptions options);
+// Loads, checks the names and the memory, and runs the strategy at the level into `out`: summary.json
+// and coverage.csv, and frames/ and trace.jsonl.gz as asked. Frames and the trace are staged in `out`
+// while the run lasts and moved into place once every other output is written, so a stopped or failed
+// run writes nothing.
+RunOutcome run_into(const Registry& registry, const RunRequest& request, RunOptions options);
 
 // The robots a trace holds the beliefs of: `listed`, each checked against the team, or the default.
 std::vector<RobotId> traced_beliefs(const std::vector<int>& listed, const Scenario& sc);
@@ -56,6 +71,7 @@ struct Validation {
   bool timed_out = false;
   bool ok() const { return fault_count == 0 && !timed_out; }
 };
-Validation validate(const Registry& registry, const Scenario& sc, RunOptions options);
+// Loads, checks the memory, and runs the motion level.
+Validation validate(const Registry& registry, const ScenarioRequest& request, RunOptions options);
 
 }  // namespace hexswarm::usecases
