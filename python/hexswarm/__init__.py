@@ -9,6 +9,7 @@ and strategies written in Python (docs/python.md).
 import io
 import json
 import os
+import warnings
 
 from . import _core
 from ._core import Command, ScenarioError, StrategyError
@@ -118,18 +119,32 @@ def run(scenario, strategy=None, level="grid", seed=None, frames_dir=None):
 
 class CompareResult:
     """A comparison: .json (dict, as compare.json), .per_seed (a DataFrame: one row per entry and seed),
-    .coverage (DataFrame, as coverage_mean.csv)."""
+    .table (a DataFrame: one row per entry, with how many runs completed, completion over those, and the
+    restricted mean and median over every run, as docs/outputs.md defines them), .coverage (DataFrame,
+    as coverage_mean.csv), .not_completed (runs that did not complete, in all)."""
 
     def __init__(self, compare_json, coverage_csv):
         import pandas
         self.json = json.loads(compare_json)
         self.coverage = pandas.read_csv(io.StringIO(coverage_csv))
-        rows = []
+        rows, table = [], []
         for entry, e in self.json["strategies"].items():
             per = e["per_seed"]
             for i in range(len(per["seed"])):
                 rows.append({"strategy": entry, **{k: v[i] for k, v in per.items()}})
+            restricted = e["completion_time_restricted"]
+            table.append({"strategy": entry, "runs": e["runs"], "completed": e["completed"],
+                          "completion_mean": e["completion_time"]["mean"] if e["completed"] else None,
+                          "completion_ci95": e["completion_time"]["ci95"] if e["completed"] > 1 else None,
+                          "step_limit": restricted["step_limit"], "restricted_mean": restricted["mean"],
+                          "restricted_ci95": restricted["ci95"], "median": e["completion_time_median"]})
         self.per_seed = pandas.DataFrame(rows)
+        self.table = pandas.DataFrame(table)
+        self.not_completed = int((self.table["runs"] - self.table["completed"]).sum())
+        if self.not_completed:
+            warnings.warn(f"{self.not_completed} of {int(self.table['runs'].sum())} runs did not complete: "
+                          "completion and the ratios are over those that did; .table's restricted mean and "
+                          "median count them (docs/outputs.md)", stacklevel=3)
 
 
 def compare(scenario, strategies=("gebea", "parallel_alignment", "frontier"), levels=("grid",), runs=30, threads=None):

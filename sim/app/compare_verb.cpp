@@ -2,7 +2,9 @@
 // DIR/coverage_mean.csv and the chart DIR/coverage.png.
 #include <chrono>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <sstream>
 #include <thread>
 
 #include "hexswarm/core/words.hpp"
@@ -32,13 +34,65 @@ std::function<void(int, int)> progress_tenths() {
   };
 }
 
-void print_comparison(const usecases::Comparison& c, int runs) {
-  for (const VariantHeadline& h : c.headlines.variants)
-    std::cout << h.label << ": completion " << h.completion.mean << " +- " << h.completion.ci95
-              << " (95% CI) grid steps over " << runs << " runs, /lower bound " << h.over_bound.mean << ", connected "
-              << h.connected.mean * 100 << "%\n";
+// A mean and its interval in words: none without values, no interval from one.
+std::string stat_text(const Stat& s, const char* one) {
+  std::ostringstream os;
+  if (s.n == 0) return "none";
+  os << s.mean;
+  if (s.n == 1)
+    os << " (" << one << ", no CI)";
+  else
+    os << " +- " << s.ci95 << " (95% CI)";
+  return os.str();
+}
+
+std::string why_not(const std::map<std::string, int>& not_completed) {
+  std::string out;
+  for (const auto& [status, n] : not_completed) out += (out.empty() ? "" : ", ") + std::to_string(n) + " " + status;
+  return out;
+}
+
+// Every figure with what it is over; runs that did not complete are said so, and counted where they
+// can be (the restricted mean and the median).
+void print_comparison(const usecases::Comparison& c) {
+  for (const VariantHeadline& h : c.headlines.variants) {
+    std::cout << h.label << ": ";
+    if (h.completed == h.runs) {
+      std::cout << "completion " << stat_text(h.completion, "one run") << " grid steps, all " << h.runs
+                << " runs completed";
+    } else {
+      std::cout << h.completed << " of " << h.runs << " runs completed (" << why_not(h.not_completed)
+                << "): completion " << stat_text(h.completion, "one run")
+                << " grid steps over those completed; over all " << h.runs << ", restricted mean "
+                << stat_text(h.censored.restricted, "one run") << " up to step " << h.censored.step_limit
+                << ", median ";
+      if (h.censored.median)
+        std::cout << *h.censored.median;
+      else
+        std::cout << "above step " << h.censored.step_limit;
+    }
+    if (h.over_bound.n > 0) std::cout << "; /lower bound " << h.over_bound.mean;
+    std::cout << "; connected " << h.connected.mean * 100 << "%\n";
+  }
   for (const PairedRatio& r : c.headlines.ratios)
-    std::cout << r.name << ": " << r.ratio.mean << " +- " << r.ratio.ci95 << " (95% CI, paired)\n";
+    std::cout << r.name << ": " << stat_text(r.ratio, "one pair") << ", paired over the " << r.pairs
+              << (r.pairs == 1 ? " seed" : " seeds") << " both completed\n";
+}
+
+// Whether every run completed; when not, says which did not on stderr.
+bool all_completed(const usecases::Comparison& c) {
+  int runs = 0, not_completed = 0;
+  std::string which;
+  for (const VariantHeadline& h : c.headlines.variants) {
+    runs += h.runs;
+    not_completed += h.runs - h.completed;
+    if (h.completed < h.runs) which += (which.empty() ? "" : "; ") + h.label + " " + why_not(h.not_completed);
+  }
+  if (not_completed == 0) return true;
+  std::cerr << "compare: " << not_completed << " of " << runs << " runs did not complete (" << which
+            << "): the completion figures and ratios leave them out, the restricted mean and the median count "
+               "them (docs/outputs.md)\n";
+  return false;
 }
 
 int run(CompareArgs a) {
@@ -46,13 +100,11 @@ int run(CompareArgs a) {
   a.request.progress = progress_tenths();
   const std::string out = out_dir(a.scenario, kCompareSuffix);
   const usecases::Comparison c = usecases::compare_into(registry(), a.scenario.resolved(), a.request, out);
-  print_comparison(c, a.request.runs);
+  print_comparison(c);
   std::cout << "wrote " << out << "/compare.json, " << out << "/coverage_mean.csv and " << out << "/coverage.png\n";
   if (a.request.traces)
     std::cout << "wrote a trace of each run to " << out << "/traces/ (hexswarm view " << out << ")\n";
-  bool all_completed = true;
-  for (const VariantHeadline& h : c.headlines.variants) all_completed = all_completed && h.completed == h.runs;
-  return all_completed ? 0 : 1;
+  return all_completed(c) ? 0 : 1;
 }
 
 }  // namespace

@@ -203,3 +203,20 @@ def test_the_examples_run(tmp_path):
     assert done.returncode == 0, done.stderr
     assert chart.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "gebea / parallel_alignment:" in done.stdout
+
+
+def test_compare_counts_the_runs_that_did_not_complete(tmp_path):
+    # max_ticks cuts some runs short: Python says so (a warning), and its table counts them as the CLI's
+    # compare.json does.
+    sc = hexswarm.load(PAPER, overrides={"max_ticks": 1150})
+    with pytest.warns(UserWarning, match="runs did not complete"):
+        cmp = hexswarm.compare(sc, strategies=["gebea", "parallel_alignment"], runs=6, threads=2)
+    row = cmp.table.set_index("strategy").loc["gebea"]
+    assert 0 < row["completed"] < row["runs"] == 6
+    per = cmp.per_seed[cmp.per_seed.strategy == "gebea"]
+    capped = [t if done else 1150 for t, done in zip(per.completion_time, per.completed)]
+    assert row["restricted_mean"] == pytest.approx(sum(capped) / 6)
+    out = tmp_path / "cli"
+    cli("compare", PAPER, "--strategies", "gebea,parallel_alignment", "--runs", 6, "--set", "max_ticks=1150",
+        "--out", out)
+    assert json.loads((out / "compare.json").read_text())["strategies"] == cmp.json["strategies"]

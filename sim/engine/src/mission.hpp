@@ -88,6 +88,7 @@ class Mission final : public Sensors {
     res.cells_total = map_.passable_count();
     res.lower_bound = lower_bound(map_, times_, starts_);
     const long long max_steps = sc_.max_ticks > 0 ? sc_.max_ticks : default_max_ticks(sc_);
+    res.step_limit = static_cast<Tick>(std::min<long long>(max_steps, 2000000000LL));
     const Tick max_ticks = static_cast<Tick>(std::min<long long>(max_steps * k_, 2000000000LL));
     const auto began = Clock::now();
     for (MissionObserver* o : observers_) o->start(world());

@@ -71,6 +71,7 @@ struct Run {
   std::uint64_t seed = 0;
   bool completed = false;
   double steps = 0;  // completion in grid steps (at the motion level, seconds / seconds per step)
+  double step_limit = 0;
   double over_bound = 0, overlap = 0, connected = 0, largest = 0, messages = 0;
 };
 
@@ -81,6 +82,7 @@ Run run_of(const nlohmann::ordered_json& s) {
   r.steps = s.contains("completion_seconds")
                 ? s.at("completion_seconds").get<double>() / s.at("motion").at("seconds_per_step").get<double>()
                 : s.at("completion_time").get<double>();
+  r.step_limit = s.at("step_limit").get<double>();
   r.over_bound = s.at("completion_over_lower_bound").get<double>();
   r.overlap = s.at("overlap_cells").get<double>();
   r.connected = s.at("connected_fraction").get<double>();
@@ -104,6 +106,17 @@ Stat stat_of(const std::vector<Run>& runs, const Metric& m) {
   for (const Run& r : runs)
     if (r.completed || !m.completed_only) v.push_back(r.*m.field);
   return describe(v);
+}
+
+// The figures over every run that count those that did not complete (report.hpp's Censored).
+Censored censored_of(const std::vector<Run>& runs) {
+  std::vector<double> completions;
+  double step_limit = 0;
+  for (const Run& r : runs) {
+    if (r.completed) completions.push_back(r.steps);
+    step_limit = std::max(step_limit, r.step_limit);
+  }
+  return censored_completion(completions, static_cast<int>(runs.size()), step_limit);
 }
 
 // Per seed a / b over the seeds both completed, as compare.json's ratios.
@@ -236,6 +249,7 @@ class Gatherer {
     table_csv_ += "strategy,level,runs,completed";
     for (const Metric& m : kMetrics)
       for (const char* part : {"_mean", "_std", "_ci95"}) table_csv_ += std::string(",") + m.name + part;
+    table_csv_ += ",step_limit,completion_time_restricted_mean,completion_time_restricted_ci95,completion_time_median";
     for (const auto& other : plan_.strategies)
       for (const char* part : {"_mean", "_ci95", "_pairs"}) table_csv_ += ",completion_ratio_to_" + other + part;
     table_csv_ += "\n";
@@ -277,6 +291,10 @@ class Gatherer {
           const Stat st = stat_of(mine, m);
           row += st.n == 0 ? ",,," : "," + number(st.mean) + "," + number(st.std) + "," + number(st.ci95);
         }
+        const Censored c = censored_of(mine);
+        row += mine.empty() ? ",,,,"
+                            : "," + number(c.step_limit) + "," + number(c.restricted.mean) + "," +
+                                  number(c.restricted.ci95) + "," + (c.median ? number(*c.median) : "");
         for (const auto& other : plan_.strategies) {
           const Stat st = other == plan_.strategies[s] ? Stat{} : paired_ratio(mine, runs[{other, plan_.levels[l]}]);
           row += st.n == 0 ? ",,," : "," + number(st.mean) + "," + number(st.ci95) + "," + std::to_string(st.n);

@@ -25,6 +25,10 @@ double t975(int df) {
 }
 
 nlohmann::ordered_json stat_json(const Stat& s) { return {{"mean", s.mean}, {"std", s.std}, {"ci95", s.ci95}}; }
+// A statistic with the runs it is over (compare.json's headline figures).
+nlohmann::ordered_json counted_json(const Stat& s) {
+  return {{"n", s.n}, {"mean", s.mean}, {"std", s.std}, {"ci95", s.ci95}};
+}
 
 std::vector<double> field(const std::vector<RunResult>& runs, double (*get)(const RunResult&)) {
   std::vector<double> v;
@@ -215,6 +219,7 @@ std::string summary_json(const RunResult& r, bool with_profile) {
   j["completed"] = r.completed;
   j["status"] = r.status;
   j["completion_time"] = r.completion_time;
+  j["step_limit"] = r.step_limit;
   if (r.motion) j["completion_seconds"] = r.motion->completion_seconds;
   j["cells_total"] = r.cells_total;
   j["cells_explored"] = r.cells_explored;
@@ -270,6 +275,20 @@ std::string coverage_csv(const RunResult& r) {
   return out;
 }
 
+Censored censored_completion(std::vector<double> completions, int runs, double step_limit) {
+  Censored c;
+  c.step_limit = step_limit;
+  std::sort(completions.begin(), completions.end());
+  std::vector<double> capped;
+  for (double v : completions) capped.push_back(std::min(v, step_limit));
+  capped.resize(static_cast<std::size_t>(std::max(runs, 0)), step_limit);
+  c.restricted = describe(capped);
+  // Kaplan-Meier's median: the first completion by which at least half of all the runs had completed.
+  const std::size_t half = (static_cast<std::size_t>(std::max(runs, 0)) + 1) / 2;
+  if (half > 0 && half <= completions.size()) c.median = completions[half - 1];
+  return c;
+}
+
 CompareHeadlines compare_headlines(const std::vector<std::string>& strategies,
                                    const std::vector<std::vector<RunResult>>& runs) {
   CompareHeadlines out;
@@ -283,9 +302,14 @@ CompareHeadlines compare_headlines(const std::vector<std::string>& strategies,
     std::copy_if(rs.begin(), rs.end(), std::back_inserter(done), [](const RunResult& r) { return r.completed; });
     h.completed = static_cast<int>(done.size());
     // In grid steps; at the motion level completion_seconds / seconds_per_step, the timing the grid model assumes.
+    for (const RunResult& r : rs)
+      if (!r.completed) ++h.not_completed[r.status];
     h.completion = describe(field(done, completion_steps));
     h.over_bound = describe(field(done, ratio_to_bound));
     h.connected = describe(field(rs, [](const RunResult& r) { return r.connected_fraction; }));
+    double step_limit = 0;
+    for (const RunResult& r : rs) step_limit = std::max(step_limit, static_cast<double>(r.step_limit));
+    h.censored = censored_completion(field(done, completion_steps), h.runs, step_limit);
     out.variants.push_back(h);
   }
   for (std::size_t a = 0; a < strategies.size(); ++a) {
@@ -322,13 +346,21 @@ std::string compare_json(const std::string& scenario, const std::vector<std::str
     if (!rs.empty() && !rs.front().strategy_note.empty()) e["note"] = rs.front().strategy_note;
     e["runs"] = h.runs;
     e["completed"] = h.completed;
+    nlohmann::ordered_json why = nlohmann::ordered_json::object();
+    for (const auto& [status, n] : h.not_completed) why[status] = n;
+    e["not_completed"] = why;
     e["level"] = rs.empty() || !rs.front().motion ? "grid" : "motion";
     e["comm_share"] = rs.empty() ? "" : rs.front().share;
     std::vector<RunResult> done;
     std::copy_if(rs.begin(), rs.end(), std::back_inserter(done), [](const RunResult& r) { return r.completed; });
-    e["completion_time"] = stat_json(h.completion);
+    e["completion_time"] = counted_json(h.completion);
+    auto restricted = counted_json(h.censored.restricted);
+    restricted["step_limit"] = h.censored.step_limit;
+    e["completion_time_restricted"] = restricted;
+    e["completion_time_median"] =
+        h.censored.median ? nlohmann::ordered_json(*h.censored.median) : nlohmann::ordered_json(nullptr);
     e["lower_bound"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.lower_bound); })));
-    e["completion_over_lower_bound"] = stat_json(h.over_bound);
+    e["completion_over_lower_bound"] = counted_json(h.over_bound);
     e["runs_below_lower_bound"] =
         std::count_if(done.begin(), done.end(), [](const RunResult& r) { return completion_steps(r) < r.lower_bound; });
     e["robots_failed"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.robots_failed); })));

@@ -88,6 +88,8 @@ struct RunResult {
   bool completed = false;
   std::string status;  // "completed" or why the run ended early
   Tick completion_time = 0;
+  // The steps a run may take (max_ticks, or its default): a run that did not complete had not by then.
+  Tick step_limit = 0;
   int cells_total = 0;
   int cells_explored = 0;
   Tick lower_bound = 0;

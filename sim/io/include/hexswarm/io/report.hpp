@@ -2,6 +2,7 @@
 // Output files (docs/outputs.md): summary.json and coverage.csv for a run, compare.json for a
 // batch of paired runs, each rendered to text (io/files.hpp writes them).
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,14 +33,30 @@ std::string coverage_csv(const RunResult& r);
 
 // runs[s][i] is variant s (named strategies[s]) on seed base + i: pairs share an index.
 
+// A run that did not complete is right-censored: it had not finished by its step limit (one whose robots
+// all failed never would). Beside the figures over the runs that completed stand two over every run
+// (docs/outputs.md says why these): the restricted mean, each run's completion capped at the step limit
+// and a run that did not complete counted at it, which with the one limit all runs share is the area
+// under the Kaplan-Meier curve up to it; and Kaplan-Meier's median, the first completion by which at
+// least half of all the runs had completed (none when fewer than half did).
+struct Censored {
+  double step_limit = 0;
+  Stat restricted;
+  std::optional<double> median;
+};
+// From the completion (steps) of each run that completed, the number of runs in all and the step limit.
+Censored censored_completion(std::vector<double> completions, int runs, double step_limit);
+
 // A comparison's headline figures, as compare.json holds them and the console prints them.
 struct VariantHeadline {
   std::string label;
   int runs = 0;
   int completed = 0;
+  std::map<std::string, int> not_completed;  // by status: tick_limit, all_failed, unsolvable_tasks
   Stat completion;  // grid steps (completion_steps), over the runs that completed
   Stat over_bound;  // completion / lower bound, over the runs that completed
   Stat connected;   // connected_fraction, over every run
+  Censored censored;  // over every run, at the largest of the runs' step limits
 };
 // a/b per seed over the seeds where both completed, and the ratio of the means over the same seeds.
 struct PairedRatio {
