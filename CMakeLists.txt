@@ -26,6 +26,7 @@ find_package(OpenMP REQUIRED)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(pugixml 1.11 REQUIRED)
+find_package(OpenSSL REQUIRED)
 # Debian's interpreter, for the Python module and the test scripts: its dist-packages hold python3-numpy
 # and python3-pandas, which another interpreter on PATH (pyenv's) would not see.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libabsl-dev libboost-dev libbox2d-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libpugixml-dev zlib1g-dev libcpp-httplib-dev
+  libpugixml-dev zlib1g-dev libcpp-httplib-dev libssl-dev
   libosmesa6-dev libstb-dev libpng-dev
   clang libclang-rt-14-dev
   libgtest-dev libbenchmark-dev

@@ -16,12 +16,12 @@ import sys
 # The third-party headers the rule covers, by the CMake target that provides them.
 third_party = {"box2d/": "box2d::box2d", "yaml-cpp/": "yaml-cpp", "nlohmann/": "nlohmann_json::nlohmann_json",
                "pugixml": "pugixml::pugixml", "boost/": "Boost::headers", "Eigen/": "Eigen3::Eigen",
-               "absl/": "absl::", "zlib.h": "ZLIB::ZLIB", "omp.h": "OpenMP::OpenMP_CXX", "png.h": "PNG::PNG"}
+               "absl/": "absl::", "openssl/": "OpenSSL::", "zlib.h": "ZLIB::ZLIB", "omp.h": "OpenMP::OpenMP_CXX", "png.h": "PNG::PNG"}
 # How the docs' table names the libraries a floor links.
 plain_names = {"Eigen3::Eigen": "Eigen", "absl::flat_hash_map": "Abseil", "absl::inlined_vector": None,
                "box2d::box2d": "Box2D", "OpenMP::OpenMP_CXX": "OpenMP", "Threads::Threads": "Threads",
                "yaml-cpp": "yaml-cpp", "nlohmann_json::nlohmann_json": "nlohmann_json", "Boost::headers": "Boost",
-               "pugixml::pugixml": "pugixml", "ZLIB::ZLIB": "zlib", "PNG::PNG": "libpng", "dl": "OSMesa (dlopen)"}
+               "pugixml::pugixml": "pugixml", "ZLIB::ZLIB": "zlib", "OpenSSL::Crypto": "OpenSSL", "PNG::PNG": "libpng", "dl": "OSMesa (dlopen)"}
 BEGIN, END = "<!-- floors: made by tests/check_layers.py --markdown -->", "<!-- end of floors -->"
 
 

@@ -316,7 +316,7 @@ TEST(Cohesive, KeepsThePaperTeamOneNetwork) {
 std::vector<std::string> robots_until(const Scenario& s, CellId cell, Tick& started) {
   const auto path = testing::scratch("cohesive-honesty.jsonl.gz");
   {
-    TraceWriter writer(path.string(), TraceInfo{s.name, "cohesive", "grid", s.seed, {}});
+    TraceWriter writer(path.string(), TraceInfo{s.name, "cohesive", "grid", s.seed, {}, 1, s.provenance});
     RunOptions options;
     options.trace = &writer;
     testing::run(s, "cohesive", options);

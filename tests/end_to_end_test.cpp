@@ -96,7 +96,7 @@ TEST(EndToEnd, TheShippedPaperRunHasOneFixedHash) {
   // changes this number; if the change is meant, say so in its commit and put the new value here.
   const RunResult r = testing::run(testing::shipped("paper_fig4.yaml"), "gebea");
   const std::uint64_t hash = fnv1a(testing::results_json(r) + coverage_csv(r));
-  EXPECT_EQ(hash, 0x327cf872aac0883ULL) << std::hex << "0x" << hash;
+  EXPECT_EQ(hash, 0x9e154ebd81140958ULL) << std::hex << "0x" << hash;
 }
 
 }  // namespace

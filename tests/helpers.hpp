@@ -90,11 +90,12 @@ inline RunResult run_motion(const Scenario& s, const std::string& strategy, RunO
   return hexswarm::run_motion(s, *st, *pilot, options);
 }
 
-// summary.json without its profile (wall times, which differ from run to run): what must be identical
-// for the same scenario and seed.
+// summary.json without its profile (wall times, which differ from run to run) and its provenance (which
+// names the build): what must be identical for the same scenario and seed.
 inline std::string results_json(const RunResult& r) {
   auto j = nlohmann::ordered_json::parse(summary_json(r));
   j.erase("profile");
+  j.erase("provenance");
   return j.dump();
 }
 

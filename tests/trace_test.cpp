@@ -42,7 +42,7 @@ std::vector<json> trace_of(const Scenario& s, const std::string& strategy, std::
                            RunResult& result, std::vector<RobotId> beliefs, int every = 1) {
   const fs::path path = scratch("trace.jsonl.gz");
   {
-    TraceWriter writer(path.string(), TraceInfo{s.name, strategy, "grid", s.seed, std::move(beliefs), every});
+    TraceWriter writer(path.string(), TraceInfo{s.name, strategy, "grid", s.seed, std::move(beliefs), every, s.provenance});
     RunOptions options;
     options.trace = &writer;
     options.trace_every = every;

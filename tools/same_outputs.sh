@@ -3,7 +3,8 @@
 # shipped grid scenario with each exploring strategy, the paper scenario over more seeds and settings,
 # a few larger swarms (network sharing, regroup stall, range 2) and a 10-run compare. An optimisation
 # that claims to change no result must pass this. The JSON keys named in IGNORE (default: profile, the
-# per-phase wall times) are left out of the comparison wherever they stand, e.g. IGNORE=profile,ci95
+# per-phase wall times, and provenance, which names the build) are left out of the comparison wherever
+# they stand, e.g. IGNORE=profile,provenance,ci95
 # for a change of the confidence interval alone.
 # Takes about 20 s per binary on a 2-core VM. Usage: [IGNORE=k1,k2] tools/same_outputs.sh BIN_A BIN_B
 # Prints the number of runs and "identical", or "differ:" and the first files that differ (exit 1).
@@ -42,7 +43,7 @@ reference_runs() {
   local rc=0
   "$bin" compare "$paper" --runs 10 --out "$dir/compare" >/dev/null 2>&1 || rc=$?
   echo "compare --runs 10 -> $rc" >>"$dir/runs.txt"
-  find "$dir" \( -name summary.json -o -name compare.json \) -exec "$here/tools/strip_keys.py" "${IGNORE:-profile}" {} +
+  find "$dir" \( -name summary.json -o -name compare.json \) -exec "$here/tools/strip_keys.py" "${IGNORE:-profile,provenance}" {} +
   # The runs' paths name the checkout; the outputs themselves must not.
   sed -i "s|$here/||g" "$dir/runs.txt"
 }

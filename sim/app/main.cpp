@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "hexswarm/core/files.hpp"
+#include "hexswarm/core/version.hpp"
 #include "hexswarm/io/rcrs_import.hpp"
 #include "verbs.hpp"
 
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
   catch_stop_signals();  // first: a signal that comes early must still leave nothing behind
   CLI::App app{"hexswarm: a swarm of robots with local radio searching a hexagonal map (Cui et al. 2004)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("hexswarm ") + hs::version());
   std::vector<hs::app::Verb> verbs = {hs::app::add_run(app), hs::app::add_compare(app), hs::app::add_validate(app),
                                       hs::app::add_list(app), hs::app::add_keys(app)};
   for (hs::app::Verb& v : hs::app::add_sweep_verbs(app)) verbs.push_back(std::move(v));

@@ -15,6 +15,7 @@ struct RunArgs {
   ScenarioArgs scenario;
   usecases::RunRequest request;
   std::string video;
+  bool print_scenario = false;
 };
 
 void make_video(const std::string& out, const std::string& video) {
@@ -24,6 +25,10 @@ void make_video(const std::string& out, const std::string& video) {
 }
 
 int run(RunArgs a) {
+  if (a.print_scenario) {
+    std::cout << usecases::resolved_text(registry(), a.scenario.resolved());
+    return 0;
+  }
   if (!a.video.empty() && !usecases::on_path("ffmpeg"))
     throw ScenarioError(
         "--video: error: ffmpeg is not installed (apt-get install ffmpeg); the frames alone "
@@ -53,6 +58,9 @@ Verb add_run(CLI::App& app) {
   cmd->add_option("--level", a->request.level, "grid (the paper's model) or motion (Box2D bodies)")
       ->capture_default_str();
   cmd->add_flag("--frames", a->request.frames, "write DIR/frames/frame_NNNNNN.png every render.every grid steps");
+  cmd->add_flag(
+      "--print-scenario", a->print_scenario,
+      "print the scenario with its --set overrides, as summary.json's resolved_sha256 is of, and run nothing");
   cmd->add_option("--video", a->video, "also make an MP4 of the frames (needs ffmpeg)")->type_name("FILE.mp4");
   CLI::Option* trace =
       cmd->add_flag("--trace", a->request.trace,

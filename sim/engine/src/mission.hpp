@@ -85,6 +85,7 @@ class Mission final : public Sensors {
     res.strategy = strategy_.name();
     res.share = comm_.share == Share::Global ? "global" : "network";
     res.seed = sc_.seed;
+    res.provenance = sc_.provenance;
     res.cells_total = map_.passable_count();
     res.lower_bound = lower_bound(map_, times_, starts_);
     const long long max_steps = sc_.max_ticks > 0 ? sc_.max_ticks : default_max_ticks(sc_);

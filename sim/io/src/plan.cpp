@@ -13,6 +13,7 @@
 #include "hexswarm/io/report.hpp"
 #include "hexswarm/io/sweep.hpp"
 #include "hexswarm/io/trace.hpp"
+#include "provenance_json.hpp"
 
 namespace hexswarm::sweep {
 namespace fs = std::filesystem;
@@ -36,7 +37,22 @@ std::string sweep_json(const Plan& plan) {
   j["trace"] = plan.trace;
   j["points"] = plan.points;
   j["jobs"] = plan.jobs.size();
+  auto provenance = provenance_json(plan.provenance);
+  provenance["sweep_path"] = plan.sweep_file;
+  provenance["sweep_sha256"] = plan.sweep_sha256;
+  j["provenance"] = provenance;
   return j.dump(2) + "\n";
+}
+
+// Whether a plan file on disk is the one this plan would write: sweep.json's provenance aside, which
+// names the program's version (a rebuilt program resumes a sweep) and the files' paths as given.
+bool same_plan_file(const std::string& name, const std::string& on_disk, const std::string& text) {
+  if (name != "sweep.json") return on_disk == text;
+  auto a = nlohmann::ordered_json::parse(on_disk, nullptr, false), b = nlohmann::ordered_json::parse(text);
+  if (a.is_discarded() || !a.is_object()) return false;
+  a.erase("provenance");
+  b.erase("provenance");
+  return a == b;
 }
 
 std::string plan_jsonl(const Plan& plan) {
@@ -105,6 +121,9 @@ Plan make_plan(const SweepSpec& spec, const std::string& dir) {
   plan.dir = dir;
   plan.scenario_source = spec.scenario_source;
   plan.scenario_text = spec.scenario_text;
+  plan.sweep_file = spec.file;
+  plan.sweep_sha256 = spec.sweep_sha256;
+  plan.provenance = spec.provenance;
   plan.axes = spec.axes;
   plan.strategies = spec.strategies;
   plan.levels = spec.levels;
@@ -137,7 +156,7 @@ void write_plan(const Plan& plan) {
   std::error_code ec;
   if (fs::exists(dir / "plan.jsonl", ec)) {
     for (const auto& [name, text] : files)
-      if (!fs::is_regular_file(dir / name, ec) || read_file(dir / name) != text)
+      if (!fs::is_regular_file(dir / name, ec) || !same_plan_file(name, read_file(dir / name), text))
         throw ScenarioError(plan.dir +
                             ": error: holds the plan of another sweep, or of this one before it was "
                             "edited (" +
@@ -231,7 +250,8 @@ bool run_job(const Plan& plan, const Job& job, const Registry& registry, const J
     std::optional<TraceWriter> trace;
     if (plan.trace)
       trace.emplace((tmp / "trace.jsonl.gz").string(),
-                    TraceInfo{sc.name, job.strategy, job.level, sc.seed, default_traced_beliefs(sc.robot_count())});
+                    TraceInfo{sc.name, job.strategy, job.level, sc.seed, default_traced_beliefs(sc.robot_count()), 1,
+                             sc.provenance});
     const RunResult r = run(sc, {job.strategy, job.level}, trace ? &*trace : nullptr);
     if (trace) trace->close();
     write_job_dir(plan, job, tmp,

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include "provenance_json.hpp"
 
 namespace hexswarm {
 namespace {
@@ -253,6 +254,7 @@ std::string summary_json(const RunResult& r, bool with_profile) {
     j["faults"] = m.fault_count;
     j["motion"] = motion_json(m);
   }
+  j["provenance"] = provenance_json(r.provenance);
   if (with_profile) j["profile"] = profile_object(r.profile);
   return j.dump(2) + "\n";
 }
@@ -333,6 +335,7 @@ std::string compare_json(const std::string& scenario, const std::vector<std::str
                          const std::vector<std::vector<RunResult>>& runs) {
   nlohmann::ordered_json j;
   j["scenario"] = scenario;
+  if (!runs.empty() && !runs.front().empty()) j["provenance"] = provenance_json(runs.front().front().provenance);
   j["runs"] = runs.empty() ? 0 : runs.front().size();
   // The paired seeds, every one from first to last.
   if (!runs.empty() && !runs.front().empty())

@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "hexswarm/api/registry.hpp"
+#include "hexswarm/core/sha256.hpp"
 #include "hexswarm/engine/grid_run.hpp"
 #include "yaml_reader.hpp"
 
@@ -439,7 +440,18 @@ std::vector<SchemaSection> scenario_schema(const Registry& registry) {
 
 Scenario parse_scenario(const std::string& text, const std::string& source, const std::vector<Override>& overrides,
                         const Registry& registry) {
-  return reading::read_scenario(reading::load_yaml(text, source), source, overrides, registry);
+  Scenario s = reading::read_scenario(reading::load_yaml(text, source), source, overrides, registry);
+  s.provenance.sha256 = sha256_hex(text);
+  return s;
+}
+
+std::string resolved_scenario(const std::string& path, const std::vector<Override>& overrides,
+                              const Registry& registry) {
+  load_scenario(path, overrides, registry);  // what is printed is a scenario that reads
+  YAML::Node root = reading::load_yaml(reading::read_input(path), path);
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  for (const auto& o : overrides) reading::apply_override(root, o);
+  return reading::emitted(root);
 }
 
 namespace {
@@ -590,6 +602,9 @@ Scenario reading::read_scenario(YAML::Node root, const std::string& source, cons
 
   Scenario s;
   s.source = source;
+  s.provenance.path = source;
+  for (const auto& o : overrides) s.provenance.overrides.push_back(o.path + "=" + o.value);
+  s.provenance.resolved_sha256 = sha256_hex(emitted(root));
   s.name = root["name"] ? rd.text(root["name"], "name") : source;
   s.seed = static_cast<std::uint64_t>(top.integer("seed"));
   s.strategy = top.word("strategy");

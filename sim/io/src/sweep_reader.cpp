@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 
+#include "hexswarm/core/sha256.hpp"
 #include "yaml_reader.hpp"
 
 namespace hexswarm {
@@ -227,6 +228,7 @@ void add_points(const Reader& rd, const YAML::Node& sw, const std::vector<Axis>&
     for (const Override& c : chosen) point.axis_values.push_back(c.value);
     try {
       point.scenario = reading::read_scenario(base(), spec.scenario_source, point.overrides, registry);
+      point.scenario.provenance.sha256 = sha256_hex(spec.scenario_text);
     } catch (const ScenarioError& e) {
       const std::string msg = e.what();
       // An error a value of this file caused names that value; any other is the combination's.
@@ -291,6 +293,10 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path, const Re
       sw["levels"] ? names(rd, sw["levels"], "sweep.levels", levels) : std::vector<std::string>{levels.front()};
 
   const std::vector<Override> set = read_set(rd, sw, path);
+  spec.sweep_sha256 = sha256_hex(text);
+  spec.provenance = base_scenario.provenance;
+  spec.provenance.sha256 = sha256_hex(spec.scenario_text);
+  for (const Override& s : set) spec.provenance.overrides.push_back(s.path + "=" + s.value);
   const std::vector<Axis> axes = read_axes(rd, sw, set, path);
   for (const Axis& a : axes) spec.axes.push_back(a.key);
   add_points(rd, sw, axes, axis_groups(rd, sw, axes, spec.axes), set, base, registry, path, spec);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "hexswarm/radio/knowledge.hpp"
+#include "provenance_json.hpp"
 
 namespace hexswarm {
 
@@ -52,7 +53,7 @@ struct TraceWriter::State {
               {"strategy", info.strategy},  {"level", info.level},   {"seed", info.seed},
               {"width", f.width},           {"height", f.height},    {"groups", f.groups},
               {"robots", f.robots.size()},  {"beliefs", info.beliefs},
-              {"every", info.every}};
+              {"every", info.every},        {"provenance", provenance_json(info.provenance)}};
     json group = json::array(), blocked = json::array();
     for (const RobotMark& m : f.robots) group.push_back(m.group);
     for (CellId c = 0; c < static_cast<CellId>(f.cells.size()); ++c)

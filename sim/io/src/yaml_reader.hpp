@@ -256,6 +256,13 @@ inline YAML::Node load_yaml(const std::string& text, const std::string& source) 
 // Writes `o` into the tree at its key path, creating the mappings on the way.
 void apply_override(YAML::Node& root, const Override& o);
 
+// The scenario a tree holds, as YAML in one canonical form (yaml-cpp's emitter).
+inline std::string emitted(const YAML::Node& root) {
+  YAML::Emitter e;
+  e << root;
+  return std::string(e.c_str()) + "\n";
+}
+
 // The scenario held by `root` (which overrides change in place), read as parse_scenario reads text.
 Scenario read_scenario(YAML::Node root, const std::string& source, const std::vector<Override>& overrides,
                        const Registry& registry);

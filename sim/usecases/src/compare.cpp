@@ -42,8 +42,9 @@ Comparison compare(const Registry& registry, const Scenario& sc, const CompareRe
     if (!request.traces) return run_registered(registry, v.level, s, v.strategy, options);
     const fs::path dir = fs::path(traces_dir) / (v.label() + "-s" + std::to_string(s.seed));
     fs::create_directories(dir);
-    TraceWriter trace((dir / "trace.jsonl.gz").string(),
-                      TraceInfo{s.name, v.strategy, v.level, s.seed, default_traced_beliefs(s.robot_count())});
+    TraceWriter trace(
+        (dir / "trace.jsonl.gz").string(),
+        TraceInfo{s.name, v.strategy, v.level, s.seed, default_traced_beliefs(s.robot_count()), 1, s.provenance});
     options.trace = &trace;
     RunResult r = run_registered(registry, v.level, s, v.strategy, options);
     trace.close();

@@ -27,8 +27,8 @@ RunOutcome run_recorded(const Registry& registry, const Scenario& sc, const std:
     options.frames = &*recorder;
   }
   if (!recording.trace_file.empty()) {
-    trace.emplace(recording.trace_file,
-                  TraceInfo{sc.name, strategy, level, sc.seed, recording.traced_beliefs, recording.trace_every});
+    trace.emplace(recording.trace_file, TraceInfo{sc.name, strategy, level, sc.seed, recording.traced_beliefs,
+                                                  recording.trace_every, sc.provenance});
     options.trace = &*trace;
     options.trace_every = recording.trace_every;
   }
@@ -40,10 +40,22 @@ RunOutcome run_recorded(const Registry& registry, const Scenario& sc, const std:
   return out;
 }
 
-Scenario load(const Registry& registry, const ScenarioRequest& request) {
+namespace {
+
+std::vector<Override> overrides_of(const ScenarioRequest& request) {
   std::vector<Override> overrides;
   for (const auto& s : request.sets) overrides.push_back(parse_override(s));
-  Scenario sc = load_scenario(request.file, overrides, registry);
+  return overrides;
+}
+
+}  // namespace
+
+std::string resolved_text(const Registry& registry, const ScenarioRequest& request) {
+  return resolved_scenario(request.file, overrides_of(request), registry);
+}
+
+Scenario load(const Registry& registry, const ScenarioRequest& request) {
+  Scenario sc = load_scenario(request.file, overrides_of(request), registry);
   if (!request.strategy.empty()) {
     check_strategy(registry, "--strategy", request.strategy);
     sc.strategy = request.strategy;

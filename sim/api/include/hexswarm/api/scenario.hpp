@@ -105,8 +105,17 @@ struct ExploreRange {
   int max = 30;
 };
 
+// Where a scenario came from, for the outputs' provenance (docs/outputs.md): the reader fills it.
+struct Provenance {
+  std::string path;                    // the file as it was named (or the text's source)
+  std::string sha256;                  // of the file's bytes
+  std::vector<std::string> overrides;  // KEY.PATH=VALUE, in the order given
+  std::string resolved_sha256;         // of the scenario with its overrides (hexswarm run --print-scenario)
+};
+
 struct Scenario {
   std::string source;  // the file it came from
+  Provenance provenance;
   std::string name;
   std::uint64_t seed = 1;
   int width = 20;

@@ -85,6 +85,7 @@ struct RunResult {
   std::string strategy_note;  // the registry's description of the strategy, when the caller gives it
   std::string share;          // the comm.share actually used
   std::uint64_t seed = 0;
+  Provenance provenance;  // the scenario's
   bool completed = false;
   std::string status;  // "completed" or why the run ended early
   Tick completion_time = 0;

@@ -27,6 +27,10 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
 Scenario parse_scenario(const std::string& text, const std::string& source, const std::vector<Override>& overrides,
                         const Registry& registry);
 Override parse_override(const std::string& arg);
+// The scenario at `path` with `overrides` applied, as YAML in the canonical form whose SHA-256 is its
+// provenance's resolved_sha256 (`hexswarm run --print-scenario`). Throws ScenarioError as load_scenario.
+std::string resolved_scenario(const std::string& path, const std::vector<Override>& overrides,
+                              const Registry& registry);
 
 // The keys a scenario may hold: one schema per section, "" for the top level, "robots[]" for each item
 // of a list; the registered components' sections last.

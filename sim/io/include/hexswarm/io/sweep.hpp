@@ -38,6 +38,8 @@ struct Plan {
   int runs = 1;
   std::size_t points = 0;
   bool trace = false;  // each job also writes runs/<job>/trace.jsonl.gz
+  std::string sweep_file, sweep_sha256;
+  Provenance provenance;  // the base scenario's, with the sweep's set (SweepSpec's)
   std::vector<Job> jobs;  // point by point; within a point, by strategy, level, then seed
 };
 

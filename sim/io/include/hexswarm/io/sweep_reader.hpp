@@ -30,6 +30,9 @@ struct SweepSpec {
   int runs = 1;     // paired seeds: seed .. seed + runs - 1 of each point's scenario
   std::string out;  // the output directory the file names, or empty
   bool trace = false;  // each run also writes its trace (docs/trace.md)
+  // The base scenario's, with the sweep's set as its overrides; and the sweep file's own SHA-256.
+  Provenance provenance;
+  std::string sweep_sha256;
 };
 
 // `levels`: the level names a sweep may choose from (the first is the default).

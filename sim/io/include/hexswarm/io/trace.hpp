@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hexswarm/api/frame.hpp"
+#include "hexswarm/api/scenario.hpp"
 
 namespace hexswarm {
 
@@ -17,6 +18,7 @@ struct TraceInfo {
   std::uint64_t seed = 0;
   std::vector<RobotId> beliefs;  // the robots whose beliefs the trace holds
   int every = 1;                 // RunOptions::trace_every
+  Provenance provenance;         // the scenario's
 };
 
 // The robots whose beliefs a trace holds unless told: every robot of a team the size of the paper's (up

@@ -41,6 +41,8 @@ struct ScenarioRequest {
 };
 // The scenario read (a scenario read is runnable), its overrides applied and checked.
 Scenario load(const Registry& registry, const ScenarioRequest& request);
+// The scenario file with its --set overrides, as the YAML its provenance's resolved_sha256 is of.
+std::string resolved_text(const Registry& registry, const ScenarioRequest& request);
 
 // `hexswarm run`: one scenario, its outputs into a directory.
 struct RunRequest {
