@@ -31,10 +31,11 @@ TEST(Censoring, NoMedianWhenFewerThanHalfCompleted) {
 // code say of them.
 TEST(Censoring, CompareReportsRunsThatDidNotFinishAndExitsOne) {
   const auto dir = testing::scratch("censored_compare");
-  const testing::Outcome o = testing::hexswarm_cli("compare " + std::string(HEXSWARM_SOURCE_DIR) +
-                                 "/scenarios/paper_fig4.yaml --strategies gebea,parallel_alignment --runs 6 --set "
-                                 "max_ticks=1150 --out " +
-                                 dir.string());
+  const testing::Outcome o =
+      testing::hexswarm_cli("compare " + std::string(HEXSWARM_SOURCE_DIR) +
+                            "/scenarios/paper_fig4.yaml --strategies gebea,parallel_alignment --runs 6 --set "
+                            "max_ticks=1150 --out " +
+                            dir.string());
   EXPECT_EQ(o.code, 1) << o.err;
   EXPECT_NE(o.err.find("runs did not complete"), std::string::npos) << o.err;
   const auto j = nlohmann::json::parse(testing::slurp(dir / "compare.json"));

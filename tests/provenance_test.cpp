@@ -28,8 +28,9 @@ std::string version() {
 
 TEST(Provenance, SummaryNamesTheProgramTheFileItsOverridesAndWhatTheyResolveTo) {
   const auto dir = testing::scratch("provenance_run");
-  ASSERT_EQ(testing::hexswarm_cli("run " + kPaper + " --set robots.count=8 --set comm.range=2 --out " + dir.string()).code,
-            0);
+  ASSERT_EQ(
+      testing::hexswarm_cli("run " + kPaper + " --set robots.count=8 --set comm.range=2 --out " + dir.string()).code,
+      0);
   const auto p = nlohmann::json::parse(testing::slurp(dir / "summary.json"))["provenance"];
   EXPECT_EQ(p["version"], version());
   EXPECT_EQ(p["scenario_path"], kPaper);
@@ -63,7 +64,8 @@ TEST(Provenance, SummaryNamesTheProgramTheFileItsOverridesAndWhatTheyResolveTo) 
 
 TEST(Provenance, CompareSweepAndTraceCarryItToo) {
   const auto cmp = testing::scratch("provenance_compare");
-  ASSERT_EQ(testing::hexswarm_cli("compare " + kPaper + " --runs 2 --set robots.count=8 --out " + cmp.string()).code, 0);
+  ASSERT_EQ(testing::hexswarm_cli("compare " + kPaper + " --runs 2 --set robots.count=8 --out " + cmp.string()).code,
+            0);
   const auto c = nlohmann::json::parse(testing::slurp(cmp / "compare.json"))["provenance"];
   EXPECT_EQ(c["scenario_sha256"], sha256sum(kPaper));
   EXPECT_EQ(c["overrides"], nlohmann::json::array({"robots.count=8"}));

@@ -19,8 +19,8 @@ std::string count(std::size_t n, const std::string& one, const std::string& many
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
-int gather(const std::string& dir) {
-  const usecases::GatherOutcome o = usecases::gather_into(dir);
+int gather(const std::string& dir, const usecases::OutputDir* held = nullptr) {
+  const usecases::GatherOutcome o = usecases::gather_into(dir, held);
   const sweep::Gathered& g = o.gathered;
   std::cout << "gathered " << g.done << " of " << o.jobs << " runs (" << g.failed << " failed, " << g.pending
             << " not run) into " << dir << "/runs.csv and " << dir << "/table.csv";
@@ -46,7 +46,7 @@ int run_sweep(SweepArgs a) {
       std::cout << "submitted; once the array has run: hexswarm gather " << plan.dir << "\n";
     return 0;
   }
-  return gather(plan.dir);
+  return gather(plan.dir, planned.claim.get());
 }
 
 int run_jobs(const std::string& dir, const std::vector<std::string>& ids) {

@@ -1,4 +1,5 @@
-add_library(hexswarm_usecases src/checks.cpp src/run.cpp src/compare.cpp src/sweep.cpp src/engines.cpp src/import.cpp
+add_library(hexswarm_usecases src/checks.cpp src/output_dir.cpp src/run.cpp src/compare.cpp src/sweep.cpp src/engines.cpp
+            src/import.cpp
             src/view.cpp)
 add_library(hexswarm::usecases ALIAS hexswarm_usecases)
 set_target_properties(hexswarm_usecases PROPERTIES HEXSWARM_FLOOR

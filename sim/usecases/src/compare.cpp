@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <filesystem>
 #include <optional>
+#include <set>
 
 #include "hexswarm/core/files.hpp"
 #include "hexswarm/engine/runner.hpp"
 #include "hexswarm/io/trace.hpp"
 #include "hexswarm/render/chart.hpp"
 #include "hexswarm/usecases/checks.hpp"
+#include "hexswarm/usecases/output_dir.hpp"
 
 namespace hexswarm::usecases {
 namespace fs = std::filesystem;
@@ -78,6 +80,7 @@ Comparison compare_into(const Registry& registry, const ScenarioRequest& scenari
   const Scenario sc = load(registry, scenario);
   const bool motion = std::find(request.levels.begin(), request.levels.end(), "motion") != request.levels.end();
   if (!scenario.force) check_run_memory(scenario.file, sc, motion ? "motion" : "grid", false, runs_at_once(request));
+  const OutputDir claim(out, {"compare.json", "coverage_mean.csv", "coverage.png"}, {"traces"});
   std::optional<StagingDir> traces;
   if (request.traces) traces.emplace(fs::path(out) / ".traces.tmp");
   Comparison c = compare(registry, sc, request, traces ? traces->path().string() : "");
@@ -86,6 +89,9 @@ Comparison compare_into(const Registry& registry, const ScenarioRequest& scenari
   write_files_atomically(out,
                          {{"compare.json", c.json}, {"coverage_mean.csv", c.coverage_csv}, {"coverage.png", chart}});
   if (traces) traces->move_to(fs::path(out) / "traces");
+  std::set<std::string> written = {"compare.json", "coverage_mean.csv", "coverage.png"};
+  if (traces) written.insert("traces");
+  claim.remove_stale(written);
   return c;
 }
 

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <set>
 
 #include "hexswarm/core/files.hpp"
 #include "hexswarm/engine/motion_run.hpp"
@@ -12,6 +13,7 @@
 #include "hexswarm/io/trace.hpp"
 #include "hexswarm/render/scene.hpp"
 #include "hexswarm/usecases/checks.hpp"
+#include "hexswarm/usecases/output_dir.hpp"
 
 namespace hexswarm::usecases {
 namespace fs = std::filesystem;
@@ -73,6 +75,7 @@ RunOutcome run_into(const Registry& registry, const RunRequest& request, RunOpti
     recording.trace_every = request.trace_every;
   }
   if (!request.scenario.force) check_run_memory(request.scenario.file, sc, request.level, request.frames, 1);
+  const OutputDir claim(request.out, {"summary.json", "coverage.csv", "trace.jsonl.gz"}, {"frames"});
   const fs::path dir(request.out);
   std::optional<StagingDir> frames_dir, trace_dir;
   if (request.frames) {
@@ -86,8 +89,16 @@ RunOutcome run_into(const Registry& registry, const RunRequest& request, RunOpti
   RunOutcome outcome = run_recorded(registry, sc, request.level, nullptr, recording, std::move(options));
   write_files_atomically(
       dir, {{"summary.json", summary_json(outcome.result)}, {"coverage.csv", coverage_csv(outcome.result)}});
-  if (frames_dir) frames_dir->move_to(dir / "frames");
-  if (trace_dir) fs::rename(trace_dir->path() / "trace.jsonl.gz", dir / "trace.jsonl.gz");
+  std::set<std::string> written = {"summary.json", "coverage.csv"};
+  if (frames_dir) {
+    frames_dir->move_to(dir / "frames");
+    written.insert("frames");
+  }
+  if (trace_dir) {
+    fs::rename(trace_dir->path() / "trace.jsonl.gz", dir / "trace.jsonl.gz");
+    written.insert("trace.jsonl.gz");
+  }
+  claim.remove_stale(written);
   return outcome;
 }
 

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include "hexswarm/core/files.hpp"
@@ -22,6 +23,7 @@ PlannedSweep plan_sweep(const Registry& registry, const std::string& file, const
                           : !spec.out.empty() ? spec.out
                                               : (fs::path("out") / fs::path(file).stem()).string();
   PlannedSweep p;
+  p.claim = std::make_shared<const OutputDir>(dir, std::vector<std::string>{}, std::vector<std::string>{});
   p.file = file;
   p.plan = sweep::make_plan(spec, dir);
   sweep::write_plan(p.plan);
@@ -85,8 +87,10 @@ std::string file_name(const std::string& text) {
 
 }  // namespace
 
-GatherOutcome gather_into(const std::string& dir) {
+GatherOutcome gather_into(const std::string& dir, const OutputDir* held) {
   const sweep::Plan plan = sweep::read_plan(dir);
+  std::optional<OutputDir> claim;
+  if (!held) claim.emplace(dir, std::vector<std::string>{}, std::vector<std::string>{});
   GatherOutcome out;
   out.jobs = plan.jobs.size();
   out.gathered = sweep::gather(plan);

@@ -3,23 +3,27 @@
 // plan, its jobs on an engine, and the tables and charts gathered from their results (docs/sweeps.md).
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "hexswarm/api/registry.hpp"
 #include "hexswarm/io/sweep.hpp"
 #include "hexswarm/usecases/engines.hpp"
+#include "hexswarm/usecases/output_dir.hpp"
 
 namespace hexswarm::usecases {
 
 struct PlannedSweep {
-  std::string file;  // the sweep file
+  std::shared_ptr<const OutputDir> claim;  // the sweep's directory, held while the sweep lasts
+  std::string file;                        // the sweep file
   sweep::Plan plan;
   std::vector<sweep::Job> todo;   // the jobs without a result (and the failed ones, when retried)
   std::uint64_t largest_run = 0;  // the largest estimated peak of one run over the points and levels
 };
-// Reads the sweep file and writes DIR/plan.jsonl; DIR is `out`, else the file's own out, else
-// out/<file stem>.
+// Reads the sweep file, claims DIR and writes DIR/plan.jsonl; DIR is `out`, else the file's own out,
+// else out/<file stem>. The jobs (hexswarm job) write into a claimed DIR: the claim keeps out another
+// sweep or gather, not the sweep's own engines.
 PlannedSweep plan_sweep(const Registry& registry, const std::string& file, const std::string& out, bool retry_failed);
 
 struct SweepRequest {
@@ -49,7 +53,7 @@ struct GatherOutcome {
   std::size_t charts = 0;  // charts drawn into DIR/charts/
 };
 // (Re)writes DIR/runs.csv and DIR/table.csv, then the charts into DIR/charts/ (replaced whole, once they
-// are all drawn).
-GatherOutcome gather_into(const std::string& dir);
+// are all drawn); claims DIR unless the caller holds it already (`held`).
+GatherOutcome gather_into(const std::string& dir, const OutputDir* held = nullptr);
 
 }  // namespace hexswarm::usecases
