@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "helpers.hpp"
@@ -25,6 +26,17 @@ TEST(Censoring, NoMedianWhenFewerThanHalfCompleted) {
   // Half of four: the second completion.
   EXPECT_DOUBLE_EQ(*censored_completion({40, 10}, 4, 50).median, 40);
   EXPECT_FALSE(censored_completion({}, 3, 50).median.has_value());
+}
+
+// A CSV line's fields, empty ones kept (the CSV here quotes none).
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out(1);
+  for (char ch : line)
+    if (ch == ',')
+      out.emplace_back();
+    else
+      out.back() += ch;
+  return out;
 }
 
 // A comparison where the step limit cuts some runs short: what compare.json, the console and the exit
@@ -73,6 +85,21 @@ TEST(Censoring, CompareReportsRunsThatDidNotFinishAndExitsOne) {
             std::string::npos)
       << o.out;
   EXPECT_NE(o.out.find("restricted mean"), std::string::npos) << o.out;
+  // The paired ratio only over the seeds both completed.
+  const auto& pa = j["strategies"]["parallel_alignment"]["per_seed"];
+  std::vector<double> ratios;
+  int one_only = 0;
+  for (std::size_t i = 0; i < per["seed"].size(); ++i) {
+    const bool a = per["completed"][i].get<bool>(), b = pa["completed"][i].get<bool>();
+    one_only += a != b;
+    if (a && b) ratios.push_back(per["completion_time"][i].get<double>() / pa["completion_time"][i].get<double>());
+  }
+  ASSERT_GT(one_only, 0) << "no seed where only one completed: the test would not tell";
+  const auto& ratio = j["ratios"]["gebea/parallel_alignment"];
+  EXPECT_EQ(ratio["pairs"].get<std::size_t>(), ratios.size());
+  if (!ratios.empty()) {
+    EXPECT_NEAR(ratio["mean"].get<double>(), describe(ratios).mean, 1e-9);
+  }
 }
 
 TEST(Censoring, SweepTablesCountTheRunsThatDidNotComplete) {
@@ -81,7 +108,7 @@ TEST(Censoring, SweepTablesCountTheRunsThatDidNotComplete) {
   {
     std::ofstream f(dir / "s.yaml");
     f << "sweep:\n  scenario: " << HEXSWARM_SOURCE_DIR << "/scenarios/paper_fig4.yaml\n"
-      << "  axes: {max_ticks: [1150]}\n  strategies: [gebea]\n  runs: 6\n";
+      << "  axes: {max_ticks: [1150]}\n  strategies: [gebea, parallel_alignment]\n  runs: 6\n";
   }
   testing::hexswarm_cli("sweep " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
   const std::string table = testing::slurp(dir / "out" / "table.csv");
@@ -90,12 +117,9 @@ TEST(Censoring, SweepTablesCountTheRunsThatDidNotComplete) {
   std::getline(lines, header);
   std::getline(lines, row);
   auto column = [&](const std::string& name) {
-    std::vector<std::string> h, r;
-    std::istringstream hs(header), rs(row);
-    for (std::string c; std::getline(hs, c, ',');) h.push_back(c);
-    for (std::string c; std::getline(rs, c, ',');) r.push_back(c);
+    const std::vector<std::string> h = fields(header), r = fields(row);
     const auto at = std::find(h.begin(), h.end(), name);
-    return at == h.end() ? std::string("missing") : r[static_cast<std::size_t>(at - h.begin())];
+    return at == h.end() || r.size() != h.size() ? std::string("missing") : r[static_cast<std::size_t>(at - h.begin())];
   };
   const int completed = std::stoi(column("completed"));
   ASSERT_GT(completed, 0);
@@ -103,6 +127,28 @@ TEST(Censoring, SweepTablesCountTheRunsThatDidNotComplete) {
   EXPECT_EQ(column("runs"), "6");
   EXPECT_EQ(column("step_limit"), "1150.0");
   EXPECT_GT(std::stod(column("completion_time_restricted_mean")), std::stod(column("completion_time_mean")));
+  // gebea's ratio to parallel alignment: over the seeds both completed, from runs.csv.
+  std::map<std::string, std::map<std::string, bool>> done;  // strategy -> seed -> completed
+  std::istringstream runs(testing::slurp(dir / "out" / "runs.csv"));
+  std::string runs_header, line;
+  std::getline(runs, runs_header);
+  const std::vector<std::string> names = fields(runs_header);
+  const auto at = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  while (std::getline(runs, line)) {
+    const std::vector<std::string> cells = fields(line);
+    ASSERT_EQ(cells.size(), names.size()) << line;
+    done[cells[at("strategy")]][cells[at("seed")]] = cells[at("completed")] == "true";
+  }
+  int pairs = 0, one_only = 0;
+  for (const auto& [seed, a] : done["gebea"]) {
+    const bool b = done["parallel_alignment"][seed];
+    pairs += a && b;
+    one_only += a != b;
+  }
+  ASSERT_GT(one_only, 0) << "no seed where only one completed: the test would not tell";
+  EXPECT_EQ(column("completion_ratio_to_parallel_alignment_pairs"), pairs == 0 ? "" : std::to_string(pairs));
 }
 
 }  // namespace

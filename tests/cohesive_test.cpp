@@ -94,6 +94,14 @@ TEST(Cohesive, RobotsPerRowLaysTheLanesAsAsked) {
   c.reset({map, std::vector<CellId>(10, 0)});
   EXPECT_EQ(c.lanes(), 4);  // 10 robots, two a row: lanes of 5 rows
   EXPECT_EQ(c.lane_height(), 5);
+  // Three a row: 10 robots fill three rows (the tenth stands with the last row's), so 7 lanes of 3 rows
+  // on 20, not 5 of 4.
+  Options three(Cohesive::option_schema());
+  three.set("robots_per_row", 3LL);
+  Cohesive c3(three);
+  c3.reset({map, std::vector<CellId>(10, 0)});
+  EXPECT_EQ(c3.lane_height(), 3);
+  EXPECT_EQ(c3.lanes(), 7);
   EXPECT_EQ(c.row_of(3), 1);
   EXPECT_EQ(c.rank_of(3), 1);
   // No more a row than a third of the map's width (with more, rows among blocked cells stalled on random

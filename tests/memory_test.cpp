@@ -89,5 +89,16 @@ TEST(MemoryEstimate, WorkThatCannotFitIsRefusedBeforeItStarts) {
   EXPECT_LT(peak, 200u * 1024 * 1024);  // refused before the map was built
 }
 
+TEST(MemoryEstimate, RunsAtOnceEachNeedTheirOwnMemory) {
+  // Four runs at once (compare --threads 4) hold four runs' worth; the program's own share is small
+  // beside that of 10,000 robots' beliefs.
+  const Scenario s =
+      testing::shipped("large.yaml", {{"robots.count", "10000"}, {"map.width", "1000"}, {"map.height", "1000"}});
+  const std::uint64_t one = estimate_peak_memory(s, "grid", false, 1).bytes;
+  const std::uint64_t four = estimate_peak_memory(s, "grid", false, 4).bytes;
+  EXPECT_GT(four, 3 * one);
+  EXPECT_LT(four, 4 * one);
+}
+
 }  // namespace
 }  // namespace hexswarm

@@ -185,6 +185,9 @@ TEST(MotionWorld, WithoutAvoidanceTheContactIsCountedAndNamed) {
   EXPECT_EQ(std::min(e.a, e.b), 0);
   EXPECT_EQ(std::max(e.a, e.b), 1);
   EXPECT_NEAR(e.where.x(), 2.0, 0.1);  // they meet half way
+  // Touching bodies have no clearance left: centres at most two radii apart (and a robot radius of
+  // clearance would mean the other body's radius was left out).
+  EXPECT_LT(w.world->min_clearance(), 0.01);
 }
 
 TEST(MotionWorld, RubbleStaysInsideItsCellAndClearOfTheLanesBetweenCentres) {
@@ -315,6 +318,30 @@ TEST(MotionLevel, BadMotionKeysAreRejectedByName) {
   } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("did you mean 'avoidance'?"), std::string::npos) << e.what();
   }
+}
+
+// What a frame says of its time: the steps done and the simulated seconds.
+class FrameTimes final : public FrameSink {
+ public:
+  std::vector<std::pair<Tick, double>> times;
+  void frame(const Frame& f) override { times.emplace_back(f.time, f.seconds); }
+};
+
+TEST(MotionLevel, AFramesStepIsTheStepsDoneNotTheNextOne) {
+  // Frames every 10 s fall between steps of 3.46 s: a frame's step (frames.csv's, the trace's) is the
+  // steps completed by then.
+  const Scenario s = scenario_from("map: {width: 8, height: 6}\nrobots: {count: 4}\nrender: {every: 10}\n");
+  FrameTimes sink;
+  RunOptions options;
+  options.frames = &sink;
+  const RunResult r = testing::run_motion(s, "gebea", options);
+  const double step = r.motion->seconds_per_step;
+  int between = 0;
+  for (const auto& [time, seconds] : sink.times) {
+    EXPECT_EQ(time, static_cast<Tick>(std::floor(seconds / step + 1e-9))) << seconds << " s";
+    between += std::abs(seconds / step - std::round(seconds / step)) > 0.01;
+  }
+  EXPECT_GT(between, 3) << "no frame between steps: the test would not tell";
 }
 
 }  // namespace

@@ -363,5 +363,38 @@ TEST(Roaming, EarthquakeSolvesEveryTaskWithLateAndLostMessages) {
   EXPECT_EQ(testing::results_json(r), testing::results_json(testing::run(s, "gebea")));
 }
 
+TEST(Courier, ARelayIsTheLowestIdNeighbourOneHopCloser) {
+  // A diamond: robots 1 and 2 both neighbour 0 and 3, which are two apart. The message from 0 to 3 goes
+  // through 1, the lower id: with 1 gone once the first hop is made, it is lost; with 2 gone, it arrives.
+  const HexMap m(3, 3);
+  CellId a = kNoCell, d = kNoCell, b = kNoCell, c = kNoCell;
+  for (CellId x = 0; x < m.cell_count() && b == kNoCell; ++x)
+    for (CellId y = 0; y < m.cell_count() && b == kNoCell; ++y) {
+      if (m.distance(x, y) != 2) continue;
+      std::vector<CellId> both;
+      for (CellId z = 0; z < m.cell_count(); ++z)
+        if (m.distance(x, z) == 1 && m.distance(y, z) == 1) both.push_back(z);
+      if (both.size() >= 2) std::tie(a, d, b, c) = std::tuple{x, y, both[0], both[1]};
+    }
+  ASSERT_NE(b, kNoCell);
+  for (const RobotId gone : {1, 2}) {
+    Topology topo(m);
+    topo.rebuild({a, b, c, d}, 1);
+    CommConfig comm;
+    comm.hop_latency = 1;
+    Courier courier(comm, 1);
+    courier.send(0, {Message::Kind::Hire, 0, 3, 0});
+    EXPECT_TRUE(courier.deliver(0, topo).empty());
+    EXPECT_TRUE(courier.deliver(1, topo).empty());  // the first hop, to the relay
+    std::vector<CellId> cells = {a, b, c, d};
+    cells[static_cast<std::size_t>(gone)] = kNoCell;
+    topo.rebuild(cells, 1);
+    std::vector<Message> got;
+    for (Tick t = 2; t < 6; ++t)
+      for (const Message& msg : courier.deliver(t, topo)) got.push_back(msg);
+    EXPECT_EQ(got.size(), gone == 1 ? 0U : 1U) << "robot " << gone << " gone";
+  }
+}
+
 }  // namespace
 }  // namespace hexswarm

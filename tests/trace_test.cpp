@@ -174,5 +174,12 @@ TEST(Trace, AtTheMotionLevelFramesCarryPoses) {
   EXPECT_EQ(frame["robots"][0].size(), 9U);  // id, cell, activity, period, failed, target, x, y, heading
 }
 
+TEST(Trace, EveryBeliefIsTracedUpToSixtyFourRobotsAndNoneBeyond) {
+  // As --trace-beliefs's help promises: all, up to 64 robots; none beyond.
+  EXPECT_EQ(default_traced_beliefs(64).size(), 64U);
+  EXPECT_EQ(default_traced_beliefs(64).back(), 63);
+  EXPECT_TRUE(default_traced_beliefs(65).empty());
+}
+
 }  // namespace
 }  // namespace hexswarm
