@@ -227,4 +227,24 @@ TEST(Cli, ListAndKeysPrintTheRegistryAndTheSchema) {
   EXPECT_NE(bad.err.find("keys: error: no section 'comn'; did you mean 'comm'?"), std::string::npos) << bad.err;
 }
 
+TEST(Cli, CompareTakesTheFirstSeedAndBadSeedsAndSectionsAreSaidPlainly) {
+  const fs::path out = scratch("compare_seed");
+  ASSERT_EQ(hexswarm_cli("compare " + kScenarios + "paper_fig4.yaml --runs 2 --seed 5 --out " + out.string()).code, 0);
+  const auto j = nlohmann::json::parse(slurp(out / "compare.json"));
+  EXPECT_EQ(j["seeds"]["first"], 5);
+  EXPECT_EQ(j["seeds"]["last"], 6);
+  const Outcome abc = hexswarm_cli("run " + kScenarios + "paper_fig4.yaml --seed abc");
+  EXPECT_EQ(abc.code, 2);
+  EXPECT_NE(abc.err.find("'abc' is not a seed: a whole number from 0 to 2^62"), std::string::npos) << abc.err;
+  // A registered component without options: said so, not another section suggested.
+  const Outcome keys = hexswarm_cli("keys frontier");
+  EXPECT_EQ(keys.code, 2);
+  EXPECT_NE(keys.err.find("'frontier' has no options"), std::string::npos) << keys.err;
+  EXPECT_EQ(keys.err.find("did you mean"), std::string::npos) << keys.err;
+  // The importer's help names the starts, not CLI11's mapping.
+  const Outcome help = hexswarm_cli("import rcrs --help");
+  EXPECT_EQ(help.out.find("ENUM"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("agents|refuges|line|corner|center"), std::string::npos) << help.out;
+}
+
 }  // namespace

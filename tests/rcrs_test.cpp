@@ -284,5 +284,26 @@ TEST(RcrsImport, CommandLineWritesTheScenarioOrNothing) {
   EXPECT_FALSE(fs::exists(bad_out.string() + ".tmp"));
 }
 
+TEST(RcrsImport, AGzippedMapIsReadAsRcrsServerShipsIt) {
+  // The shipped sources are gzipped: the import reads map.gml.gz as the same map as its gunzipped text.
+  const fs::path dir = scratch("gz_city");
+  fs::create_directories(dir);
+  const std::string gz = std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/rcrs/sources/test/map.gml.gz";
+  ASSERT_EQ(std::system(("gunzip -c '" + gz + "' > '" + (dir / "map.gml").string() + "'").c_str()), 0);
+  const testing::Outcome a = hexswarm_cli("import rcrs " + gz + " --cell 5 --name test");
+  const testing::Outcome b = hexswarm_cli("import rcrs " + (dir / "map.gml").string() + " --cell 5 --name test");
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  auto uncommented = [](const std::string& text) {
+    std::string out;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);)
+      if (line.rfind("#", 0) != 0) out += line + "\n";
+    return out;
+  };
+  EXPECT_FALSE(uncommented(a.out).empty());
+  EXPECT_EQ(uncommented(a.out), uncommented(b.out));
+}
+
 }  // namespace
 }  // namespace hexswarm

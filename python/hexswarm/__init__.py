@@ -14,6 +14,18 @@ import warnings
 from . import _core
 from ._core import Command, ScenarioError, StrategyError
 
+
+def _pandas():
+    """pandas, or an error that says how to get it: the tables are pandas DataFrames."""
+    try:
+        import pandas
+    except ModuleNotFoundError as e:
+        raise ModuleNotFoundError(
+            "hexswarm's tables (coverage, per_seed, runs.csv) are pandas DataFrames and this Python has no pandas: "
+            "run Debian's /usr/bin/python3, which scripts/bootstrap.sh gives python3-pandas, or pip install pandas"
+        ) from e
+    return pandas
+
 __all__ = [
     "Command", "CompareResult", "Result", "Scenario", "ScenarioError", "Strategy", "StrategyError",
     "compare", "keys", "load", "register", "run", "strategies", "sweep",
@@ -91,7 +103,7 @@ class Result:
     @property
     def coverage(self):
         if self._coverage is None:
-            import pandas
+            pandas = _pandas()
             self._coverage = pandas.read_csv(io.StringIO(self._output.coverage_csv))
         return self._coverage
 
@@ -124,7 +136,7 @@ class CompareResult:
     as coverage_mean.csv), .not_completed (runs that did not complete, in all)."""
 
     def __init__(self, compare_json, coverage_csv):
-        import pandas
+        pandas = _pandas()
         self.json = json.loads(compare_json)
         self.coverage = pandas.read_csv(io.StringIO(coverage_csv))
         rows, table = [], []
@@ -162,7 +174,7 @@ def sweep(path, out=None, executor=None, retry_failed=False):
     result, gathers, and returns runs.csv as a pandas DataFrame. `executor`: a concurrent.futures or
     Dask distributed executor to run the jobs (its map is called); default: a thread per core. Jobs in
     other processes see only the shipped strategies, not those registered in this one."""
-    import pandas
+    pandas = _pandas()
     path = os.fspath(path)
     out = os.fspath(out) if out else os.path.join("out", os.path.splitext(os.path.basename(path))[0])
     todo = _core.plan_sweep(path, out, retry_failed)

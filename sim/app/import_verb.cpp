@@ -83,7 +83,8 @@ Verb add_import(CLI::App& app, const std::vector<std::string>& argv) {
   rcrs->add_option("--start", a.options.start,
                    "agents (where scenario.xml puts them), refuges (all by the refuges), or the whole team's "
                    "line, corner or center")
-      ->transform(CLI::CheckedTransformer(starts))
+      ->transform(CLI::CheckedTransformer(starts).description(""))
+      ->type_name("agents|refuges|line|corner|center")
       ->default_str("agents");
   rcrs->add_option("--civilian-time", a.options.civilian_time, "grid steps of work per civilian")
       ->check(CLI::Range(1, 100000))

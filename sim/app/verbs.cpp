@@ -1,5 +1,6 @@
 #include "verbs.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -14,7 +15,7 @@ namespace hexswarm::app {
 
 const Registry& registry() { return shipped_components(); }
 
-void add_scenario_args(CLI::App* cmd, ScenarioArgs& args, const char* out_suffix, bool strategy_and_seed) {
+void add_scenario_args(CLI::App* cmd, ScenarioArgs& args, const char* out_suffix, bool strategy) {
   cmd->add_option("FILE", args.request.file, "scenario file (YAML)")->required();
   cmd->add_option("--set", args.request.sets, "override a scenario key, e.g. --set robots.count=50 (repeatable)")
       ->type_name("KEY.PATH=VALUE");
@@ -22,13 +23,22 @@ void add_scenario_args(CLI::App* cmd, ScenarioArgs& args, const char* out_suffix
     cmd->add_option("--out", args.out,
                     std::string("output directory (default: out/<scenario file stem>") + out_suffix + ")");
   cmd->add_flag("--force", args.request.force, "run even when the memory estimate exceeds the memory available");
-  if (!strategy_and_seed) return;
-  cmd->add_option("--strategy", args.request.strategy,
-                  "strategy, overriding the scenario's: " + join(registry().strategy_names()));
-  // The same range as the scenario's seed key.
-  cmd->add_option("--seed", args.seed, "seed, overriding the scenario's")
+  if (strategy)
+    cmd->add_option("--strategy", args.request.strategy,
+                    "strategy, overriding the scenario's: " + join(registry().strategy_names()));
+  // A whole number in the scenario's seed key's range, said so when it is not one.
+  const CLI::Validator seed_range(
+      [](std::string& text) -> std::string {
+        const bool digits = !text.empty() && text.size() <= 19 &&
+                            std::all_of(text.begin(), text.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+        if (digits && std::stoull(text) <= (1ULL << 62)) return "";
+        return "'" + text + "' is not a seed: a whole number from 0 to 2^62";
+      },
+      "SEED");
+  cmd->add_option("--seed", args.seed,
+                  strategy ? "seed, overriding the scenario's" : "the first of the paired seeds, overriding the scenario's")
       ->expected(1)
-      ->check(CLI::Range(0LL, 1LL << 62));
+      ->check(seed_range);
 }
 
 usecases::ScenarioRequest ScenarioArgs::resolved() const {

@@ -36,8 +36,8 @@ const Registry& registry();
 // Set by SIGINT and SIGTERM (main.cpp): a run stops at its next tick.
 const std::atomic<bool>& stop_requested();
 
-// FILE, --set, --force, --strategy and --seed (when `strategy_and_seed`), and --out unless `out_suffix`
-// is null. The default out is out/<scenario file stem><out_suffix>.
+// FILE, --set, --force, --seed, --strategy when `strategy`, and --out unless `out_suffix` is null. The
+// default out is out/<scenario file stem><out_suffix>.
 struct ScenarioArgs {
   usecases::ScenarioRequest request;
   std::vector<long long> seed;  // signed, so that CLI11 refuses a negative one
@@ -45,7 +45,7 @@ struct ScenarioArgs {
   // The request with --seed in it.
   usecases::ScenarioRequest resolved() const;
 };
-void add_scenario_args(CLI::App* cmd, ScenarioArgs& args, const char* out_suffix, bool strategy_and_seed);
+void add_scenario_args(CLI::App* cmd, ScenarioArgs& args, const char* out_suffix, bool strategy);
 std::string out_dir(const ScenarioArgs& args, const std::string& suffix);
 
 // A run the user waits for: a progress line, every core for the motion level's sensing and steering,

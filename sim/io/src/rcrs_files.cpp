@@ -1,6 +1,7 @@
 #include "rcrs_files.hpp"
 
 #include <pugixml.hpp>
+#include <zlib.h>
 
 #include <algorithm>
 #include <charconv>
@@ -15,13 +16,28 @@
 namespace hexswarm::rcrs {
 namespace {
 
+// A gzipped file's text (rcrs-server's maps ship gzipped, as scenarios/rcrs/sources/ keeps them).
+std::string gunzipped(const std::string& path) {
+  read_file(path);  // the same errors as a plain file's for a file that is not there
+  gzFile gz = gzopen(path.c_str(), "rb");
+  if (!gz) throw FileError(path + ": error: cannot open the file");
+  std::string text;
+  char buf[1 << 16];
+  int n = 0;
+  while ((n = gzread(gz, buf, sizeof buf)) > 0) text.append(buf, static_cast<std::size_t>(n));
+  const bool failed = n < 0;
+  gzclose(gz);
+  if (failed) throw FileError(path + ": error: not a whole gzip file");
+  return text;
+}
+
 // A parsed XML file that can say on which line a node stands. Element names are matched by their local
 // part: the files bind gml:, rcr: and scenario: prefixes, which another writer may spell otherwise.
 class XmlFile {
  public:
   explicit XmlFile(std::string path) : path_(std::move(path)) {
     try {
-      text_ = read_file(path_);
+      text_ = path_.ends_with(".gz") ? gunzipped(path_) : read_file(path_);
     } catch (const FileError& e) {
       throw ImportError(e.what());
     }

@@ -652,6 +652,9 @@ std::vector<KeyRow> key_rows(const Registry& registry, const std::string& only) 
     }
   }
   if (!found) {
+    // A registered component without options has no section: say that, rather than suggest another.
+    if (registry.strategy(only) || registry.allocator(only) || registry.pilot(only))
+      throw ScenarioError("keys: error: '" + only + "' has no options, so no section of its own (hexswarm list)");
     std::vector<std::string> names;
     for (const SchemaSection& sec : scenario_schema(registry))
       if (!sec.path.empty() && !item_schema(sec.path)) names.push_back(sec.path);
