@@ -315,4 +315,54 @@ TEST(Render, CoverageChartShowsEachStrategy) {
 }
 
 }  // namespace
+TEST(Charts, ARatiosHeatMapIsWhiteAtOneBlueBelowAndRedAbove) {
+  const Rgb white{255, 255, 255};
+  const Rgb one = heat_map_colour(1.0, 0.9, 1.12, true);
+  EXPECT_EQ(one.r, white.r);
+  EXPECT_EQ(one.g, white.g);
+  EXPECT_EQ(one.b, white.b);
+  const Rgb above = heat_map_colour(1.12, 0.9, 1.12, true), below = heat_map_colour(0.9, 0.9, 1.12, true);
+  EXPECT_GT(above.r, above.b);  // slower than the other strategy: red
+  EXPECT_GT(below.b, below.r);  // faster: blue
+  // On a log scale: 1.25 and 0.8 are as far from white.
+  const Rgb far_up = heat_map_colour(1.25, 0.8, 1.25, true), far_down = heat_map_colour(0.8, 0.8, 1.25, true);
+  EXPECT_EQ(255 - far_up.b, 255 - far_down.r);  // the channels both palettes take to 40
+  // Not a ratio: white at the lowest value.
+  const Rgb low = heat_map_colour(1.2, 1.2, 3.0, false);
+  EXPECT_EQ(low.r + low.g + low.b, 3 * 255);
+}
+
+// Whether a column of the chart, between its title and its axis, holds the first series' colour.
+bool column_has_series(const AxisChart& chart, int x) {
+  auto canvas = make_offscreen_canvas(1280, 720);
+  draw_axis_chart(*canvas, chart);
+  std::vector<std::uint8_t> rgba;
+  canvas->read(rgba);
+  const Rgb s = series_colour(0);
+  for (int y = 90; y < 630; ++y) {
+    const Rgb p = pixel_at(rgba, 1280, {static_cast<float>(x), static_cast<float>(y)});
+    if (std::abs(p.r - s.r) + std::abs(p.g - s.g) + std::abs(p.b - s.b) < 30) return true;
+  }
+  return false;
+}
+
+TEST(Charts, ACategoricalAxisIsDrawnAsCategoriesANumericOneByValue) {
+  AxisChart chart;
+  chart.axis = "comm.share";
+  chart.metric = "completion / lower bound";
+  chart.values = {"network", "global"};
+  chart.series = {AxisSeries{"gebea", {1.0, 3.0}, {0.1, 0.1}}};
+  EXPECT_FALSE(numeric_axis(chart.values));
+  // Between two categories, no line that would read as a slope.
+  EXPECT_FALSE(column_has_series(chart, 670));
+  chart.values = {"5", "10"};
+  EXPECT_TRUE(numeric_axis(chart.values));
+  EXPECT_TRUE(column_has_series(chart, 670));
+  // Numbers by their size: 5, 10, 20, 40 are not evenly spaced.
+  const std::vector<float> at = axis_positions({"5", "10", "20", "40"}, 0, 350);
+  EXPECT_FLOAT_EQ(at[1], 50);
+  EXPECT_FLOAT_EQ(at[2], 150);
+  EXPECT_FLOAT_EQ(at[3], 350);
+}
+
 }  // namespace hexswarm::render

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 #include "hexswarm/render/png.hpp"
@@ -154,6 +155,33 @@ std::string coverage_chart_png(const std::vector<CoverageSeries>& series, const 
   return chart_png([&](Canvas& c) { draw_coverage_chart(c, series, title); });
 }
 
+bool numeric_axis(const std::vector<std::string>& values) {
+  if (values.empty()) return false;
+  for (const std::string& v : values) {
+    char* end = nullptr;
+    std::strtod(v.c_str(), &end);
+    if (v.empty() || end != v.c_str() + v.size()) return false;
+  }
+  return true;
+}
+
+std::vector<float> axis_positions(const std::vector<std::string>& values, float left, float right) {
+  std::vector<float> at;
+  const std::size_t n = values.size();
+  if (numeric_axis(values) && n > 1) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& v : values) lo = std::min(lo, std::stod(v)), hi = std::max(hi, std::stod(v));
+    for (const auto& v : values)
+      at.push_back(hi > lo ? left + static_cast<float>((std::stod(v) - lo) / (hi - lo)) * (right - left)
+                           : (left + right) / 2);
+    return at;
+  }
+  // Categories: each in the middle of its own share of the width.
+  for (std::size_t i = 0; i < n; ++i)
+    at.push_back(left + (static_cast<float>(i) + 0.5f) / static_cast<float>(n) * (right - left));
+  return at;
+}
+
 void draw_axis_chart(Canvas& canvas, const AxisChart& chart) {
   const Rgb ink{30, 30, 30}, grid{225, 225, 225};
   canvas.clear({255, 255, 255});
@@ -174,13 +202,16 @@ void draw_axis_chart(Canvas& canvas, const AxisChart& chart) {
   lo = std::floor(lo / step) * step;
   hi = std::ceil(hi / step) * step;
   const std::size_t n = chart.values.size();
+  // A numeric axis places its values by their size; a categorical one (network, global) side by side, as
+  // categories, with no line between them that would read as a slope.
+  const std::vector<float> at = axis_positions(chart.values, left, right);
+  const bool numeric = numeric_axis(chart.values);
   auto px = [&](double i, double v) {
-    const float x = n < 2 ? (left + right) / 2 : left + static_cast<float>(i / double(n - 1)) * (right - left);
-    return Vec2{x, bottom - static_cast<float>((v - lo) / (hi - lo)) * (bottom - top)};
+    return Vec2{at[static_cast<std::size_t>(i)], bottom - static_cast<float>((v - lo) / (hi - lo)) * (bottom - top)};
   };
   Strokes strokes;
   for (double y = lo; y <= hi + 1e-9 * step; y += step) {
-    strokes.segment(px(0, y), px(double(n ? n - 1 : 0), y), grid);
+    strokes.segment({left, px(0, y).y}, {right, px(0, y).y}, grid);
     canvas.text(left - 70, px(0, y).y - 5, short_number(y), 1.5f, ink);
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -195,7 +226,7 @@ void draw_axis_chart(Canvas& canvas, const AxisChart& chart) {
     const auto& m = chart.series[s].mean;
     const auto& ci = chart.series[s].ci95;
     const Rgb band = lighten(series_colour(s));
-    for (std::size_t i = 0; i + 1 < m.size(); ++i) {
+    for (std::size_t i = 0; numeric && i + 1 < m.size(); ++i) {
       if (std::isnan(m[i]) || std::isnan(m[i + 1])) continue;
       strokes.quad(px(double(i), m[i] - ci[i]), px(double(i + 1), m[i + 1] - ci[i + 1]),
                    px(double(i + 1), m[i + 1] + ci[i + 1]), px(double(i), m[i] + ci[i]), band);
@@ -203,22 +234,32 @@ void draw_axis_chart(Canvas& canvas, const AxisChart& chart) {
   }
   canvas.triangles(strokes.v, strokes.cs);
   strokes.clear();
-  strokes.segment(px(0, lo), px(double(n ? n - 1 : 0), lo), ink);
+  strokes.segment({left, bottom}, {right, bottom}, ink);
   strokes.segment({left, bottom}, {left, top}, ink);
   for (std::size_t s = 0; s < chart.series.size(); ++s) {
     const auto& m = chart.series[s].mean;
     for (std::size_t i = 0; i < m.size(); ++i) {
       if (std::isnan(m[i])) continue;
-      if (i + 1 < m.size() && !std::isnan(m[i + 1]))
+      if (numeric && i + 1 < m.size() && !std::isnan(m[i + 1]))
         strokes.segment(px(double(i), m[i]), px(double(i + 1), m[i + 1]), series_colour(s));
-      const Vec2 p = px(double(i), m[i]);
+      // A category's series stand side by side, each with its interval as a bar.
+      const float shift =
+          numeric ? 0.0f : 14.0f * (static_cast<float>(s) - 0.5f * static_cast<float>(chart.series.size() - 1));
+      const Vec2 p{px(double(i), m[i]).x + shift, px(double(i), m[i]).y};
       strokes.segment({p.x - 5, p.y}, {p.x + 5, p.y}, series_colour(s));
       strokes.segment({p.x, p.y - 5}, {p.x, p.y + 5}, series_colour(s));
+      if (!numeric) {
+        const auto& ci = chart.series[s].ci95;
+        strokes.segment({p.x, px(double(i), m[i] - ci[i]).y}, {p.x, px(double(i), m[i] + ci[i]).y}, series_colour(s));
+      }
     }
   }
   canvas.lines(strokes.v, strokes.cs, 2.5f);
   canvas.text(left, 12, chart.title, 2.0f, ink);
-  canvas.text(left, 40, "lines: the mean over the runs that completed; bands: its 95% confidence interval", 1.5f, ink);
+  canvas.text(left, 40,
+              numeric ? "lines: the mean over the runs that completed; bands: its 95% confidence interval"
+                      : "marks: the mean over the runs that completed; bars: its 95% confidence interval",
+              1.5f, ink);
   canvas.text((left + right) / 2 - 6.0f * static_cast<float>(chart.axis.size()), bottom + 40, chart.axis, 1.8f, ink);
   canvas.text(10, top - 24, chart.metric, 1.5f, ink);
   std::vector<std::string> names;
@@ -226,10 +267,29 @@ void draw_axis_chart(Canvas& canvas, const AxisChart& chart) {
   legend(canvas, names, right, top);
 }
 
+Rgb heat_map_colour(double value, double lo, double hi, bool ratio) {
+  if (std::isnan(value)) return Rgb{200, 200, 200};
+  auto mix = [](Rgb to, double f) {
+    auto m = [&](std::uint8_t x) {
+      return static_cast<std::uint8_t>(std::lround(255 - std::clamp(f, 0.0, 1.0) * (255 - x)));
+    };
+    return Rgb{m(to.r), m(to.g), m(to.b)};
+  };
+  if (ratio) {
+    // Diverging, centred at 1 on a log scale, so that 1.25 and 0.8 are equally far from white.
+    const double reach =
+        std::max({std::abs(std::log(std::max(lo, 1e-12))), std::abs(std::log(std::max(hi, 1e-12))), 1e-9});
+    const double f = std::log(std::max(value, 1e-12)) / reach;
+    return f >= 0 ? mix(Rgb{200, 40, 40}, f) : mix(Rgb{40, 80, 200}, -f);
+  }
+  // Sequential: white at the lowest value to the first series colour at the highest.
+  return mix(series_colour(0), hi > lo ? (value - lo) / (hi - lo) : 1.0);
+}
+
 void draw_heat_map(Canvas& canvas, const HeatMap& map) {
   const Rgb ink{30, 30, 30};
   canvas.clear({255, 255, 255});
-  const float left = 160, right = static_cast<float>(canvas.width()) - 40, top = 80,
+  const float left = 160, right = static_cast<float>(canvas.width()) - 80, top = 80,
               bottom = static_cast<float>(canvas.height()) - 80;
   const std::size_t nx = std::max<std::size_t>(1, map.x_values.size()),
                     ny = std::max<std::size_t>(1, map.y_values.size());
@@ -238,14 +298,7 @@ void draw_heat_map(Canvas& canvas, const HeatMap& map) {
   for (const auto& row : map.cells)
     for (double c : row)
       if (!std::isnan(c)) lo = std::min(lo, c), hi = std::max(hi, c);
-  // White at the lowest value to the first series colour at the highest; grey where no run gave a value.
-  const Rgb full = series_colour(0);
-  auto colour = [&](double c) {
-    if (std::isnan(c)) return Rgb{200, 200, 200};
-    const double f = hi > lo ? (c - lo) / (hi - lo) : 1.0;
-    auto mix = [&](std::uint8_t x) { return static_cast<std::uint8_t>(255 - f * (255 - x)); };
-    return Rgb{mix(full.r), mix(full.g), mix(full.b)};
-  };
+  auto colour = [&](double c) { return heat_map_colour(c, lo, hi, map.ratio); };
   Strokes strokes;
   for (std::size_t y = 0; y < map.cells.size(); ++y)
     for (std::size_t x = 0; x < map.cells[y].size(); ++x) {
@@ -266,10 +319,33 @@ void draw_heat_map(Canvas& canvas, const HeatMap& map) {
   for (std::size_t y = 0; y < map.y_values.size(); ++y)
     canvas.text(left - 12.0f * static_cast<float>(map.y_values[y].size()) - 10,
                 bottom - h * (static_cast<float>(y) + 0.5f) - 5, map.y_values[y], 1.5f, ink);
+  // The colour bar: the palette from the lowest value to the highest (and 1 marked on a ratio's).
+  const float bar_x = right + 12, bar_w = 18;
+  if (std::isfinite(lo)) {
+    Strokes bar;
+    constexpr int kSteps = 64;
+    const double bar_lo = map.ratio ? std::min(lo, 1.0) : lo, bar_hi = map.ratio ? std::max(hi, 1.0) : hi;
+    for (int i = 0; i < kSteps; ++i) {
+      const double v = bar_lo + (bar_hi - bar_lo) * (i + 0.5) / kSteps;
+      const float y1 = bottom - (bottom - top) * static_cast<float>(i) / kSteps,
+                  y0 = bottom - (bottom - top) * static_cast<float>(i + 1) / kSteps;
+      bar.quad({bar_x, y0}, {bar_x + bar_w, y0}, {bar_x + bar_w, y1}, {bar_x, y1}, colour(v));
+    }
+    canvas.triangles(bar.v, bar.cs);
+    auto bar_y = [&](double v) {
+      return bar_hi > bar_lo ? bottom - static_cast<float>((v - bar_lo) / (bar_hi - bar_lo)) * (bottom - top) : bottom;
+    };
+    canvas.text(bar_x - 4, bottom + 6, short_number(bar_lo), 1.3f, ink);
+    canvas.text(bar_x - 4, top - 16, short_number(bar_hi), 1.3f, ink);
+    if (map.ratio && bar_lo < 1 && bar_hi > 1) canvas.text(bar_x - 30, bar_y(1.0) - 5, "1", 1.5f, ink);
+  }
   canvas.text(left, 12, map.title, 2.0f, ink);
   canvas.text(left, 40,
-              "each cell: the mean over the point's runs; the lowest white, the highest darkest, no runs grey", 1.5f,
-              ink);
+              map.ratio
+                  ? "each cell: the paired ratio's mean over the point's runs; white at 1 (no difference), blue "
+                    "below, red above; no runs grey"
+                  : "each cell: the mean over the point's runs; the lowest white, the highest darkest; no runs grey",
+              1.5f, ink);
   canvas.text((left + right) / 2 - 6.0f * static_cast<float>(map.x_axis.size()), bottom + 40, map.x_axis, 1.8f, ink);
   canvas.text(10, top - 24, map.y_axis, 1.8f, ink);
 }

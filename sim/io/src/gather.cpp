@@ -324,8 +324,12 @@ class Gatherer {
       h.cells.assign(values_[1].size(), std::vector<double>(values_[0].size(), kNaN));
       h.metric = ratio_map ? "completion, " + plan_.strategies[0] + " / " + plan_.strategies[1] + " (paired)"
                            : "completion / lower bound";
+      h.ratio = ratio_map;
       h.title = h.metric + (plan_.levels.size() > 1 ? " at the " + plan_.levels[0] + " level" : "");
-      for (std::size_t a = 2; a < plan_.axes.size(); ++a) h.title += ", " + plan_.axes[a] + " = " + rest[a - 2];
+      for (std::size_t a = 2; a < plan_.axes.size(); ++a) {
+        h.title += ", " + plan_.axes[a] + " = " + rest[a - 2];
+        h.fixed.push_back(plan_.axes[a] + "=" + rest[a - 2]);
+      }
     }
     const auto& first = runs[{plan_.strategies[0], plan_.levels[0]}];
     const Stat st =

@@ -100,7 +100,7 @@ GatherOutcome gather_into(const std::string& dir, const OutputDir* held) {
   for (std::size_t i = 0; i < g.heat_maps.size(); ++i) {
     const auto& h = g.heat_maps[i];
     std::string name = "heat_" + file_name(h.x_axis) + "_" + file_name(h.y_axis);
-    if (g.heat_maps.size() > 1) name += "_" + std::to_string(i);
+    for (const std::string& at : h.fixed) name += "_" + file_name(at);  // the other axes' values, by name
     charts[name + ".png"] = render::heat_map_png(h);
   }
   out.charts = charts.size();

@@ -21,7 +21,16 @@ void draw_coverage_chart(Canvas& canvas, const std::vector<CoverageSeries>& seri
 // The chart drawn at 1280 x 720, as a PNG file's bytes.
 std::string coverage_chart_png(const std::vector<CoverageSeries>& series, const std::string& title);
 
+// Whether every value of a swept axis is a number (robots.count), or they are categories (comm.share).
+bool numeric_axis(const std::vector<std::string>& values);
+// Where an axis chart puts each value between `left` and `right`: a number by its size, a category in
+// the middle of its own share of the width.
+std::vector<float> axis_positions(const std::vector<std::string>& values, float left, float right);
 void draw_axis_chart(Canvas& canvas, const AxisChart& chart);
+// A heat map cell's colour, NaN grey. A ratio's palette diverges from white at 1 (blue below, red
+// above, on a log scale reaching the farthest of lo and hi); another's runs from white at lo to the
+// first series colour at hi.
+Rgb heat_map_colour(double value, double lo, double hi, bool ratio);
 void draw_heat_map(Canvas& canvas, const HeatMap& map);
 // Each drawn at 1280 x 720, as a PNG file's bytes.
 std::string axis_chart_png(const AxisChart& chart);

@@ -29,6 +29,8 @@ struct HeatMap {
   std::string title, x_axis, y_axis, metric;
   std::vector<std::string> x_values, y_values;
   std::vector<std::vector<double>> cells;
+  bool ratio = false;               // a ratio, whose neutral value is 1 (drawn on a palette centred there)
+  std::vector<std::string> fixed;   // the other axes' values it is drawn at, as AXIS=VALUE
 };
 
 }  // namespace hexswarm
