@@ -10,8 +10,16 @@ copy="$work/tree"
 rm -rf "$copy"
 git -C "$here" worktree add --detach -f "$copy" HEAD >/dev/null 2>&1
 trap 'git -C "$here" worktree remove --force "$copy" >/dev/null 2>&1 || true' EXIT
+# The browser test's npm packages are not in the tree: the copy uses this checkout's.
+[ -d "$here/tests/browser/node_modules" ] && ln -s "$here/tests/browser/node_modules" "$copy/tests/browser/node_modules"
 cmake -S "$copy" -B "$work/build" -G Ninja -DHEXSWARM_BENCH=OFF >/dev/null
 cmake --build "$work/build" >/dev/null
+skip='MotionLevel.ShippedScenariosRunToCompletionWithoutAContact'
+# The suite must pass on the tree as committed, or every mutant would count as killed.
+if ! ctest --test-dir "$work/build" -j2 -E "$skip" >"$work/ctest_baseline.log" 2>&1; then
+  echo "the suite fails without any mutant (see $work/ctest_baseline.log): no score" >&2
+  exit 1
+fi
 echo "mutant,killed,description" >"$work/mutants.csv"
 killed=0 total=0
 while IFS=$'\t' read -r file text replacement description; do
@@ -28,8 +36,7 @@ PY
   result=survived
   if ! cmake --build "$work/build" >/dev/null 2>&1; then
     result=killed  # does not compile: not a plausible bug, but no test needed
-  elif ! ctest --test-dir "$work/build" -j2 -E 'MotionLevel.ShippedScenariosRunToCompletionWithoutAContact' \
-      >"$work/ctest_$total.log" 2>&1; then
+  elif ! ctest --test-dir "$work/build" -j2 -E "$skip" >"$work/ctest_$total.log" 2>&1; then
     result=killed
   fi
   git -C "$copy" checkout -- "$file"

@@ -337,7 +337,7 @@ void draw_heat_map(Canvas& canvas, const HeatMap& map) {
     };
     canvas.text(bar_x - 4, bottom + 6, short_number(bar_lo), 1.3f, ink);
     canvas.text(bar_x - 4, top - 16, short_number(bar_hi), 1.3f, ink);
-    if (map.ratio && bar_lo < 1 && bar_hi > 1) canvas.text(bar_x - 30, bar_y(1.0) - 5, "1", 1.5f, ink);
+    if (map.ratio && bar_lo < 1 && bar_hi > 1) canvas.text(bar_x + bar_w + 6, bar_y(1.0) - 5, "1", 1.5f, ink);
   }
   canvas.text(left, 12, map.title, 2.0f, ink);
   canvas.text(left, 40,
