@@ -11,7 +11,9 @@ rm -rf "$copy"
 git -C "$here" worktree add --detach -f "$copy" HEAD >/dev/null 2>&1
 trap 'git -C "$here" worktree remove --force "$copy" >/dev/null 2>&1 || true' EXIT
 # The browser test's npm packages are not in the tree: the copy uses this checkout's.
-[ -d "$here/tests/browser/node_modules" ] && ln -s "$here/tests/browser/node_modules" "$copy/tests/browser/node_modules"
+if [ -d "$here/tests/browser/node_modules" ] && [ ! -e "$copy/tests/browser/node_modules" ]; then
+  ln -s "$here/tests/browser/node_modules" "$copy/tests/browser/node_modules"
+fi
 cmake -S "$copy" -B "$work/build" -G Ninja -DHEXSWARM_BENCH=OFF >/dev/null
 cmake --build "$work/build" >/dev/null
 skip='MotionLevel.ShippedScenariosRunToCompletionWithoutAContact'
