@@ -6,7 +6,6 @@
 #include <set>
 
 #include "hexswarm/core/files.hpp"
-#include "hexswarm/engine/motion_run.hpp"
 #include "hexswarm/engine/runner.hpp"
 #include "hexswarm/io/report.hpp"
 #include "hexswarm/io/scenario_reader.hpp"

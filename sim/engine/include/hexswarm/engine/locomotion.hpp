@@ -1,6 +1,6 @@
 #pragma once
 // How a robot gets from cell to cell: one cell per tick at the grid level, Box2D bodies at the motion
-// level (hexswarm::motion). The mission loop drives either through this interface.
+// level (motion_run.cpp). The mission loop drives either through this interface.
 #include <vector>
 
 #include "hexswarm/api/frame.hpp"
