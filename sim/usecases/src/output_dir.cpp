@@ -62,14 +62,20 @@ OutputDir::OutputDir(fs::path dir, std::vector<std::string> files, std::vector<s
                         (n > 0 ? std::string(pid, static_cast<std::size_t>(n)) : "?") +
                         "); wait for it to end, or give another --out");
   }
-  const std::string me = std::to_string(::getpid());
-  if (::ftruncate(lock_, 0) != 0 || ::pwrite(lock_, me.data(), me.size(), 0) != static_cast<ssize_t>(me.size()))
-    throw ScenarioError(flag + "cannot write in it: " + std::strerror(errno));
-  for (const std::string& d : dirs_)
-    if (fs::exists(dir_ / d, ec) && !written_by_hexswarm(dir_ / d))
-      throw ScenarioError(flag + (dir_ / d).string() +
-                          " holds what hexswarm did not write, which this run would replace; move it, or give "
-                          "another --out");
+  // From here a refusal releases the claim (a destructor does not run for a constructor that throws).
+  try {
+    const std::string me = std::to_string(::getpid());
+    if (::ftruncate(lock_, 0) != 0 || ::pwrite(lock_, me.data(), me.size(), 0) != static_cast<ssize_t>(me.size()))
+      throw ScenarioError(flag + "cannot write in it: " + std::strerror(errno));
+    for (const std::string& d : dirs_)
+      if (fs::exists(dir_ / d, ec) && !written_by_hexswarm(dir_ / d))
+        throw ScenarioError(flag + (dir_ / d).string() +
+                            " holds what hexswarm did not write, which this run would replace; move it, or give "
+                            "another --out");
+  } catch (...) {
+    ::close(lock_);
+    throw;
+  }
 }
 
 OutputDir::~OutputDir() {
