@@ -186,6 +186,24 @@ TEST(Render, ReexplorationFailuresAndCrowdsAreShownAsSuch) {
         << int(c.r) << "," << int(c.g) << "," << int(c.b);
 }
 
+TEST(Render, RubbleAndLinksHaveLegendEntriesWhenTheFrameHasThem) {
+  Frame f = small_frame();
+  auto legend_has = [](const Frame& frame, Rgb colour) {
+    const std::vector<std::uint8_t> rgba = drawn(frame, 1280, 720);
+    for (int y = 26; y < 40; ++y)
+      for (int x = 0; x < 1280; ++x)
+        if (pixel_at(rgba, 1280, {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f}) == colour) return true;
+    return false;
+  };
+  EXPECT_FALSE(legend_has(f, palette::rubble));
+  f.rubble.push_back({{0.0f, 0.0f}, {0.3f, 0.0f}, {0.0f, 0.3f}});
+  f.robots.push_back({0, Activity::Idle, false});
+  f.robots.push_back({1, Activity::Idle, false});
+  f.links.push_back({0, 1});
+  EXPECT_TRUE(legend_has(f, palette::rubble));
+  EXPECT_TRUE(legend_has(f, palette::link));
+}
+
 // Keeps the last frame a run emits.
 class LastFrame final : public FrameSink {
  public:

@@ -105,7 +105,7 @@ void draw_coverage_chart(Canvas& canvas, const std::vector<CoverageSeries>& seri
 
   canvas.text(left, 12, title, 2.2f, ink);
   canvas.text(left, 38, "lines: mean over the runs; bands: from the fastest to the slowest run", 1.5f, ink);
-  canvas.text((left + right) / 2 - 80, bottom + 34, "time (ticks)", 1.8f, ink);
+  canvas.text((left + right) / 2 - 80, bottom + 34, "time (steps)", 1.8f, ink);
   canvas.text(10, top - 22, "explored fraction", 1.5f, ink);
   // Legend, bottom right inside the plot.
   std::size_t longest = 0;

@@ -283,9 +283,9 @@ void draw_header(Canvas& canvas, const Frame& f, const std::string& title) {
   const auto failed = std::count_if(f.robots.begin(), f.robots.end(), [](const RobotMark& m) { return m.failed; });
   char when[64];
   if (f.seconds >= 0)
-    std::snprintf(when, sizeof when, "t = %.1f s (step %d)", f.seconds, f.time);
+    std::snprintf(when, sizeof when, "step %d (%.1f s)", f.time, f.seconds);
   else
-    std::snprintf(when, sizeof when, "t = %d", f.time);
+    std::snprintf(when, sizeof when, "step %d", f.time);
   char line[320];
   std::snprintf(line, sizeof line, "%s   %s   explored %.1f%%   networks %d   robots %zu   failed %td", title.c_str(),
                 when, f.explored_fraction * 100, f.networks, f.robots.size(), failed);
@@ -322,17 +322,21 @@ void legend_line(Canvas& canvas, std::vector<Vec2>& sv, std::vector<Rgb>& scs, f
 void draw_legend(Canvas& canvas, const Frame& f) {
   std::vector<Vec2> sv;
   std::vector<Rgb> scs;
-  legend_line(canvas, sv, scs, 26,
-              {{"unknown", palette::unknown, false, true},
-               {"exploring", palette::exploring, false, false},
-               {"explored", palette::explored, false, false},
-               {"exploring again", palette::reexploring, false, false},
-               {"blocked", palette::blocked, false, false},
-               {"robot idle", palette::robot(Activity::Idle), true, false},
-               {"moving", palette::robot(Activity::Moving), true, false},
-               {"exploring", palette::robot(Activity::Exploring), true, false},
-               {"waiting", palette::robot(Activity::Waiting), true, false},
-               {"failed", palette::failed, false, true}});
+  // One entry a meaning: a cell being explored and a robot exploring are told apart by their words.
+  std::vector<LegendEntry> first = {{"cell unknown", palette::unknown, false, true},
+                                    {"being explored", palette::exploring, false, false},
+                                    {"explored", palette::explored, false, false},
+                                    {"explored again", palette::reexploring, false, false},
+                                    {"blocked", palette::blocked, false, false}};
+  if (!f.rubble.empty()) first.push_back({"rubble", palette::rubble, false, false});
+  for (const LegendEntry& e : std::vector<LegendEntry>{{"robot idle", palette::robot(Activity::Idle), true, false},
+                                                       {"moving", palette::robot(Activity::Moving), true, false},
+                                                       {"exploring", palette::robot(Activity::Exploring), true, false},
+                                                       {"waiting", palette::robot(Activity::Waiting), true, false},
+                                                       {"failed", palette::failed, false, true}})
+    first.push_back(e);
+  if (!f.links.empty()) first.push_back({"radio link", palette::link, false, false});
+  legend_line(canvas, sv, scs, 26, first);
   // The third line: the robot types, then the tasks' states and the sub-task periods.
   std::vector<LegendEntry> third;
   if (f.groups.size() > 1)
