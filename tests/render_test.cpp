@@ -186,6 +186,28 @@ TEST(Render, ReexplorationFailuresAndCrowdsAreShownAsSuch) {
         << int(c.r) << "," << int(c.g) << "," << int(c.b);
 }
 
+TEST(Render, CellsTooSmallForTextCarryNone) {
+  // A city-sized map at 1280 x 720 (cells of about 3 pixels): a found task's crew label on every one
+  // would cover the map. The same task on a small map is labelled.
+  auto text_pixels_below_legend = [](const Frame& frame) {
+    const std::vector<std::uint8_t> rgba = drawn(frame, 1280, 720);
+    int n = 0;
+    for (int y = 60; y < 720; ++y)
+      for (int x = 0; x < 1280; ++x)
+        n += pixel_at(rgba, 1280, {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f}) == palette::text;
+    return n;
+  };
+  Frame small = small_frame();
+  small.tasks.push_back({7, TaskState::Found, 0, 2});
+  EXPECT_GT(text_pixels_below_legend(small), 0);
+  Frame city;
+  city.width = 122;
+  city.height = 150;
+  city.cells.assign(122 * 150, CellState::Unknown);
+  for (CellId c = 0; c < 122 * 150; c += 97) city.tasks.push_back({c, TaskState::Found, 0, 2});
+  EXPECT_EQ(text_pixels_below_legend(city), 0);
+}
+
 TEST(Render, RubbleAndLinksHaveLegendEntriesWhenTheFrameHasThem) {
   Frame f = small_frame();
   auto legend_has = [](const Frame& frame, Rgb colour) {

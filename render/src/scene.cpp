@@ -156,6 +156,10 @@ struct Placement {
   Vec2 centre_of(CellId c) const { return layout.centre(c % f.width, c / f.width); }
   // Where a robot is drawn: its body's pose at the motion level, its cell's centre at the grid level.
   Vec2 robot_at(const RobotMark& m) const { return m.placed ? layout.point(m.x, m.y) : centre_of(m.cell); }
+  // Whether a cell is large enough for text of its own (a crew, a count, its id): below about 10 pixels
+  // (a city such as Sakae at 1280 x 720) labels would cover the map and say nothing legible.
+  bool labels_fit() const { return r >= kSmallestLabelledCell; }
+  static constexpr float kSmallestLabelledCell = 10.0f;
 };
 
 // A ring of 12 segments round `c`, as line pairs.
@@ -190,7 +194,7 @@ void draw_tasks(Canvas& canvas, const Placement& p) {
   for (const TaskMark& m : p.f.tasks) ring(v, cs, p.centre_of(m.cell), 0.75f * p.r, palette::task(m.state));
   if (!v.empty()) canvas.lines(v, cs, std::max(1.5f, p.r * 0.15f));
   for (const TaskMark& m : p.f.tasks) {
-    if (m.state != TaskState::Found) continue;
+    if (m.state != TaskState::Found || !p.labels_fit()) continue;
     const Vec2 c = p.centre_of(m.cell);
     const std::string crew = std::to_string(m.crew_on_site) + "/" + std::to_string(m.needs);
     canvas.text(c.x - 0.6f * p.r, c.y + 0.45f * p.r, crew, std::max(1.0f, p.r / 12), palette::text);
@@ -250,7 +254,7 @@ void draw_robots(Canvas& canvas, const Placement& p) {
     canvas.lines(v, cs, 1.0f);
   }
   // At the grid level robots on one cell are drawn on top of each other: the cell says how many.
-  if (f.robot_radius <= 0) {
+  if (f.robot_radius <= 0 && p.labels_fit()) {
     std::map<CellId, int> on_cell;
     for (const RobotMark& m : f.robots) ++on_cell[m.cell];
     for (const auto& [cell, count] : on_cell) {
@@ -367,7 +371,7 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
   draw_tasks(canvas, p);
   draw_links(canvas, p);
   draw_robots(canvas, p);
-  if (cell_ids) draw_cell_ids(canvas, p);
+  if (cell_ids && p.labels_fit()) draw_cell_ids(canvas, p);
   draw_header(canvas, f, title);
   draw_legend(canvas, f);
 }
