@@ -14,16 +14,17 @@ namespace hs = hexswarm;
 
 namespace {
 
-hs::Scenario paper() {
+hs::LoadedScenario paper() {
   return hs::load_scenario(std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/paper_fig4.yaml", {},
                            hs::shipped_components());
 }
 
 void PaperRun(benchmark::State& state, const std::string& strategy) {
-  const hs::Scenario s = paper();
+  const hs::LoadedScenario paper_fig4 = paper();
+  const hs::Scenario& s = paper_fig4.scenario;
   for (auto _ : state) {
     auto st = hs::make_strategy(hs::shipped_components(), s, strategy);
-    benchmark::DoNotOptimize(hs::run_grid(s, *st).completion_time);
+    benchmark::DoNotOptimize(hs::run_grid(s, *paper_fig4.site, *st).completion_time);
   }
 }
 BENCHMARK_CAPTURE(PaperRun, gebea, std::string("gebea"))->Unit(benchmark::kMillisecond);
@@ -31,13 +32,13 @@ BENCHMARK_CAPTURE(PaperRun, parallel_alignment, std::string("parallel_alignment"
 BENCHMARK_CAPTURE(PaperRun, frontier, std::string("frontier"))->Unit(benchmark::kMillisecond);
 
 void PaperCompare30(benchmark::State& state) {
-  const hs::Scenario s = paper();
+  const hs::LoadedScenario paper_fig4 = paper();
   const unsigned threads = static_cast<unsigned>(state.range(0));
   for (auto _ : state) {
     auto runs = hs::run_paired(
-        s, {{"gebea"}, {"parallel_alignment"}, {"frontier"}}, 30,
-        [](const hs::Scenario& sc, const hs::Variant& v) {
-          return hs::run_grid(sc, *hs::make_strategy(hs::shipped_components(), sc, v.strategy));
+        paper_fig4.scenario, {{"gebea"}, {"parallel_alignment"}, {"frontier"}}, 30,
+        [&](const hs::Scenario& sc, const hs::Variant& v) {
+          return hs::run_grid(sc, *paper_fig4.site, *hs::make_strategy(hs::shipped_components(), sc, v.strategy));
         },
         threads);
     benchmark::DoNotOptimize(runs.front().front().completion_time);

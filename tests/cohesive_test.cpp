@@ -298,7 +298,7 @@ TEST(Cohesive, CompletesEveryMapTheStallHuntOnceFoundStalling) {
   for (const auto& entry : std::filesystem::directory_iterator(std::string(HEXSWARM_SOURCE_DIR) + "/tests/cohesive_stalls")) {
     if (entry.path().extension() != ".yaml") continue;
     ++maps;
-    const RunResult r = testing::run(load_scenario(entry.path().string(), {}, testing::components()), "cohesive");
+    const RunResult r = testing::run(load_scenario(entry.path().string(), {}, testing::components()).scenario, "cohesive");
     EXPECT_EQ(r.status, "completed") << entry.path().filename();
   }
   EXPECT_EQ(maps, 78);

@@ -44,13 +44,17 @@ TEST(Guides, OwnStrategyGuideBuildsRunsAndValidates) {
   // The guide's scenario selects it and sets its option.
   const std::string yaml = guide_file("guide-own-strategy.md", "mine.yaml");
   ASSERT_FALSE(yaml.empty());
-  const Scenario s = parse_scenario(yaml, "mine.yaml", {}, registry);
+  const LoadedScenario loaded = parse_scenario(yaml, "mine.yaml", {}, registry);
+  const Scenario& s = loaded.scenario;
   EXPECT_EQ(s.strategy, "nearest_unexplored");
   EXPECT_EQ(s.options("nearest_unexplored").integer("reach"), 12);
   // run, then compare with gebea over paired seeds.
   const auto runs = run_paired(
       s, {{"nearest_unexplored"}, {"gebea"}}, 3,
-      [&](const Scenario& sc, const Variant& v) { return run_grid(sc, *make_strategy(registry, sc, v.strategy)); }, 2);
+      [&](const Scenario& sc, const Variant& v) {
+        return run_grid(sc, *loaded.site, *make_strategy(registry, sc, v.strategy));
+      },
+      2);
   for (const RunResult& r : runs[0]) {
     EXPECT_TRUE(r.completed) << r.status;
     EXPECT_GE(r.completion_time, r.lower_bound);

@@ -22,11 +22,11 @@ namespace hexswarm::testing {
 inline const Registry& components() { return shipped_components(); }
 
 inline Scenario scenario_from(const std::string& yaml, const std::vector<Override>& overrides = {}) {
-  return parse_scenario(yaml, "test.yaml", overrides, components());
+  return parse_scenario(yaml, "test.yaml", overrides, components()).scenario;
 }
 
 inline Scenario shipped(const std::string& name, const std::vector<Override>& overrides = {}) {
-  return load_scenario(std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/" + name, overrides, components());
+  return load_scenario(std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/" + name, overrides, components()).scenario;
 }
 
 // Sensors a test sets by hand: what a strategy sees besides its belief.
@@ -73,12 +73,13 @@ inline Outcome hexswarm_cli(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
-// A grid run; the scenario's tasks, if any, get the allocator the command line would give them.
+// A grid run on the scenario's site, built afresh (tests change scenarios after reading them); the
+// scenario's tasks, if any, get the allocator the command line would give them.
 inline RunResult run(const Scenario& s, const std::string& strategy, RunOptions options = {}) {
   auto st = make_strategy(components(), s, strategy);
   const auto allocator = make_allocator(components(), s);
   if (!options.allocator) options.allocator = allocator.get();
-  return run_grid(s, *st, options);
+  return run_grid(s, make_site(s), *st, options);
 }
 
 // The same at the motion level, with the scenario's pilot.
@@ -87,7 +88,7 @@ inline RunResult run_motion(const Scenario& s, const std::string& strategy, RunO
   auto pilot = components().pilot(s.motion.avoidance)->make(pilot_params(s.motion));
   const auto allocator = make_allocator(components(), s);
   if (!options.allocator) options.allocator = allocator.get();
-  return hexswarm::run_motion(s, *st, *pilot, options);
+  return hexswarm::run_motion(s, make_site(s), *st, *pilot, options);
 }
 
 // summary.json without its profile (wall times, which differ from run to run) and its provenance (which

@@ -54,11 +54,12 @@ const char* kScenario =
 
 TEST(Registry, AStrategyRegisteredInATestIsSelectableAndItsOptionsValidated) {
   const Registry r = with_fixture();
-  const Scenario s = parse_scenario(kScenario, "test.yaml", {}, r);
+  const LoadedScenario loaded = parse_scenario(kScenario, "test.yaml", {}, r);
+  const Scenario& s = loaded.scenario;
   EXPECT_EQ(s.strategy, "nearest_within");
   EXPECT_EQ(s.options("nearest_within").integer("reach"), 50);
   const auto strategy = make_strategy(r, s, s.strategy);
-  const RunResult res = run_grid(s, *strategy);
+  const RunResult res = run_grid(s, *loaded.site, *strategy);
   EXPECT_TRUE(res.completed) << res.status;
   EXPECT_EQ(res.cells_explored, 48);
   EXPECT_EQ(res.strategy, "nearest_within");

@@ -166,6 +166,22 @@ TEST(Scenario, UnreachableCellsAreRejected) {
                ScenarioError);
 }
 
+TEST(Scenario, ARunRefusesTheSiteOfAnotherMapOrTeam) {
+  // The site comes with the scenario read; a scenario changed after reading needs a new one.
+  const LoadedScenario loaded = parse_scenario("map: {width: 6, height: 4}\nrobots: {count: 3}\n", "test.yaml", {},
+                                               testing::components());
+  EXPECT_EQ(loaded.site->starts, start_cells(loaded.scenario, loaded.site->map));
+  EXPECT_NO_THROW(check_site_fits(loaded.scenario, *loaded.site));
+  Scenario wider = loaded.scenario;
+  wider.width = 7;
+  EXPECT_THROW(check_site_fits(wider, *loaded.site), std::logic_error);
+  Scenario bigger_team = loaded.scenario;
+  bigger_team.groups.front().count = 4;
+  EXPECT_TRUE(testing::run(bigger_team, "gebea").completed);  // on a site of its own
+  auto st = make_strategy(testing::components(), bigger_team, "gebea");
+  EXPECT_THROW(run_grid(bigger_team, *loaded.site, *st), std::logic_error);
+}
+
 TEST(Scenario, StartModes) {
   const Scenario line = testing::scenario_from("map: {width: 5, height: 3}\nrobots: {count: 4, start: line}\n");
   const HexMap m = build_map(line);

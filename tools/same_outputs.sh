@@ -52,10 +52,11 @@ reference_runs "$(realpath "$1")" "$out/A" &
 reference_runs "$(realpath "$2")" "$out/B" &
 wait
 echo "$(wc -l <"$out/A/runs.txt") runs"
-if diff -r "$out/A" "$out/B" >/dev/null; then
+# The lock a run holds on its output directory is not an output.
+if diff -r -x .hexswarm.lock "$out/A" "$out/B" >/dev/null; then
   echo identical
 else
   echo "differ:"
-  diff -rq "$out/A" "$out/B" | sed "s|$out/||g" | head -n 20 || true
+  diff -rq -x .hexswarm.lock "$out/A" "$out/B" | sed "s|$out/||g" | head -n 20 || true
   exit 1
 fi

@@ -219,10 +219,11 @@ RunOutput output_of(const hs::RunResult& r) {
 }
 
 // One run: a registered strategy by name, or a Python strategy object, with the GIL released.
-RunOutput run(const hs::Scenario& base, const py::object& strategy, const std::string& level,
+RunOutput run(const hs::LoadedScenario& base, const py::object& strategy, const std::string& level,
               std::optional<std::uint64_t> seed, std::optional<std::string> frames_dir) {
   hs::usecases::check_level("level", level);
-  hs::Scenario sc = base;
+  hs::LoadedScenario loaded = base;  // the site is shared: seed and strategy do not change it
+  hs::Scenario& sc = loaded.scenario;
   if (seed) sc.seed = *seed;
   std::unique_ptr<PyStrategy> own;
   if (strategy.is_none() || py::isinstance<py::str>(strategy)) {
@@ -235,7 +236,7 @@ RunOutput run(const hs::Scenario& base, const py::object& strategy, const std::s
   hs::usecases::Recording recording;
   if (frames_dir) recording.frames_dir = *frames_dir;
   py::gil_scoped_release release;
-  const hs::usecases::RunOutcome o = hs::usecases::run_recorded(registry(), sc, level, own.get(), recording, {});
+  const hs::usecases::RunOutcome o = hs::usecases::run_recorded(registry(), loaded, level, own.get(), recording, {});
   RunOutput out = output_of(o.result);
   out.frames = o.frames;
   return out;
@@ -248,7 +249,8 @@ PYBIND11_MODULE(_core, m) {
   py::register_exception<hs::ScenarioError>(m, "ScenarioError", PyExc_ValueError);
   py::register_exception<hs::StrategyError>(m, "StrategyError", PyExc_RuntimeError);
 
-  py::class_<hs::Scenario>(m, "Scenario")
+  // A scenario read, with its site: what Python holds is what the command line runs.
+  py::class_<hs::LoadedScenario>(m, "Scenario")
       .def_static(
           "load",
           [](const std::string& path, const std::vector<std::pair<std::string, std::string>>& overrides) {
@@ -262,13 +264,17 @@ PYBIND11_MODULE(_core, m) {
             return hs::parse_scenario(text, source, overrides_of(overrides), registry());
           },
           py::arg("text"), py::arg("source"), py::arg("overrides"))
-      .def_readonly("name", &hs::Scenario::name)
-      .def_readonly("source", &hs::Scenario::source)
-      .def_readwrite("seed", &hs::Scenario::seed)
-      .def_readwrite("strategy", &hs::Scenario::strategy)
-      .def_readonly("width", &hs::Scenario::width)
-      .def_readonly("height", &hs::Scenario::height)
-      .def_property_readonly("robot_count", &hs::Scenario::robot_count);
+      .def_property_readonly("name", [](const hs::LoadedScenario& l) { return l.scenario.name; })
+      .def_property_readonly("source", [](const hs::LoadedScenario& l) { return l.scenario.source; })
+      .def_property(
+          "seed", [](const hs::LoadedScenario& l) { return l.scenario.seed; },
+          [](hs::LoadedScenario& l, std::uint64_t seed) { l.scenario.seed = seed; })
+      .def_property(
+          "strategy", [](const hs::LoadedScenario& l) { return l.scenario.strategy; },
+          [](hs::LoadedScenario& l, const std::string& s) { l.scenario.strategy = s; })
+      .def_property_readonly("width", [](const hs::LoadedScenario& l) { return l.scenario.width; })
+      .def_property_readonly("height", [](const hs::LoadedScenario& l) { return l.scenario.height; })
+      .def_property_readonly("robot_count", [](const hs::LoadedScenario& l) { return l.scenario.robot_count(); });
 
   py::class_<hs::Command>(m, "Command")
       .def_static("explore", &hs::Command::explore, py::arg("cell"))
@@ -419,7 +425,7 @@ PYBIND11_MODULE(_core, m) {
 
   m.def(
       "compare",
-      [](const hs::Scenario& sc, const std::vector<std::string>& strategies, const std::vector<std::string>& levels,
+      [](const hs::LoadedScenario& sc, const std::vector<std::string>& strategies, const std::vector<std::string>& levels,
          int runs, unsigned threads) {
         hs::usecases::CompareRequest request;
         request.strategies = strategies;

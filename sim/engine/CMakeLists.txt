@@ -5,6 +5,7 @@ add_library(hexswarm_engine
   src/proximity.cpp
   src/motion_run.cpp
   src/runner.cpp
+  src/site.cpp
   src/batch.cpp)
 add_library(hexswarm::engine ALIAS hexswarm_engine)
 set_target_properties(hexswarm_engine PROPERTIES HEXSWARM_FLOOR

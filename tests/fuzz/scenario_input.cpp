@@ -21,7 +21,7 @@ void scenario_input(const std::uint8_t* data, std::size_t size) {
       for (std::string line; std::getline(lines, line);) overrides.push_back(parse_override(line));
     }
     const Registry& registry = shipped_components();
-    const Scenario s = parse_scenario(text, "fuzz.yaml", overrides, registry);
+    const Scenario s = parse_scenario(text, "fuzz.yaml", overrides, registry).scenario;
     (void)make_strategy(registry, s, s.strategy);
     (void)make_allocator(registry, s);
   } catch (const ScenarioError&) {

@@ -387,12 +387,11 @@ class MotionLocomotion final : public Locomotion {
 
 }  // namespace
 
-RunResult run_motion(const Scenario& scenario, Strategy& strategy, const Pilot& pilot, const RunOptions& options) {
-  const HexMap map = build_map(scenario);
-  const std::vector<CellId> starts = start_cells(scenario, map);
-  check_reachable(scenario, map, starts);
-  MotionLocomotion locomotion(scenario, map, starts, pilot, options.threads);
-  return run_mission(scenario, map, starts, strategy, locomotion, options);
+RunResult run_motion(const Scenario& scenario, const Site& site, Strategy& strategy, const Pilot& pilot,
+                     const RunOptions& options) {
+  check_site_fits(scenario, site);
+  MotionLocomotion locomotion(scenario, site.map, site.starts, pilot, options.threads);
+  return run_mission(scenario, site.map, site.starts, strategy, locomotion, options);
 }
 
 }  // namespace hexswarm

@@ -244,7 +244,8 @@ bool run_job(const Plan& plan, const Job& job, const Registry& registry, const J
   std::string error;
   const fs::path tmp = fresh_temp_dir(plan, job);
   try {
-    Scenario sc = parse_scenario(plan.scenario_text, plan.scenario_source, job.overrides, registry);
+    LoadedScenario loaded = parse_scenario(plan.scenario_text, plan.scenario_source, job.overrides, registry);
+    Scenario& sc = loaded.scenario;
     sc.seed = job.seed;
     sc.strategy = job.strategy;
     std::optional<TraceWriter> trace;
@@ -252,7 +253,7 @@ bool run_job(const Plan& plan, const Job& job, const Registry& registry, const J
       trace.emplace((tmp / "trace.jsonl.gz").string(),
                     TraceInfo{sc.name, job.strategy, job.level, sc.seed, default_traced_beliefs(sc.robot_count()), 1,
                              sc.provenance});
-    const RunResult r = run(sc, {job.strategy, job.level}, trace ? &*trace : nullptr);
+    const RunResult r = run(sc, *loaded.site, {job.strategy, job.level}, trace ? &*trace : nullptr);
     if (trace) trace->close();
     write_job_dir(plan, job, tmp,
                   {{"summary.json", summary_json(r, false)},

@@ -425,7 +425,8 @@ Override parse_override(const std::string& arg) {
   return o;
 }
 
-Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides, const Registry& registry) {
+LoadedScenario load_scenario(const std::string& path, const std::vector<Override>& overrides,
+                             const Registry& registry) {
   return parse_scenario(reading::read_input(path), path, overrides, registry);
 }
 
@@ -438,11 +439,11 @@ std::vector<SchemaSection> scenario_schema(const Registry& registry) {
   return out;
 }
 
-Scenario parse_scenario(const std::string& text, const std::string& source, const std::vector<Override>& overrides,
-                        const Registry& registry) {
-  Scenario s = reading::read_scenario(reading::load_yaml(text, source), source, overrides, registry);
-  s.provenance.sha256 = sha256_hex(text);
-  return s;
+LoadedScenario parse_scenario(const std::string& text, const std::string& source,
+                              const std::vector<Override>& overrides, const Registry& registry) {
+  LoadedScenario loaded = reading::read_scenario(reading::load_yaml(text, source), source, overrides, registry);
+  loaded.scenario.provenance.sha256 = sha256_hex(text);
+  return loaded;
 }
 
 std::string resolved_scenario(const std::string& path, const std::vector<Override>& overrides,
@@ -593,8 +594,8 @@ void read_failures(const Reader& rd, const YAML::Node& root, Scenario& s) {
 
 }  // namespace
 
-Scenario reading::read_scenario(YAML::Node root, const std::string& source, const std::vector<Override>& overrides,
-                                const Registry& registry) {
+LoadedScenario reading::read_scenario(YAML::Node root, const std::string& source,
+                                      const std::vector<Override>& overrides, const Registry& registry) {
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   for (const auto& o : overrides) reading::apply_override(root, o);
   const Reader rd(source, overrides, scenario_schema(registry));
@@ -612,7 +613,7 @@ Scenario reading::read_scenario(YAML::Node root, const std::string& source, cons
   s.max_ticks = static_cast<int>(top.integer("max_ticks"));
   read_map(rd, root, s);
   if (!root["robots"]) rd.fail(root, "robots", "missing required key 'robots'");
-  const HexMap m = build_map(s);
+  HexMap m = build_map(s);
   read_robots(rd, root, s, m);
   read_comm(rd, root, s);
   read_render(rd, root, s);
@@ -621,9 +622,9 @@ Scenario reading::read_scenario(YAML::Node root, const std::string& source, cons
   read_tasks(rd, root, s, m);
   for (const Registry::Section& c : registry.sections())
     s.components.emplace(c.name, rd.section(root[c.name], c.name, c.name));
-  // Read means runnable: passable cells no start reaches would make every run end at max_ticks.
-  check_reachable(s, m, start_cells(s, m));
-  return s;
+  // Read means runnable: make_site throws when the robots do not fit or cannot reach every cell.
+  auto site = std::make_shared<const Site>(make_site(s, std::move(m)));
+  return {std::move(s), std::move(site)};
 }
 
 namespace {

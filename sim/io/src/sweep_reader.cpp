@@ -227,7 +227,7 @@ void add_points(const Reader& rd, const YAML::Node& sw, const std::vector<Axis>&
     point.overrides.insert(point.overrides.end(), chosen.begin(), chosen.end());
     for (const Override& c : chosen) point.axis_values.push_back(c.value);
     try {
-      point.scenario = reading::read_scenario(base(), spec.scenario_source, point.overrides, registry);
+      point.scenario = reading::read_scenario(base(), spec.scenario_source, point.overrides, registry).scenario;
       point.scenario.provenance.sha256 = sha256_hex(spec.scenario_text);
     } catch (const ScenarioError& e) {
       const std::string msg = e.what();
@@ -285,7 +285,7 @@ SweepSpec parse_sweep(const std::string& text, const std::string& path, const Re
   } else {
     rd.fail(scn, "sweep.scenario", "expected a scenario file's path, or a scenario inline");
   }
-  const Scenario base_scenario = reading::read_scenario(base(), spec.scenario_source, {}, registry);
+  const Scenario base_scenario = reading::read_scenario(base(), spec.scenario_source, {}, registry).scenario;
 
   spec.strategies = sw["strategies"] ? names(rd, sw["strategies"], "sweep.strategies", registry.strategy_names())
                                      : std::vector<std::string>{base_scenario.strategy};

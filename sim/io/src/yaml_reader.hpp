@@ -264,7 +264,7 @@ inline std::string emitted(const YAML::Node& root) {
 }
 
 // The scenario held by `root` (which overrides change in place), read as parse_scenario reads text.
-Scenario read_scenario(YAML::Node root, const std::string& source, const std::vector<Override>& overrides,
-                       const Registry& registry);
+LoadedScenario read_scenario(YAML::Node root, const std::string& source, const std::vector<Override>& overrides,
+                             const Registry& registry);
 
 }  // namespace hexswarm::reading

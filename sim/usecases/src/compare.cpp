@@ -29,8 +29,10 @@ int runs_at_once(const CompareRequest& request) {
       std::min<std::size_t>(request.threads, request.strategies.size() * request.levels.size() * request.runs));
 }
 
-Comparison compare(const Registry& registry, const Scenario& sc, const CompareRequest& request,
+Comparison compare(const Registry& registry, const LoadedScenario& loaded, const CompareRequest& request,
                    const std::string& traces_dir) {
+  const Scenario& sc = loaded.scenario;
+  const Site& site = *loaded.site;  // every run's: seeds and strategies do not change it
   check_compare(registry, request);
   Comparison c;
   for (const auto& s : request.strategies)
@@ -41,14 +43,14 @@ Comparison compare(const Registry& registry, const Scenario& sc, const CompareRe
   auto run_variant = [&](const Scenario& s, const Variant& v) {
     RunOptions options;
     options.stop = request.stop;
-    if (!request.traces) return run_registered(registry, v.level, s, v.strategy, options);
+    if (!request.traces) return run_registered(registry, v.level, s, site, v.strategy, options);
     const fs::path dir = fs::path(traces_dir) / (v.label() + "-s" + std::to_string(s.seed));
     fs::create_directories(dir);
     TraceWriter trace(
         (dir / "trace.jsonl.gz").string(),
         TraceInfo{s.name, v.strategy, v.level, s.seed, default_traced_beliefs(s.robot_count()), 1, s.provenance});
     options.trace = &trace;
-    RunResult r = run_registered(registry, v.level, s, v.strategy, options);
+    RunResult r = run_registered(registry, v.level, s, site, v.strategy, options);
     trace.close();
     return r;
   };
@@ -77,13 +79,14 @@ std::vector<render::CoverageSeries> chart_series(const Registry& registry, const
 Comparison compare_into(const Registry& registry, const ScenarioRequest& scenario, const CompareRequest& request,
                         const std::string& out) {
   check_compare(registry, request);
-  const Scenario sc = load(registry, scenario);
+  const LoadedScenario loaded = load(registry, scenario);
+  const Scenario& sc = loaded.scenario;
   const bool motion = std::find(request.levels.begin(), request.levels.end(), "motion") != request.levels.end();
   if (!scenario.force) check_run_memory(scenario.file, sc, motion ? "motion" : "grid", false, runs_at_once(request));
   const OutputDir claim(out, {"compare.json", "coverage_mean.csv", "coverage.png"}, {"traces"});
   std::optional<StagingDir> traces;
   if (request.traces) traces.emplace(fs::path(out) / ".traces.tmp");
-  Comparison c = compare(registry, sc, request, traces ? traces->path().string() : "");
+  Comparison c = compare(registry, loaded, request, traces ? traces->path().string() : "");
   const std::string chart = render::coverage_chart_png(
       chart_series(registry, c), sc.name + ": coverage over " + std::to_string(request.runs) + " paired runs");
   write_files_atomically(out,

@@ -17,8 +17,9 @@
 namespace hexswarm::usecases {
 namespace fs = std::filesystem;
 
-RunOutcome run_recorded(const Registry& registry, const Scenario& sc, const std::string& level, Strategy* own,
+RunOutcome run_recorded(const Registry& registry, const LoadedScenario& loaded, const std::string& level, Strategy* own,
                         const Recording& recording, RunOptions options) {
+  const Scenario& sc = loaded.scenario;
   const std::string strategy = own ? own->name() : sc.strategy;
   std::optional<render::PngFrameRecorder> recorder;
   std::optional<TraceWriter> trace;
@@ -34,8 +35,8 @@ RunOutcome run_recorded(const Registry& registry, const Scenario& sc, const std:
     options.trace_every = recording.trace_every;
   }
   RunOutcome out;
-  out.result = own ? run_strategy(registry, level, sc, *own, options)
-                   : run_registered(registry, level, sc, sc.strategy, options);
+  out.result = own ? run_strategy(registry, level, sc, *loaded.site, *own, options)
+                   : run_registered(registry, level, sc, *loaded.site, sc.strategy, options);
   if (recorder) out.frames = recorder->finish();
   if (trace) trace->close();
   return out;
@@ -55,19 +56,21 @@ std::string resolved_text(const Registry& registry, const ScenarioRequest& reque
   return resolved_scenario(request.file, overrides_of(request), registry);
 }
 
-Scenario load(const Registry& registry, const ScenarioRequest& request) {
-  Scenario sc = load_scenario(request.file, overrides_of(request), registry);
+LoadedScenario load(const Registry& registry, const ScenarioRequest& request) {
+  LoadedScenario loaded = load_scenario(request.file, overrides_of(request), registry);
+  Scenario& sc = loaded.scenario;
   if (!request.strategy.empty()) {
     check_strategy(registry, "--strategy", request.strategy);
     sc.strategy = request.strategy;
   }
   if (request.seed) sc.seed = *request.seed;
-  return sc;
+  return loaded;
 }
 
 RunOutcome run_into(const Registry& registry, const RunRequest& request, RunOptions options) {
   check_level("--level", request.level);
-  const Scenario sc = load(registry, request.scenario);
+  const LoadedScenario loaded = load(registry, request.scenario);
+  const Scenario& sc = loaded.scenario;
   Recording recording;
   if (request.trace) {
     recording.traced_beliefs = traced_beliefs(request.trace_beliefs, sc);
@@ -85,7 +88,7 @@ RunOutcome run_into(const Registry& registry, const RunRequest& request, RunOpti
     trace_dir.emplace(dir / ".trace.tmp");
     recording.trace_file = (trace_dir->path() / "trace.jsonl.gz").string();
   }
-  RunOutcome outcome = run_recorded(registry, sc, request.level, nullptr, recording, std::move(options));
+  RunOutcome outcome = run_recorded(registry, loaded, request.level, nullptr, recording, std::move(options));
   write_files_atomically(
       dir, {{"summary.json", summary_json(outcome.result)}, {"coverage.csv", coverage_csv(outcome.result)}});
   std::set<std::string> written = {"summary.json", "coverage.csv"};
@@ -114,10 +117,11 @@ std::vector<RobotId> traced_beliefs(const std::vector<int>& listed, const Scenar
 }
 
 Validation validate(const Registry& registry, const ScenarioRequest& request, RunOptions options) {
-  const Scenario sc = load(registry, request);
+  const LoadedScenario loaded = load(registry, request);
+  const Scenario& sc = loaded.scenario;
   if (!request.force) check_run_memory(request.file, sc, "motion", false, 1);
   Validation v;
-  v.result = run_registered(registry, "motion", sc, sc.strategy, std::move(options));
+  v.result = run_registered(registry, "motion", sc, *loaded.site, sc.strategy, std::move(options));
   const MotionResult& m = *v.result.motion;
   v.faults = m.faults;
   v.fault_count = m.fault_count;

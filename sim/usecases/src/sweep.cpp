@@ -62,11 +62,11 @@ bool run_sweep(const Registry& registry, const PlannedSweep& planned, const Swee
 }
 
 sweep::JobRunner job_runner(const Registry& registry, const std::atomic<bool>* stop) {
-  return [&registry, stop](const Scenario& sc, const Variant& v, FrameSink* trace) {
+  return [&registry, stop](const Scenario& sc, const Site& site, const Variant& v, FrameSink* trace) {
     RunOptions options;
     options.stop = stop;
     options.trace = trace;
-    return run_registered(registry, v.level, sc, v.strategy, options);
+    return run_registered(registry, v.level, sc, site, v.strategy, options);
   };
 }
 

@@ -12,6 +12,7 @@ namespace hexswarm {
 
 PilotParams pilot_params(const MotionConfig& m);
 
-RunResult run_motion(const Scenario& scenario, Strategy& strategy, const Pilot& pilot, const RunOptions& options = {});
+RunResult run_motion(const Scenario& scenario, const Site& site, Strategy& strategy, const Pilot& pilot,
+                     const RunOptions& options = {});
 
 }  // namespace hexswarm

@@ -8,6 +8,7 @@
 #include "hexswarm/api/registry.hpp"
 #include "hexswarm/api/scenario.hpp"
 #include "hexswarm/engine/run_result.hpp"
+#include "hexswarm/engine/site.hpp"
 
 namespace hexswarm {
 
@@ -15,11 +16,11 @@ namespace hexswarm {
 const std::vector<std::string>& run_levels();
 
 // `strategy` at `level` (one of run_levels(); anything else is a logic_error).
-RunResult run_strategy(const Registry& registry, const std::string& level, const Scenario& scenario, Strategy& strategy,
-                       RunOptions options = {});
+RunResult run_strategy(const Registry& registry, const std::string& level, const Scenario& scenario, const Site& site,
+                       Strategy& strategy, RunOptions options = {});
 // The registered strategy `name`, made from the scenario's options; its description becomes the
 // result's strategy_note.
-RunResult run_registered(const Registry& registry, const std::string& level, const Scenario& scenario,
+RunResult run_registered(const Registry& registry, const std::string& level, const Scenario& scenario, const Site& site,
                          const std::string& name, RunOptions options = {});
 
 }  // namespace hexswarm

@@ -2,11 +2,13 @@
 // A scenario file (YAML) turned into a validated, typed Scenario. Every rejection names the file, line
 // and column (or, for a --set override, the key path) and the key, and suggests the nearest valid key
 // when a key is unknown. yaml-cpp stays inside this library.
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "hexswarm/api/options.hpp"
 #include "hexswarm/api/scenario.hpp"
+#include "hexswarm/engine/site.hpp"
 
 namespace hexswarm {
 
@@ -21,11 +23,19 @@ struct Override {
   std::string error(const std::string& key, const std::string& msg) const;
 };
 
+// A scenario read, with the site the reader built to check it: a use case runs it as often as it likes
+// (its seed and strategy may change; its map and team may not: see check_site_fits).
+struct LoadedScenario {
+  Scenario scenario;
+  std::shared_ptr<const Site> site;
+};
+
 // Component names (strategy, task_allocation, motion.avoidance) and component sections are validated
 // against `registry`.
-Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides, const Registry& registry);
-Scenario parse_scenario(const std::string& text, const std::string& source, const std::vector<Override>& overrides,
-                        const Registry& registry);
+LoadedScenario load_scenario(const std::string& path, const std::vector<Override>& overrides,
+                             const Registry& registry);
+LoadedScenario parse_scenario(const std::string& text, const std::string& source,
+                              const std::vector<Override>& overrides, const Registry& registry);
 Override parse_override(const std::string& arg);
 // The scenario at `path` with `overrides` applied, as YAML in the canonical form whose SHA-256 is its
 // provenance's resolved_sha256 (`hexswarm run --print-scenario`). Throws ScenarioError as load_scenario.

@@ -59,9 +59,9 @@ std::vector<Job> jobs_to_run(const Plan& plan, bool retry_failed);
 // The job `id` of the plan; a ScenarioError naming plan.jsonl (and the nearest id) when there is none.
 const Job& find_job(const Plan& plan, const std::string& id);
 
-// What runs a job: its scenario as its variant, the trace (when the sweep writes traces, else null) going
+// What runs a job: its scenario, on the site read with it, as its variant, the trace (when the sweep writes traces, else null) going
 // to RunOptions::trace.
-using JobRunner = std::function<RunResult(const Scenario&, const Variant&, FrameSink* trace)>;
+using JobRunner = std::function<RunResult(const Scenario&, const Site&, const Variant&, FrameSink* trace)>;
 
 // Runs `job` through `run` and writes its directory; true when it succeeded. A job that throws leaves
 // error.json (exit_code 2 for a scenario's error, 1 for any other) in place of a result. RunStopped

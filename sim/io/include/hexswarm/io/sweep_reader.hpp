@@ -12,7 +12,8 @@
 namespace hexswarm {
 
 // One combination of the axes' values: the overrides that make it (the sweep's `set` first, then one
-// per axis), the scenario they give, and each axis's value as written (YAML flow style: "[1, 30]").
+// per axis), the scenario they give, and each axis's value as written (YAML flow style: "[1, 30]"). The
+// scenario was checked as read; its runs read it again, in whatever process runs them, site and all.
 struct SweepPoint {
   std::vector<Override> overrides;
   std::vector<std::string> axis_values;

@@ -10,6 +10,7 @@
 #include "hexswarm/api/series.hpp"
 #include "hexswarm/engine/batch.hpp"
 #include "hexswarm/io/report.hpp"
+#include "hexswarm/io/scenario_reader.hpp"
 #include "hexswarm/usecases/run.hpp"
 
 namespace hexswarm::usecases {
@@ -41,7 +42,7 @@ struct Comparison {
 
 // Runs the comparison (check_compare first); with request.traces, each run's trace to
 // TRACES_DIR/<variant>-s<seed>/trace.jsonl.gz.
-Comparison compare(const Registry& registry, const Scenario& sc, const CompareRequest& request,
+Comparison compare(const Registry& registry, const LoadedScenario& sc, const CompareRequest& request,
                    const std::string& traces_dir = "");
 
 // `hexswarm compare`: loads, checks the names and the memory, compares, and writes into `out`:

@@ -9,6 +9,7 @@
 #include "hexswarm/api/registry.hpp"
 #include "hexswarm/api/scenario.hpp"
 #include "hexswarm/engine/run_result.hpp"
+#include "hexswarm/io/scenario_reader.hpp"
 
 namespace hexswarm::usecases {
 
@@ -27,7 +28,7 @@ struct RunOutcome {
 
 // `own` at `level` when given (a strategy the caller made, such as Python's), else the registered
 // strategy sc.strategy; recording as asked.
-RunOutcome run_recorded(const Registry& registry, const Scenario& sc, const std::string& level, Strategy* own,
+RunOutcome run_recorded(const Registry& registry, const LoadedScenario& sc, const std::string& level, Strategy* own,
                         const Recording& recording, RunOptions options);
 
 // A scenario file as a user names it: the file, its --set overrides, and the strategy and seed that
@@ -39,8 +40,8 @@ struct ScenarioRequest {
   std::optional<std::uint64_t> seed;
   bool force = false;  // run even when the memory estimate exceeds the memory available
 };
-// The scenario read (a scenario read is runnable), its overrides applied and checked.
-Scenario load(const Registry& registry, const ScenarioRequest& request);
+// The scenario read (a scenario read is runnable) with its site, its overrides applied and checked.
+LoadedScenario load(const Registry& registry, const ScenarioRequest& request);
 // The scenario file with its --set overrides, as the YAML its provenance's resolved_sha256 is of.
 std::string resolved_text(const Registry& registry, const ScenarioRequest& request);
 
