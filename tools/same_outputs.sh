@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # Checks that two hexswarm binaries give byte-identical outputs on a fixed set of reference runs: every
 # shipped grid scenario with each exploring strategy, the paper scenario over more seeds and settings,
-# a few larger swarms (network sharing, regroup stall, range 2) and a 10-run compare. An optimisation
-# that claims to change no result must pass this. The JSON keys named in IGNORE (default: profile, the
-# per-phase wall times, and provenance, which names the build) are left out of the comparison wherever
-# they stand, e.g. IGNORE=profile,provenance,ci95
-# for a change of the confidence interval alone.
-# Takes about 20 s per binary on a 2-core VM. Usage: [IGNORE=k1,k2] tools/same_outputs.sh BIN_A BIN_B
+# a few larger swarms (network sharing, regroup stall, range 2), the radio with hop latency 1-3 and loss
+# 0.05-0.3 (every exploring strategy, failures, rubble, tasks with roaming, the motion level, 100 robots)
+# and a 10-run compare. An optimisation that claims to change no result must pass this. The JSON keys
+# named in IGNORE (default: profile, the per-phase wall times and the radio's census, and provenance,
+# which names the build) are left out of the comparison wherever they stand, e.g.
+# IGNORE=profile,provenance,ci95 for a change of the confidence interval alone.
+# Takes about 25 s on a 2-core VM (both binaries at once). Usage: [IGNORE=k1,k2] tools/same_outputs.sh BIN_A BIN_B
 # Prints the number of runs and "identical", or "differ:" and the first files that differ (exit 1).
 set -euo pipefail
-[ $# -eq 2 ] || { sed -n '2,9p' "$0" >&2; exit 2; }
+[ $# -eq 2 ] || { sed -n '2,12p' "$0" >&2; exit 2; }
 here=$(cd "$(dirname "$0")/.." && pwd)
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
@@ -40,6 +41,24 @@ reference_runs() {
     --set gebea.stall=regroup
   run "$large" --set robots.count=500 --set robots.start=center --set map.width=200 --set map.height=150 \
     --set comm.range=2
+  # The radio with latency and loss: the per-robot beliefs, hop by hop.
+  for strategy in gebea parallel_alignment frontier; do
+    for radio in "1 0.05" "2 0.3" "3 0.1"; do
+      set -- $radio
+      run "$here/scenarios/lossy_radio.yaml" --strategy "$strategy" --set comm.hop_latency="$1" --set comm.loss="$2"
+    done
+  done
+  for seed in 2 3; do
+    run "$paper" --seed "$seed" --set comm.hop_latency=1 --set comm.loss=0.1
+    run "$paper" --seed "$seed" --set comm.hop_latency=0 --set comm.loss=0.2
+  done
+  run "$here/scenarios/failures.yaml" --set comm.hop_latency=2 --set comm.loss=0.1
+  run "$here/scenarios/blocked.yaml" --set comm.hop_latency=1 --set comm.loss=0.2
+  run "$here/scenarios/earthquake.yaml" --set comm.hop_latency=1 --set comm.loss=0.2
+  run "$here/scenarios/aftershock.yaml" --set comm.hop_latency=2 --set comm.loss=0.05
+  run "$here/scenarios/lossy_radio.yaml" --level motion
+  run "$large" --set robots.start=corner --set comm.hop_latency=1
+  run "$large" --set robots.start=corner --set comm.loss=0.1
   local rc=0
   "$bin" compare "$paper" --runs 10 --out "$dir/compare" >/dev/null 2>&1 || rc=$?
   echo "compare --runs 10 -> $rc" >>"$dir/runs.txt"
