@@ -116,6 +116,7 @@ class Mission final : public Sensors {
     res.robots_failed = failed_;
     res.overlap_cells = overlap_cells_;
     res.messages = knowledge_->messages();
+    profile_.radio = knowledge_->census();
     res.delistings = knowledge_->delistings();
     res.network_splits = knowledge_->splits();
     res.false_delistings = knowledge_->false_delistings();

@@ -201,8 +201,20 @@ Stat describe_sums(int n, double sum, double sum_sq) {
 namespace {
 
 nlohmann::ordered_json profile_object(const RunProfile& p) {
-  return {{"failures_s", p.failures_s}, {"radio_s", p.radio_s},     {"decide_s", p.decide_s},
-          {"act_s", p.act_s},           {"observe_s", p.observe_s}, {"total_s", p.total_s}};
+  const RadioCensus& c = p.radio;
+  return {{"failures_s", p.failures_s},
+          {"radio_s", p.radio_s},
+          {"decide_s", p.decide_s},
+          {"act_s", p.act_s},
+          {"observe_s", p.observe_s},
+          {"total_s", p.total_s},
+          {"radio",
+           {{"deliveries", c.deliveries},
+            {"entries_received", c.entries_received},
+            {"cells_received", c.cells_received},
+            {"beliefs_copied", c.beliefs_copied},
+            {"merges", c.merges},
+            {"peak_in_flight", c.peak_in_flight}}}};
 }
 
 }  // namespace

@@ -111,6 +111,7 @@ class SharedKnowledge final : public Knowledge {
 
   // A store slot holding a copy of `from`, or an empty belief.
   int allocate(const Belief* from) {
+    census_.beliefs_copied += from != nullptr;
     auto belief = from ? std::make_unique<Belief>(*from) : std::make_unique<Belief>(cells_, robots_, whereabouts_);
     if (!free_.empty()) {
       const int s = free_.back();
@@ -171,6 +172,7 @@ class SharedKnowledge final : public Knowledge {
     }
     for (const auto& [s, n] : held_) {
       stores_[base]->merge(*stores_[s]);
+      ++census_.merges;
       users_[s] -= n;
       if (users_[s] == 0) release(s);
     }
@@ -226,7 +228,7 @@ class GossipKnowledge final : public Knowledge {
     topology_ = &topology;
     // Packets whose hops end now arrive before anything new is sent.
     for (auto it = in_flight_.begin(); it != in_flight_.end() && it->first <= t;) {
-      for (auto& [to, packet] : it->second) receive(to, packet);
+      for (auto& [to, packet] : it->second) receive(to, *packet);
       it = in_flight_.erase(it);
     }
     // Robots that just came into range exchange their whole beliefs, and so does every robot with its
@@ -237,7 +239,7 @@ class GossipKnowledge final : public Knowledge {
       const bool resync = (t + r) % comm_.hello_timeout == 0;
       for (const RobotId* o = topology.neighbours_begin(r); o != topology.neighbours_end(r); ++o) {
         if (linked_before(r, *o) && !resync) continue;
-        send(*o, Packet{{}, {}, std::make_shared<const Belief>(beliefs_[r]), {}});
+        send(*o, Packet{{}, {}, copy_of(beliefs_[r]), {}});
       }
     }
     previous_links_.clear();
@@ -253,11 +255,19 @@ class GossipKnowledge final : public Knowledge {
       delistings_ += static_cast<std::uint64_t>(beliefs_[r].delist_unheard_since(cutoff, r, &delisted_));
       for (RobotId x : delisted_) false_delistings_ += topology.component(x) == topology.component(r);
     }
+    count_in_flight();
   }
 
   void on_failed(RobotId) override {}
 
   int belief_objects() const override { return static_cast<int>(beliefs_.size()); }
+
+  // Packets waiting for a later tick, counted once a round has sent all of its own.
+  void count_in_flight() {
+    std::uint64_t waiting = 0;
+    for (const auto& [tick, packets] : in_flight_) waiting += packets.size();
+    census_.peak_in_flight = std::max(census_.peak_in_flight, waiting);
+  }
 
  private:
   struct Packet {
@@ -272,21 +282,30 @@ class GossipKnowledge final : public Knowledge {
   }
   bool linked_before(RobotId a, RobotId b) const { return previous_links_.count(key(a, b)) > 0; }
 
+  // A packet is written once and read by every robot that hears it: a broadcast reaches several.
+  using Sent = std::shared_ptr<const Packet>;
+
   // One broadcast of `from`'s: every robot in range hears it unless the hop is lost.
-  void broadcast(RobotId from, const Packet& packet) {
+  void broadcast(RobotId from, Packet packet) {
     if (topology_ == nullptr) return;
     ++messages_;
+    const Sent sent = std::make_shared<const Packet>(std::move(packet));
     for (const RobotId* o = topology_->neighbours_begin(from); o != topology_->neighbours_end(from); ++o)
-      deliver(*o, packet);
+      deliver(*o, sent);
   }
 
   // A point-to-point message (the whole-belief exchange), one broadcast.
-  void send(RobotId to, const Packet& packet) {
+  void send(RobotId to, Packet packet) {
     ++messages_;
-    deliver(to, packet);
+    deliver(to, std::make_shared<const Packet>(std::move(packet)));
   }
 
-  void deliver(RobotId to, const Packet& packet) {
+  std::shared_ptr<const Belief> copy_of(const Belief& b) {
+    ++census_.beliefs_copied;
+    return std::make_shared<const Belief>(b);
+  }
+
+  void deliver(RobotId to, const Sent& packet) {
     if (loss_rng_.chance(comm_.loss)) return;
     if (comm_.hop_latency > 0) {
       in_flight_[now_ + comm_.hop_latency].emplace_back(to, packet);
@@ -300,7 +319,7 @@ class GossipKnowledge final : public Knowledge {
     while (!pending_.empty()) {
       auto [r, p] = std::move(pending_.front());
       pending_.pop_front();
-      receive(r, p);
+      receive(r, *p);
     }
     draining_ = false;
   }
@@ -308,6 +327,9 @@ class GossipKnowledge final : public Knowledge {
   // What was new to the robot it relays onwards; what it knew already goes no further.
   void receive(RobotId to, const Packet& packet) {
     Belief& b = beliefs_[to];
+    ++census_.deliveries;
+    census_.entries_received += packet.entries.size();
+    census_.cells_received += packet.explored.size();
     Packet relay;
     for (const auto& [r, e] : packet.entries)
       if (r != to && b.learn(r, e)) relay.entries.emplace_back(r, e);
@@ -316,9 +338,11 @@ class GossipKnowledge final : public Knowledge {
     for (const TaskSeen& t : packet.tasks)
       if (b.note_task(t)) relay.tasks.push_back(t);
     if (packet.whole) {
-      if (b.merge(*packet.whole, to)) relay.whole = std::make_shared<const Belief>(b);
+      ++census_.merges;
+      if (b.merge(*packet.whole, to)) relay.whole = copy_of(b);
     }
-    if (!relay.entries.empty() || !relay.explored.empty() || !relay.tasks.empty() || relay.whole) broadcast(to, relay);
+    if (!relay.entries.empty() || !relay.explored.empty() || !relay.tasks.empty() || relay.whole)
+      broadcast(to, std::move(relay));
   }
 
   CommConfig comm_;
@@ -326,8 +350,8 @@ class GossipKnowledge final : public Knowledge {
   std::vector<Belief> beliefs_;
   const Topology* topology_ = nullptr;
   Tick now_ = 0;
-  std::map<Tick, std::vector<std::pair<RobotId, Packet>>> in_flight_;
-  std::deque<std::pair<RobotId, Packet>> pending_;
+  std::map<Tick, std::vector<std::pair<RobotId, Sent>>> in_flight_;
+  std::deque<std::pair<RobotId, Sent>> pending_;
   bool draining_ = false;
   std::set<std::uint64_t> previous_links_;
 };

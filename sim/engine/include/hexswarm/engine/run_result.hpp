@@ -77,6 +77,7 @@ struct RunProfile {
   double act_s = 0;      // moving (at the motion level: sensing, steering, physics), exploring, task work
   double observe_s = 0;  // the observers: coverage, connectivity, strays, frames
   double total_s = 0;
+  RadioCensus radio;  // what the radio rounds handled (see radio_s)
 };
 
 struct RunResult {

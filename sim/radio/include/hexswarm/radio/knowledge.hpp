@@ -24,6 +24,17 @@
 
 namespace hexswarm {
 
+// Where a knowledge model's work goes: what its radio rounds handled, for the run's profile. Counts of
+// work, not of the model's meaning (messages() is that): two models with one meaning differ here.
+struct RadioCensus {
+  std::uint64_t deliveries = 0;        // packets that reached a robot (a broadcast reaches every robot in range)
+  std::uint64_t entries_received = 0;  // status-table entries those packets carried
+  std::uint64_t cells_received = 0;    // explored cells they carried
+  std::uint64_t beliefs_copied = 0;    // whole beliefs copied: a network that split, a belief sent whole
+  std::uint64_t merges = 0;            // whole beliefs merged into another
+  std::uint64_t peak_in_flight = 0;    // the most packets waiting for a later tick at once
+};
+
 class Knowledge {
  public:
   virtual ~Knowledge() = default;
@@ -54,12 +65,14 @@ class Knowledge {
   virtual void on_failed(RobotId r) = 0;
   // Times a network split, so that part of it had to start a belief of its own (SharedKnowledge only).
   std::uint64_t splits() const { return splits_; }
+  const RadioCensus& census() const { return census_; }
 
  protected:
   std::uint64_t messages_ = 0;
   std::uint64_t delistings_ = 0;
   std::uint64_t splits_ = 0;
   std::uint64_t false_delistings_ = 0;
+  RadioCensus census_;
   std::vector<RobotId> delisted_;  // scratch for the de-listing sweeps
 };
 
