@@ -48,6 +48,17 @@ TEST(Scenario, KeyInTheWrongSectionSuggestsTheSectionThatHasIt) {
             "test.yaml:3:8: error: comm.zzzzzz: unknown key 'zzzzzz'");
 }
 
+TEST(Scenario, AQuotedNumberOrFlagIsTextAndRefused) {
+  EXPECT_EQ(error_of("map: {width: \"8\", height: 6}\nrobots: {count: 3}\n"),
+            "test.yaml:1:14: error: map.width: expected an integer, got the quoted text \"8\"; write it without quotes");
+  EXPECT_EQ(error_of(std::string(kGood) + "comm: {loss: '0.1'}\n"),
+            "test.yaml:3:14: error: comm.loss: expected a number, got the quoted text \"0.1\"; write it without quotes");
+  EXPECT_EQ(error_of(kGood, {parse_override("render.cell_ids=\"true\"")}),
+            "--set render.cell_ids: error: expected true or false, got the quoted text \"true\"; write it without quotes");
+  // Unquoted, each is what it says; a quoted word stays a word.
+  EXPECT_EQ(testing::scenario_from("map: {width: 8, height: 6}\nrobots: {count: 3}\nname: \"42\"\n").name, "42");
+}
+
 TEST(Scenario, AKeyGivenTwiceIsAnErrorNamingBothLines) {
   EXPECT_EQ(error_of("map: {width: 8, height: 6}\nrobots: {count: 3}\nmap: {width: 9, height: 6}\n"),
             "test.yaml:3:1: error: map: given twice, here and on line 1");

@@ -131,6 +131,7 @@ class Reader {
         return real(n, key, spec.min, spec.max, spec.max_inclusive);
       case OptionType::Boolean: {
         bool v = false;
+        refuse_quoted(n, key, "true or false");
         if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) fail(n, key, "expected true or false");
         return v;
       }
@@ -161,8 +162,16 @@ class Reader {
     return out;
   }
 
+  // A quoted scalar ("4", '0.1', "true") is text in YAML: a number or a flag written so is refused, as
+  // the same value would be in any YAML-typed tool, rather than read as if unquoted.
+  void refuse_quoted(const YAML::Node& n, const std::string& key, const std::string& expected) const {
+    if (n.IsScalar() && n.Tag() == "!")
+      fail(n, key, "expected " + expected + ", got the quoted text \"" + n.Scalar() + "\"; write it without quotes");
+  }
+
   long long integer(const YAML::Node& n, const std::string& key, long long lo, long long hi) const {
     long long v = 0;
+    refuse_quoted(n, key, "an integer");
     if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) fail(n, key, "expected an integer");
     if (v < lo || v > hi)
       fail(n, key,
@@ -185,6 +194,7 @@ class Reader {
 
   double real(const YAML::Node& n, const std::string& key, double lo, double hi, bool inclusive) const {
     double v = 0;
+    refuse_quoted(n, key, "a number");
     if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) fail(n, key, "expected a number");
     if (inclusive && !(v >= lo && v <= hi))
       fail(n, key, "must be between " + shortest(lo) + " and " + shortest(hi) + ", got " + shortest(v));
