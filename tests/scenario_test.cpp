@@ -59,6 +59,20 @@ TEST(Scenario, AQuotedNumberOrFlagIsTextAndRefused) {
   EXPECT_EQ(testing::scenario_from("map: {width: 8, height: 6}\nrobots: {count: 3}\nname: \"42\"\n").name, "42");
 }
 
+TEST(Scenario, EveryBadKeyOfTheSectionsIsReportedAtOnce) {
+  EXPECT_EQ(error_of("map: {width: 8, heigth: 6}\nrobots: {count: 3}\ncomm: {range: 0, loss: 2}\n"
+                     "gebea: {consult: maybe}\n"),
+            "test.yaml:1:17: error: map.heigth: unknown key 'heigth'; did you mean 'height'?\n"
+            "test.yaml:1:6: error: map.height: missing required key\n"
+            "test.yaml:3:15: error: comm.range: must be between 1 and 64, got 0\n"
+            "test.yaml:3:24: error: comm.loss: must be at least 0 and below 1, got 2\n"
+            "test.yaml:4:18: error: gebea.consult: unknown value 'maybe'; expected one of: off, alarm, alarm_at_target");
+  // Overrides are named as such among them.
+  EXPECT_EQ(error_of(kGood, {parse_override("comm.range=0"), parse_override("render.every=x")}),
+            "--set comm.range: error: must be between 1 and 64, got 0\n"
+            "--set render.every: error: expected an integer");
+}
+
 TEST(Scenario, AKeyGivenTwiceIsAnErrorNamingBothLines) {
   EXPECT_EQ(error_of("map: {width: 8, height: 6}\nrobots: {count: 3}\nmap: {width: 9, height: 6}\n"),
             "test.yaml:3:1: error: map: given twice, here and on line 1");

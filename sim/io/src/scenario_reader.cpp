@@ -592,6 +592,30 @@ void read_failures(const Reader& rd, const YAML::Node& root, Scenario& s) {
   }
 }
 
+// The sections of plain keys (the top level, map, comm, render, motion, the components' and a team's
+// groups), each read on its own: a file with several bad keys is told of all of them at once. What
+// depends on other keys (cells on the map, the team's start, tasks) is checked after, and stops at the
+// first error, as a later error may only follow from an earlier one.
+void report_every_section_error(const Reader& rd, const YAML::Node& root, const Registry& registry) {
+  std::vector<std::string> errors = rd.section_errors(root, "", "");
+  auto add = [&](const YAML::Node& node, const std::string& path, const std::string& schema_key) {
+    if (!node || !node.IsMap()) return;  // the reading proper says what a section that is no mapping is
+    for (std::string& e : rd.section_errors(node, path, schema_key)) errors.push_back(std::move(e));
+  };
+  if (root.IsMap()) {
+    for (const char* section : {"map", "comm", "render", "motion"}) add(root[section], section, section);
+    for (const Registry::Section& c : registry.sections()) add(root[c.name], c.name, c.name);
+    const YAML::Node robots = root["robots"];
+    if (robots.IsMap() && !robots["groups"]) add(robots, "robots", "robots");
+    if (robots.IsSequence())
+      for (const auto& g : robots) add(g, "robots", "robots[]");
+  }
+  if (errors.size() < 2) return;  // one error: the reading proper stops at it, as it always has
+  std::string all;
+  for (const std::string& e : errors) all += (all.empty() ? "" : "\n") + e;
+  throw ScenarioError(all);
+}
+
 }  // namespace
 
 LoadedScenario reading::read_scenario(YAML::Node root, const std::string& source,
@@ -599,6 +623,7 @@ LoadedScenario reading::read_scenario(YAML::Node root, const std::string& source
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   for (const auto& o : overrides) reading::apply_override(root, o);
   const Reader rd(source, overrides, scenario_schema(registry));
+  report_every_section_error(rd, root, registry);
   const Options top = rd.section(root, "", "");
 
   Scenario s;

@@ -106,20 +106,48 @@ class Reader {
   void check_keys(const YAML::Node& map, const std::string& path, const std::string& schema_key) const {
     if (!map.IsMap()) fail(map, path, "expected a mapping of keys");
     check_unique(map, path);
+    for (const auto& kv : map) check_key(kv.first, path, schema_key);
+  }
+
+  // One key of a mapping: known to its schema, or an error suggesting the nearest one.
+  void check_key(const YAML::Node& key_node, const std::string& path, const std::string& schema_key) const {
     const auto allowed = schema(schema_key).keys();
-    for (const auto& kv : map) {
-      const std::string key = kv.first.Scalar();
-      const std::string full = path.empty() ? key : path + "." + key;
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        std::string msg = "unknown key '" + key + "'";
-        const std::string near = nearest_word(key, allowed);
-        // Within a list item a key of some section is more likely a wrong item than a wrong place.
-        const std::string elsewhere = near.empty() && !item_schema(schema_key) ? section_with(key) : "";
-        if (!near.empty()) msg += "; did you mean '" + near + "'?";
-        if (!elsewhere.empty()) msg += "; did you mean '" + elsewhere + "." + key + "'?";
-        fail(kv.first, full, msg);
+    const std::string key = key_node.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) return;
+    std::string msg = "unknown key '" + key + "'";
+    const std::string near = nearest_word(key, allowed);
+    // Within a list item a key of some section is more likely a wrong item than a wrong place.
+    const std::string elsewhere = near.empty() && !item_schema(schema_key) ? section_with(key) : "";
+    if (!near.empty()) msg += "; did you mean '" + near + "'?";
+    if (!elsewhere.empty()) msg += "; did you mean '" + elsewhere + "." + key + "'?";
+    fail(key_node, path.empty() ? key : path + "." + key, msg);
+  }
+
+  // Every error section() would stop at the first of: each unknown key and each bad value, in order.
+  std::vector<std::string> section_errors(const YAML::Node& node, const std::string& path,
+                                          const std::string& schema_key) const {
+    std::vector<std::string> out;
+    auto keep = [&](auto&& read) {
+      try {
+        read();
+      } catch (const ScenarioError& e) {
+        out.emplace_back(e.what());
       }
+    };
+    if (!node) return out;
+    keep([&] {
+      if (!node.IsMap()) fail(node, path, "expected a mapping of keys");
+      check_unique(node, path);
+    });
+    if (!out.empty()) return out;
+    for (const auto& kv : node) keep([&] { check_key(kv.first, path, schema_key); });
+    for (const OptionSpec& spec : schema(schema_key).specs()) {
+      const std::string full = path.empty() ? spec.key : path + "." + spec.key;
+      if (spec.required && !node[spec.key]) keep([&] { fail(node, full, "missing required key"); });
+      if (spec.type == OptionType::Structured || spec.type == OptionType::Section || !node[spec.key]) continue;
+      keep([&] { value(node[spec.key], full, spec); });
     }
+    return out;
   }
 
   // One scalar key of a mapping, read and checked as its spec says.
@@ -152,10 +180,10 @@ class Reader {
     const OptionSchema& sch = schema(schema_key);
     Options out(sch);
     if (!node) return out;
-    check_keys(node, path, schema_key);
+    const std::vector<std::string> errors = section_errors(node, path, schema_key);
+    if (!errors.empty()) throw ScenarioError(errors.front());
     for (const OptionSpec& spec : sch.specs()) {
       const std::string full = path.empty() ? spec.key : path + "." + spec.key;
-      if (spec.required && !node[spec.key]) fail(node, full, "missing required key");
       if (spec.type == OptionType::Structured || spec.type == OptionType::Section || !node[spec.key]) continue;
       out.set(spec.key, value(node[spec.key], full, spec));
     }
