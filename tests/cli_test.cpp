@@ -47,6 +47,24 @@ TEST(Cli, RunWritesSummaryAndCoverage) {
   EXPECT_NE(csv.find(std::to_string(j["completion_time"].get<int>()) + ",1.000000"), std::string::npos);
 }
 
+TEST(Cli, OptionsOfAComponentNoRunUsesAreAWarning) {
+  const fs::path dir = scratch("unused_sections");
+  fs::create_directories(dir);
+  const fs::path file = dir / "two.yaml";
+  std::ofstream(file) << "map: {width: 8, height: 6}\nrobots: {count: 3}\nstrategy: gebea\ncohesive: {robots_per_row: 1}\n";
+  const Outcome run = hexswarm_cli("run " + file.string() + " --out " + (dir / "run").string());
+  EXPECT_EQ(run.code, 0) << run.err;
+  EXPECT_NE(run.err.find(file.string() + ": warning: cohesive: options of the strategy 'cohesive', which this run does "
+                                         "not use (it runs gebea)"),
+            std::string::npos)
+      << run.err;
+  // A comparison that runs cohesive uses them; one that does not is told so, naming what it runs.
+  const std::string compare = "compare " + file.string() + " --runs 1 --out " + (dir / "compare").string();
+  EXPECT_EQ(hexswarm_cli(compare + " --strategies gebea,cohesive").err.find("warning"), std::string::npos);
+  EXPECT_NE(hexswarm_cli(compare + " --strategies gebea,frontier").err.find("(it runs gebea, frontier)"),
+            std::string::npos);
+}
+
 TEST(Cli, SameSeedSameBytes) {
   const fs::path a = scratch("det_a"), b = scratch("det_b");
   for (const fs::path& out : {a, b})

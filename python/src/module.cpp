@@ -218,6 +218,13 @@ RunOutput output_of(const hs::RunResult& r) {
   return out;
 }
 
+// The command line's warnings for sections no run uses, as Python warnings.
+void warn_unused_sections(const hs::Scenario& sc, const std::vector<std::string>& strategies,
+                          const std::vector<std::string>& levels) {
+  for (const std::string& w : hs::usecases::unused_sections(registry(), sc, strategies, levels))
+    if (PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1) != 0) throw py::error_already_set();
+}
+
 // One run: a registered strategy by name, or a Python strategy object, with the GIL released.
 RunOutput run(const hs::LoadedScenario& base, const py::object& strategy, const std::string& level,
               std::optional<std::uint64_t> seed, std::optional<std::string> frames_dir) {
@@ -233,6 +240,7 @@ RunOutput run(const hs::LoadedScenario& base, const py::object& strategy, const 
     own = std::make_unique<PyStrategy>(strategy, name_of(strategy), global_of(strategy));
     sc.strategy = own->name();
   }
+  warn_unused_sections(sc, {sc.strategy}, {level});
   hs::usecases::Recording recording;
   if (frames_dir) recording.frames_dir = *frames_dir;
   py::gil_scoped_release release;
@@ -433,6 +441,7 @@ PYBIND11_MODULE(_core, m) {
         request.runs = runs;
         request.threads = threads;
         hs::usecases::check_compare(registry(), request);
+        warn_unused_sections(sc.scenario, strategies, levels);
         hs::usecases::Comparison c;
         {
           py::gil_scoped_release release;

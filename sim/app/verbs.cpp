@@ -44,6 +44,7 @@ void add_scenario_args(CLI::App* cmd, ScenarioArgs& args, const char* out_suffix
 usecases::ScenarioRequest ScenarioArgs::resolved() const {
   usecases::ScenarioRequest r = request;
   if (!seed.empty()) r.seed = static_cast<std::uint64_t>(seed.front());
+  r.warn = [](const std::string& line) { std::cerr << line << "\n"; };
   return r;
 }
 

@@ -63,6 +63,14 @@ def test_errors_are_the_command_lines():
         hexswarm.run(hexswarm.load(PAPER), strategy="gebe")
 
 
+def test_options_of_a_strategy_no_run_uses_are_the_command_lines_warning():
+    text = "map: {width: 8, height: 6}\nrobots: {count: 3}\ncohesive: {robots_per_row: 1}\n"
+    with pytest.warns(UserWarning, match=r"mine.yaml: warning: cohesive: options of the strategy 'cohesive'"):
+        assert hexswarm.run(hexswarm.Scenario.from_yaml(text, "mine.yaml"), strategy="gebea").completed
+    with pytest.warns(UserWarning, match=r"\(it runs gebea, frontier\)"):
+        hexswarm.compare(hexswarm.Scenario.from_yaml(text, "mine.yaml"), strategies=["gebea", "frontier"], runs=1)
+
+
 @pytest.mark.parametrize("level", ["grid", "motion"])
 @pytest.mark.parametrize("mirror", [NearestFree, NearestFreeNumPy])
 def test_a_python_strategy_mirroring_frontier_gives_frontiers_summary(level, mirror):

@@ -647,6 +647,8 @@ LoadedScenario reading::read_scenario(YAML::Node root, const std::string& source
   read_tasks(rd, root, s, m);
   for (const Registry::Section& c : registry.sections())
     s.components.emplace(c.name, rd.section(root[c.name], c.name, c.name));
+  for (const auto& kv : root)
+    if (s.components.count(kv.first.Scalar())) s.sections_given.push_back(kv.first.Scalar());
   // Read means runnable: make_site throws when the robots do not fit or cannot reach every cell.
   auto site = std::make_shared<const Site>(make_site(s, std::move(m)));
   return {std::move(s), std::move(site)};

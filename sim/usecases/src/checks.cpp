@@ -42,4 +42,25 @@ void check_run_memory(const std::string& what, const Scenario& sc, const std::st
   check_memory(what, need.bytes, need.breakdown);
 }
 
+std::vector<std::string> unused_sections(const Registry& registry, const Scenario& sc,
+                                         const std::vector<std::string>& strategies,
+                                         const std::vector<std::string>& levels) {
+  const bool motion = std::find(levels.begin(), levels.end(), "motion") != levels.end();
+  std::vector<std::string> out;
+  for (const std::string& name : sc.sections_given) {
+    std::string unused;
+    if (registry.strategy(name) && std::find(strategies.begin(), strategies.end(), name) == strategies.end())
+      unused = "the strategy '" + name + "', which this run does not use (it runs " + join(strategies) + ")";
+    else if (registry.allocator(name) && name != sc.task_allocation)
+      unused = "the allocator '" + name + "', which this run does not use (task_allocation is " + sc.task_allocation +
+               ")";
+    else if (registry.pilot(name) && (!motion || name != sc.motion.avoidance))
+      unused = "the pilot '" + name + "', which this run does not use (" +
+               (motion ? "motion.avoidance is " + sc.motion.avoidance : std::string("no run is at the motion level")) +
+               ")";
+    if (!unused.empty()) out.push_back(sc.source + ": warning: " + name + ": options of " + unused);
+  }
+  return out;
+}
+
 }  // namespace hexswarm::usecases

@@ -81,6 +81,7 @@ Comparison compare_into(const Registry& registry, const ScenarioRequest& scenari
   check_compare(registry, request);
   const LoadedScenario loaded = load(registry, scenario);
   const Scenario& sc = loaded.scenario;
+  scenario.warn_all(unused_sections(registry, sc, request.strategies, request.levels));
   const bool motion = std::find(request.levels.begin(), request.levels.end(), "motion") != request.levels.end();
   if (!scenario.force) check_run_memory(scenario.file, sc, motion ? "motion" : "grid", false, runs_at_once(request));
   const OutputDir claim(out, {"compare.json", "coverage_mean.csv", "coverage.png"}, {"traces"});

@@ -71,6 +71,7 @@ RunOutcome run_into(const Registry& registry, const RunRequest& request, RunOpti
   check_level("--level", request.level);
   const LoadedScenario loaded = load(registry, request.scenario);
   const Scenario& sc = loaded.scenario;
+  request.scenario.warn_all(unused_sections(registry, sc, {sc.strategy}, {request.level}));
   Recording recording;
   if (request.trace) {
     recording.traced_beliefs = traced_beliefs(request.trace_beliefs, sc);
@@ -119,6 +120,7 @@ std::vector<RobotId> traced_beliefs(const std::vector<int>& listed, const Scenar
 Validation validate(const Registry& registry, const ScenarioRequest& request, RunOptions options) {
   const LoadedScenario loaded = load(registry, request);
   const Scenario& sc = loaded.scenario;
+  request.warn_all(unused_sections(registry, sc, {sc.strategy}, {"motion"}));
   if (!request.force) check_run_memory(request.file, sc, "motion", false, 1);
   Validation v;
   v.result = run_registered(registry, "motion", sc, *loaded.site, sc.strategy, std::move(options));

@@ -140,6 +140,8 @@ struct Scenario {
   int max_ticks = 0;            // 0: a generous bound derived from the map (see default_max_ticks)
   // Each registered component's options (its section, `gebea:` for gebea), defaults where not given.
   std::map<std::string, Options> components;
+  // The components whose sections the file (or an override) gave, in the file's order.
+  std::vector<std::string> sections_given;
   // Throws std::logic_error for a component without options.
   const Options& options(const std::string& component) const;
 

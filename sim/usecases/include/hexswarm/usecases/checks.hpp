@@ -18,6 +18,14 @@ void check_distinct(const std::string& flag, const std::vector<std::string>& nam
 void check_level(const std::string& flag, const std::string& level);
 void check_strategy(const Registry& registry, const std::string& flag, const std::string& name);
 
+// The warnings for the component sections `sc` gives that none of its runs uses: options of a strategy
+// not among `strategies`, of an allocator other than sc.task_allocation, of a pilot other than
+// motion.avoidance (or of any pilot when no level is "motion"). Likely a typo'd strategy or a section
+// left from another run; a warning, as one file may well serve several comparisons.
+std::vector<std::string> unused_sections(const Registry& registry, const Scenario& sc,
+                                         const std::vector<std::string>& strategies,
+                                         const std::vector<std::string>& levels);
+
 // Refuses work whose estimated peak, `need` bytes, exceeds the memory available (no refusal when the
 // machine does not say). `what` leads the message (a file), `breakdown` says where the bytes go, `way_out`
 // what the user can do.

@@ -2,6 +2,7 @@
 // One run, as `hexswarm run` and `validate` and Python's hexswarm.run make it: a strategy at a level,
 // with frames and a trace recorded beside the result when asked.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,6 +40,12 @@ struct ScenarioRequest {
   std::string strategy;
   std::optional<std::uint64_t> seed;
   bool force = false;  // run even when the memory estimate exceeds the memory available
+  // Where warnings go, a line each (unused_sections); none: dropped.
+  std::function<void(const std::string&)> warn;
+  void warn_all(const std::vector<std::string>& lines) const {
+    if (warn)
+      for (const std::string& l : lines) warn(l);
+  }
 };
 // The scenario read (a scenario read is runnable) with its site, its overrides applied and checked.
 LoadedScenario load(const Registry& registry, const ScenarioRequest& request);
