@@ -46,6 +46,28 @@ void PaperCompare30(benchmark::State& state) {
 }
 BENCHMARK(PaperCompare30)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// Gossip under hop_latency 1, relaying a packet per packet that brought news (the model runs use) or
+// once per tick (KnowledgeModel::RelayedPerTick, the same beliefs): 300 robots from a corner of
+// large.yaml's 100 x 100 cells, the whole run; `messages` is the run's count of broadcasts.
+void GossipRelay(benchmark::State& state, hs::KnowledgeModel model) {
+  const hs::LoadedScenario large =
+      hs::load_scenario(std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/large.yaml",
+                        {hs::parse_override("robots.count=300"), hs::parse_override("robots.start=corner"),
+                         hs::parse_override("comm.hop_latency=1")},
+                        hs::shipped_components());
+  hs::RunOptions options;
+  options.knowledge = model;
+  for (auto _ : state) {
+    auto st = hs::make_strategy(hs::shipped_components(), large.scenario, "gebea");
+    const hs::RunResult r = hs::run_grid(large.scenario, *large.site, *st, options);
+    state.counters["messages"] = static_cast<double>(r.messages);
+    state.counters["deliveries"] = static_cast<double>(r.profile.radio.deliveries);
+    state.counters["completion"] = static_cast<double>(r.completion_time);
+  }
+}
+BENCHMARK_CAPTURE(GossipRelay, per_packet, hs::KnowledgeModel::Gossip)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(GossipRelay, per_tick, hs::KnowledgeModel::RelayedPerTick)->Unit(benchmark::kSecond)->Iterations(1);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -267,4 +267,37 @@ bool Belief::merge(const Belief& other, RobotId self) {
   return changed;
 }
 
+namespace {
+
+std::string entry_text(const TableEntry& e) {
+  return "{cell " + std::to_string(e.cell) + ", target " + std::to_string(e.target) + ", heard " +
+         std::to_string(e.heard) + ", seq " + std::to_string(e.seq) + ", activity " +
+         std::to_string(static_cast<int>(e.activity)) + ", period " + period_name(e.period) +
+         (e.listed ? ", listed}" : ", de-listed}");
+}
+
+}  // namespace
+
+std::string first_difference(const Belief& a, const Belief& b) {
+  if (a.cell_count() != b.cell_count() || a.robot_count() != b.robot_count()) return "beliefs of other sizes";
+  for (CellId c = 0; c < a.cell_count(); ++c)
+    if (a.explored(c) != b.explored(c))
+      return "cell " + std::to_string(c) + " is " + (a.explored(c) ? "" : "not ") + "known explored in the first";
+  for (RobotId r = 0; r < a.robot_count(); ++r)
+    if (a.entry(r) != b.entry(r))
+      return "robot " + std::to_string(r) + "'s entry: " + entry_text(a.entry(r)) + " against " + entry_text(b.entry(r));
+  auto by_cell = [](std::vector<TaskSeen> seen) {
+    std::sort(seen.begin(), seen.end(), [](const TaskSeen& x, const TaskSeen& y) { return x.cell < y.cell; });
+    return seen;
+  };
+  const std::vector<TaskSeen> ta = by_cell(a.tasks_seen()), tb = by_cell(b.tasks_seen());
+  for (std::size_t i = 0; i < std::max(ta.size(), tb.size()); ++i)
+    if (i >= ta.size() || i >= tb.size() || !(ta[i] == tb[i]))
+      return "tasks seen: " + std::to_string(ta.size()) + " against " + std::to_string(tb.size()) +
+             (i < ta.size() && i < tb.size() ? ", the one at cell " + std::to_string(std::min(ta[i].cell, tb[i].cell)) +
+                                                   " differs"
+                                             : "");
+  return "";
+}
+
 }  // namespace hexswarm

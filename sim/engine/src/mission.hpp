@@ -37,6 +37,9 @@ class Mission final : public Sensors {
         tasks_(sc, map, options.allocator, k_, in_ticks(comm_, k_)) {
     const int n = static_cast<int>(starts_.size());
     knowledge_ = make_knowledge(in_ticks(comm_, k_), map_.cell_count(), n, sc.seed, options.knowledge);
+    if (options.oracle)
+      knowledge_ = make_checked_knowledge(std::move(knowledge_),
+                                          make_knowledge(in_ticks(comm_, k_), map_.cell_count(), n, sc.seed, *options.oracle));
     bodies_.resize(static_cast<std::size_t>(n));
     cells_.resize(static_cast<std::size_t>(n));
     selves_.resize(static_cast<std::size_t>(n));

@@ -4,6 +4,8 @@
 #include <deque>
 #include <map>
 #include <set>
+#include <stdexcept>
+#include <string>
 
 #include "hexswarm/core/rng.hpp"
 
@@ -203,8 +205,11 @@ class SharedKnowledge final : public Knowledge {
 
 class GossipKnowledge final : public Knowledge {
  public:
-  GossipKnowledge(const CommConfig& comm, int cells, int robots, std::uint64_t seed)
-      : comm_(comm), loss_rng_(seed, "radio_loss") {
+  GossipKnowledge(const CommConfig& comm, int cells, int robots, std::uint64_t seed, bool relay_per_tick)
+      : comm_(comm),
+        loss_rng_(seed, "radio_loss"),
+        relay_per_tick_(relay_per_tick && comm.hop_latency > 0),
+        outbox_(relay_per_tick_ ? static_cast<std::size_t>(robots) : 0) {
     beliefs_.reserve(static_cast<std::size_t>(robots));
     for (int i = 0; i < robots; ++i) beliefs_.emplace_back(cells, robots);
   }
@@ -231,6 +236,7 @@ class GossipKnowledge final : public Knowledge {
       for (auto& [to, packet] : it->second) receive(to, *packet);
       it = in_flight_.erase(it);
     }
+    if (relay_per_tick_) send_outboxes();
     // Robots that just came into range exchange their whole beliefs, and so does every robot with its
     // neighbours once per hello_timeout ticks (staggered by id): that repairs what lost hops dropped,
     // which would otherwise stay unknown for good (a cell explored, unheard of, explored again).
@@ -337,12 +343,35 @@ class GossipKnowledge final : public Knowledge {
       if (b.mark_explored(c)) relay.explored.push_back(c);
     for (const TaskSeen& t : packet.tasks)
       if (b.note_task(t)) relay.tasks.push_back(t);
+    bool merged_news = false;
     if (packet.whole) {
       ++census_.merges;
-      if (b.merge(*packet.whole, to)) relay.whole = copy_of(b);
+      merged_news = b.merge(*packet.whole, to);
     }
+    if (relay_per_tick_) {
+      Outbox& out = outbox_[to];
+      out.packet.entries.insert(out.packet.entries.end(), relay.entries.begin(), relay.entries.end());
+      out.packet.explored.insert(out.packet.explored.end(), relay.explored.begin(), relay.explored.end());
+      out.packet.tasks.insert(out.packet.tasks.end(), relay.tasks.begin(), relay.tasks.end());
+      out.whole = out.whole || merged_news;
+      return;
+    }
+    if (merged_news) relay.whole = copy_of(b);
     if (!relay.entries.empty() || !relay.explored.empty() || !relay.tasks.empty() || relay.whole)
       broadcast(to, std::move(relay));
+  }
+
+  // What each robot heard new this tick, in one broadcast a robot, in id order; a whole belief, as it
+  // stands after every packet of the tick, when a whole one brought news.
+  void send_outboxes() {
+    for (std::size_t r = 0; r < outbox_.size(); ++r) {
+      Outbox& out = outbox_[r];
+      if (out.whole) out.packet.whole = copy_of(beliefs_[r]);
+      const Packet& p = out.packet;
+      if (!p.entries.empty() || !p.explored.empty() || !p.tasks.empty() || p.whole)
+        broadcast(static_cast<RobotId>(r), std::move(out.packet));
+      out = Outbox{};
+    }
   }
 
   CommConfig comm_;
@@ -350,6 +379,13 @@ class GossipKnowledge final : public Knowledge {
   std::vector<Belief> beliefs_;
   const Topology* topology_ = nullptr;
   Tick now_ = 0;
+  // With relay_per_tick_, per robot what it heard new in this tick's receipts, relayed at their end.
+  struct Outbox {
+    Packet packet;
+    bool whole = false;
+  };
+  bool relay_per_tick_;
+  std::vector<Outbox> outbox_;
   std::map<Tick, std::vector<std::pair<RobotId, Sent>>> in_flight_;
   std::deque<std::pair<RobotId, Sent>> pending_;
   bool draining_ = false;
@@ -362,7 +398,70 @@ std::unique_ptr<Knowledge> make_knowledge(const CommConfig& comm, int cells, int
                                           KnowledgeModel model) {
   if (comm.share == Share::Global || (model == KnowledgeModel::Automatic && comm.hop_latency == 0 && comm.loss == 0.0))
     return std::make_unique<SharedKnowledge>(comm, cells, robots);
-  return std::make_unique<GossipKnowledge>(comm, cells, robots, seed);
+  return std::make_unique<GossipKnowledge>(comm, cells, robots, seed, model == KnowledgeModel::RelayedPerTick);
+}
+
+namespace {
+
+class CheckedKnowledge final : public Knowledge {
+ public:
+  CheckedKnowledge(std::unique_ptr<Knowledge> model, std::unique_ptr<Knowledge> oracle)
+      : model_(std::move(model)), oracle_(std::move(oracle)) {}
+
+  const Belief& view(RobotId r) const override {
+    const Belief& b = model_->view(r);
+    const std::string why = first_difference(b, oracle_->view(r));
+    if (!why.empty())
+      throw std::logic_error("tick " + std::to_string(now_) + ": robot " + std::to_string(r) +
+                             "'s belief differs from the oracle's: " + why);
+    return b;
+  }
+  void record_explored(RobotId r, CellId c) override {
+    model_->record_explored(r, c);
+    oracle_->record_explored(r, c);
+    sync();
+  }
+  void record_self(RobotId r, const TableEntry& e) override {
+    model_->record_self(r, e);
+    oracle_->record_self(r, e);
+    sync();
+  }
+  void record_task(RobotId r, const TaskSeen& t) override {
+    model_->record_task(r, t);
+    oracle_->record_task(r, t);
+    sync();
+  }
+  void exchange(Tick t, const Topology& topology, const std::vector<TableEntry>& selves) override {
+    now_ = t;
+    model_->exchange(t, topology, selves);
+    oracle_->exchange(t, topology, selves);
+    sync();
+  }
+  void on_failed(RobotId r) override {
+    model_->on_failed(r);
+    oracle_->on_failed(r);
+    sync();
+  }
+  int belief_objects() const override { return model_->belief_objects(); }
+
+ private:
+  void sync() {
+    messages_ = model_->messages();
+    delistings_ = model_->delistings();
+    splits_ = model_->splits();
+    false_delistings_ = model_->false_delistings();
+    census_ = model_->census();
+  }
+
+  std::unique_ptr<Knowledge> model_;
+  std::unique_ptr<Knowledge> oracle_;
+  Tick now_ = -1;
+};
+
+}  // namespace
+
+std::unique_ptr<Knowledge> make_checked_knowledge(std::unique_ptr<Knowledge> model, std::unique_ptr<Knowledge> oracle) {
+  return std::make_unique<CheckedKnowledge>(std::move(model), std::move(oracle));
 }
 
 }  // namespace hexswarm

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "hexswarm/core/ids.hpp"
@@ -64,7 +65,8 @@ class Belief {
 
   // Returns true when `t` is news: a task not known yet, or known solved for the first time.
   bool note_task(const TaskSeen& t);
-  // In the order they became known.
+  // In the order they became known to this object: a set in meaning, as two models of one meaning (a
+  // belief per network or per robot) may learn the same tasks in another order.
   const std::vector<TaskSeen>& tasks_seen() const { return tasks_seen_; }
   // Calls f(cell) for every cell not known explored, in increasing id order (a word at a time).
   template <class F>
@@ -258,5 +260,10 @@ class Belief {
   absl::flat_hash_map<CellId, std::int32_t> robots_at_;
   absl::flat_hash_map<CellId, std::int32_t> claim_count_;  // who claims is in the table: see rival_claimant
 };
+
+// The first way in which `a` and `b` differ in meaning (a cell known explored, a robot's entry, the set of
+// tasks seen), as a sentence; empty when they hold the same belief. What an oracle test
+// compares: two models of one meaning must give beliefs without a difference at every reading.
+std::string first_difference(const Belief& a, const Belief& b);
 
 }  // namespace hexswarm

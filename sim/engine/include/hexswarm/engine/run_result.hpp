@@ -130,6 +130,9 @@ class RunStopped : public std::runtime_error {
 
 struct RunOptions {
   KnowledgeModel knowledge = KnowledgeModel::Automatic;
+  // When set, the knowledge is checked against this model in lockstep (make_checked_knowledge): a
+  // differential test's oracle. The run's results are the knowledge model's.
+  std::optional<KnowledgeModel> oracle;
   // When set, receives a Frame at tick 0, every scenario.render.every ticks, and at the end.
   FrameSink* frames = nullptr;
   // When set, receives a Frame carrying the knowledge at tick 0, after every tick (every render.every

@@ -78,9 +78,20 @@ class Knowledge {
 
 // Automatic picks SharedKnowledge whenever it holds the same beliefs as gossip would (zero latency and
 // loss, or global sharing); Gossip forces per-robot beliefs, which tests use to check that claim.
-enum class KnowledgeModel { Automatic, Gossip };
+// RelayedPerTick is gossip in which a robot relays, once per tick, everything new it heard that tick in
+// one broadcast, rather than a packet for each packet that brought news (with hop_latency 0 it is
+// Gossip): without loss a belief does not depend on the order its packets arrived in, so it should hold
+// the same beliefs with fewer messages (docs/design/knowledge-as-causal-history.md); a differential test
+// holds it to that.
+enum class KnowledgeModel { Automatic, Gossip, RelayedPerTick };
 
 std::unique_ptr<Knowledge> make_knowledge(const CommConfig& comm, int cells, int robots, std::uint64_t seed,
                                           KnowledgeModel model = KnowledgeModel::Automatic);
+
+// `model` checked against `oracle` in lockstep: every call goes to both, and every belief read (view) is
+// compared in meaning with the oracle's (first_difference); the first difference is a std::logic_error
+// naming the tick, the robot and what differs. Counts (messages, the census) are the model's. For
+// differential tests of one model against another of the same meaning.
+std::unique_ptr<Knowledge> make_checked_knowledge(std::unique_ptr<Knowledge> model, std::unique_ptr<Knowledge> oracle);
 
 }  // namespace hexswarm
