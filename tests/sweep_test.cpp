@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "helpers.hpp"
+#include "hexswarm/io/sweep.hpp"
 #include "hexswarm/io/sweep_reader.hpp"
 #include "hexswarm/io/trace.hpp"
 
@@ -306,6 +307,19 @@ TEST(SweepCli, GnuParallelGivesTheLocalEnginesRunsCsv) {
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_EQ(slurp(parallel / "runs.csv"), slurp(local / "runs.csv"));
   EXPECT_EQ(slurp(parallel / "table.csv"), slurp(local / "table.csv"));
+}
+
+TEST(SweepCli, AOneWayChartNamesTheAxesItAveragesOver) {
+  // robots.count and map.explore_time both change the model: a chart against one is a mean over the
+  // other's values, and its title says which.
+  const fs::path dir = scratch("sweep_chart_titles");
+  ASSERT_EQ(hexswarm_cli("sweep " + kSmall + " --out " + dir.string()).code, 0);
+  const sweep::Gathered g = sweep::gather(sweep::read_plan(dir.string()));
+  ASSERT_EQ(g.charts.size(), 2U);
+  EXPECT_EQ(g.charts[0].title,
+            "completion / lower bound against robots.count (mean over map.explore_time in {[1, 5], [1, 20]}, 95% CI)");
+  EXPECT_EQ(g.charts[1].title,
+            "completion / lower bound against map.explore_time (mean over robots.count in {4, 8}, 95% CI)");
 }
 
 TEST(SweepCli, AnAxisTheSummaryAlsoReportsHasOneColumn) {

@@ -186,8 +186,7 @@ class Gatherer {
       c.axis = plan_.axes[a];
       c.metric = "completion / lower bound";
       c.values = values_[a];
-      c.title = c.metric + " against " + c.axis +
-                (plan_.axes.size() > 1 ? " (mean over the other axes' values, 95% CI)" : " (mean, 95% CI)");
+      c.title = c.metric + " against " + c.axis + " (mean" + averaged_over(a) + ", 95% CI)";
       for (std::size_t v = 0; v < variants_.size(); ++v) {
         AxisSeries s{variants_[v], {}, {}};
         for (std::size_t i = 0; i < values_[a].size(); ++i) {
@@ -199,6 +198,17 @@ class Gatherer {
         c.series.push_back(std::move(s));
       }
       out.push_back(std::move(c));
+    }
+    return out;
+  }
+
+  // What a one-way chart of axis `a` averages over, said in its title, as each other axis changes the
+  // model: " over robots.count in {100, 300} and comm.loss in {0, 0.1}", or nothing for a sweep of one axis.
+  std::string averaged_over(std::size_t a) const {
+    std::string out;
+    for (std::size_t b = 0; b < plan_.axes.size(); ++b) {
+      if (b == a) continue;
+      out += (out.empty() ? " over " : " and ") + plan_.axes[b] + " in {" + join(values_[b]) + "}";
     }
     return out;
   }
