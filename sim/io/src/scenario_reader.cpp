@@ -592,6 +592,15 @@ void read_failures(const Reader& rd, const YAML::Node& root, Scenario& s) {
   }
 }
 
+// Several errors, a line each, as one ScenarioError; one error is left to the reading proper, which
+// stops at it as it always has.
+void report(const std::vector<std::string>& errors) {
+  if (errors.size() < 2) return;
+  std::string all;
+  for (const std::string& e : errors) all += (all.empty() ? "" : "\n") + e;
+  throw ScenarioError(all);
+}
+
 // The sections of plain keys (the top level, map, comm, render, motion, the components' and a team's
 // groups), each read on its own: a file with several bad keys is told of all of them at once. What
 // depends on other keys (cells on the map, the team's start, tasks) is checked after, and stops at the
@@ -605,15 +614,14 @@ void report_every_section_error(const Reader& rd, const YAML::Node& root, const 
   if (root.IsMap()) {
     for (const char* section : {"map", "comm", "render", "motion"}) add(root[section], section, section);
     for (const Registry::Section& c : registry.sections()) add(root[c.name], c.name, c.name);
+    // A key the file lacks reads as an invalid node, which tests false and must not be asked its type.
     const YAML::Node robots = root["robots"];
+    if (!robots) return report(errors);
     if (robots.IsMap() && !robots["groups"]) add(robots, "robots", "robots");
     if (robots.IsSequence())
       for (const auto& g : robots) add(g, "robots", "robots[]");
   }
-  if (errors.size() < 2) return;  // one error: the reading proper stops at it, as it always has
-  std::string all;
-  for (const std::string& e : errors) all += (all.empty() ? "" : "\n") + e;
-  throw ScenarioError(all);
+  report(errors);
 }
 
 }  // namespace

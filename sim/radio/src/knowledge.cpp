@@ -268,13 +268,6 @@ class GossipKnowledge final : public Knowledge {
 
   int belief_objects() const override { return static_cast<int>(beliefs_.size()); }
 
-  // Packets waiting for a later tick, counted once a round has sent all of its own.
-  void count_in_flight() {
-    std::uint64_t waiting = 0;
-    for (const auto& [tick, packets] : in_flight_) waiting += packets.size();
-    census_.peak_in_flight = std::max(census_.peak_in_flight, waiting);
-  }
-
  private:
   struct Packet {
     std::vector<std::pair<RobotId, TableEntry>> entries;
@@ -304,6 +297,13 @@ class GossipKnowledge final : public Knowledge {
   void send(RobotId to, Packet packet) {
     ++messages_;
     deliver(to, std::make_shared<const Packet>(std::move(packet)));
+  }
+
+  // Packets waiting for a later tick, counted once a round has sent all of its own.
+  void count_in_flight() {
+    std::uint64_t waiting = 0;
+    for (const auto& [tick, packets] : in_flight_) waiting += packets.size();
+    census_.peak_in_flight = std::max(census_.peak_in_flight, waiting);
   }
 
   std::shared_ptr<const Belief> copy_of(const Belief& b) {

@@ -1,0 +1,1 @@
+map: {width: 4, heigth: 3}
