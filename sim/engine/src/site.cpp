@@ -12,7 +12,6 @@ namespace {
 // Passable cells reachable from `origin` (or the first passable cell), nearest first, ties by id.
 std::vector<CellId> cells_nearest_to(const HexMap& map, CellId origin) {
   if (map.blocked(origin)) {
-    PathFinder pf(map);
     // The nearest passable cell as the crow flies: search all cells, blocked ones included.
     CellId best = kNoCell;
     for (CellId c = 0; c < map.cell_count(); ++c)
@@ -26,10 +25,6 @@ std::vector<CellId> cells_nearest_to(const HexMap& map, CellId origin) {
   std::stable_sort(cells.begin(), cells.end(), [&](CellId a, CellId b) { return dist[a] < dist[b]; });
   return cells;
 }
-
-}  // namespace
-
-namespace {
 
 // The cells a start prefers, best first: the listed cells; down the west edge column by column
 // (consecutive rows of one column are always neighbours); or nearest to the corner or the centre.
@@ -50,6 +45,16 @@ std::vector<CellId> preferred_cells(const HexMap& map, StartMode mode, const std
       break;
   }
   return out;
+}
+
+// Read means runnable: passable cells no start reaches would make every run end at max_ticks.
+void check_reachable(const Scenario& s, const HexMap& map, const std::vector<CellId>& starts) {
+  const std::vector<int> dist = PathFinder(map).distances_from(starts);
+  int unreachable = 0;
+  for (CellId c = 0; c < map.cell_count(); ++c) unreachable += map.passable(c) && dist[c] < 0;
+  if (unreachable > 0)
+    throw ScenarioError(s.source + ": error: map.blocked: " + std::to_string(unreachable) +
+                        " passable cells cannot be reached from any start cell, so no run could finish");
 }
 
 }  // namespace
@@ -82,20 +87,6 @@ std::vector<CellId> start_cells(const Scenario& s, const HexMap& map) {
   }
   return out;
 }
-
-namespace {
-
-// Read means runnable: passable cells no start reaches would make every run end at max_ticks.
-void check_reachable(const Scenario& s, const HexMap& map, const std::vector<CellId>& starts) {
-  const std::vector<int> dist = PathFinder(map).distances_from(starts);
-  int unreachable = 0;
-  for (CellId c = 0; c < map.cell_count(); ++c) unreachable += map.passable(c) && dist[c] < 0;
-  if (unreachable > 0)
-    throw ScenarioError(s.source + ": error: map.blocked: " + std::to_string(unreachable) +
-                        " passable cells cannot be reached from any start cell, so no run could finish");
-}
-
-}  // namespace
 
 Site make_site(const Scenario& s) { return make_site(s, build_map(s)); }
 

@@ -616,9 +616,8 @@ void report_every_section_error(const Reader& rd, const YAML::Node& root, const 
     for (const Registry::Section& c : registry.sections()) add(root[c.name], c.name, c.name);
     // A key the file lacks reads as an invalid node, which tests false and must not be asked its type.
     const YAML::Node robots = root["robots"];
-    if (!robots) return report(errors);
-    if (robots.IsMap() && !robots["groups"]) add(robots, "robots", "robots");
-    if (robots.IsSequence())
+    if (robots && robots.IsMap() && !robots["groups"]) add(robots, "robots", "robots");
+    if (robots && robots.IsSequence())
       for (const auto& g : robots) add(g, "robots", "robots[]");
   }
   report(errors);
