@@ -5,7 +5,8 @@
 # 0.05-0.3 (every exploring strategy, failures, rubble, tasks with roaming, the motion level, 100 robots)
 # and a 10-run compare. An optimisation that claims to change no result must pass this. The JSON keys
 # named in IGNORE (default: profile, the per-phase wall times and the radio's census, and provenance,
-# which names the build) are left out of the comparison wherever they stand, e.g.
+# which names the build) are left out of the comparison wherever they stand, and images compared by their
+# pixels, e.g.
 # IGNORE=profile,provenance,ci95 for a change of the confidence interval alone.
 # Takes about 25 s on a 2-core VM (both binaries at once). Usage: [IGNORE=k1,k2] tools/same_outputs.sh BIN_A BIN_B
 # Prints the number of runs and "identical", or "differ:" and the first files that differ (exit 1).
@@ -14,6 +15,9 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
+# Debian's, which has the packages scripts/bootstrap.sh installs (PIL with matplotlib).
+python=/usr/bin/python3
+[ -x "$python" ] || python=python3
 
 reference_runs() {
   local bin=$1 dir=$2 i=0
@@ -63,13 +67,22 @@ reference_runs() {
   "$bin" compare "$paper" --runs 10 --out "$dir/compare" >/dev/null 2>&1 || rc=$?
   echo "compare --runs 10 -> $rc" >>"$dir/runs.txt"
   find "$dir" \( -name summary.json -o -name compare.json \) -exec "$here/tools/strip_keys.py" "${IGNORE:-profile,provenance}" {} +
+  # An image is compared by its pixels: how they are encoded is not an output's meaning.
+  find "$dir" -name '*.png' -exec "$python" -c 'import hashlib, sys
+from PIL import Image
+for p in sys.argv[1:]:
+    with Image.open(p) as im:
+        pixels = "%dx%d %s\n" % (im.width, im.height, hashlib.sha256(im.convert("RGBA").tobytes()).hexdigest())
+    open(p + ".pixels", "w").write(pixels)' {} +
+  find "$dir" -name '*.png' -delete
   # The runs' paths name the checkout; the outputs themselves must not.
   sed -i "s|$here/||g" "$dir/runs.txt"
 }
 
 reference_runs "$(realpath "$1")" "$out/A" &
+first=$!
 reference_runs "$(realpath "$2")" "$out/B" &
-wait
+wait "$first" && wait $! || { echo "the reference runs failed" >&2; exit 2; }
 echo "$(wc -l <"$out/A/runs.txt") runs"
 # The lock a run holds on its output directory is not an output.
 if diff -r -x .hexswarm.lock "$out/A" "$out/B" >/dev/null; then

@@ -29,9 +29,11 @@ std::string encode_png(const std::vector<std::uint8_t>& rgba, int width, int hei
   // Fast settings: frames are many and big; their size matters less than the time to write them.
   png_set_compression_level(png, 1);
   png_set_filter(png, 0, PNG_FILTER_NONE);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGBA,
+  // Written as RGB: every canvas is opaque, and a quarter less to compress is a fifth less time.
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
+  png_set_filler(png, 0, PNG_FILLER_AFTER);  // the rows given hold a fourth byte a pixel, dropped
   for (int y = 0; y < height; ++y)
     png_write_row(png, const_cast<png_bytep>(rgba.data() + static_cast<std::size_t>(y) * width * 4));
   png_write_end(png, nullptr);
@@ -53,6 +55,14 @@ PngSequence::~PngSequence() {
   }
   changed_.notify_all();
   worker_.join();
+}
+
+std::vector<std::uint8_t> PngSequence::buffer() {
+  std::lock_guard<std::mutex> g(lock_);
+  if (spare_.empty()) return {};
+  std::vector<std::uint8_t> b = std::move(spare_.back());
+  spare_.pop_back();
+  return b;
 }
 
 void PngSequence::push(std::vector<std::uint8_t> rgba, int width, int height) {
@@ -92,6 +102,7 @@ void PngSequence::work() {
     {
       std::lock_guard<std::mutex> g(lock_);
       --busy_;
+      spare_.push_back(std::move(job.rgba));
     }
     changed_.notify_all();
   }

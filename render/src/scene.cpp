@@ -393,8 +393,9 @@ void PngFrameRecorder::frame(const Frame& f) {
   }
   times_ += "\n";
   draw_frame(*canvas_, f, title_, cell_ids_);
-  canvas_->read(pixels_);
-  sequence_.push(pixels_, canvas_->width(), canvas_->height());
+  std::vector<std::uint8_t> pixels = sequence_.buffer();
+  canvas_->read(pixels);
+  sequence_.push(std::move(pixels), canvas_->width(), canvas_->height());
 }
 
 int PngFrameRecorder::finish() {

@@ -1,5 +1,6 @@
 #include "hexswarm/usecases/run.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -27,6 +28,10 @@ RunOutcome run_recorded(const Registry& registry, const LoadedScenario& loaded, 
     recorder.emplace(recording.frames_dir, sc.render.width, sc.render.height, sc.name + " / " + strategy,
                      sc.render.cell_ids);
     options.frames = &*recorder;
+    // The frames are encoded on a thread of their own beside the run (render/png.hpp). A motion run that
+    // also took every core would have its threads wait at every step's barrier for the one the encoder
+    // displaced: on 2 cores that doubled the cost of the frames (docs/benchmarks.md).
+    options.threads = std::max(1, options.threads - 1);
   }
   if (!recording.trace_file.empty()) {
     trace.emplace(recording.trace_file, TraceInfo{sc.name, strategy, level, sc.seed, recording.traced_beliefs,

@@ -1,7 +1,7 @@
 #pragma once
-// PNG files from RGBA rows. Encoding is the slow part of producing frames (measured on a 2-core VM: libpng at level 1
-// without filtering about 8 ms at 1280 x 720, stb 17-43 ms), so a sequence is encoded on a worker thread
-// while the next frame is drawn.
+// PNG files (RGB) from RGBA rows. Encoding is the slow part of producing frames (measured on a 2-core VM:
+// libpng at level 1 without filtering about 4.5 ms at 1280 x 720, stb 17-43 ms), so a sequence is
+// encoded on a worker thread while the next frame is drawn.
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -27,6 +27,9 @@ class PngSequence {
   PngSequence(const PngSequence&) = delete;
   PngSequence& operator=(const PngSequence&) = delete;
 
+  // A buffer for the next frame's pixels: one the encoder is done with, of the last frame's size, when
+  // there is one. Frames are megabytes; a fresh allocation each would be paid in page faults.
+  std::vector<std::uint8_t> buffer();
   void push(std::vector<std::uint8_t> rgba, int width, int height);
   // Waits for every queued frame; rethrows the first encoding failure.
   void finish();
@@ -46,6 +49,7 @@ class PngSequence {
   std::mutex lock_;
   std::condition_variable changed_;
   std::deque<Job> jobs_;
+  std::vector<std::vector<std::uint8_t>> spare_;  // buffers encoded and free again
   bool closing_ = false;
   int busy_ = 0;
   std::exception_ptr failure_;

@@ -61,7 +61,6 @@ class PngFrameRecorder final : public FrameSink {
   PngSequence sequence_;
   std::string title_;
   bool cell_ids_;
-  std::vector<std::uint8_t> pixels_;
   std::string dir_;
   std::string times_;  // frames.csv: each frame's time in grid steps (and seconds at the motion level)
 };
