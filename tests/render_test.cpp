@@ -208,6 +208,44 @@ TEST(Render, CellsTooSmallForTextCarryNone) {
   EXPECT_EQ(text_pixels_below_legend(city), 0);
 }
 
+TEST(Render, OnCellsTooSmallForTextARobotIsADotOfItsPeriodOrActivity) {
+  // A city-sized map (cells of about 3 pixels) with three robot types: a robot is one colour, its
+  // period while busy with a task, its activity otherwise; no type ring or period dot round it.
+  Frame city;
+  city.width = 122;
+  city.height = 150;
+  city.cells.assign(122 * 150, CellState::Explored);
+  city.groups = {"fire_brigade", "police_force", "ambulance_team"};
+  city.tasks.push_back({0, TaskState::Found, 0, 2});
+  RobotMark planning{40 * 122 + 30, Activity::Moving};
+  planning.period = Period::Planning;
+  planning.group = 1;
+  RobotMark exploring{90 * 122 + 80, Activity::Moving};
+  exploring.group = 2;
+  city.robots = {planning, exploring};
+  const std::vector<std::uint8_t> rgba = drawn(city, 1280, 720);
+  const Layout layout(1280, 720, 122, 150);
+  EXPECT_EQ(pixel_at(rgba, 1280, layout.centre(30, 40)), palette::period(Period::Planning));
+  EXPECT_EQ(pixel_at(rgba, 1280, layout.centre(80, 90)), palette::robot(Activity::Moving));
+  for (int y = kOverlayHeight; y < 720; ++y)
+    for (int x = 0; x < 1280; ++x)
+      for (const int g : {1, 2})
+        ASSERT_NE(pixel_at(rgba, 1280, {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f}), palette::group(g))
+            << "a type ring at " << x << "," << y;
+  // The same robots on a small map: the planning robot's body is its activity, its period a dot.
+  Frame small = small_frame();
+  small.groups = city.groups;
+  small.tasks.push_back({0, TaskState::Found, 0, 2});
+  RobotMark on_small{7, Activity::Moving};
+  on_small.period = Period::Planning;
+  small.robots = {on_small};
+  const std::vector<std::uint8_t> big = drawn(small, 1280, 720);
+  const Layout small_layout(1280, 720, 5, 4);
+  const Vec2 c = small_layout.centre(2, 1);
+  EXPECT_EQ(pixel_at(big, 1280, c), palette::period(Period::Planning));
+  EXPECT_EQ(pixel_at(big, 1280, {c.x + small_layout.cell_radius() * 0.45f, c.y}), palette::robot(Activity::Moving));
+}
+
 TEST(Render, RubbleAndLinksHaveLegendEntriesWhenTheFrameHasThem) {
   Frame f = small_frame();
   auto legend_has = [](const Frame& frame, Rgb colour) {

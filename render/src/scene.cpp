@@ -177,8 +177,10 @@ void draw_cells_and_rubble(Canvas& canvas, const Placement& p) {
   std::vector<Rgb> cs;
   v.reserve(p.f.cells.size() * 18);
   cs.reserve(p.f.cells.size() * 18);
+  // A gap between cells outlines each; on cells of a few pixels the gaps would be a moire over the map.
+  const float fill = p.labels_fit() ? 0.94f : 1.0f;
   for (CellId c = 0; c < static_cast<CellId>(p.f.cells.size()); ++c)
-    polygon(v, cs, p.centre_of(c), p.r * 0.94f, 6, -kPi / 2, cell_colour(p.f.cells[c]));
+    polygon(v, cs, p.centre_of(c), p.r * fill, 6, -kPi / 2, cell_colour(p.f.cells[c]));
   for (const Outline& o : p.f.rubble)
     for (std::size_t i = 1; i + 1 < o.size(); ++i) {
       for (const std::size_t k : {std::size_t{0}, i, i + 1}) v.push_back(p.layout.point(o[k].first, o[k].second));
@@ -212,7 +214,30 @@ void draw_links(Canvas& canvas, const Placement& p) {
   canvas.lines(v, cs, std::max(1.0f, p.r * 0.12f));
 }
 
+// On cells too small for labels a robot is a dot of a few pixels, which shows one colour: its period
+// while it is busy with a task, its activity otherwise. Types and the period's rimmed dot would be
+// rings a pixel wide, unreadable.
+void draw_robot_dots(Canvas& canvas, const Placement& p) {
+  std::vector<Vec2> v;
+  std::vector<Rgb> cs;
+  const float body = std::max(p.r * 0.5f, 2.5f);
+  for (const RobotMark& m : p.f.robots) {
+    if (m.failed) {
+      polygon(v, cs, p.robot_at(m), body * 1.25f, 4, 0.785f, palette::failed_outline);
+      polygon(v, cs, p.robot_at(m), body, 4, 0.785f, palette::failed);
+      continue;
+    }
+    const Rgb colour = m.period == Period::Exploring ? palette::robot(m.activity) : palette::period(m.period);
+    polygon(v, cs, p.robot_at(m), body, 12, 0.785f, colour);
+  }
+  canvas.triangles(v, cs);
+}
+
 void draw_robots(Canvas& canvas, const Placement& p) {
+  if (!p.labels_fit()) {
+    draw_robot_dots(canvas, p);
+    return;
+  }
   const Frame& f = p.f;
   std::vector<Vec2> v;
   std::vector<Rgb> cs;
@@ -254,7 +279,7 @@ void draw_robots(Canvas& canvas, const Placement& p) {
     canvas.lines(v, cs, 1.0f);
   }
   // At the grid level robots on one cell are drawn on top of each other: the cell says how many.
-  if (f.robot_radius <= 0 && p.labels_fit()) {
+  if (f.robot_radius <= 0) {
     std::map<CellId, int> on_cell;
     for (const RobotMark& m : f.robots) ++on_cell[m.cell];
     for (const auto& [cell, count] : on_cell) {
@@ -300,6 +325,7 @@ struct LegendEntry {
   std::string label;
   Rgb colour;
   bool robot, outlined;
+  bool heading = false;  // a group's name: its text alone, no swatch
 };
 
 // A legend line: a swatch of each colour and mark, then its name in light text, legible on the
@@ -315,12 +341,71 @@ void legend_line(Canvas& canvas, std::vector<Vec2>& sv, std::vector<Rgb>& scs, f
   const float k = scale / 1.5f;  // swatches and gaps shrink with the text
   float at = 10;
   for (const LegendEntry& e : entries) {
+    if (e.heading) {
+      canvas.text(at, y, e.label, scale, palette::heading);
+      at += 14 * k + 6.3f * scale * static_cast<float>(e.label.size());
+      continue;
+    }
     const Vec2 c{at + 6 * k, y + 6 * k};
     if (e.outlined) polygon(sv, scs, c, 7.5f * k, e.robot ? 12 : 4, 0.785f, palette::failed_outline);
     polygon(sv, scs, c, 6 * k, e.robot ? 12 : 4, 0.785f, e.colour);
     canvas.text(at + 16 * k, y, e.label, scale, palette::text);
     at += (16 + 14) * k + 6.3f * scale * static_cast<float>(e.label.size());
   }
+}
+
+std::vector<LegendEntry> task_entries() {
+  std::vector<LegendEntry> entries;
+  for (const auto& [label, state] : {std::pair{"task hidden", TaskState::Hidden},
+                                     {"found", TaskState::Found},
+                                     {"solved", TaskState::Solved},
+                                     {"unsolvable", TaskState::Unsolvable}})
+    entries.push_back({label, palette::task(state), false, state == TaskState::Unsolvable});
+  return entries;
+}
+
+// Every period but exploring, which robots show by their activity.
+std::vector<LegendEntry> period_entries(const char* first_prefix) {
+  std::vector<LegendEntry> entries;
+  for (int i = 1; i < kPeriods; ++i) {
+    const auto period = static_cast<Period>(i);
+    entries.push_back({(period == Period::Arriving ? first_prefix : "") + std::string(period_name(period)),
+                       palette::period(period), true, false});
+  }
+  return entries;
+}
+
+// The legend of a map whose cells are too small for labels, as its robots are drawn there (see
+// draw_robot_dots): cells and tasks on one line, robots on the other, each group under its name.
+void draw_compact_legend(Canvas& canvas, const Frame& f) {
+  std::vector<Vec2> sv;
+  std::vector<Rgb> scs;
+  std::vector<LegendEntry> places = {{"cells", {}, false, false, true},
+                                     {"unknown", palette::unknown, false, true},
+                                     {"being explored", palette::exploring, false, false},
+                                     {"explored", palette::explored, false, false},
+                                     {"again", palette::reexploring, false, false},
+                                     {"blocked", palette::blocked, false, false}};
+  if (!f.rubble.empty()) places.push_back({"rubble", palette::rubble, false, false});
+  if (!f.tasks.empty()) {
+    places.push_back({"   tasks", {}, false, false, true});
+    for (LegendEntry e : task_entries()) {
+      if (e.label == "task hidden") e.label = "hidden";
+      places.push_back(e);
+    }
+  }
+  legend_line(canvas, sv, scs, 26, places);
+  std::vector<LegendEntry> robots = {{"robots", {}, false, false, true},
+                                     {"idle", palette::robot(Activity::Idle), true, false},
+                                     {"moving", palette::robot(Activity::Moving), true, false},
+                                     {"exploring", palette::robot(Activity::Exploring), true, false},
+                                     {"waiting", palette::robot(Activity::Waiting), true, false},
+                                     {"failed", palette::failed, false, true}};
+  if (!f.tasks.empty())
+    for (const LegendEntry& e : period_entries("on a task: ")) robots.push_back(e);
+  if (!f.links.empty()) robots.push_back({"radio link", palette::link, false, false});
+  legend_line(canvas, sv, scs, 44, robots);
+  canvas.triangles(sv, scs);
 }
 
 void draw_legend(Canvas& canvas, const Frame& f) {
@@ -347,16 +432,8 @@ void draw_legend(Canvas& canvas, const Frame& f) {
     for (std::size_t g = 0; g < f.groups.size(); ++g)
       third.push_back({"type " + f.groups[g], palette::group(static_cast<int>(g)), true, false});
   if (!f.tasks.empty()) {
-    for (const auto& [label, state] : {std::pair{"task hidden", TaskState::Hidden},
-                                       {"found", TaskState::Found},
-                                       {"solved", TaskState::Solved},
-                                       {"unsolvable", TaskState::Unsolvable}})
-      third.push_back({label, palette::task(state), false, state == TaskState::Unsolvable});
-    for (int i = 1; i < kPeriods; ++i) {  // every period but exploring, which robots show by their activity
-      const auto period = static_cast<Period>(i);
-      third.push_back({(period == Period::Arriving ? "period " : "") + std::string(period_name(period)),
-                       palette::period(period), true, false});
-    }
+    for (const LegendEntry& e : task_entries()) third.push_back(e);
+    for (const LegendEntry& e : period_entries("period ")) third.push_back(e);
   }
   legend_line(canvas, sv, scs, 44, third);
   canvas.triangles(sv, scs);
@@ -373,7 +450,10 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
   draw_robots(canvas, p);
   if (cell_ids && p.labels_fit()) draw_cell_ids(canvas, p);
   draw_header(canvas, f, title);
-  draw_legend(canvas, f);
+  if (p.labels_fit())
+    draw_legend(canvas, f);
+  else
+    draw_compact_legend(canvas, f);
 }
 
 PngFrameRecorder::PngFrameRecorder(const std::string& dir, int width, int height, std::string title, bool cell_ids)

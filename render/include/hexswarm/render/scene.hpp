@@ -22,6 +22,7 @@ Rgb task(TaskState s);
 Rgb group(int g);  // a robot type's colour, drawn as a ring round the robot when there are several
 inline constexpr Rgb link{140, 200, 255};
 inline constexpr Rgb text{235, 235, 235};
+inline constexpr Rgb heading{150, 155, 170};  // a legend group's name, dimmer than its entries
 inline constexpr Rgb failed{20, 20, 20};  // a black square, outlined, where a robot failed
 inline constexpr Rgb failed_outline{200, 200, 200};
 Rgb robot(Activity a);
