@@ -31,4 +31,4 @@ for rep in $(seq 1 "$reps"); do
 done
 mv "$tmp" "$csv"
 trap - EXIT
-python3 "$here/motion_census.py" "$csv"
+python3 "$here/../tools/doc_tables.py" "$csv" motion_census

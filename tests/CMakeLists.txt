@@ -22,9 +22,10 @@ add_test(NAME Layering.NoLibraryIncludesOneAboveIt COMMAND Python3::Interpreter
 add_test(NAME Docs.ArchitectureShowsTheBuildsFloors COMMAND Python3::Interpreter
          "${PROJECT_SOURCE_DIR}/tests/check_layers.py" "${PROJECT_BINARY_DIR}/layers.json" --check-doc
          "${PROJECT_SOURCE_DIR}/docs/architecture.md")
-# The docs' benchmark tables are made from bench/results/ (tools/bench_tables.py).
-add_test(NAME Docs.BenchmarkTablesAreTheResultsData COMMAND Python3::Interpreter
-         "${PROJECT_SOURCE_DIR}/tools/bench_tables.py" --check "${PROJECT_SOURCE_DIR}/docs/benchmarks.md")
+# The docs' data tables are their CSV's rendering (tools/doc_tables.py).
+file(GLOB hexswarm_docs CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/docs/*.md" "${PROJECT_SOURCE_DIR}/docs/design/*.md")
+add_test(NAME Docs.DataTablesAreTheirResultsRendered COMMAND Python3::Interpreter
+         "${PROJECT_SOURCE_DIR}/tools/doc_tables.py" --check "${PROJECT_SOURCE_DIR}/README.md" ${hexswarm_docs})
 # The shipped RoboCup Rescue cities are what the importer makes of their sources (scenarios/rcrs/).
 add_test(NAME Rcrs.ShippedCitiesAreTheImportOfTheirSources
          COMMAND "${PROJECT_SOURCE_DIR}/scenarios/rcrs/convert.sh" "$<TARGET_FILE:hexswarm>" --check)
