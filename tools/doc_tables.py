@@ -9,7 +9,8 @@ the table's, each row a row), `growth` (bench/scale.sh's rows: numbers with thou
 map as WIDTH x WIDTH), `motion_census` (bench/motion_census.sh's repetitions: medians per robots, share
 standing, threads and latency), `crowd_validation` and `crowding` (studies/crowd's rows, pivoted as
 docs/crowds.md shows them), `rcrs_motion` (a motion sweep's runs.csv, per strategy), `radio_census`
-(bench/radio_census.sh's rows, counts in millions). Studies and benchmarks write their CSV; this renders it.
+(bench/radio_census.sh's rows, counts in millions), `sweep_throughput`, `python_strategy` and `viewer`
+(those benchmarks' rows, units in the cells). Studies and benchmarks write their CSV; this renders it.
 
 Usage: tools/doc_tables.py CSV [KIND]          prints the table (KIND: rows)
        tools/doc_tables.py --check DOC ...      every marked table is its CSV's rendering (a test runs this)
@@ -189,9 +190,46 @@ def radio_census_table(path):
     return markdown(header, body)
 
 
+def columns_table(path, columns):
+    """One table row per CSV row; columns: (header, the cell made of the CSV row) in order."""
+    rows = list(csv.DictReader(open(path, newline="")))
+    return markdown([h for h, _ in columns], [[cell(r) for _, cell in columns] for r in rows])
+
+
+def size(n_bytes):
+    n = int(n_bytes)
+    return f"{n / 1e6:.1f} MB" if n >= 10**6 else f"{n / 1e3:.0f} KB"
+
+
+def sweep_throughput_table(path):
+    """bench/sweep_throughput.sh's rows: each engine and slot count, best of its repetitions."""
+    return columns_table(path, [("engine", lambda r: r["engine"]), ("slots", lambda r: r["slots"]),
+                                ("wall s", lambda r: r["wall_s"]), ("runs/s", lambda r: f"{float(r['runs_per_s']):.0f}")])
+
+
+def python_strategy_table(path):
+    """bench/python_strategy.py's rows: decisions a second of a strategy in Python against the C++ one."""
+    return columns_table(path, [("workload", lambda r: r["workload"]), ("strategy", lambda r: r["strategy"]),
+                                ("decisions", lambda r: f"{int(r['decisions']):,}"), ("wall s", lambda r: r["wall_s"]),
+                                ("decisions/s", lambda r: f"{int(r['decisions_per_s']):,}"),
+                                ("against C++", lambda r: "1" if float(r["slowdown"]) == 1 else f"{r['slowdown']}x")])
+
+
+def viewer_table(path):
+    """bench/viewer.sh's rows: a traced run's size and how the viewer opens, seeks and plays it."""
+    return columns_table(path, [
+        ("run", lambda r: r["run"]), ("trace", lambda r: size(r["trace_bytes"])),
+        ("frames", lambda r: f"{int(r['frames']):,}"), ("robots", lambda r: f"{int(r['robots']):,}"),
+        ("cells", lambda r: f"{int(r['cells']):,}"), ("opens in", lambda r: f"{r['open_seconds']} s"),
+        ("every keyframe", lambda r: f"{r['scrub_ready_seconds']} s"),
+        ("a seek", lambda r: f"{int(r['seek_ms'])} ms" if int(r["seek_ms"]) < 1000 else f"{int(r['seek_ms']) / 1000:.2f} s"),
+        ("plays at", lambda r: f"{float(r['play_fps']):.0f} frames/s"), ("heap", lambda r: f"{r['heap_mb']} MB")])
+
+
 KINDS = {"rows": rows_table, "growth": growth_table, "motion_census": motion_census_table,
          "crowd_validation": crowd_validation_table, "crowding": crowding_table, "rcrs_motion": rcrs_motion_table,
-         "radio_census": radio_census_table}
+         "radio_census": radio_census_table, "sweep_throughput": sweep_throughput_table,
+         "python_strategy": python_strategy_table, "viewer": viewer_table}
 
 
 def render(path, kind="rows"):
