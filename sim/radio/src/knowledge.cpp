@@ -209,9 +209,10 @@ class GossipKnowledge final : public Knowledge {
       : comm_(comm),
         loss_rng_(seed, "radio_loss"),
         relay_per_tick_(relay_per_tick && comm.hop_latency > 0),
-        outbox_(relay_per_tick_ ? static_cast<std::size_t>(robots) : 0) {
+        outbox_(relay_per_tick_ ? static_cast<std::size_t>(robots) : 0),
+        whereabouts_(std::make_shared<Whereabouts>(cells, robots)) {
     beliefs_.reserve(static_cast<std::size_t>(robots));
-    for (int i = 0; i < robots; ++i) beliefs_.emplace_back(cells, robots);
+    for (int i = 0; i < robots; ++i) beliefs_.emplace_back(cells, robots, whereabouts_);
   }
 
   const Belief& view(RobotId r) const override { return beliefs_[r]; }
@@ -261,6 +262,9 @@ class GossipKnowledge final : public Knowledge {
       delistings_ += static_cast<std::uint64_t>(beliefs_[r].delist_unheard_since(cutoff, r, &delisted_));
       for (RobotId x : delisted_) false_delistings_ += topology.component(x) == topology.component(r);
     }
+    // Every live robot's belief lists only robots heard since (a failed robot's is read no more), and an
+    // older entry that arrives later is noted again when taken.
+    whereabouts_->forget_before(cutoff);
     count_in_flight();
   }
 
@@ -390,6 +394,10 @@ class GossipKnowledge final : public Knowledge {
   std::deque<std::pair<RobotId, Sent>> pending_;
   bool draining_ = false;
   std::set<std::uint64_t> previous_links_;
+  // Where the team's beliefs place its robots (robots/presence_log.hpp), shared by every robot's and
+  // every copy a packet carries: each belief counting robots and claims per cell itself would update its
+  // counts at every entry it learns and copy them with every whole belief it sends.
+  std::shared_ptr<Whereabouts> whereabouts_;
 };
 
 }  // namespace

@@ -49,10 +49,10 @@ struct TaskSeen {
 
 class Belief {
  public:
-  // A belief alone (the one of global sharing; one per robot under gossip, for small teams) counts the
-  // robots and claims per cell itself. The beliefs of a team of many (network sharing: one per network,
-  // thousands at scale) share `team` instead: their own counts would be updated by every one of them at
-  // every change, and copied at every split (see presence_log.hpp).
+  // A belief alone (the one of global sharing) counts the robots and claims per cell itself. The beliefs
+  // of a team of many (one per network under network sharing, thousands at scale; one per robot and per
+  // packet under gossip) share `team` instead: their own counts would be updated by every one of them at
+  // every change, and copied at every split or whole belief sent (see presence_log.hpp).
   Belief(int cells, int robots, std::shared_ptr<Whereabouts> team = nullptr);
 
   int cell_count() const { return cells_; }

@@ -11,8 +11,9 @@
 // - GossipKnowledge (hop_latency > 0 or loss > 0): every robot holds its own belief; every broadcast
 //   (hello, claim, explored cell) is relayed hop by hop, hop_latency ticks per hop, each hop lost with
 //   probability loss; two robots that come into range exchange their whole beliefs, and neighbours
-//   resynchronise whole beliefs once per hello_timeout ticks, which repairs lost hops. Memory grows as
-//   robots x cells, so this model is for small teams.
+//   resynchronise whole beliefs once per hello_timeout ticks, which repairs lost hops. The beliefs share
+//   the team's presence log too. Memory grows as robots x cells and time as the packets delivered
+//   (docs/benchmarks.md, "The radio with latency and loss"), so this model is for teams of hundreds.
 //
 // With zero latency and loss both give the same beliefs; a test holds them to that.
 #include <cstdint>
