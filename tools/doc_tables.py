@@ -9,7 +9,8 @@ the table's, each row a row), `growth` (bench/scale.sh's rows: numbers with thou
 map as WIDTH x WIDTH), `motion_census` (bench/motion_census.sh's repetitions: medians per robots, share
 standing, threads and latency), `crowd_validation` and `crowding` (studies/crowd's rows, pivoted as
 docs/crowds.md shows them), `rcrs_motion` (a motion sweep's runs.csv, per strategy), `radio_census`
-(bench/radio_census.sh's rows, counts in millions), `sweep_throughput`, `python_strategy` and `viewer`
+(bench/radio_census.sh's rows, counts in millions), `radio_growth` (the same rows pivoted: each radio
+setting's time and peak beside global sharing's), `sweep_throughput`, `python_strategy` and `viewer`
 (those benchmarks' rows, units in the cells). Studies and benchmarks write their CSV; this renders it.
 
 Usage: tools/doc_tables.py CSV [KIND]          prints the table (KIND: rows)
@@ -226,10 +227,38 @@ def viewer_table(path):
         ("plays at", lambda r: f"{float(r['play_fps']):.0f} frames/s"), ("heap", lambda r: f"{r['heap_mb']} MB")])
 
 
+def radio_growth_table(path):
+    """bench/radio_census.sh's rows pivoted: per robots, map and ticks, the wall time and peak of each
+    radio setting, global sharing first, each with its ratio to global sharing's."""
+    settings = [("comm.share=global", "`comm.share: global`"), ("comm.hop_latency=0", "network, zero latency and loss"),
+                ("comm.share=network", "network, zero latency and loss"), ("comm.hop_latency=1", "`comm.hop_latency: 1`"),
+                ("comm.loss=0.1", "`comm.loss: 0.1`")]
+    columns = list(dict.fromkeys(label for _, label in settings))
+    label_of = dict(settings)
+    cases = {}
+    for r in csv.DictReader(open(path, newline="")):
+        case = cases.setdefault((r["robots"], r["width"], r["ticks"]), {})
+        case[label_of[r["settings"]]] = r
+    body = []
+    for (robots, width, ticks), by in cases.items():
+        base = by.get(columns[0])
+        row = [f"{int(robots):,}, {width} x {width}, " + ("whole run" if ticks == "0" else f"first {ticks} ticks")]
+        for label in columns:
+            r = by.get(label)
+            if r is None:
+                row.append("")
+                continue
+            x = float(r["wall_s"]) / float(base["wall_s"]) if base and r is not base else None
+            ratio = "" if x is None else f" ({x:.1f}x)" if x < 10 else f" ({x:.0f}x)"
+            row.append(f"{r['wall_s']} s{ratio}, {r['peak_rss_mib']} MiB")
+        body.append(row)
+    return markdown(["robots, map, ticks"] + columns, body)
+
+
 KINDS = {"rows": rows_table, "growth": growth_table, "motion_census": motion_census_table,
          "crowd_validation": crowd_validation_table, "crowding": crowding_table, "rcrs_motion": rcrs_motion_table,
          "radio_census": radio_census_table, "sweep_throughput": sweep_throughput_table,
-         "python_strategy": python_strategy_table, "viewer": viewer_table}
+         "python_strategy": python_strategy_table, "viewer": viewer_table, "radio_growth": radio_growth_table}
 
 
 def render(path, kind="rows"):
