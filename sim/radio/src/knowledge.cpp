@@ -1,8 +1,9 @@
 #include "hexswarm/radio/knowledge.hpp"
 
+#include <boost/container/small_vector.hpp>
+
 #include <algorithm>
 #include <deque>
-#include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -210,6 +211,7 @@ class GossipKnowledge final : public Knowledge {
         loss_rng_(seed, "radio_loss"),
         relay_per_tick_(relay_per_tick && comm.hop_latency > 0),
         outbox_(relay_per_tick_ ? static_cast<std::size_t>(robots) : 0),
+        in_flight_(static_cast<std::size_t>(comm.hop_latency) + 1),
         whereabouts_(std::make_shared<Whereabouts>(cells, robots)) {
     beliefs_.reserve(static_cast<std::size_t>(robots));
     for (int i = 0; i < robots; ++i) beliefs_.emplace_back(cells, robots, whereabouts_);
@@ -232,10 +234,17 @@ class GossipKnowledge final : public Knowledge {
   void exchange(Tick t, const Topology& topology, const std::vector<TableEntry>& selves) override {
     now_ = t;
     topology_ = &topology;
-    // Packets whose hops end now arrive before anything new is sent.
-    for (auto it = in_flight_.begin(); it != in_flight_.end() && it->first <= t;) {
-      for (auto& [to, packet] : it->second) receive(to, *packet);
-      it = in_flight_.erase(it);
+    // Packets whose hops end now arrive before anything new is sent, the earliest hop first.
+    for (;;) {
+      Arrivals* due = nullptr;
+      for (Arrivals& a : in_flight_)
+        if (a.tick >= 0 && a.tick <= t && (due == nullptr || a.tick < due->tick)) due = &a;
+      if (due == nullptr) break;
+      // Taken out of its slot first: what they make robots relay is due in a later hop's slot.
+      arriving_.swap(due->packets);
+      due->tick = -1;
+      for (auto& [to, packet] : arriving_) receive(to, *packet);
+      arriving_.clear();
     }
     if (relay_per_tick_) send_outboxes();
     // Robots that just came into range exchange their whole beliefs, and so does every robot with its
@@ -273,11 +282,14 @@ class GossipKnowledge final : public Knowledge {
   int belief_objects() const override { return static_cast<int>(beliefs_.size()); }
 
  private:
+  // Held in place up to a few items: most packets carry one entry, one cell or one task (a hello, an
+  // exploration, a sighting, each relayed on), and a heap block a field would double the allocations
+  // of the flood of them under latency.
   struct Packet {
-    std::vector<std::pair<RobotId, TableEntry>> entries;
-    std::vector<CellId> explored;
+    boost::container::small_vector<std::pair<RobotId, TableEntry>, 1> entries;
+    boost::container::small_vector<CellId, 2> explored;
     std::shared_ptr<const Belief> whole;  // a full belief, exchanged when two robots come into range
-    std::vector<TaskSeen> tasks;
+    boost::container::small_vector<TaskSeen, 1> tasks;
   };
 
   static std::uint64_t key(RobotId a, RobotId b) {
@@ -306,7 +318,7 @@ class GossipKnowledge final : public Knowledge {
   // Packets waiting for a later tick, counted once a round has sent all of its own.
   void count_in_flight() {
     std::uint64_t waiting = 0;
-    for (const auto& [tick, packets] : in_flight_) waiting += packets.size();
+    for (const Arrivals& a : in_flight_) waiting += a.packets.size();
     census_.peak_in_flight = std::max(census_.peak_in_flight, waiting);
   }
 
@@ -318,7 +330,10 @@ class GossipKnowledge final : public Knowledge {
   void deliver(RobotId to, const Sent& packet) {
     if (loss_rng_.chance(comm_.loss)) return;
     if (comm_.hop_latency > 0) {
-      in_flight_[now_ + comm_.hop_latency].emplace_back(to, packet);
+      const Tick due = now_ + comm_.hop_latency;
+      Arrivals& a = in_flight_[static_cast<std::size_t>(due % (comm_.hop_latency + 1))];
+      a.tick = due;  // the slot's last packets arrived L + 1 ticks ago, or are being received
+      a.packets.emplace_back(to, packet);
       return;
     }
     // Zero latency: the relay happens within the tick, breadth first, so that information crosses the
@@ -390,7 +405,15 @@ class GossipKnowledge final : public Knowledge {
   };
   bool relay_per_tick_;
   std::vector<Outbox> outbox_;
-  std::map<Tick, std::vector<std::pair<RobotId, Sent>>> in_flight_;
+  // Packets on their way: a slot per tick a hop may end in (hop_latency + 1 of them), each reused with
+  // its capacity every hop_latency + 1 ticks, where a map from tick to a fresh vector grew a vector of up
+  // to millions of packets anew every tick.
+  struct Arrivals {
+    Tick tick = -1;  // when they arrive; -1: empty
+    std::vector<std::pair<RobotId, Sent>> packets;
+  };
+  std::vector<Arrivals> in_flight_;
+  std::vector<std::pair<RobotId, Sent>> arriving_;
   std::deque<std::pair<RobotId, Sent>> pending_;
   bool draining_ = false;
   std::set<std::uint64_t> previous_links_;
