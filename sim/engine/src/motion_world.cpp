@@ -81,6 +81,12 @@ std::vector<Obstacle> static_obstacles(const Scenario& s, const HexMap& map) {
 // long with every loop split).
 constexpr int kSplitBodies = 1024;
 
+// Sensing and steering cost about a microsecond a robot: split between threads they pay off from about
+// 150 robots on (hexswarm_bench_motion N 60 1 THREADS 0 0 on the 2-core VM: 40 robots 1,142x real time
+// on one thread against 888x on two, 100 robots 496x against 441x, 200 robots 260x against 303x). Beside
+// Box2D's step (actuation latency 1) the second thread pays off from fewer, and is not gated.
+constexpr int kSplitSensing = 128;
+
 // Contacts are buffered while Box2D steps (nothing may change the world inside its callbacks) and
 // counted after the step.
 class MotionWorld::ContactBuffer final : public b2ContactListener {
@@ -403,12 +409,12 @@ void MotionWorld::sense_and_steer(bool full) {
   // the two are separate loops so that the census can tell them apart.
   const int n = robot_count();
   auto phase = Clock::now();
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1 && n >= kSplitSensing)
   for (RobotId r = 0; r < n; ++r)
     if (robots_[r].mode == Mode::Driving) read(r, full);
   census_.sense += seconds_since(phase);
   phase = Clock::now();
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1 && n >= kSplitSensing)
   for (RobotId r = 0; r < n; ++r)
     if (robots_[r].mode == Mode::Driving) steer(r);
   census_.steer += seconds_since(phase);
