@@ -57,6 +57,8 @@ TEST(MemoryEstimate, IsWithinAFactorOfTwoOfMeasuredPeaks) {
        "grid",
        false},
       {"large.yaml", {{"max_ticks", "100"}}, "grid", true},
+      // Hop latency: a belief per robot and the packets in flight, from a corner (the dense worst case).
+      {"large.yaml", {{"robots.count", "150"}, {"robots.start", "corner"}, {"comm.hop_latency", "1"}}, "grid", false},
       // Global sharing: three ticks are too few for the beliefs under network sharing to reach the
       // peak the estimate is for (the grid cases above measure that term); this one measures the bodies.
       {"large.yaml", {{"robots.count", "1000"}, {"max_ticks", "3"}, {"comm.share", "global"}}, "motion", false},

@@ -20,6 +20,13 @@ constexpr double kPerCell = 48;
 constexpr double kPresencePerCell = 48;
 constexpr double kBeliefObjectsPerRobot = 0.5;
 constexpr double kTableEntry = 24;
+// Any latency or loss: a belief per robot (its table and explored map), and under latency the packets
+// waiting for their hop's end. In a dense team each robot's hellos cross the network one hop a tick and
+// reach every robot from each neighbour relaying them: about 8-10 packets in flight per pair of robots at
+// the peak (measured from a corner: 188k for 150 robots, 312k for 200, 942k for 300), at about 150 bytes
+// each with their share of the packet and of the whole beliefs in flight.
+constexpr double kPacketsInFlightPerRobotPair = 10;
+constexpr double kPacketInFlight = 150;
 // The motion level: a Box2D body, its fixture and contacts, and the robot's sensing state.
 constexpr double kPerBody = 4096;
 // Frames: libOSMesa and the LLVM it links (48 MiB resident once loaded), llvmpipe's JIT and buffers
@@ -42,7 +49,16 @@ MemoryEstimate estimate_peak_memory(const Scenario& s, const std::string& level,
   std::ostringstream why;
   double run = cells * kPerCell;
   why << mib(cells * kPerCell) << " for " << static_cast<long long>(cells) << " cells";
-  if (s.comm.share == Share::Network) {
+  const bool gossip = s.comm.share == Share::Network && (s.comm.hop_latency > 0 || s.comm.loss > 0);
+  if (gossip) {
+    const double beliefs = robots * (robots * kTableEntry + cells / 8);
+    const double in_flight =
+        s.comm.hop_latency > 0 ? kPacketsInFlightPerRobotPair * robots * robots * kPacketInFlight : 0.0;
+    run += cells * kPresencePerCell + beliefs + in_flight;
+    why << ", " << mib(beliefs + cells * kPresencePerCell) << " for a belief per robot of "
+        << static_cast<long long>(robots) << " (the radio's latency or loss)";
+    if (in_flight > 0) why << ", " << mib(in_flight) << " for the packets in flight";
+  } else if (s.comm.share == Share::Network) {
     const double tables = kBeliefObjectsPerRobot * robots * robots * kTableEntry;
     run += cells * kPresencePerCell + tables;
     why << ", " << mib(tables + cells * kPresencePerCell) << " for the beliefs of " << static_cast<long long>(robots)
