@@ -1,8 +1,13 @@
 #pragma once
 // Drawing the hex map, the robots, their radio links and a text overlay; and the recorder that turns
 // the executor's frames into a PNG sequence.
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 
 #include "hexswarm/api/frame.hpp"
 #include "hexswarm/render/canvas.hpp"
@@ -49,21 +54,39 @@ inline constexpr int kOverlayHeight = 62;  // three lines: the status, then two 
 
 void draw_frame(Canvas& canvas, const Frame& frame, const std::string& title, bool cell_ids = false);
 
+// Frames are drawn on a thread of their own, which makes its off-screen canvas (a tenth of a second of
+// shader compiling) while the run starts, and encoded on another (png.hpp): the run's thread only copies
+// each frame's marks (drawing one at 1280 x 720 took it 4.8 ms, docs/benchmarks.md "Frames").
 class PngFrameRecorder final : public FrameSink {
  public:
   PngFrameRecorder(const std::string& dir, int width, int height, std::string title, bool cell_ids = false);
+  ~PngFrameRecorder() override;
+  PngFrameRecorder(const PngFrameRecorder&) = delete;
+  PngFrameRecorder& operator=(const PngFrameRecorder&) = delete;
+  // Queues the frame; rethrows the first failure to draw or encode one (a canvas that cannot be made).
   void frame(const Frame& f) override;
-  // Waits for the encoder, writes DIR/frames.csv (each frame's number and time), and returns how many
-  // frames were written.
+  // Waits for the drawing and the encoder, writes DIR/frames.csv (each frame's number and time), and
+  // returns how many frames were written.
   int finish();
 
  private:
-  std::unique_ptr<Canvas> canvas_;
-  PngSequence sequence_;
+  void draw_queued();  // the drawing thread
+
+  int width_;
+  int height_;
   std::string title_;
   bool cell_ids_;
   std::string dir_;
   std::string times_;  // frames.csv: each frame's time in grid steps (and seconds at the motion level)
+  int queued_ = 0;     // frames handed over so far: the next one's number
+  PngSequence sequence_;
+  std::mutex lock_;
+  std::condition_variable changed_;
+  std::deque<Frame> waiting_;  // copies of the frames handed over, not drawn yet
+  bool drawing_ = false;
+  bool closing_ = false;
+  std::exception_ptr failure_;
+  std::thread drawer_;
 };
 
 }  // namespace hexswarm::render
