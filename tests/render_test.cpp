@@ -328,6 +328,21 @@ TEST(Render, FramesAreValidPngsOfTheRequestedSize) {
   EXPECT_FALSE(fs::exists(dir / "frame_000002.png"));
 }
 
+TEST(Render, AFrameThatCannotBeWrittenFailsTheRecordingByName) {
+  // Drawn on one thread and encoded on another: the encoder's failure reaches the run all the same.
+  const fs::path file = testing::scratch("frames_nowhere") / "a_file";
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << "not a directory";
+  PngFrameRecorder rec((file / "frames").string(), 200, 150, "t");
+  try {
+    for (int i = 0; i < 8; ++i) rec.frame(small_frame());
+    rec.finish();
+    FAIL() << "the recording went through";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("a_file/frames"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Render, RunWritesFramesOnlyWhenAsked) {
   const std::string bin = HEXSWARM_BINARY, scenario = std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/paper_fig4.yaml";
   const fs::path with = testing::scratch("with_frames");

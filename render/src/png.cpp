@@ -46,19 +46,10 @@ void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, i
 }
 
 PngSequence::PngSequence(std::string dir, std::size_t queue)
-    : dir_(std::move(dir)), capacity_(queue), worker_([this] { work(); }) {}
-
-PngSequence::~PngSequence() {
-  {
-    std::lock_guard<std::mutex> g(lock_);
-    closing_ = true;
-  }
-  changed_.notify_all();
-  worker_.join();
-}
+    : dir_(std::move(dir)), encoder_(queue, [this](Job& job) { write(job); }) {}
 
 std::vector<std::uint8_t> PngSequence::buffer() {
-  std::lock_guard<std::mutex> g(lock_);
+  std::lock_guard<std::mutex> g(spare_lock_);
   if (spare_.empty()) return {};
   std::vector<std::uint8_t> b = std::move(spare_.back());
   spare_.pop_back();
@@ -66,46 +57,15 @@ std::vector<std::uint8_t> PngSequence::buffer() {
 }
 
 void PngSequence::push(std::vector<std::uint8_t> rgba, int width, int height) {
-  std::unique_lock<std::mutex> g(lock_);
-  changed_.wait(g, [this] { return jobs_.size() < capacity_ || failure_; });
-  if (failure_) std::rethrow_exception(failure_);
-  jobs_.push_back({next_++, width, height, std::move(rgba)});
-  changed_.notify_all();
+  encoder_.push({next_++, width, height, std::move(rgba)});
 }
 
-void PngSequence::finish() {
-  std::unique_lock<std::mutex> g(lock_);
-  changed_.wait(g, [this] { return (jobs_.empty() && busy_ == 0) || failure_; });
-  if (failure_) std::rethrow_exception(failure_);
-}
-
-void PngSequence::work() {
-  for (;;) {
-    Job job;
-    {
-      std::unique_lock<std::mutex> g(lock_);
-      changed_.wait(g, [this] { return !jobs_.empty() || closing_; });
-      if (jobs_.empty()) return;
-      job = std::move(jobs_.front());
-      jobs_.pop_front();
-      ++busy_;
-    }
-    changed_.notify_all();
-    char name[32];
-    std::snprintf(name, sizeof name, "/frame_%06d.png", job.index);
-    try {
-      write_png(dir_ + name, job.rgba, job.width, job.height);
-    } catch (...) {
-      std::lock_guard<std::mutex> g(lock_);
-      if (!failure_) failure_ = std::current_exception();
-    }
-    {
-      std::lock_guard<std::mutex> g(lock_);
-      --busy_;
-      spare_.push_back(std::move(job.rgba));
-    }
-    changed_.notify_all();
-  }
+void PngSequence::write(Job& job) {
+  char name[32];
+  std::snprintf(name, sizeof name, "/frame_%06d.png", job.index);
+  write_png(dir_ + name, job.rgba, job.width, job.height);
+  std::lock_guard<std::mutex> g(spare_lock_);
+  spare_.push_back(std::move(job.rgba));
 }
 
 }  // namespace hexswarm::render

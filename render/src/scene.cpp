@@ -457,22 +457,14 @@ void draw_frame(Canvas& canvas, const Frame& f, const std::string& title, bool c
 }
 
 PngFrameRecorder::PngFrameRecorder(const std::string& dir, int width, int height, std::string title, bool cell_ids)
-    : width_(width),
-      height_(height),
-      title_(std::move(title)),
+    : title_(std::move(title)),
       cell_ids_(cell_ids),
       dir_(dir),
       sequence_(dir),
-      drawer_([this] { draw_queued(); }) {}
-
-PngFrameRecorder::~PngFrameRecorder() {
-  {
-    std::lock_guard<std::mutex> g(lock_);
-    closing_ = true;
-  }
-  changed_.notify_all();
-  drawer_.join();
-}
+      // A few frames wait at most: each holds the map's cells, and the run is not to get far ahead. The
+      // canvas is made on the drawing thread: a GL context is current on the thread that made it.
+      drawing_(
+          4, [this](Frame& f) { draw(f); }, [this, width, height] { canvas_ = make_offscreen_canvas(width, height); }) {}
 
 void PngFrameRecorder::frame(const Frame& f) {
   if (times_.empty()) times_ = f.seconds >= 0 ? "frame,time,seconds\n" : "frame,time\n";
@@ -483,55 +475,20 @@ void PngFrameRecorder::frame(const Frame& f) {
     times_ += seconds;
   }
   times_ += "\n";
-  // A few frames wait at most: each holds the map's cells, and the run is not to get far ahead.
-  constexpr std::size_t kWaiting = 4;
-  std::unique_lock<std::mutex> g(lock_);
-  changed_.wait(g, [this] { return waiting_.size() < kWaiting || failure_; });
-  if (failure_) std::rethrow_exception(failure_);
-  waiting_.push_back(f);
-  waiting_.back().knowledge = nullptr;  // valid only during this call; frames draw no beliefs
-  changed_.notify_all();
+  Frame copy = f;
+  copy.knowledge = nullptr;  // valid only during this call; frames draw no beliefs
+  drawing_.push(std::move(copy));
 }
 
-void PngFrameRecorder::draw_queued() {
-  try {
-    // Made on this thread: a GL context is current on the thread that made it.
-    const std::unique_ptr<Canvas> canvas = make_offscreen_canvas(width_, height_);
-    for (;;) {
-      Frame f;
-      {
-        std::unique_lock<std::mutex> g(lock_);
-        changed_.wait(g, [this] { return !waiting_.empty() || closing_; });
-        if (waiting_.empty()) return;
-        f = std::move(waiting_.front());
-        waiting_.pop_front();
-        drawing_ = true;
-      }
-      changed_.notify_all();
-      draw_frame(*canvas, f, title_, cell_ids_);
-      std::vector<std::uint8_t> pixels = sequence_.buffer();
-      canvas->read(pixels);
-      sequence_.push(std::move(pixels), canvas->width(), canvas->height());
-      {
-        std::lock_guard<std::mutex> g(lock_);
-        drawing_ = false;
-      }
-      changed_.notify_all();
-    }
-  } catch (...) {
-    std::lock_guard<std::mutex> g(lock_);
-    failure_ = std::current_exception();
-    drawing_ = false;
-    changed_.notify_all();
-  }
+void PngFrameRecorder::draw(Frame& f) {
+  draw_frame(*canvas_, f, title_, cell_ids_);
+  std::vector<std::uint8_t> pixels = sequence_.buffer();
+  canvas_->read(pixels);
+  sequence_.push(std::move(pixels), canvas_->width(), canvas_->height());
 }
 
 int PngFrameRecorder::finish() {
-  {
-    std::unique_lock<std::mutex> g(lock_);
-    changed_.wait(g, [this] { return (waiting_.empty() && !drawing_) || failure_; });
-    if (failure_) std::rethrow_exception(failure_);
-  }
+  drawing_.finish();
   sequence_.finish();
   const std::string path = dir_ + "/frames.csv";
   std::FILE* out = std::fopen(path.c_str(), "wb");

@@ -2,14 +2,12 @@
 // PNG files (RGB) from RGBA rows. Encoding is the slow part of producing frames (measured on a 2-core VM:
 // libpng at level 1 without filtering about 4.5 ms at 1280 x 720, stb 17-43 ms), so a sequence is
 // encoded on a worker thread while the next frame is drawn.
-#include <condition_variable>
 #include <cstdint>
-#include <deque>
-#include <exception>
 #include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
+
+#include "hexswarm/render/work_queue.hpp"
 
 namespace hexswarm::render {
 
@@ -23,37 +21,28 @@ class PngSequence {
  public:
   // Writes DIR/frame_NNNNNN.png, NNNNNN counting from 0. At most `queue` frames wait for the encoder.
   explicit PngSequence(std::string dir, std::size_t queue = 4);
-  ~PngSequence();
-  PngSequence(const PngSequence&) = delete;
-  PngSequence& operator=(const PngSequence&) = delete;
 
   // A buffer for the next frame's pixels: one the encoder is done with, of the last frame's size, when
   // there is one. Frames are megabytes; a fresh allocation each would be paid in page faults.
   std::vector<std::uint8_t> buffer();
   void push(std::vector<std::uint8_t> rgba, int width, int height);
   // Waits for every queued frame; rethrows the first encoding failure.
-  void finish();
+  void finish() { encoder_.finish(); }
   int written() const { return next_; }
 
  private:
   struct Job {
-    int index;
-    int width, height;
+    int index = 0;
+    int width = 0, height = 0;
     std::vector<std::uint8_t> rgba;
   };
-  void work();
+  void write(Job& job);
 
   std::string dir_;
-  std::size_t capacity_;
   int next_ = 0;
-  std::mutex lock_;
-  std::condition_variable changed_;
-  std::deque<Job> jobs_;
+  std::mutex spare_lock_;
   std::vector<std::vector<std::uint8_t>> spare_;  // buffers encoded and free again
-  bool closing_ = false;
-  int busy_ = 0;
-  std::exception_ptr failure_;
-  std::thread worker_;
+  WorkQueue<Job> encoder_;                        // last: its thread uses the members above
 };
 
 }  // namespace hexswarm::render

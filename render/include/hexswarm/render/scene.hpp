@@ -1,17 +1,13 @@
 #pragma once
 // Drawing the hex map, the robots, their radio links and a text overlay; and the recorder that turns
 // the executor's frames into a PNG sequence.
-#include <condition_variable>
-#include <deque>
-#include <exception>
 #include <memory>
-#include <mutex>
 #include <string>
-#include <thread>
 
 #include "hexswarm/api/frame.hpp"
 #include "hexswarm/render/canvas.hpp"
 #include "hexswarm/render/png.hpp"
+#include "hexswarm/render/work_queue.hpp"
 
 namespace hexswarm::render {
 
@@ -60,7 +56,6 @@ void draw_frame(Canvas& canvas, const Frame& frame, const std::string& title, bo
 class PngFrameRecorder final : public FrameSink {
  public:
   PngFrameRecorder(const std::string& dir, int width, int height, std::string title, bool cell_ids = false);
-  ~PngFrameRecorder() override;
   PngFrameRecorder(const PngFrameRecorder&) = delete;
   PngFrameRecorder& operator=(const PngFrameRecorder&) = delete;
   // Queues the frame; rethrows the first failure to draw or encode one (a canvas that cannot be made).
@@ -70,23 +65,16 @@ class PngFrameRecorder final : public FrameSink {
   int finish();
 
  private:
-  void draw_queued();  // the drawing thread
+  void draw(Frame& f);  // on the drawing thread
 
-  int width_;
-  int height_;
   std::string title_;
   bool cell_ids_;
   std::string dir_;
   std::string times_;  // frames.csv: each frame's time in grid steps (and seconds at the motion level)
   int queued_ = 0;     // frames handed over so far: the next one's number
+  std::unique_ptr<Canvas> canvas_;  // made on the drawing thread, and used only there
   PngSequence sequence_;
-  std::mutex lock_;
-  std::condition_variable changed_;
-  std::deque<Frame> waiting_;  // copies of the frames handed over, not drawn yet
-  bool drawing_ = false;
-  bool closing_ = false;
-  std::exception_ptr failure_;
-  std::thread drawer_;
+  WorkQueue<Frame> drawing_;  // last: its thread uses the members above
 };
 
 }  // namespace hexswarm::render
