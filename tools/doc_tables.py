@@ -34,6 +34,12 @@ def read(path):
         return list(csv.reader(f))
 
 
+def records(path):
+    """The CSV's rows as dicts by its header."""
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
 def markdown(header, rows):
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     lines += ["| " + " | ".join(row) + " |" for row in rows]
@@ -51,7 +57,7 @@ def number(text):
 
 
 def growth_table(path):
-    rows = list(csv.DictReader(open(path, newline="")))
+    rows = records(path)
     # The belief-object count is left out when no row has it (one belief for all under global sharing).
     objects = any(r["max_belief_objects"] for r in rows)
     # Files from before the connectivity columns have none.
@@ -76,7 +82,7 @@ def motion_census_table(path):
     step in the same run and over Box2D's step alone (the one-thread, latency-0 median of the same robots
     and share standing)."""
     groups = defaultdict(list)
-    for r in csv.DictReader(open(path, newline="")):
+    for r in records(path):
         groups[(int(r["robots"]), float(r["standing"]), int(r["threads"]), int(r["actuation_latency"]))].append(r)
 
     def median(rs, key):
@@ -102,7 +108,7 @@ def crowd_validation_table(path):
     """studies/crowd/validate.sh's rows summed over rubble densities and strategies, per robot radius and
     robots per cell; escapes and make-room steps apart for each actuation latency."""
     groups = defaultdict(list)
-    for r in csv.DictReader(open(path, newline="")):
+    for r in records(path):
         groups[(r["robot_radius"], r["robots_per_cell"])].append(r)
 
     def total(rs, key, latency=None):
@@ -127,7 +133,7 @@ def crowding_table(path):
     """studies/crowd/crowding.sh's rows: motion / grid per robots per cell and rubble, one column per
     strategy, and parallel alignment's transit and escapes."""
     by = defaultdict(dict)
-    for r in csv.DictReader(open(path, newline="")):
+    for r in records(path):
         by[(r["rubble_density"], r["robots_per_cell"])][r["strategy"]] = r
     strategies = ["gebea", "frontier", "cohesive", "parallel_alignment"]
     header = ["robots per cell", "rubble", "gebea", "frontier", "cohesive", "parallel alignment",
@@ -146,7 +152,7 @@ def rcrs_motion_table(path):
     faults, the smallest clearance, the completion in grid steps at each level (the motion level's
     completion_seconds / seconds_per_step) and the paired ratio motion / grid."""
     runs = defaultdict(dict)  # strategy -> level -> seed -> row
-    for r in csv.DictReader(open(path, newline="")):
+    for r in records(path):
         runs[r["strategy"]].setdefault(r["level"], {})[r["seed"]] = r
     header = ["strategy", "motion runs completed", "contacts (robot, obstacle, wall)", "faults", "min clearance (m)",
               "grid steps, grid", "grid steps, motion", "motion / grid (paired)"]
@@ -182,7 +188,7 @@ def radio_census_table(path):
     header = ["robots, map, ticks", "radio", "build", "wall (s)", "peak (MiB)", "messages", "deliveries",
               "entries received", "beliefs copied", "merges", "peak in flight"]
     body = []
-    for r in csv.DictReader(open(path, newline="")):
+    for r in records(path):
         ticks = "whole run" if r["ticks"] == "0" else f"first {r['ticks']} ticks"
         body.append([f"{int(r['robots']):,}, {r['width']} x {r['width']}, {ticks}", f"`{r['settings']}`", r["build"],
                      r["wall_s"], r["peak_rss_mib"]] +
@@ -193,7 +199,7 @@ def radio_census_table(path):
 
 def columns_table(path, columns):
     """One table row per CSV row; columns: (header, the cell made of the CSV row) in order."""
-    rows = list(csv.DictReader(open(path, newline="")))
+    rows = records(path)
     return markdown([h for h, _ in columns], [[cell(r) for _, cell in columns] for r in rows])
 
 
@@ -236,7 +242,7 @@ def radio_growth_table(path):
     columns = list(dict.fromkeys(label for _, label in settings))
     label_of = dict(settings)
     cases = {}
-    for r in csv.DictReader(open(path, newline="")):
+    for r in records(path):
         case = cases.setdefault((r["robots"], r["width"], r["ticks"]), {})
         case[label_of[r["settings"]]] = r
     body = []
@@ -267,17 +273,16 @@ def render(path, kind="rows"):
     return KINDS[kind](path)
 
 
-def tables(doc):
-    """(marker line index, first and past-last line index of the table after it, CSV, kind) per marker."""
-    lines = doc.splitlines(keepends=True)
+def tables(lines):
+    """(first and past-last line index of the table, its CSV, its kind) for each marker in the lines."""
     for i, line in enumerate(lines):
         m = MARKER.match(line.strip())
         if not m:
             continue
-        start = end = i + 1
+        end = i + 1
         while end < len(lines) and lines[end].startswith("|"):
             end += 1
-        yield lines, start, end, m.group(1), m.group(2) or "rows"
+        yield i + 1, end, m.group(1), m.group(2) or "rows"
 
 
 def write_csv(path, header, rows):
@@ -295,28 +300,27 @@ def main(args):
     if args[0] not in ("--check", "--write"):
         sys.stdout.write(render(args[0], *args[1:2]))
         return 0
-    problems = []
+    missing, stale = [], []
     for name in args[1:]:
         doc = open(name).read()
-        out, at = [], 0
         lines = doc.splitlines(keepends=True)
-        for _, start, end, source, kind in tables(doc):
+        out, at = [], 0
+        for start, end, source, kind in tables(lines):
             path = ROOT / source
             if not path.exists():
-                problems.append(f"{name}:{start}: the table's data {source} does not exist")
+                missing.append(f"{name}:{start}: the table's data {source} does not exist")
                 continue
             table = render(path, kind)
             if "".join(lines[start:end]) != table:
-                problems.append(f"{name}:{start}: the table is not {source}'s ({kind}); "
-                                f"tools/doc_tables.py --write {name} remakes it")
+                stale.append(f"{name}:{start}: the table is not {source}'s ({kind}); "
+                             f"tools/doc_tables.py --write {name} remakes it")
             out += lines[at:start] + [table]
             at = end
         out += lines[at:]
         if args[0] == "--write" and "".join(out) != doc:
             open(name, "w").write("".join(out))
             print(f"{name}: tables rewritten")
-    if args[0] == "--write":
-        problems = [p for p in problems if "does not exist" in p]
+    problems = missing + (stale if args[0] == "--check" else [])
     print("\n".join(problems) or f"doc tables: each is its data's rendering ({len(args) - 1} docs)")
     return 1 if problems else 0
 

@@ -354,13 +354,15 @@ void legend_line(Canvas& canvas, std::vector<Vec2>& sv, std::vector<Rgb>& scs, f
   }
 }
 
-std::vector<LegendEntry> task_entries() {
+// The tasks' states, the first named with `first_prefix` (the group's name where no heading says it).
+std::vector<LegendEntry> task_entries(const char* first_prefix) {
   std::vector<LegendEntry> entries;
-  for (const auto& [label, state] : {std::pair{"task hidden", TaskState::Hidden},
+  for (const auto& [label, state] : {std::pair{"hidden", TaskState::Hidden},
                                      {"found", TaskState::Found},
                                      {"solved", TaskState::Solved},
                                      {"unsolvable", TaskState::Unsolvable}})
-    entries.push_back({label, palette::task(state), false, state == TaskState::Unsolvable});
+    entries.push_back({(state == TaskState::Hidden ? first_prefix : "") + std::string(label), palette::task(state), false,
+                       state == TaskState::Unsolvable});
   return entries;
 }
 
@@ -389,10 +391,7 @@ void draw_compact_legend(Canvas& canvas, const Frame& f) {
   if (!f.rubble.empty()) places.push_back({"rubble", palette::rubble, false, false});
   if (!f.tasks.empty()) {
     places.push_back({"   tasks", {}, false, false, true});
-    for (LegendEntry e : task_entries()) {
-      if (e.label == "task hidden") e.label = "hidden";
-      places.push_back(e);
-    }
+    for (const LegendEntry& e : task_entries("")) places.push_back(e);
   }
   legend_line(canvas, sv, scs, 26, places);
   std::vector<LegendEntry> robots = {{"robots", {}, false, false, true},
@@ -432,7 +431,7 @@ void draw_legend(Canvas& canvas, const Frame& f) {
     for (std::size_t g = 0; g < f.groups.size(); ++g)
       third.push_back({"type " + f.groups[g], palette::group(static_cast<int>(g)), true, false});
   if (!f.tasks.empty()) {
-    for (const LegendEntry& e : task_entries()) third.push_back(e);
+    for (const LegendEntry& e : task_entries("task ")) third.push_back(e);
     for (const LegendEntry& e : period_entries("period ")) third.push_back(e);
   }
   legend_line(canvas, sv, scs, 44, third);
