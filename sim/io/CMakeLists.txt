@@ -6,6 +6,7 @@ add_library(hexswarm_io
   src/plan.cpp
   src/gather.cpp
   src/rcrs_files.cpp
+  src/hex_overlay.cpp
   src/rcrs_import.cpp
   src/scenario_text.cpp)
 add_library(hexswarm::io ALIAS hexswarm_io)

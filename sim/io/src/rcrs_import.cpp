@@ -8,15 +8,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <filesystem>
 #include <limits>
 #include <map>
-#include <numbers>
 #include <iomanip>
 #include <sstream>
 
-#include "hexswarm/core/metric_layout.hpp"
+#include "hex_overlay.hpp"
 #include "rcrs_files.hpp"
 
 namespace bg = boost::geometry;
@@ -33,46 +31,46 @@ using rcrs::AreaKind;
 // A site holds the task's cell and its six neighbours.
 constexpr int kSiteCells = 7;
 
-// The grid over the map: cell (0, 0)'s centre half a cell in from the map's north-west corner (so that
-// no centre falls on the outline of the map's outermost areas), row 0 along the north edge (the map's y
-// points north; a row number grows southwards).
+MapBounds city_bounds(const rcrs::City& city, const std::optional<MapWindow>& clip) {
+  MapBounds b{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+              std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest()};
+  for (const rcrs::Area& a : city.areas)
+    for (const rcrs::Point& p : a.ring) {
+      b.min_x = std::min(b.min_x, p.x), b.max_x = std::max(b.max_x, p.x);
+      b.min_y = std::min(b.min_y, p.y), b.max_y = std::max(b.max_y, p.y);
+    }
+  if (clip) {
+    b.min_x = std::max(b.min_x, clip->x0), b.max_x = std::min(b.max_x, clip->x1);
+    b.min_y = std::max(b.min_y, clip->y0), b.max_y = std::min(b.max_y, clip->y1);
+  }
+  return b;
+}
+
+// The grid over the city (hex_overlay.hpp), in Boost.Geometry's terms for the areas' polygons.
 class Overlay {
  public:
   Overlay(const rcrs::City& city, double cell, const std::optional<MapWindow>& clip)
-      : layout_(cell / std::numbers::sqrt3) {
-    min_x_ = min_y_ = std::numeric_limits<double>::max();
-    max_x_ = max_y_ = std::numeric_limits<double>::lowest();
-    for (const rcrs::Area& a : city.areas)
-      for (const rcrs::Point& p : a.ring) {
-        min_x_ = std::min(min_x_, p.x), max_x_ = std::max(max_x_, p.x);
-        min_y_ = std::min(min_y_, p.y), max_y_ = std::max(max_y_, p.y);
-      }
-    if (clip) {
-      min_x_ = std::max(min_x_, clip->x0), max_x_ = std::min(max_x_, clip->x1);
-      min_y_ = std::max(min_y_, clip->y0), max_y_ = std::min(max_y_, clip->y1);
-    }
-    inset_ = cell / 2;
-    // Every column and row whose first centre lies on the map; the hexagons of the last reach past its edge.
-    width_ = std::max(1, static_cast<int>(std::floor((max_x_ - min_x_ - inset_) / cell)) + 1);
-    height_ = std::max(1, static_cast<int>(std::floor((max_y_ - min_y_ - inset_) / (1.5 * layout_.cell_radius()))) + 1);
+      : hex_(city_bounds(city, clip), cell) {}
+  int width() const { return hex_.width(); }
+  int height() const { return hex_.height(); }
+  Box bounds() const {
+    const MapBounds& b = hex_.bounds();
+    return {{b.min_x, b.min_y}, {b.max_x, b.max_y}};
   }
-  int width() const { return width_; }
-  int height() const { return height_; }
-  Box bounds() const { return {{min_x_, min_y_}, {max_x_, max_y_}}; }
-  P to_map(const Eigen::Vector2d& v) const { return {min_x_ + inset_ + v.x(), max_y_ - inset_ - v.y()}; }
-  P centre(Offset o) const { return to_map(layout_.centre(o)); }
+  P centre(Offset o) const {
+    const Eigen::Vector2d c = hex_.centre(o);
+    return {c.x(), c.y()};
+  }
   Polygon hexagon(Offset o) const {
     Polygon h;
-    for (const Eigen::Vector2d& c : layout_.corners(o)) h.outer().push_back(to_map(c));
+    for (const Eigen::Vector2d& c : hex_.corners(o)) h.outer().push_back({c.x(), c.y()});
     h.outer().push_back(h.outer().front());
     bg::correct(h);
     return h;
   }
 
  private:
-  MetricLayout layout_;
-  double min_x_, max_x_, min_y_, max_y_, inset_;
-  int width_ = 0, height_ = 0;
+  HexOverlay hex_;
 };
 
 Polygon to_polygon(const rcrs::Area& a) {
@@ -152,6 +150,11 @@ class Importer {
       // user is told to add one.
       out_.notes.push_back("no agents were placed: give the scenario a robots: section before running it");
     }
+    out_.summary.push_back("Areas: " + std::to_string(out_.buildings) + " buildings, " + std::to_string(out_.roads) +
+                           " roads, " + std::to_string(out_.spaces) + " spaces. Cells: " +
+                           std::to_string(out_.road_cells) + " road, " + std::to_string(out_.building_cells) +
+                           " building, " + std::to_string(out_.blocked_cells) + " blocked (" +
+                           std::to_string(out_.dropped_cells) + " of them cut off).");
     return std::move(out_);
   }
 
@@ -222,27 +225,14 @@ class Importer {
 
   // Passable cells not connected to the largest part are dropped (blocked): no robot could reach them.
   void keep_largest_part() {
-    std::vector<int> part(map_.cell_count(), -1);
-    std::vector<int> sizes;
-    std::array<CellId, 6> nb{};
-    for (CellId s = 0; s < map_.cell_count(); ++s) {
-      if (!passable(s) || part[s] >= 0) continue;
-      const int id = static_cast<int>(sizes.size());
-      sizes.push_back(0);
-      std::deque<CellId> todo{s};
-      part[s] = id;
-      while (!todo.empty()) {
-        const CellId c = todo.front();
-        todo.pop_front();
-        ++sizes[id];
-        const int k = map_.neighbours(c, nb);
-        for (int i = 0; i < k; ++i)
-          if (passable(nb[i]) && part[nb[i]] < 0) part[nb[i]] = id, todo.push_back(nb[i]);
-      }
-    }
+    std::vector<char> open(static_cast<std::size_t>(map_.cell_count()));
+    for (CellId c = 0; c < map_.cell_count(); ++c) open[c] = passable(c);
+    const Parts parts = connected_parts(map_, open);
+    const std::vector<int>& part = parts.part;
+    const std::vector<int>& sizes = parts.sizes;
     if (sizes.empty()) throw ImportError(city_.path + ": error: no cell centre lies in a road, space or building at --cell " +
                                          std::to_string(o_.cell) + "; try a smaller cell");
-    const int largest = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+    const int largest = parts.largest;
     int dropped_buildings = 0;
     std::vector<P> first_cell(sizes.size(), P(0, 0));  // where each part starts (its lowest cell id)
     std::vector<bool> seen(sizes.size(), false);

@@ -1,10 +1,10 @@
-// The imported city as a scenario file (docs/scenario-keys.md): flow-style lists so that a city of a
+// An imported map as a scenario file (docs/scenario-keys.md): flow-style lists so that a city of a
 // hundred robots and tasks stays readable, the terrain as its rows of characters.
 #include <iomanip>
 #include <numbers>
 #include <sstream>
 
-#include "hexswarm/io/rcrs_import.hpp"
+#include "hexswarm/io/imported_map.hpp"
 
 namespace hexswarm {
 namespace {
@@ -16,15 +16,13 @@ std::string symbol_key(char c) { return std::string("'") + c + "'"; }
 
 }  // namespace
 
-std::string scenario_text(const RcrsImport& city, const std::vector<std::string>& provenance) {
+std::string scenario_text(const ImportedMap& city, const std::vector<std::string>& provenance) {
   std::ostringstream os;
   for (const std::string& line : provenance) os << "# " << line << "\n";
   os << "#\n# What the import noted:\n";
   if (city.notes.empty()) os << "#   nothing\n";
   for (const std::string& note : city.notes) os << "#   " << note << "\n";
-  os << "# Areas: " << city.buildings << " buildings, " << city.roads << " roads, " << city.spaces << " spaces. Cells: "
-     << city.road_cells << " road, " << city.building_cells << " building, " << city.blocked_cells << " blocked ("
-     << city.dropped_cells << " of them cut off).\n";
+  for (const std::string& line : city.summary) os << "# " << line << "\n";
   os << "name: " << city.name << "\n";
   os << "map:\n  width: " << city.width << "\n  height: " << city.height << "\n  terrain:\n    legend:\n";
   for (const TerrainClass& t : city.legend) {
@@ -39,6 +37,17 @@ std::string scenario_text(const RcrsImport& city, const std::vector<std::string>
   for (const std::string& row : city.rows) os << "      - \"" << row << "\"\n";
   // The motion level in the city's own metres: a cell's centre to its corner.
   os << "motion:\n  cell_radius: " << std::setprecision(6) << city.cell / std::numbers::sqrt3 << "\n";
+  if (city.robot_radius > 0) os << "  robot_radius: " << city.robot_radius << "\n";
+  if (!city.rubble.empty()) {
+    os << "  rubble: [";
+    for (std::size_t i = 0; i < city.rubble.size(); ++i) os << (i ? ", " : "") << cell(city.rubble[i]);
+    os << "]\n";
+  }
+  if (!city.obstacles.empty()) {
+    os << "  obstacles:\n";
+    for (const MotionBox& b : city.obstacles)
+      os << "    - [" << b[0] << ", " << b[1] << ", " << b[2] << ", " << b[3] << "]\n";
+  }
   if (!city.groups.empty()) {
     os << "robots:\n";
     if (!city.team_start.empty()) os << "  start: " << city.team_start << "\n  groups:\n";

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hexswarm/core/hex.hpp"
+#include "hexswarm/io/imported_map.hpp"
 
 namespace hexswarm {
 
@@ -35,57 +36,14 @@ struct RcrsOptions {
   int fire_crew = 2;                   // fire brigades a fire needs (at most the team's)
 };
 
-// One character class of the terrain: the cells drawn with `symbol`.
-struct TerrainClass {
-  char symbol;
-  bool blocked = false;
-  int min = 1;  // explore-time range, unless blocked
-  int max = 1;
-  std::string meaning;  // for the legend's comment: "road or open area", "building, floor area ..."
-};
-
-struct ImportedGroup {
-  std::string type;            // fire_brigade, police_force, ambulance_team
-  int count = 0;
-  std::vector<Offset> start;   // one distinct cell per robot; empty with a team start mode
-};
-
-struct ImportedTask {
-  Offset cell;
-  std::vector<std::pair<std::string, int>> needs;
-  int duration = 1;
-  std::string origin;  // "3 civilians and a fire in building 1234"
-};
-
-struct RcrsImport {
-  std::string name;
-  double cell = 10.0;  // m between neighbouring cell centres, for the motion level's cell_radius
-  int width = 0;
-  int height = 0;
-  std::vector<TerrainClass> legend;
-  std::vector<std::string> rows;  // row 0 (north) first, one character per cell
-  std::vector<ImportedGroup> groups;
-  std::string team_start;  // line, corner or center: the whole team's start; empty: the groups' cells
-  std::vector<ImportedTask> tasks;
-  // What the import changed, dropped or did not understand, one line each (also written to the file).
-  std::vector<std::string> notes;
+struct RcrsImport : ImportedMap {
   // Counts for the report.
   int buildings = 0, roads = 0, spaces = 0;
   int road_cells = 0, building_cells = 0, blocked_cells = 0, dropped_cells = 0;
 };
 
-// A malformed or unusable input; the message is the whole line, `FILE:LINE: error: ...`.
-class ImportError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 // Reads the map (and the scenario, when `scenario_path` is not empty) and lays the grid over them.
 // Throws ImportError.
 RcrsImport import_rcrs(const std::string& gml_path, const std::string& scenario_path, const RcrsOptions& options);
-
-// The scenario file: a comment block naming the sources, the licence notice and what the import noted,
-// then the keys. `provenance` lines go into the comment block as they are.
-std::string scenario_text(const RcrsImport& city, const std::vector<std::string>& provenance);
 
 }  // namespace hexswarm
