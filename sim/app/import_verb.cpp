@@ -1,8 +1,10 @@
-// `hexswarm import rcrs MAP.gml`: a RoboCup Rescue city as a scenario file (docs/rcrs.md).
+// `hexswarm import rcrs MAP.gml`: a RoboCup Rescue city as a scenario file (docs/rcrs.md); `hexswarm
+// import map FILE`: a ROS occupancy grid, a MovingAI map or an image as one (docs/maps.md).
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <sstream>
 
 #include "hexswarm/usecases/import.hpp"
 #include "verbs.hpp"
@@ -10,10 +12,16 @@
 namespace hexswarm::app {
 namespace {
 
-// The comment block's first lines: how the file was made, from which files, and under which licence.
-std::vector<std::string> made_by(const usecases::RcrsRequest& a, const std::vector<std::string>& argv) {
+// The command as typed, for the scenario's comment block.
+std::string command_line(const std::vector<std::string>& argv) {
   std::string command = "hexswarm";
   for (std::size_t i = 1; i < argv.size(); ++i) command += " " + argv[i];
+  return command;
+}
+
+// The comment block's first lines: how the file was made, from which files, and under which licence.
+std::vector<std::string> made_by(const usecases::RcrsRequest& a, const std::vector<std::string>& argv) {
+  const std::string command = command_line(argv);
   auto file = [](const std::string& path) {
     std::error_code ec;
     const auto size = std::filesystem::file_size(path, ec);
@@ -47,9 +55,109 @@ int run(const usecases::RcrsRequest& a) {
   return 0;
 }
 
+int run_map(const usecases::MapRequest& a) {
+  const usecases::ImportedOccupancy imported = usecases::import_occupancy_map(registry(), a);
+  const MapImport& m = imported.map;
+  for (const std::string& note : m.notes) std::cerr << "import: " << note << "\n";
+  std::cerr << "import: " << m.name << ": " << m.pixel_width << " x " << m.pixel_height << " pixels at "
+            << m.resolution << " m, " << m.width << " x " << m.height << " cells (" << m.free_cells << " passable, "
+            << m.blocked_cells << " blocked), " << m.obstacles.size() << " obstacle boxes\n";
+  if (a.out.empty())
+    std::cout << imported.text;
+  else
+    std::cerr << "wrote " << a.out << "\n";
+  return 0;
+}
+
+// The map importer's options, beside the city importer's.
+CLI::App* add_map(CLI::App* import, usecases::MapRequest& a) {
+  CLI::App* map = import->add_subcommand("map", "a ROS occupancy grid, a MovingAI map or an image as a scenario file");
+  map->add_option("FILE", a.map, "the map: a ROS map .yaml (beside its image), a MovingAI .map, or a PNG/PGM image")
+      ->required();
+  const std::map<std::string, MapFormat> formats = {
+      {"ros", MapFormat::Ros}, {"movingai", MapFormat::MovingAi}, {"image", MapFormat::Image}};
+  map->add_option_function<MapFormat>("--format", [&a](const MapFormat& f) { a.options.format = f; },
+                                      "what FILE is (default: .yaml ros, .map movingai, anything else an image)")
+      ->transform(CLI::CheckedTransformer(formats).description(""))
+      ->type_name("ros|movingai|image");
+  map->add_option("--cell", a.options.cell, "metres between neighbouring cell centres")
+      ->check(CLI::Range(0.01, 10000.0))
+      ->capture_default_str();
+  map->add_option("--resolution", a.options.resolution,
+                  "metres a pixel stands for: required for an image, 1 for a MovingAI map by default")
+      ->check(CLI::Range(1e-6, 1e6));
+  map->add_option_function<std::vector<double>>(
+         "--clip", [&a](const std::vector<double>& w) { a.options.clip = MapWindow{w[0], w[1], w[2], w[3]}; },
+         "only this window of the map, X0,Y0,X1,Y1 in its own metres (y up)")
+      ->delimiter(',')
+      ->expected(4);
+  map->add_option("--free-fraction", a.options.free_fraction, "share of a cell's hexagon that must be free")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  const std::map<std::string, UnknownAs> unknowns = {{"blocked", UnknownAs::Blocked}, {"rubble", UnknownAs::Rubble}};
+  map->add_option("--unknown", a.options.unknown,
+                  "ROS's unknown pixels: blocked, or free ground with rubble at the motion level")
+      ->transform(CLI::CheckedTransformer(unknowns).description(""))
+      ->type_name("blocked|rubble")
+      ->default_str("blocked");
+  const std::map<std::string, SlowTerrain> slows = {
+      {"movingai", SlowTerrain::MovingAi}, {"slow", SlowTerrain::Slow}, {"blocked", SlowTerrain::Blocked}};
+  map->add_option("--slow-terrain", a.options.slow,
+                  "MovingAI's trees, swamp and water: as its benchmarks (trees and water blocked, swamp slow), all "
+                  "slow, or all blocked")
+      ->transform(CLI::CheckedTransformer(slows).description(""))
+      ->type_name("movingai|slow|blocked")
+      ->default_str("movingai");
+  map->add_option_function<std::vector<int>>(
+         "--explore-time",
+         [&a](const std::vector<int>& t) {
+           if (t[0] < 1 || t[0] > t[1]) throw CLI::ValidationError("--explore-time", "needs 1 <= MIN <= MAX");
+           a.options.explore_min = t[0], a.options.explore_max = t[1];
+         },
+         "grid steps to explore a free cell, MIN,MAX (default 1,30, the paper's)")
+      ->delimiter(',')
+      ->expected(2);
+  map->add_option("--slow-factor", a.options.slow_factor, "how many times as long a slow cell takes to explore")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  map->add_option_function<std::string>(
+         "--start",
+         [&a](const std::string& s) {
+           static const std::map<std::string, MapStart> modes = {{"corner", MapStart::Corner},
+                                                                 {"line", MapStart::Line},
+                                                                 {"center", MapStart::Center},
+                                                                 {"origin", MapStart::Origin}};
+           if (const auto it = modes.find(s); it != modes.end()) {
+             a.options.start = it->second;
+             return;
+           }
+           std::istringstream in(s);
+           char comma = 0;
+           if (!(in >> a.options.pixel_col >> comma >> a.options.pixel_row) || comma != ',' || !in.eof())
+             throw CLI::ValidationError("--start", "expected corner, line, center, origin or a pixel COL,ROW, not " + s);
+           a.options.start = MapStart::Pixel;
+         },
+         "the team's start: corner, line or center of the map, its origin, or around the pixel COL,ROW (row 0 the "
+         "top)")
+      ->type_name("corner|line|center|origin|COL,ROW")
+      ->default_str("corner");
+  map->add_option_function<std::string>(
+         "--scen",
+         [&a](const std::string& f) {
+           a.options.scen = f;
+           a.options.start = MapStart::Scen;
+         },
+         "a MovingAI .scen file: the team starts around its first start")
+      ->type_name("FILE.scen");
+  map->add_option("--robots", a.options.robots, "robots in the team")->check(CLI::Range(1, 1000000))->capture_default_str();
+  map->add_option("--name", a.name, "the scenario's name (default: the file's name without its extension)");
+  map->add_option("--out", a.out, "the scenario file to write (default: standard output)")->type_name("FILE.yaml");
+  return map;
+}
+
 }  // namespace
 
-Verb add_import(CLI::App& app, const std::vector<std::string>& argv) {
+std::vector<Verb> add_import(CLI::App& app, const std::vector<std::string>& argv) {
   auto request = std::make_shared<usecases::RcrsRequest>();
   usecases::RcrsRequest& a = *request;
   CLI::App* import = app.add_subcommand("import", "make a scenario from another simulator's map");
@@ -100,10 +208,17 @@ Verb add_import(CLI::App& app, const std::vector<std::string>& argv) {
       ->capture_default_str();
   rcrs->add_option("--name", a.name, "the scenario's name (default: the city's folder, maps/<city>/map/map.gml)");
   rcrs->add_option("--out", a.out, "the scenario file to write (default: standard output)")->type_name("FILE.yaml");
-  return {rcrs, [request, argv] {
-            request->made_by = made_by(*request, argv);
-            return run(*request);
-          }};
+  auto map_request = std::make_shared<usecases::MapRequest>();
+  CLI::App* map = add_map(import, *map_request);
+  return {{rcrs,
+           [request, argv] {
+             request->made_by = made_by(*request, argv);
+             return run(*request);
+           }},
+          {map, [map_request, argv] {
+             map_request->made_by = {"A map laid out as hex cells, made by:", "  " + command_line(argv)};
+             return run_map(*map_request);
+           }}};
 }
 
 }  // namespace hexswarm::app

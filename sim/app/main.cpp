@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   std::vector<hs::app::Verb> verbs = {hs::app::add_run(app), hs::app::add_compare(app), hs::app::add_validate(app),
                                       hs::app::add_list(app), hs::app::add_keys(app)};
   for (hs::app::Verb& v : hs::app::add_sweep_verbs(app)) verbs.push_back(std::move(v));
-  verbs.push_back(hs::app::add_import(app, std::vector<std::string>(argv, argv + argc)));
+  for (hs::app::Verb& v : hs::app::add_import(app, std::vector<std::string>(argv, argv + argc))) verbs.push_back(v);
   verbs.push_back(hs::app::add_view(app));
   try {
     app.parse(argc, argv);

@@ -28,7 +28,7 @@ std::vector<Verb> add_sweep_verbs(CLI::App& app);  // sweep, job, gather
 Verb add_list(CLI::App& app);
 Verb add_keys(CLI::App& app);
 // `argv`: the command line as given, which the imported scenario's comment records.
-Verb add_import(CLI::App& app, const std::vector<std::string>& argv);
+std::vector<Verb> add_import(CLI::App& app, const std::vector<std::string>& argv);
 Verb add_view(CLI::App& app);
 
 // The shipped components.

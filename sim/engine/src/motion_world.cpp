@@ -72,6 +72,8 @@ std::vector<Obstacle> static_obstacles(const Scenario& s, const HexMap& map) {
     if (rubble[c] || rng.chance(s.motion.rubble_density))
       out.push_back(rubble_piece(layout, map.offset(c), s.motion, rng));
   }
+  for (const auto& [x0, y0, x1, y1] : s.motion.obstacles)
+    out.push_back({ObstacleKind::Rubble, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}});
   return out;
 }
 

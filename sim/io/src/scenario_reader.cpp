@@ -130,7 +130,10 @@ std::vector<SchemaSection> core_schema(const Registry& registry) {
       .choice("avoidance", pilots.front(), pilots, "the pilot that steers the bodies (hexswarm list)")
       .real_upto("rubble_density", 0.0, 0.0, 1.0, "chance per passable cell of a rubble piece, from the seed")
       .structured("rubble", "list of [col, row]", "[]", "cells on the map",
-                  "cells that get a rubble piece whatever the density");
+                  "cells that get a rubble piece whatever the density")
+      .structured("obstacles", "list of [x0, y0, x1, y1]", "[]", "x0 < x1, y0 < y1",
+                  "solid boxes in m, cell (0, 0)'s centre at the origin and y growing with the row number: an imported "
+                  "map's occupied ground (docs/maps.md)");
   out.push_back({"motion", std::move(motion)});
   return out;
 }
@@ -352,6 +355,16 @@ void read_motion(const Reader& rd, const YAML::Node& m, Scenario& s) {
     if (!r.IsSequence()) rd.fail(r, "motion.rubble", "expected a list of [col, row] cells");
     for (const auto& cell : r) s.motion.rubble.push_back(rd.cell(cell, "motion.rubble", s.width, s.height));
   }
+  if (const YAML::Node boxes = m["obstacles"]) {
+    if (!boxes.IsSequence()) rd.fail(boxes, "motion.obstacles", "expected a list of boxes [x0, y0, x1, y1]");
+    for (const auto& b : boxes) {
+      if (!b.IsSequence() || b.size() != 4) rd.fail(b, "motion.obstacles", "expected a box as [x0, y0, x1, y1] in m");
+      std::array<double, 4> box{};
+      for (std::size_t i = 0; i < 4; ++i) box[i] = rd.real(b[i], "motion.obstacles", -1e7, 1e7, true);
+      if (!(box[0] < box[2] && box[1] < box[3])) rd.fail(b, "motion.obstacles", "a box needs x0 < x1 and y0 < y1");
+      s.motion.obstacles.push_back(box);
+    }
+  }
   // A robot must fit beside another one inside a cell, or passing and exploring side by side is impossible.
   if (c.robot_radius > 0.25 * c.cell_radius)
     rd.fail(m["robot_radius"] ? m["robot_radius"] : m, "motion.robot_radius",
@@ -390,8 +403,8 @@ void check_drivable(const Reader& rd, const YAML::Node& m, const Scenario& s) {
              num(kMaxBody * c.cell_radius) +
              " m): a robot could not pass another one standing on a cell's centre without leaving the cell");
   // Rubble pieces sit between the lanes from a cell's centre to its neighbours', clear of them by a body.
-  if ((c.rubble_density > 0 || !c.rubble.empty()) && body > kMaxBodyInRubble * c.cell_radius)
-    fail({"rubble_density", "rubble"},
+  if ((c.rubble_density > 0 || !c.rubble.empty() || !c.obstacles.empty()) && body > kMaxBodyInRubble * c.cell_radius)
+    fail({"rubble_density", "rubble", "obstacles"},
          "rubble needs robot_radius + safety_margin (" + num(body) + " m) of at most " + num(kMaxBodyInRubble) +
              " of motion.cell_radius (" + num(kMaxBodyInRubble * c.cell_radius) +
              " m): a rubble piece would not fit between a cell's lanes");

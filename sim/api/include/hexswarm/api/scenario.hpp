@@ -1,5 +1,6 @@
 #pragma once
 // A scenario as the simulation uses it: validated and typed (scenario_reader.hpp reads it from YAML).
+#include <array>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -62,6 +63,9 @@ struct MotionConfig {
   std::string avoidance;        // the registered pilot that steers the bodies; empty: the first registered
   double rubble_density = 0.0;  // chance per passable cell of a rubble piece, from the seed
   std::vector<Offset> rubble;   // cells that get a rubble piece whatever the density
+  // Solid boxes [x0, y0, x1, y1] in the world's metres (cell (0, 0)'s centre at the origin, y growing
+  // with the row number): an imported map's occupied ground inside passable cells.
+  std::vector<std::array<double, 4>> obstacles;
 
   double step_seconds() const;  // seconds_per_step, resolved
 };

@@ -29,7 +29,8 @@ struct Obstacle {
 // Everything static: a wall hexagon on every cell of the ring just outside the map (so the free space is
 // exactly the union of the map's hexagons), a solid hexagon on every blocked cell, and the rubble.
 // Rubble pieces sit in a cell's corner sectors, clear of the lanes from its centre to its neighbours'
-// centres by a robot's width, so no passable cell is ever made unreachable.
+// centres by a robot's width, so no passable cell is ever made unreachable. An imported map's boxes
+// (motion.obstacles) count as rubble; its importer keeps them off every lane and cell's core.
 std::vector<Obstacle> static_obstacles(const Scenario& s, const HexMap& map);
 
 struct ContactCounts {

@@ -11,6 +11,11 @@
 
 namespace hexswarm {
 
+// A window of a map, in its own coordinates (m, y north).
+struct MapWindow {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
 // One character class of the terrain: the cells drawn with `symbol`.
 struct TerrainClass {
   char symbol;
@@ -51,9 +56,10 @@ struct ImportedMap {
   // What the map held and what its cells became, for the file's comment block.
   std::vector<std::string> summary;
   // The motion level's geometry beyond the cells: the robots' radius when the cells are too small for
-  // the default one (0: the default), solid boxes where the source is occupied inside passable cells,
+  // the default one and their safety margin (0: the defaults), solid boxes where the source is occupied inside passable cells,
   // and cells that get a rubble piece.
   double robot_radius = 0.0;
+  double safety_margin = 0.0;
   std::vector<MotionBox> obstacles;
   std::vector<Offset> rubble;
 };

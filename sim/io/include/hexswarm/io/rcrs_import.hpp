@@ -19,11 +19,6 @@ namespace hexswarm {
 // start modes for the whole team (parallel alignment's line, a corner, the centre).
 enum class RcrsStart { Agents, Refuges, Line, Corner, Center };
 
-// A window of the map, in its own coordinates (m, y north).
-struct MapWindow {
-  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-};
-
 struct RcrsOptions {
   double cell = 10.0;                  // m between neighbouring cell centres
   std::optional<MapWindow> clip;       // only this part of the map; entities outside it are left out

@@ -1,9 +1,10 @@
 #pragma once
-// Another simulator's map as a scenario file, as `hexswarm import` makes it (docs/rcrs.md).
+// Another tool's map as a scenario file, as `hexswarm import` makes it (docs/rcrs.md, docs/maps.md).
 #include <string>
 #include <vector>
 
 #include "hexswarm/api/registry.hpp"
+#include "hexswarm/io/map_import.hpp"
 #include "hexswarm/io/rcrs_import.hpp"
 
 namespace hexswarm::usecases {
@@ -26,5 +27,21 @@ struct ImportedCity {
 // never written, and written (whole or not at all) to request.out when given. Throws ImportError or
 // ScenarioError.
 ImportedCity import_rcrs_city(const Registry& registry, const RcrsRequest& request);
+
+struct MapRequest {
+  std::string map;   // a ROS map YAML, a MovingAI .map or an image
+  std::string name;  // empty: the file's stem
+  MapOptions options;
+  std::string out;                   // the file to write; empty: none (the caller prints the text)
+  std::vector<std::string> made_by;  // the scenario's first comment lines: how it was made
+};
+
+struct ImportedOccupancy {
+  MapImport map;
+  std::string text;  // the scenario file
+};
+
+// The map as a scenario, checked and written as import_rcrs_city does.
+ImportedOccupancy import_occupancy_map(const Registry& registry, const MapRequest& request);
 
 }  // namespace hexswarm::usecases
