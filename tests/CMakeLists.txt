@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 add_executable(hexswarm_tests
   task_test.cpp
   roaming_test.cpp motion_test.cpp hex_test.cpp belief_test.cpp topology_test.cpp knowledge_test.cpp gebea_test.cpp parallel_alignment_test.cpp scenario_test.cpp cli_test.cpp end_to_end_test.cpp render_test.cpp failure_test.cpp report_test.cpp registry_test.cpp observer_test.cpp grid_level_test.cpp frontier_test.cpp
-  fuzz_regression_test.cpp fuzz/scenario_input.cpp signal_test.cpp memory_test.cpp guide_test.cpp sweep_test.cpp rcrs_test.cpp trace_test.cpp
+  fuzz_regression_test.cpp fuzz/scenario_input.cpp signal_test.cpp memory_test.cpp guide_test.cpp sweep_test.cpp rcrs_test.cpp map_import_test.cpp trace_test.cpp
   cohesive_test.cpp crowd_test.cpp censoring_test.cpp provenance_test.cpp output_dir_test.cpp knowledge_oracle_test.cpp)
 target_link_libraries(hexswarm_tests PRIVATE hexswarm::usecases hexswarm::behaviors
                       hexswarm::render nlohmann_json::nlohmann_json ZLIB::ZLIB GTest::gtest_main
@@ -29,6 +29,9 @@ add_test(NAME Docs.DataTablesAreTheirResultsRendered COMMAND Python3::Interprete
 # The shipped RoboCup Rescue cities are what the importer makes of their sources (scenarios/rcrs/).
 add_test(NAME Rcrs.ShippedCitiesAreTheImportOfTheirSources
          COMMAND "${PROJECT_SOURCE_DIR}/scenarios/rcrs/convert.sh" "$<TARGET_FILE:hexswarm>" --check)
+# The shipped maps are what the importer makes of them (scenarios/maps/).
+add_test(NAME Maps.ShippedMapsAreTheImportOfTheirSources
+         COMMAND "${PROJECT_SOURCE_DIR}/scenarios/maps/convert.sh" "$<TARGET_FILE:hexswarm>" --check)
 # Every field the program writes is in docs/outputs.md.
 add_test(NAME Docs.OutputsAreAllDocumented COMMAND Python3::Interpreter
          "${PROJECT_SOURCE_DIR}/tests/check_outputs_doc.py" "$<TARGET_FILE:hexswarm>" "${PROJECT_SOURCE_DIR}")

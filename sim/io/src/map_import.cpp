@@ -34,6 +34,8 @@ std::string fixed(double v, int decimals) {
   return os.str();
 }
 
+std::string plural(int n, const std::string& one) { return std::to_string(n) + " " + one + (n == 1 ? "" : "s"); }
+
 MapFormat format_of(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".yaml" || ext == ".yml") return MapFormat::Ros;
@@ -220,8 +222,8 @@ class Importer {
       if (passable_[c] && parts.part[c] != parts.largest) passable_[c] = 0, ++cut;
     out_.dropped_cells = cut;
     if (cut > 0)
-      out_.notes.push_back("dropped " + std::to_string(parts.sizes.size() - 1) + " parts cut off from the largest: " +
-                           std::to_string(cut) + " cells, now blocked");
+      out_.notes.push_back("dropped " + plural(static_cast<int>(parts.sizes.size()) - 1, "part") +
+                           " cut off from the largest: " + plural(cut, "cell") + ", now blocked");
     for (CellId c = 0; c < map_.cell_count(); ++c) map_.set_blocked(c, !passable_[c]);
   }
 

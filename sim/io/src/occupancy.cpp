@@ -88,7 +88,7 @@ Grey read_pgm(const std::string& path, const std::string& bytes) {
     fail(at_line(path, 1), "not a PGM image: it starts \"" + magic + "\", where a PGM starts P5 (binary) or P2 (text)");
   i = 2;
   Grey g;
-  const long long width = number("width", 1, kMaxSide), height = number("height", 1, kMaxSide);
+  const long long width = number("width", 1, 999999999), height = number("height", 1, 999999999);
   check_size(path, width, height);
   g.width = static_cast<int>(width), g.height = static_cast<int>(height);
   g.maxval = static_cast<int>(number("maximum value", 1, 65535));
