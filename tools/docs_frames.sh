@@ -31,3 +31,9 @@ frame rcrs_test 600 rcrs/test.yaml
   --out "$out/motion_frame" >/dev/null 2>&1 || true
 cp "$(ls "$out/motion_frame/frames/"frame_*.png | tail -n 1)" "$here/docs/motion_frame.png"
 echo "docs/motion_frame.png: motion_demo.yaml at the motion level, step 50"
+frame maps_csc2f 1000 maps/csc2f.yaml
+# The TurtleBot3 world at the motion level: a step is 0.8 s, so 80 s is step 100.
+"$bin" run "$here/scenarios/maps/turtlebot3_world.yaml" --level motion --set max_ticks=100 --set render.every=80 \
+  --frames --out "$out/maps_turtlebot3" >/dev/null 2>&1 || true
+cp "$(ls "$out/maps_turtlebot3/frames/"frame_*.png | tail -n 1)" "$here/docs/maps_turtlebot3.png"
+echo "docs/maps_turtlebot3.png: maps/turtlebot3_world.yaml at the motion level, step 100"

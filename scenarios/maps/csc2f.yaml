@@ -6,6 +6,7 @@
 #
 # What the import noted:
 #   dropped 6 parts cut off from the largest: 374 cells, now blocked
+#   cells of 0.866 m radius: the motion level's bodies, speeds and sensor range scaled by 0.866 from those validated on 1 m cells
 # Source: 88 x 86 pixels at 1.000 m. Cells at 1.500 m: 2343 passable, 1551 blocked (374 of them cut off, 0 for a lane a robot could not drive). 0 boxes of occupied pixels in passable cells.
 name: csc2f
 map:
@@ -84,6 +85,12 @@ map:
       - "###########################################################"
 motion:
   cell_radius: 0.866025
+  robot_radius: 0.129904
+  safety_margin: 0.0259808
+  wheel_base: 0.216506
+  max_speed: 0.433013
+  max_accel: 0.866025
+  sensor_range: 0.866025
 robots:
   start: corner
   groups:

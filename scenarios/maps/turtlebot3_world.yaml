@@ -6,7 +6,7 @@
 # Rules of the import (the cells' tests, obstacles, starts): docs/maps.md of hexswarm.
 #
 # What the import noted:
-#   cells this small take smaller robots: motion.robot_radius 0.0462 m, motion.safety_margin 0.0115 m
+#   cells of 0.231 m radius: the motion level's bodies, speeds and sensor range scaled by 0.231 from those validated on 1 m cells
 # Source: 384 x 384 pixels at 0.050 m. Cells at 0.400 m: 119 passable, 91 blocked (0 of them cut off, 0 for a lane a robot could not drive). 11 boxes of occupied pixels in passable cells.
 name: turtlebot3_world
 map:
@@ -34,8 +34,12 @@ map:
       - "##############"
 motion:
   cell_radius: 0.23094
-  robot_radius: 0.046188
-  safety_margin: 0.011547
+  robot_radius: 0.034641
+  safety_margin: 0.0069282
+  wheel_base: 0.057735
+  max_speed: 0.11547
+  max_accel: 0.23094
+  sensor_range: 0.23094
   obstacles:
     - [1.55, 2.35, 1.6, 2.55]
     - [1.6, 2.55, 1.65, 2.6]

@@ -21,10 +21,16 @@ using occupancy::Raster;
 // (0.72 R out, at most 0.12 R across), and a robot passing one that stands on the centre stays within it.
 constexpr double kCore = 0.6;
 
-// The motion level's bodies for cells too small for the default ones (0.15 m, 0.03 m margin): a fifth
-// of the cell radius and a twentieth for the margin, so that a body stays within the quarter the reader
-// allows beside obstacles.
-constexpr double kDefaultRobotRadius = 0.15, kDefaultMargin = 0.03;
+// The motion level's defaults were validated on cells of 1 m radius (docs/crowds.md): on smaller cells
+// the import scales every length and speed with the cell, so that the world is the validated one in
+// miniature (a time step moves a robot the same share of its body and margin).
+constexpr double kValidatedCellRadius = 1.0;
+struct ScaledKey {
+  const char* key;
+  double at_validated_size;
+};
+constexpr ScaledKey kScaled[] = {{"robot_radius", 0.15}, {"safety_margin", 0.03}, {"wheel_base", 0.25},
+                                 {"max_speed", 0.5},     {"max_accel", 1.0},      {"sensor_range", 1.0}};
 
 std::string fixed(double v, int decimals) {
   std::ostringstream os;
@@ -48,8 +54,8 @@ class Importer {
   Importer(Raster raster, const MapOptions& o, const std::string& path)
       : r_(std::move(raster)), o_(o), path_(path), grid_(bounds(), o.cell), map_(grid_.width(), grid_.height()) {
     R_ = grid_.layout().cell_radius();
-    radius_ = std::min(kDefaultRobotRadius, 0.2 * R_);
-    margin_ = std::min(kDefaultMargin, 0.05 * R_);
+    scale_ = std::min(1.0, R_ / kValidatedCellRadius);
+    body_ = (kScaled[0].at_validated_size + kScaled[1].at_validated_size) * scale_;
   }
 
   MapImport run() {
@@ -190,7 +196,8 @@ class Importer {
   // between cells, so where the lane is blocked the cell of the two with less free ground is blocked too
   // (the higher id on a tie), until every lane between passable cells is drivable.
   void clear_lanes() {
-    const double half_width = radius_ + margin_;
+    // A body either side, and 2% of a cell radius more, as rubble pieces keep (motion_world.cpp).
+    const double half_width = body_ + 0.02 * R_;
     std::array<CellId, 6> nb{};
     for (bool changed = true; changed;) {
       changed = false;
@@ -262,11 +269,10 @@ class Importer {
   // The blocking pixels whose centre lies in a passable cell, as boxes of the motion level's world: runs
   // along each pixel row, a run grown downwards while the rows below repeat it.
   void write_obstacles() {
-    if (radius_ < kDefaultRobotRadius || margin_ < kDefaultMargin) {
-      out_.robot_radius = radius_;
-      out_.safety_margin = margin_;
-      out_.notes.push_back("cells this small take smaller robots: motion.robot_radius " + fixed(radius_, 4) +
-                           " m, motion.safety_margin " + fixed(margin_, 4) + " m");
+    if (scale_ < 1) {
+      for (const ScaledKey& k : kScaled) out_.motion_keys.emplace_back(k.key, k.at_validated_size * scale_);
+      out_.notes.push_back("cells of " + fixed(R_, 3) + " m radius: the motion level's bodies, speeds and sensor " +
+                           "range scaled by " + fixed(scale_, 3) + " from those validated on 1 m cells");
     }
     auto obstacle = [&](int col, int row) {
       const Eigen::Vector2d p = pixel_centre(col, row);
@@ -378,7 +384,7 @@ class Importer {
   std::string path_;
   HexOverlay grid_;
   HexMap map_;
-  double R_ = 0, radius_ = 0, margin_ = 0;
+  double R_ = 0, scale_ = 1, body_ = 0;  // the cell radius, the motion level's scale, a body with its margin
   std::vector<int> free_, unknown_;
   std::vector<std::array<int, 3>> slow_count_;
   std::vector<char> passable_;

@@ -37,8 +37,7 @@ std::string scenario_text(const ImportedMap& city, const std::vector<std::string
   for (const std::string& row : city.rows) os << "      - \"" << row << "\"\n";
   // The motion level in the city's own metres: a cell's centre to its corner.
   os << "motion:\n  cell_radius: " << std::setprecision(6) << city.cell / std::numbers::sqrt3 << "\n";
-  if (city.robot_radius > 0) os << "  robot_radius: " << city.robot_radius << "\n";
-  if (city.safety_margin > 0) os << "  safety_margin: " << city.safety_margin << "\n";
+  for (const auto& [key, value] : city.motion_keys) os << "  " << key << ": " << value << "\n";
   if (!city.rubble.empty()) {
     os << "  rubble: [";
     for (std::size_t i = 0; i < city.rubble.size(); ++i) os << (i ? ", " : "") << cell(city.rubble[i]);

@@ -55,11 +55,9 @@ struct ImportedMap {
   std::vector<std::string> notes;
   // What the map held and what its cells became, for the file's comment block.
   std::vector<std::string> summary;
-  // The motion level's geometry beyond the cells: the robots' radius when the cells are too small for
-  // the default one and their safety margin (0: the defaults), solid boxes where the source is occupied inside passable cells,
-  // and cells that get a rubble piece.
-  double robot_radius = 0.0;
-  double safety_margin = 0.0;
+  // The motion level beyond its cell radius: keys the import sets (motion.robot_radius, ...) in order,
+  // solid boxes where the source is occupied inside passable cells, and cells that get a rubble piece.
+  std::vector<std::pair<std::string, double>> motion_keys;
   std::vector<MotionBox> obstacles;
   std::vector<Offset> rubble;
 };
