@@ -3,6 +3,7 @@
 // terrain classes), the shipped real maps load and run, and every bad input is named with its file and
 // line, exits 2 and writes nothing.
 #include <gtest/gtest.h>
+#include <stb_image_write.h>
 
 #include <cmath>
 #include <fstream>
@@ -134,6 +135,65 @@ TEST(MapImport, NegateSwapsWhatIsOccupied) {
       EXPECT_GT(east, 0);
     }
   }
+}
+
+// An image is read the same whatever it is stored as: the half-black image as a PNG gives the PGM's cells.
+TEST(MapImport, APngIsReadAsThePgmOfTheSamePixels) {
+  std::vector<unsigned char> pixels(80 * 80);
+  for (int row = 0; row < 80; ++row)
+    for (int col = 0; col < 80; ++col) pixels[static_cast<std::size_t>(row * 80 + col)] = col >= 40 ? kOccupied : kFree;
+  const fs::path png = scratch("half.png");
+  ASSERT_NE(stbi_write_png(png.c_str(), 80, 80, 1, pixels.data(), 80), 0);
+  const fs::path pgm = write_pgm("half_too.pgm", 80, 80, [](int col, int) { return col >= 40 ? kOccupied : kFree; });
+  MapOptions o;
+  o.resolution = 0.05;
+  const MapImport a = import_map(png.string(), o), b = import_map(pgm.string(), o);
+  EXPECT_EQ(a.rows, b.rows);
+  EXPECT_GT(a.free_cells, 0);
+  EXPECT_GT(a.blocked_cells, 0);
+}
+
+// ROS's unknown pixels (205) block by default; taken as rubble they are free ground, and a cell mostly
+// unknown gets a rubble piece at the motion level.
+TEST(MapImport, UnknownGroundIsBlockedOrRubbleAsAsked) {
+  const fs::path pgm = write_pgm("unknown.pgm", 80, 80, [](int col, int) { return col >= 40 ? 205 : kFree; });
+  const fs::path yaml = write_ros("unknown.yaml", pgm, 0.05, 0, 0);
+  const MapImport blocked = import_map(yaml.string(), {});
+  EXPECT_TRUE(blocked.rubble.empty());
+  MapOptions o;
+  o.unknown = UnknownAs::Rubble;
+  const MapImport rubble = import_map(yaml.string(), o);
+  EXPECT_GT(rubble.free_cells, blocked.free_cells);
+  ASSERT_FALSE(rubble.rubble.empty());
+  for (const Offset& c : rubble.rubble) EXPECT_GE(c.col + (c.row & 1) * 0.5, 1.5) << c.col << "," << c.row;  // east half
+}
+
+// A MovingAI scenario file's first start places the team about that pixel: of 3 m cells on a 1 m-a-character
+// map, cell (1, 1) holds pixel (5, 4).
+TEST(MapImport, AMovingAiScenarioFilesFirstStartPlacesTheTeam) {
+  std::string text = "type octile\nheight 12\nwidth 12\nmap\n";
+  for (int row = 0; row < 12; ++row) text += std::string(12, '.') + "\n";
+  const fs::path map = write("open12.map", text);
+  const fs::path scen = write("open12.map.scen", "version 1\n0\topen12.map\t12\t12\t5\t4\t9\t9\t6.4\n"
+                                                 "0\topen12.map\t12\t12\t0\t0\t1\t1\t1.41\n");
+  MapOptions o;
+  o.cell = 3.0;
+  o.robots = 1;
+  o.start = MapStart::Scen;
+  o.scen = scen.string();
+  const MapImport m = import_map(map.string(), o);
+  ASSERT_EQ(m.groups.size(), 1U);
+  ASSERT_EQ(m.groups[0].start.size(), 1U);
+  // Pixel (5, 4)'s centre is (5.5, 7.5) m; cell (1, 1)'s is 1.5 m in from the north-west corner, a cell and
+  // a half east (an odd row) and a row (2.6 m) south: (6.0, 7.9) m, 0.64 m away; (0, 1)'s, 3 m west, is 2.5.
+  EXPECT_EQ(m.groups[0].start[0], (Offset{1, 1}));
+  EXPECT_EQ(import_error(map.string(), [&] {
+              MapOptions bad = o;
+              bad.scen = write("bad.scen", "version 1\n0 open12.map 12 12 40 4 9 9 7\n").string();
+              return bad;
+            }()),
+            scratch("bad.scen").string() + ":2: error: expected 'bucket map width height start-x start-y goal-x goal-y "
+                                           "length', found \"0 open12.map 12 12 40 4 9 9 7\"");
 }
 
 // MovingAI's swamp is passable in its benchmarks and trees are not; --slow-terrain slow makes both slow
