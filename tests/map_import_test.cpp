@@ -63,6 +63,13 @@ bool has_note(const MapImport& m, const std::string& part) {
   return false;
 }
 
+// Options for a hand-made map of a few cells: a team of one.
+MapOptions one_robot() {
+  MapOptions o;
+  o.robots = 1;
+  return o;
+}
+
 char at(const MapImport& m, int col, int row) { return m.rows[static_cast<std::size_t>(row)][static_cast<std::size_t>(col)]; }
 
 // Two rooms, 2 m and 2.95 m wide and 3 m deep (5 cm pixels), a one-pixel wall between them at x = 2.00-2.05 m
@@ -78,7 +85,7 @@ TEST(MapImport, AGapJoinsTwoRoomsExactlyWhenABodyFitsThroughIt) {
       return col == 40 && !in_gap ? kOccupied : kFree;
     });
     const fs::path yaml = write_ros(name + ".yaml", pgm, 0.05, 0, 0);
-    MapOptions o;
+    MapOptions o = one_robot();
     o.cell = 1.0;
     const MapImport m = import_map(yaml.string(), o);
     ASSERT_EQ(m.width, 5);
@@ -122,7 +129,7 @@ TEST(MapImport, TheMapsOriginAndResolutionAreHonoured) {
 TEST(MapImport, NegateSwapsWhatIsOccupied) {
   const fs::path half = write_pgm("half.pgm", 80, 80, [](int col, int) { return col >= 40 ? kOccupied : kFree; });
   for (const int negate : {0, 1}) {
-    const MapImport m = import_map(write_ros("half" + std::to_string(negate) + ".yaml", half, 0.05, 0, 0, negate).string(), {});
+    const MapImport m = import_map(write_ros("half" + std::to_string(negate) + ".yaml", half, 0.05, 0, 0, negate).string(), one_robot());
     int west = 0, east = 0;
     for (int row = 0; row < m.height; ++row)
       for (int col = 0; col < m.width; ++col)
@@ -145,7 +152,7 @@ TEST(MapImport, APngIsReadAsThePgmOfTheSamePixels) {
   const fs::path png = scratch("half.png");
   ASSERT_NE(stbi_write_png(png.c_str(), 80, 80, 1, pixels.data(), 80), 0);
   const fs::path pgm = write_pgm("half_too.pgm", 80, 80, [](int col, int) { return col >= 40 ? kOccupied : kFree; });
-  MapOptions o;
+  MapOptions o = one_robot();
   o.resolution = 0.05;
   const MapImport a = import_map(png.string(), o), b = import_map(pgm.string(), o);
   EXPECT_EQ(a.rows, b.rows);
@@ -158,9 +165,9 @@ TEST(MapImport, APngIsReadAsThePgmOfTheSamePixels) {
 TEST(MapImport, UnknownGroundIsBlockedOrRubbleAsAsked) {
   const fs::path pgm = write_pgm("unknown.pgm", 80, 80, [](int col, int) { return col >= 40 ? 205 : kFree; });
   const fs::path yaml = write_ros("unknown.yaml", pgm, 0.05, 0, 0);
-  const MapImport blocked = import_map(yaml.string(), {});
+  const MapImport blocked = import_map(yaml.string(), one_robot());
   EXPECT_TRUE(blocked.rubble.empty());
-  MapOptions o;
+  MapOptions o = one_robot();
   o.unknown = UnknownAs::Rubble;
   const MapImport rubble = import_map(yaml.string(), o);
   EXPECT_GT(rubble.free_cells, blocked.free_cells);
@@ -292,6 +299,11 @@ TEST(MapImport, BadInputsAreNamedWithTheirFileAndLine) {
   const std::string black = write_pgm("black.pgm", 40, 40, [](int, int) { return kOccupied; }).string();
   EXPECT_EQ(import_error(black, image).rfind(black + ": error: no cell is passable", 0), 0U) << import_error(black, image);
   EXPECT_EQ(import_error(black), black + ": error: an image needs --resolution, the metres a pixel stands for");
+  MapOptions crowd;
+  crowd.robots = 5000;
+  EXPECT_EQ(import_error(kMaps + "csc2f/CSC2F.map", crowd),
+            kMaps + "csc2f/CSC2F.map: error: 5000 robots need as many cells, and the map has 458 passable at --cell "
+                    "1.000; use fewer robots or a smaller --cell");
   const std::string chars = write("chars.map", "type octile\nheight 2\nwidth 3\nmap\n...\n.x.\n").string();
   EXPECT_EQ(import_error(chars), chars + ":6: error: column 2: 'x' is not a MovingAI terrain character (. G @ O T S W)");
   const std::string rows = write("rows.map", "type octile\nheight 3\nwidth 3\nmap\n...\n...\n").string();

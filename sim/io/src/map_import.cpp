@@ -337,6 +337,10 @@ class Importer {
   }
 
   void place_team() {
+    if (o_.robots > out_.free_cells)
+      throw ImportError(path_ + ": error: " + std::to_string(o_.robots) + " robots need as many cells, and the map has " +
+                        std::to_string(out_.free_cells) + " passable at --cell " + fixed(o_.cell, 3) +
+                        "; use fewer robots or a smaller --cell");
     ImportedGroup team{"robot", o_.robots, {}};
     switch (o_.start) {
       case MapStart::Corner: out_.team_start = "corner"; break;
@@ -367,12 +371,9 @@ class Importer {
   // The team's cells about a start: the passable cells nearest it by path, lowest id among equals.
   std::vector<Offset> around(CellId start) const {
     const std::vector<int> d = PathFinder(map_).distances_from({start});
-    std::vector<CellId> cells;
+    std::vector<CellId> cells;  // every passable cell: the map is one connected part
     for (CellId c = 0; c < map_.cell_count(); ++c)
       if (d[c] >= 0) cells.push_back(c);
-    if (static_cast<int>(cells.size()) < o_.robots)
-      throw ImportError(path_ + ": error: " + std::to_string(o_.robots) + " robots need as many cells, and the map has " +
-                        std::to_string(cells.size()) + " passable; use fewer robots or a smaller --cell");
     std::stable_sort(cells.begin(), cells.end(), [&](CellId a, CellId b) { return d[a] < d[b]; });
     std::vector<Offset> out;
     for (int i = 0; i < o_.robots; ++i) out.push_back(map_.offset(cells[i]));
