@@ -254,10 +254,34 @@ TEST(MotionLevel, TheSameSeedGivesTheSameTrajectories) {
     const RunResult r = testing::run_motion(s, "gebea", o);
     return std::tuple{h.hash, testing::results_json(r), coverage_csv(r)};
   };
-  // Sensing and steering are split over the threads; the trajectories and outputs must not notice.
+  // Too few robots to split sensing and steering, but the threads' count must not reach the outputs.
   const auto a = trajectory(1, 1), b = trajectory(1, 2), c = trajectory(2, 2);
   EXPECT_EQ(a, b);
   EXPECT_NE(std::get<0>(a), std::get<0>(c));
+}
+
+// From 128 robots sensing and steering are split between threads (and copying and acting from 1,024),
+// and with actuation latency 1 they run beside Box2D's step: the trajectories must not notice either.
+TEST(MotionLevel, ALargeTeamGivesTheSameTrajectoriesOnAnyNumberOfThreads) {
+  for (const char* latency : {"0", "1"}) {
+    Scenario s = shipped("paper_fig4.yaml", {{"robots.count", "200"},
+                                             {"map.width", "30"},
+                                             {"map.height", "30"},
+                                             {"max_ticks", "12"},
+                                             {"motion.actuation_latency", latency}});
+    s.render.every = 1;
+    auto trajectory = [&](int threads) {
+      PoseHash h;
+      RunOptions o;
+      o.frames = &h;
+      o.threads = threads;
+      const RunResult r = testing::run_motion(s, "gebea", o);
+      return std::tuple{h.hash, testing::results_json(r)};
+    };
+    const auto one = trajectory(1);
+    EXPECT_EQ(trajectory(2), one) << "latency " << latency;
+    EXPECT_EQ(trajectory(3), one) << "latency " << latency;
+  }
 }
 
 TEST(MotionLevel, SeesTheGridLevelsMapAndBoundAndTimesItsMoves) {

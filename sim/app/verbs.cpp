@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <thread>
 
 #include "hexswarm/behaviors/components.hpp"
+#include "hexswarm/core/cores.hpp"
 #include "hexswarm/core/words.hpp"
 #include "hexswarm/io/report.hpp"
 
@@ -53,8 +53,6 @@ std::string out_dir(const ScenarioArgs& args, const std::string& suffix) {
   return (std::filesystem::path("out") / (std::filesystem::path(args.request.file).stem().string() + suffix)).string();
 }
 
-int all_cores() { return static_cast<int>(std::max(1U, std::thread::hardware_concurrency())); }
-
 namespace {
 
 // A line on stderr every few seconds while a long run lasts.
@@ -74,7 +72,7 @@ std::function<void(Tick, double)> progress_line() {
 RunOptions long_run_options() {
   RunOptions options;
   options.progress = progress_line();
-  options.threads = all_cores();
+  options.threads = idle_cores();
   options.stop = &stop_requested();
   return options;
 }

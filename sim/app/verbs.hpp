@@ -48,10 +48,9 @@ struct ScenarioArgs {
 void add_scenario_args(CLI::App* cmd, ScenarioArgs& args, const char* out_suffix, bool strategy);
 std::string out_dir(const ScenarioArgs& args, const std::string& suffix);
 
-// A run the user waits for: a progress line, every core for the motion level's sensing and steering,
-// and a stop on SIGINT or SIGTERM.
+// A run the user waits for: a progress line, the cores idle now for the motion level's sensing and
+// steering (hexswarm/core/cores.hpp), and a stop on SIGINT or SIGTERM.
 RunOptions long_run_options();
-int all_cores();
 void print_run(const RunResult& r);
 
 }  // namespace hexswarm::app

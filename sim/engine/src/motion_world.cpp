@@ -4,7 +4,6 @@
 #include <box2d/box2d.h>
 
 #include <Eigen/Geometry>
-#include <omp.h>
 
 #include <algorithm>
 #include <atomic>
@@ -16,6 +15,7 @@
 
 #include "hexswarm/core/rng.hpp"
 #include "proximity.hpp"
+#include "worker_pool.hpp"
 
 namespace hexswarm {
 namespace {
@@ -149,6 +149,11 @@ MotionWorld::MotionWorld(const MotionConfig& config, const std::vector<Obstacle>
 
 MotionWorld::~MotionWorld() = default;
 
+WorkerPool& MotionWorld::pool() {
+  if (!pool_ || pool_->size() != threads_) pool_ = std::make_unique<WorkerPool>(threads_);
+  return *pool_;
+}
+
 RobotId MotionWorld::add_robot(const Eigen::Vector2d& position, double heading) {
   const auto id = static_cast<RobotId>(robots_.size());
   b2BodyDef bd;
@@ -247,17 +252,14 @@ void MotionWorld::place_robots() {
 }
 
 void MotionWorld::copy_bodies() {
-  const auto n = static_cast<std::int64_t>(box2d_->bodies.size());
-  std::uint64_t awake = 0;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1 && n >= kSplitBodies) reduction(+ : awake)
-  for (std::int64_t r = 0; r < n; ++r) {
+  const int n = static_cast<int>(box2d_->bodies.size());
+  pool().for_each(n, threads_ > 1 && n >= kSplitBodies, [&](int r) {
     const b2Body* b = box2d_->bodies[r];
     positions_[r] = from_b2(b->GetPosition());
     velocities_[r] = from_b2(b->GetLinearVelocity());
     headings_[r] = b->GetAngle();
-    awake += b->IsAwake() ? 1 : 0;
-  }
-  census_.awake_body_steps += awake;
+  });
+  for (const b2Body* b : box2d_->bodies) census_.awake_body_steps += b->IsAwake() ? 1 : 0;
   proximity_->placed = false;
 }
 
@@ -410,15 +412,16 @@ void MotionWorld::sense_and_steer(bool full) {
   // applied. Each iteration writes only its own robot's state, so threads cannot change the results;
   // the two are separate loops so that the census can tell them apart.
   const int n = robot_count();
+  const bool split = threads_ > 1 && n >= kSplitSensing;
   auto phase = Clock::now();
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1 && n >= kSplitSensing)
-  for (RobotId r = 0; r < n; ++r)
+  pool().for_each(n, split, [&](RobotId r) {
     if (robots_[r].mode == Mode::Driving) read(r, full);
+  });
   census_.sense += seconds_since(phase);
   phase = Clock::now();
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1 && n >= kSplitSensing)
-  for (RobotId r = 0; r < n; ++r)
+  pool().for_each(n, split, [&](RobotId r) {
     if (robots_[r].mode == Mode::Driving) steer(r);
+  });
   census_.steer += seconds_since(phase);
 }
 
@@ -430,10 +433,9 @@ void MotionWorld::act() {
   const int n = robot_count();
   const double dt = config_.time_step;
   shortfall_.assign(static_cast<std::size_t>(n), -1.0);
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1 && n >= kSplitBodies)
-  for (RobotId r = 0; r < n; ++r) {
+  pool().for_each(n, threads_ > 1 && n >= kSplitBodies, [&](RobotId r) {
     Robot& rb = robots_[r];
-    if (rb.mode == Mode::Frozen) continue;
+    if (rb.mode == Mode::Frozen) return;
     const bool planned = rb.mode == Mode::Driving && planned_[r];
     if (!planned) reasons_[r] = SteerReason::Turn;  // getting under way
     rb.twist = planned ? commanded_[r] : drive_.limit(rb.twist, Twist::Zero(), dt);
@@ -443,11 +445,11 @@ void MotionWorld::act() {
     const Eigen::Vector2d h(std::cos(heading), std::sin(heading));
     body->SetLinearVelocity(to_b2(rb.twist.x() * h));
     body->SetAngularVelocity(static_cast<float>(rb.twist.y()));
-    if (rb.mode != Mode::Driving) continue;
+    if (rb.mode != Mode::Driving) return;
     const Eigen::Vector2d to = rb.waypoint - positions_[r];
     const double towards = to.norm() > 1e-9 ? rb.twist.x() * h.dot(to.normalized()) : config_.max_speed;
     shortfall_[r] = std::max(0.0, 1.0 - towards / config_.max_speed);
-  }
+  });
   for (RobotId r = 0; r < n; ++r) {
     if (shortfall_[r] < 0) continue;  // not driving
     lost_seconds_[static_cast<int>(reasons_[r])] += shortfall_[r] * dt;
@@ -471,10 +473,10 @@ void MotionWorld::step_physics_beside_commands(bool full) {
   const int n = robot_count();
   constexpr int kChunk = 32;
   std::atomic<int> next{0};
-  double box2d = 0, sensing = 0, steering = 0;
-#pragma omp parallel num_threads(threads_) if (threads_ > 1) reduction(+ : sensing, steering)
-  {
-    if (omp_get_thread_num() == 0) {
+  double box2d = 0;
+  std::vector<double> sensing(static_cast<std::size_t>(threads_), 0.0), steering(sensing);
+  auto part = [&](int k) {
+    if (k == 0) {
       const auto t = Clock::now();
       box2d_->world.Step(static_cast<float>(config_.time_step), 8, 3);
       box2d = seconds_since(t);
@@ -484,16 +486,19 @@ void MotionWorld::step_physics_beside_commands(bool full) {
       auto t = Clock::now();
       for (RobotId r = first; r < last; ++r)
         if (robots_[r].mode == Mode::Driving) read(r, full);
-      sensing += seconds_since(t);
+      sensing[k] += seconds_since(t);
       t = Clock::now();
       for (RobotId r = first; r < last; ++r)
         if (robots_[r].mode == Mode::Driving) steer(r);
-      steering += seconds_since(t);
+      steering[k] += seconds_since(t);
     }
-  }
+  };
+  if (threads_ > 1)
+    pool().run(part);
+  else
+    part(0);
   census_.box2d += box2d;
-  census_.sense += sensing;
-  census_.steer += steering;
+  for (int k = 0; k < threads_; ++k) census_.sense += sensing[k], census_.steer += steering[k];
   census_.overlapped += seconds_since(phase);
 }
 

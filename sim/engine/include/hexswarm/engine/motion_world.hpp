@@ -176,6 +176,9 @@ class MotionWorld {
   std::unique_ptr<Box2D> box2d_;
   struct Proximity;
   std::unique_ptr<Proximity> proximity_;
+  // The threads a step's loops are split between, made when first needed with threads_ of them.
+  std::unique_ptr<class WorkerPool> pool_;
+  WorkerPool& pool();
   // The bodies as of the last physics step (or as added): what sensing, steering and pose() read.
   std::vector<Eigen::Vector2d> positions_, velocities_;
   std::vector<double> headings_;
