@@ -8,3 +8,10 @@ target_link_libraries(hexswarm_bench_render PRIVATE hexswarm::render benchmark::
 
 add_executable(hexswarm_bench_motion bench_motion.cpp)
 target_link_libraries(hexswarm_bench_motion PRIVATE hexswarm::engine hexswarm::behaviors hexswarm_warnings)
+
+# Box2D 2.4.1 (Debian's, as the motion level uses it) against v3.1.1 (vendored) on one recorded workload.
+add_executable(engine_replay_v2 engine_replay_v2.cpp)
+target_link_libraries(engine_replay_v2 PRIVATE box2d::box2d hexswarm_warnings)
+add_subdirectory("${PROJECT_SOURCE_DIR}/third_party/box2d-v3" "${CMAKE_CURRENT_BINARY_DIR}/box2d-v3")
+add_executable(engine_replay_v3 engine_replay_v3.cpp)
+target_link_libraries(engine_replay_v3 PRIVATE box2d_v3 Threads::Threads hexswarm_warnings)

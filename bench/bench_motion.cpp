@@ -9,7 +9,8 @@
 // and steering run beside Box2D's step: sense_s and steer_s are then thread-seconds, overlapped_s the
 // wall seconds of the three together, and step_s, the wall seconds of the whole step, is what holds
 // against box2d_s.
-// Usage: hexswarm_bench_motion [ROBOTS [SIM_SECONDS [SENSE_EVERY [THREADS [STANDING [LATENCY]]]]]]
+// With WORKLOAD, the run is also written there for the engine replays (engine_workload.hpp).
+// Usage: hexswarm_bench_motion [ROBOTS [SIM_SECONDS [SENSE_EVERY [THREADS [STANDING [LATENCY [WORKLOAD]]]]]]]
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +21,7 @@
 #include "hexswarm/engine/motion_run.hpp"
 #include "hexswarm/engine/motion_world.hpp"
 #include "hexswarm/core/rng.hpp"
+#include "engine_workload.hpp"
 
 namespace hs = hexswarm;
 
@@ -30,6 +32,7 @@ int main(int argc, char** argv) {
   const int threads = argc > 4 ? std::atoi(argv[4]) : 1;
   const double standing = argc > 5 ? std::atof(argv[5]) : 0.0;
   const int latency = argc > 6 ? std::atoi(argv[6]) : 0;
+  const std::string workload_file = argc > 7 ? argv[7] : "";
   hs::Scenario s;
   s.width = s.height = static_cast<int>(std::ceil(std::sqrt(4.0 * robots)));
   s.groups = {{"robot", robots}};
@@ -39,7 +42,16 @@ int main(int argc, char** argv) {
   const hs::HexMap map = hs::build_map(s);
   const hs::MetricLayout layout(s.motion.cell_radius);
   const hs::ReactivePilot pilot(hs::pilot_params(s.motion));
-  hs::MotionWorld world(s.motion, hs::static_obstacles(s, map), pilot, s.seed);
+  const std::vector<hs::Obstacle> obstacles = hs::static_obstacles(s, map);
+  hs::MotionWorld world(s.motion, obstacles, pilot, s.seed);
+  hs::bench::Workload workload;
+  workload.time_step = static_cast<float>(s.motion.time_step);
+  workload.robot_radius = static_cast<float>(s.motion.robot_radius);
+  for (const hs::Obstacle& o : obstacles) {
+    std::vector<float> polygon;
+    for (const Eigen::Vector2d& c : o.corners) polygon.insert(polygon.end(), {static_cast<float>(c.x()), static_cast<float>(c.y())});
+    workload.statics.push_back(std::move(polygon));
+  }
   world.set_threads(threads);
   hs::RandomStream rng(s.seed, "bench");
   std::vector<Eigen::Vector2d> goals;
@@ -56,13 +68,26 @@ int main(int argc, char** argv) {
     const int per_row = (s.width + 1) / 2;
     const hs::Offset start{2 * (r % per_row), 2 * (r / per_row) % s.height};
     world.add_robot(layout.centre(start), 0);
+    const Eigen::Vector2d at = layout.centre(start);
+    workload.starts.insert(workload.starts.end(), {static_cast<float>(at.x()), static_cast<float>(at.y()), 0.0f});
     goals.emplace_back();
     if (!stands(r)) new_goal(r, start);
   }
   long arrivals = 0;
   const auto t0 = std::chrono::steady_clock::now();
+  std::vector<double> headings(static_cast<std::size_t>(robots));
   while (world.time() < seconds) {
+    // What the step gives each body: its twist along the heading it had when the step began.
+    if (!workload_file.empty())
+      for (hs::RobotId r = 0; r < robots; ++r) headings[r] = world.pose(r).heading;
     world.step();
+    if (!workload_file.empty())
+      for (hs::RobotId r = 0; r < robots; ++r) {
+        const hs::Twist& t = world.twist(r);
+        workload.velocities.insert(workload.velocities.end(),
+                                   {static_cast<float>(t.x() * std::cos(headings[r])),
+                                    static_cast<float>(t.x() * std::sin(headings[r])), static_cast<float>(t.y())});
+      }
     for (hs::RobotId r = 0; r < robots; ++r) {
       if (stands(r)) continue;
       const hs::Pose p = world.pose(r);
@@ -73,6 +98,7 @@ int main(int argc, char** argv) {
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!workload_file.empty()) hs::bench::save(workload, workload_file);
   std::printf(
       "robots,standing,map,time_step_s,sense_every,actuation_latency,rays,threads,sim_s,wall_s,real_time_factor,"
       "arrivals,contacts,min_clearance_m,sense_s,steer_s,act_s,box2d_s,contacts_s,overlapped_s,step_s,step_over_box2d,"
