@@ -55,6 +55,9 @@ endif()
 # from these targets (cmake/layers.cmake).
 set(hexswarm_floors sim/core robots sim/radio sim/api behaviors render sim/engine sim/io sim/usecases)
 
+# Vendored third-party code, built by our CMake (third_party/*/CMakeLists.txt says what and why).
+add_subdirectory(third_party/box2d-v3)
+
 if(HEXSWARM_FUZZ)
   # Our code instrumented for coverage and checked by ASan and UBSan; the fuzzer links its own main.
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

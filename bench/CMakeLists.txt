@@ -12,6 +12,6 @@ target_link_libraries(hexswarm_bench_motion PRIVATE hexswarm::engine hexswarm::b
 # Box2D 2.4.1 (Debian's, as the motion level uses it) against v3.1.1 (vendored) on one recorded workload.
 add_executable(engine_replay_v2 engine_replay_v2.cpp)
 target_link_libraries(engine_replay_v2 PRIVATE box2d::box2d hexswarm_warnings)
-add_subdirectory("${PROJECT_SOURCE_DIR}/third_party/box2d-v3" "${CMAKE_CURRENT_BINARY_DIR}/box2d-v3")
 add_executable(engine_replay_v3 engine_replay_v3.cpp)
 target_link_libraries(engine_replay_v3 PRIVATE box2d_v3 Threads::Threads hexswarm_warnings)
+target_include_directories(engine_replay_v3 PRIVATE "${BOX2D_V3_INCLUDE_DIR}")

@@ -9,8 +9,9 @@
 // and steering run beside Box2D's step: sense_s and steer_s are then thread-seconds, overlapped_s the
 // wall seconds of the three together, and step_s, the wall seconds of the whole step, is what holds
 // against box2d_s.
-// With WORKLOAD, the run is also written there for the engine replays (engine_workload.hpp).
-// Usage: hexswarm_bench_motion [ROBOTS [SIM_SECONDS [SENSE_EVERY [THREADS [STANDING [LATENCY [WORKLOAD]]]]]]]
+// With WORKLOAD (or "-" for none), the run is also written there for the engine replays
+// (engine_workload.hpp); ENGINE is motion.engine (box2d_v2, the default, or box2d_v3).
+// Usage: hexswarm_bench_motion [ROBOTS [SIM_SECONDS [SENSE_EVERY [THREADS [STANDING [LATENCY [WORKLOAD [ENGINE]]]]]]]]
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -32,13 +33,14 @@ int main(int argc, char** argv) {
   const int threads = argc > 4 ? std::atoi(argv[4]) : 1;
   const double standing = argc > 5 ? std::atof(argv[5]) : 0.0;
   const int latency = argc > 6 ? std::atoi(argv[6]) : 0;
-  const std::string workload_file = argc > 7 ? argv[7] : "";
+  const std::string workload_file = argc > 7 && std::string(argv[7]) != "-" ? argv[7] : "";
   hs::Scenario s;
   s.width = s.height = static_cast<int>(std::ceil(std::sqrt(4.0 * robots)));
   s.groups = {{"robot", robots}};
   s.motion.rubble_density = 0.3;
   s.motion.sense_every = sense_every;
   s.motion.actuation_latency = latency;
+  if (argc > 8) s.motion.engine = argv[8];
   const hs::HexMap map = hs::build_map(s);
   const hs::MetricLayout layout(s.motion.cell_radius);
   const hs::ReactivePilot pilot(hs::pilot_params(s.motion));
@@ -102,13 +104,14 @@ int main(int argc, char** argv) {
   std::printf(
       "robots,standing,map,time_step_s,sense_every,actuation_latency,rays,threads,sim_s,wall_s,real_time_factor,"
       "arrivals,contacts,min_clearance_m,sense_s,steer_s,act_s,box2d_s,contacts_s,overlapped_s,step_s,step_over_box2d,"
-      "box2d_bound_rtf,awake_bodies\n");
+      "box2d_bound_rtf,awake_bodies,engine\n");
   const hs::MotionWorld::StepCensus& c = world.census();
   const double steps = std::round(world.time() / s.motion.time_step);
-  std::printf("%d,%.2f,%dx%d,%.3f,%d,%d,%d,%d,%.1f,%.2f,%.1f,%ld,%llu,%.4f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.1f,%.0f\n",
+  std::printf("%d,%.2f,%dx%d,%.3f,%d,%d,%d,%d,%.1f,%.2f,%.1f,%ld,%llu,%.4f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.1f,%.0f,%s\n",
               robots, standing, s.width, s.height, s.motion.time_step, sense_every, latency, s.motion.rays, threads,
               world.time(), wall, world.time() / wall, arrivals, static_cast<unsigned long long>(world.contacts().total()),
               world.min_clearance(), c.sense, c.steer, c.act, c.box2d, c.contacts, c.overlapped, c.step, c.step / c.box2d,
-              world.time() / c.box2d, static_cast<double>(c.awake_body_steps) / steps);
+              world.time() / c.box2d, static_cast<double>(c.awake_body_steps) / steps,
+              s.motion.engine.empty() ? "box2d_v2" : s.motion.engine.c_str());
   return 0;
 }

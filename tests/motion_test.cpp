@@ -261,14 +261,17 @@ TEST(MotionLevel, TheSameSeedGivesTheSameTrajectories) {
 }
 
 // From 128 robots sensing and steering are split between threads (and copying and acting from 1,024),
-// and with actuation latency 1 they run beside Box2D's step: the trajectories must not notice either.
+// and with actuation latency 1 they run beside the engine's step: the trajectories must not notice
+// either, under either engine.
 TEST(MotionLevel, ALargeTeamGivesTheSameTrajectoriesOnAnyNumberOfThreads) {
+  for (const char* engine : {"box2d_v2", "box2d_v3"})
   for (const char* latency : {"0", "1"}) {
     Scenario s = shipped("paper_fig4.yaml", {{"robots.count", "200"},
                                              {"map.width", "30"},
                                              {"map.height", "30"},
                                              {"max_ticks", "12"},
-                                             {"motion.actuation_latency", latency}});
+                                             {"motion.actuation_latency", latency},
+                                             {"motion.engine", engine}});
     s.render.every = 1;
     auto trajectory = [&](int threads) {
       PoseHash h;
@@ -279,9 +282,22 @@ TEST(MotionLevel, ALargeTeamGivesTheSameTrajectoriesOnAnyNumberOfThreads) {
       return std::tuple{h.hash, testing::results_json(r)};
     };
     const auto one = trajectory(1);
-    EXPECT_EQ(trajectory(2), one) << "latency " << latency;
-    EXPECT_EQ(trajectory(3), one) << "latency " << latency;
+    EXPECT_EQ(trajectory(2), one) << engine << ", latency " << latency;
+    EXPECT_EQ(trajectory(3), one) << engine << ", latency " << latency;
   }
+}
+
+// Box2D v3 under the bodies (motion.engine): the demo completes without a contact, along trajectories
+// of its own (another engine integrates and resolves otherwise).
+TEST(MotionLevel, Box2dV3DrivesTheDemoWithoutAContact) {
+  const Scenario v2 = shipped("motion_demo.yaml");
+  const Scenario v3 = shipped("motion_demo.yaml", {{"motion.engine", "box2d_v3"}});
+  const RunResult a = testing::run_motion(v2, v2.strategy), b = testing::run_motion(v3, v3.strategy);
+  ASSERT_TRUE(b.motion.has_value());
+  EXPECT_TRUE(b.completed) << b.status;
+  EXPECT_EQ(b.motion->fault_count, 0u) << (b.motion->faults.empty() ? "" : b.motion->faults.front());
+  EXPECT_GT(b.motion->min_clearance, 0.0);
+  EXPECT_NE(a.motion->completion_seconds, b.motion->completion_seconds);
 }
 
 TEST(MotionLevel, SeesTheGridLevelsMapAndBoundAndTimesItsMoves) {

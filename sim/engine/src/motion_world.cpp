@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "hexswarm/core/rng.hpp"
+#include "physics.hpp"
 #include "proximity.hpp"
 #include "worker_pool.hpp"
 
@@ -89,30 +90,6 @@ constexpr int kSplitBodies = 1024;
 // Box2D's step (actuation latency 1) the second thread pays off from fewer, and is not gated.
 constexpr int kSplitSensing = 128;
 
-// Contacts are buffered while Box2D steps (nothing may change the world inside its callbacks) and
-// counted after the step.
-class MotionWorld::ContactBuffer final : public b2ContactListener {
- public:
-  struct Begun {
-    std::uintptr_t a, b;
-    Eigen::Vector2d where;
-  };
-  void BeginContact(b2Contact* contact) override {
-    b2WorldManifold wm;
-    contact->GetWorldManifold(&wm);
-    begun.push_back({contact->GetFixtureA()->GetUserData().pointer, contact->GetFixtureB()->GetUserData().pointer,
-                     from_b2(wm.points[0])});
-  }
-  std::vector<Begun> begun;
-};
-
-struct MotionWorld::Box2D {
-  b2World world{b2Vec2(0, 0)};
-  b2Body* ground = nullptr;
-  std::vector<b2Body*> bodies;
-  ContactBuffer contacts;
-};
-
 struct MotionWorld::Proximity {
   StaticShapes statics;
   RobotBuckets robots;
@@ -124,27 +101,12 @@ MotionWorld::MotionWorld(const MotionConfig& config, const std::vector<Obstacle>
     : config_(config),
       pilot_(pilot),
       drive_(DriveLimits{config.wheel_base, config.max_speed, config.max_accel}),
-      box2d_(std::make_unique<Box2D>()),
+      physics_(make_physics(config.engine)),
       proximity_(std::make_unique<Proximity>(
           Proximity{StaticShapes(obstacles, config.sensor_range), RobotBuckets(config.sensor_range + config.robot_radius)})),
       ray_turn_(Eigen::Rotation2Dd(2 * kPi / std::max(1, config.rays)).toRotationMatrix()),
       seed_(seed) {
-  box2d_->world.SetContactListener(&box2d_->contacts);
-  // No continuous collision: a robot moves a few centimetres per step, far less than its radius, so it
-  // cannot tunnel through anything, and time-of-impact sub-stepping would cost every step.
-  box2d_->world.SetContinuousPhysics(false);
-  b2BodyDef ground;
-  box2d_->ground = box2d_->world.CreateBody(&ground);
-  for (const Obstacle& o : obstacles) {
-    std::vector<b2Vec2> pts;
-    for (const auto& c : o.corners) pts.push_back(to_b2(c));
-    b2PolygonShape shape;
-    shape.Set(pts.data(), static_cast<int32>(pts.size()));
-    b2FixtureDef fd;
-    fd.shape = &shape;
-    fd.userData.pointer = kStaticTag + static_cast<std::uintptr_t>(o.kind);
-    box2d_->ground->CreateFixture(&fd);
-  }
+  for (const Obstacle& o : obstacles) physics_->add_static(o.corners, kStaticTag + static_cast<std::uintptr_t>(o.kind));
 }
 
 MotionWorld::~MotionWorld() = default;
@@ -156,23 +118,11 @@ WorkerPool& MotionWorld::pool() {
 
 RobotId MotionWorld::add_robot(const Eigen::Vector2d& position, double heading) {
   const auto id = static_cast<RobotId>(robots_.size());
-  b2BodyDef bd;
-  bd.type = b2_dynamicBody;
-  bd.position = to_b2(position);
-  bd.angle = static_cast<float>(heading);
-  b2Body* body = box2d_->world.CreateBody(&bd);
-  b2CircleShape circle;
-  circle.m_radius = static_cast<float>(config_.robot_radius);
-  b2FixtureDef fd;
-  fd.shape = &circle;
-  fd.density = 1;
-  fd.friction = 0;
-  fd.userData.pointer = static_cast<std::uintptr_t>(id) + 1;
-  body->CreateFixture(&fd);
-  box2d_->bodies.push_back(body);
-  positions_.push_back(from_b2(body->GetPosition()));
+  physics_->add_robot(position, heading, config_.robot_radius, static_cast<std::uintptr_t>(id) + 1);
+  const BodyState body = physics_->state(id);
+  positions_.push_back(body.position);
   velocities_.push_back(Eigen::Vector2d::Zero());
-  headings_.push_back(body->GetAngle());
+  headings_.push_back(body.heading);
   proximity_->placed = false;
   robots_.emplace_back();
   commanded_.push_back(Twist::Zero());
@@ -233,9 +183,7 @@ void MotionWorld::halt(RobotId r) {
 void MotionWorld::freeze(RobotId r) {
   robots_[r].mode = Mode::Frozen;
   robots_[r].twist = Twist::Zero();
-  box2d_->bodies[r]->SetLinearVelocity(b2Vec2(0, 0));
-  box2d_->bodies[r]->SetAngularVelocity(0);
-  box2d_->bodies[r]->SetType(b2_staticBody);
+  physics_->freeze(r);
   velocities_[r] = Eigen::Vector2d::Zero();
 }
 
@@ -252,14 +200,16 @@ void MotionWorld::place_robots() {
 }
 
 void MotionWorld::copy_bodies() {
-  const int n = static_cast<int>(box2d_->bodies.size());
+  const int n = robot_count();
+  awake_.resize(static_cast<std::size_t>(n));
   pool().for_each(n, threads_ > 1 && n >= kSplitBodies, [&](int r) {
-    const b2Body* b = box2d_->bodies[r];
-    positions_[r] = from_b2(b->GetPosition());
-    velocities_[r] = from_b2(b->GetLinearVelocity());
-    headings_[r] = b->GetAngle();
+    const BodyState b = physics_->state(r);
+    positions_[r] = b.position;
+    velocities_[r] = b.velocity;
+    headings_[r] = b.heading;
+    awake_[r] = b.awake;
   });
-  for (const b2Body* b : box2d_->bodies) census_.awake_body_steps += b->IsAwake() ? 1 : 0;
+  for (const char a : awake_) census_.awake_body_steps += a ? 1 : 0;
   proximity_->placed = false;
 }
 
@@ -433,6 +383,7 @@ void MotionWorld::act() {
   const int n = robot_count();
   const double dt = config_.time_step;
   shortfall_.assign(static_cast<std::size_t>(n), -1.0);
+  linear_.resize(static_cast<std::size_t>(n));
   pool().for_each(n, threads_ > 1 && n >= kSplitBodies, [&](RobotId r) {
     Robot& rb = robots_[r];
     if (rb.mode == Mode::Frozen) return;
@@ -440,16 +391,18 @@ void MotionWorld::act() {
     if (!planned) reasons_[r] = SteerReason::Turn;  // getting under way
     rb.twist = planned ? commanded_[r] : drive_.limit(rb.twist, Twist::Zero(), dt);
     planned_[r] = 0;
-    b2Body* body = box2d_->bodies[r];
     const double heading = headings_[r];
     const Eigen::Vector2d h(std::cos(heading), std::sin(heading));
-    body->SetLinearVelocity(to_b2(rb.twist.x() * h));
-    body->SetAngularVelocity(static_cast<float>(rb.twist.y()));
+    linear_[r] = rb.twist.x() * h;
     if (rb.mode != Mode::Driving) return;
     const Eigen::Vector2d to = rb.waypoint - positions_[r];
     const double towards = to.norm() > 1e-9 ? rb.twist.x() * h.dot(to.normalized()) : config_.max_speed;
     shortfall_[r] = std::max(0.0, 1.0 - towards / config_.max_speed);
   });
+  // The engine takes the commands from one thread (v3 wakes a sleeping body's island when it is given a
+  // velocity, which changes the world).
+  for (RobotId r = 0; r < n; ++r)
+    if (robots_[r].mode != Mode::Frozen) physics_->set_velocity(r, linear_[r], robots_[r].twist.y());
   for (RobotId r = 0; r < n; ++r) {
     if (shortfall_[r] < 0) continue;  // not driving
     lost_seconds_[static_cast<int>(reasons_[r])] += shortfall_[r] * dt;
@@ -460,7 +413,7 @@ void MotionWorld::act() {
 
 void MotionWorld::step_physics() {
   const auto phase = Clock::now();
-  box2d_->world.Step(static_cast<float>(config_.time_step), 8, 3);
+  physics_->step(config_.time_step);
   census_.box2d += seconds_since(phase);
 }
 
@@ -478,7 +431,7 @@ void MotionWorld::step_physics_beside_commands(bool full) {
   auto part = [&](int k) {
     if (k == 0) {
       const auto t = Clock::now();
-      box2d_->world.Step(static_cast<float>(config_.time_step), 8, 3);
+      physics_->step(config_.time_step);
       box2d = seconds_since(t);
     }
     for (int first; (first = next.fetch_add(kChunk)) < n;) {
@@ -504,7 +457,8 @@ void MotionWorld::step_physics_beside_commands(bool full) {
 
 void MotionWorld::record_contacts() {
   const auto phase = Clock::now();
-  for (const auto& c : box2d_->contacts.begun) {
+  std::vector<Touch>& touches = physics_->touches();
+  for (const Touch& c : touches) {
     const bool a_robot = c.a < kStaticTag, b_robot = c.b < kStaticTag;
     ContactEvent e{time_, kNoRobot, kNoRobot, ObstacleKind::Rubble, c.where};
     if (a_robot && b_robot) {
@@ -518,7 +472,7 @@ void MotionWorld::record_contacts() {
     }
     if (events_.size() < kMaxEvents) events_.push_back(e);
   }
-  box2d_->contacts.begun.clear();
+  touches.clear();
   census_.contacts += seconds_since(phase);
 }
 

@@ -128,6 +128,8 @@ std::vector<SchemaSection> core_schema(const Registry& registry) {
                "physics steps from a reading to the command made from it; 1 runs sensing beside the physics")
       .real("safety_margin", 0.03, 0.0, 1000.0, "m the avoidance keeps clear beyond touching")
       .choice("avoidance", pilots.front(), pilots, "the pilot that steers the bodies (hexswarm list)")
+      .choice("engine", "box2d_v2", {"box2d_v2", "box2d_v3"},
+              "the physics engine under the bodies: Box2D 2.4.1 (Debian's) or v3.1.1 (vendored); docs/benchmarks.md")
       .real_upto("rubble_density", 0.0, 0.0, 1.0, "chance per passable cell of a rubble piece, from the seed")
       .structured("rubble", "list of [col, row]", "[]", "cells on the map",
                   "cells that get a rubble piece whatever the density")
@@ -349,6 +351,7 @@ void read_motion(const Reader& rd, const YAML::Node& m, Scenario& s) {
   c.actuation_latency = integer("actuation_latency");
   c.safety_margin = real("safety_margin");
   c.avoidance = o.word("avoidance");
+  c.engine = o.word("engine");
   c.rubble_density = real("rubble_density");
   if (!m) return;
   if (const YAML::Node r = m["rubble"]) {

@@ -61,6 +61,7 @@ struct MotionConfig {
   int actuation_latency = 0;
   double safety_margin = 0.03;  // m the avoidance keeps clear beyond touching
   std::string avoidance;        // the registered pilot that steers the bodies; empty: the first registered
+  std::string engine;           // the physics engine under the bodies (box2d_v2, box2d_v3); empty: the first
   double rubble_density = 0.0;  // chance per passable cell of a rubble piece, from the seed
   std::vector<Offset> rubble;   // cells that get a rubble piece whatever the density
   // Solid boxes [x0, y0, x1, y1] in the world's metres (cell (0, 0)'s centre at the origin, y growing

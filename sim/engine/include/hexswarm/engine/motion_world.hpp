@@ -146,8 +146,6 @@ class MotionWorld {
     double min_clearance = std::numeric_limits<double>::infinity();  // as its own sensors measured
     Eigen::Vector2d escape_to = Eigen::Vector2d::Zero();
   };
-  class ContactBuffer;
-
   void sense(RobotId r);
   // Another robot as r senses it: where it is, or, with actuation_latency, where its sensed velocity
   // takes it by the time r's command acts.
@@ -158,7 +156,7 @@ class MotionWorld {
   void copy_bodies();   // after a physics step
   void refresh_neighbours(RobotId r);
   // The phases of a step (step() says their order): sensing (in full when `full`, else only the
-  // neighbours' moves) and steering; the bodies driven by their commands; Box2D's step, alone or with
+  // neighbours' moves) and steering; the bodies driven by their commands; the engine's step, alone or with
   // the next step's sensing and steering beside it (motion.actuation_latency); the contacts it began.
   void read(RobotId r, bool full);
   void sense_and_steer(bool full);
@@ -172,8 +170,8 @@ class MotionWorld {
   MotionConfig config_;
   const Pilot& pilot_;
   DiffDrive drive_;
-  struct Box2D;
-  std::unique_ptr<Box2D> box2d_;
+  // The bodies' engine (motion.engine: sim/engine/src/physics.hpp).
+  std::unique_ptr<class Physics> physics_;
   struct Proximity;
   std::unique_ptr<Proximity> proximity_;
   // The threads a step's loops are split between, made when first needed with threads_ of them.
@@ -186,6 +184,8 @@ class MotionWorld {
   std::vector<Robot> robots_;
   std::vector<Twist> commanded_;
   std::vector<char> planned_;  // commanded_ holds a command steered while driving, not yet applied
+  std::vector<Eigen::Vector2d> linear_;  // per robot this step: the velocity its command gives its body
+  std::vector<char> awake_;              // per robot after the last step: the engine kept its body awake
   std::vector<double> shortfall_;  // per robot this step: 1 - its speed towards its waypoint / max_speed
   std::vector<SteerReason> reasons_;
   double time_ = 0;
