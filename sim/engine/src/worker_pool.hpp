@@ -3,12 +3,12 @@
 // motion level splits a few loops a physics step between them; what matters is how they wait between
 // loops. OpenMP's libgomp spins some 300,000 rounds before it sleeps, and its wait policy can be set
 // only from the environment before the program starts: on a machine whose cores run other work the
-// spinning threads take the cores the others need, and a step took 4.6 times as long on 2 threads as on
-// a quiet machine (docs/benchmarks.md, "A busy machine"). These threads spin a few microseconds (the
+// spinning threads take the cores the others need, and 2 threads ran at a quarter of their quiet speed
+// (docs/benchmarks.md, "A busy machine"). These threads spin a few microseconds (the
 // next loop of a step often follows that soon), then sleep on a condition variable, so a waiting thread
 // gives its core away and is woken by the kernel as soon as there is work. Not std::atomic::wait:
 // libstdc++ 12 spins on sched_yield first, and a yield on a busy core hands it to the other work for a
-// whole time slice (the busy bench ran at 5.9x real time with it, against 14x with libgomp).
+// whole time slice (the busy bench ran slower with it than with libgomp).
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
