@@ -9,15 +9,9 @@ ratio to gebea at the same level, largest_network_share, the cells explored twic
 from runs.csv, the contacts summed over the runs and the least clearance of any. Prints the table, and
 keeps it as FILE (bench/results/<machine>/maps.csv, which the docs show).
 """
-import csv
 import sys
 
-from results import csv_option, show
-
-
-def rows(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+from results import csv_option, rows, show
 
 
 def pm(r, key, digits):

@@ -14,12 +14,7 @@ import csv
 import sys
 from collections import defaultdict
 
-from results import csv_option, show
-
-
-def rows(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+from results import csv_option, rows, show
 
 
 def explored_at(sweep, job):

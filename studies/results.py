@@ -1,10 +1,17 @@
 """What every study shares: its command line's --csv FILE, and the one way a table is kept and shown
 (tools/doc_tables.py): the rows written as CSV, the Markdown printed from that CSV."""
+import csv
 import pathlib
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "tools"))
 import doc_tables  # noqa: E402
+
+
+def rows(path):
+    """A CSV file's records, as dicts by its header."""
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
 
 
 def csv_option(args, count=1):

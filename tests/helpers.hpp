@@ -52,6 +52,13 @@ inline std::filesystem::path scratch(const std::string& name) {
   return p;
 }
 
+// A scratch file (see scratch) holding `bytes`.
+inline std::filesystem::path scratch_file(const std::string& name, const std::string& bytes) {
+  const std::filesystem::path p = scratch(name);
+  std::ofstream(p, std::ios::binary) << bytes;
+  return p;
+}
+
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream s;

@@ -19,22 +19,17 @@ namespace {
 
 using testing::hexswarm_cli;
 using testing::scratch;
+using testing::scratch_file;
 using testing::slurp;
 
 const std::string kMaps = std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/maps/";
-
-fs::path write(const std::string& name, const std::string& bytes) {
-  const fs::path p = scratch(name);
-  std::ofstream(p, std::ios::binary) << bytes;
-  return p;
-}
 
 // A binary PGM of w x h pixels, value(col, row) each, row 0 the top.
 fs::path write_pgm(const std::string& name, int w, int h, const std::function<int(int, int)>& value) {
   std::string bytes = "P5\n# made by the test\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n";
   for (int row = 0; row < h; ++row)
     for (int col = 0; col < w; ++col) bytes += static_cast<char>(value(col, row));
-  return write(name, bytes);
+  return scratch_file(name, bytes);
 }
 
 // A ROS map file beside `image`, a scratch file written before.
@@ -43,7 +38,7 @@ fs::path write_ros(const std::string& name, const fs::path& image, double resolu
   std::ostringstream os;
   os << "image: " << image.filename().string() << "\nresolution: " << resolution << "\norigin: [" << ox << ", " << oy
      << ", 0.0]\nnegate: " << negate << "\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
-  return write(name, os.str());
+  return scratch_file(name, os.str());
 }
 
 constexpr int kFree = 254, kOccupied = 0;
@@ -180,8 +175,8 @@ TEST(MapImport, UnknownGroundIsBlockedOrRubbleAsAsked) {
 TEST(MapImport, AMovingAiScenarioFilesFirstStartPlacesTheTeam) {
   std::string text = "type octile\nheight 12\nwidth 12\nmap\n";
   for (int row = 0; row < 12; ++row) text += std::string(12, '.') + "\n";
-  const fs::path map = write("open12.map", text);
-  const fs::path scen = write("open12.map.scen", "version 1\n0\topen12.map\t12\t12\t5\t4\t9\t9\t6.4\n"
+  const fs::path map = scratch_file("open12.map", text);
+  const fs::path scen = scratch_file("open12.map.scen", "version 1\n0\topen12.map\t12\t12\t5\t4\t9\t9\t6.4\n"
                                                  "0\topen12.map\t12\t12\t0\t0\t1\t1\t1.41\n");
   MapOptions o;
   o.cell = 3.0;
@@ -196,7 +191,7 @@ TEST(MapImport, AMovingAiScenarioFilesFirstStartPlacesTheTeam) {
   EXPECT_EQ(m.groups[0].start[0], (Offset{1, 1}));
   EXPECT_EQ(import_error(map.string(), [&] {
               MapOptions bad = o;
-              bad.scen = write("bad.scen", "version 1\n0 open12.map 12 12 40 4 9 9 7\n").string();
+              bad.scen = scratch_file("bad.scen", "version 1\n0 open12.map 12 12 40 4 9 9 7\n").string();
               return bad;
             }()),
             scratch("bad.scen").string() + ":2: error: expected 'bucket map width height start-x start-y goal-x goal-y "
@@ -211,7 +206,7 @@ TEST(MapImport, MovingAiTerrainClassesAreSlowOrBlockedAsAsked) {
     for (int row = 0; row < 8; ++row) text += std::string(12, row < 4 ? '.' : lower) + "\n";
     return text;
   };
-  const std::string swamp = write("swamp.map", map_of('S')).string(), trees = write("trees.map", map_of('T')).string();
+  const std::string swamp = scratch_file("swamp.map", map_of('S')).string(), trees = scratch_file("trees.map", map_of('T')).string();
   auto symbols = [](const MapImport& m) {
     std::string seen;
     for (const std::string& row : m.rows)
@@ -280,20 +275,20 @@ TEST(MapImport, ShippedMapsCompleteWithEveryStrategyAtBothLevels) {
 }
 
 TEST(MapImport, BadInputsAreNamedWithTheirFileAndLine) {
-  const std::string no_res = write("nores.yaml", "image: open.pgm\norigin: [0, 0, 0]\n").string();
+  const std::string no_res = scratch_file("nores.yaml", "image: open.pgm\norigin: [0, 0, 0]\n").string();
   EXPECT_EQ(import_error(no_res), no_res + ": error: the ROS map file has no 'resolution' key");
-  const std::string missing = write("missing.yaml", "resolution: 0.05\nimage: missing.pgm\n").string();
+  const std::string missing = scratch_file("missing.yaml", "resolution: 0.05\nimage: missing.pgm\n").string();
   EXPECT_EQ(import_error(missing).rfind(missing + ":2: error: the map's image ", 0), 0U) << import_error(missing);
-  const std::string header = write("header.pgm", "P5\n80 x\n255\n").string();
+  const std::string header = scratch_file("header.pgm", "P5\n80 x\n255\n").string();
   MapOptions image;
   image.resolution = 0.05;
   EXPECT_EQ(import_error(header, image),
             header + ":2: error: expected the PGM header's height, a whole number from 1 to 999999999, found \"x\"");
-  const std::string wrong = write("wrong.pgm", "P6\n80 80\n255\n").string();
+  const std::string wrong = scratch_file("wrong.pgm", "P6\n80 80\n255\n").string();
   EXPECT_EQ(import_error(wrong, image).rfind(wrong + ":1: error: not a PGM image", 0), 0U) << import_error(wrong, image);
-  const std::string cut = write("cut.pgm", "P5\n80 80\n255\n" + std::string(100, '\xfe')).string();
+  const std::string cut = scratch_file("cut.pgm", "P5\n80 80\n255\n" + std::string(100, '\xfe')).string();
   EXPECT_EQ(import_error(cut, image), cut + ": error: the PGM image's data ends after 100 of its 80 x 80 pixels");
-  const std::string huge = write("huge.pgm", "P5\n20000 20000\n255\n").string();
+  const std::string huge = scratch_file("huge.pgm", "P5\n20000 20000\n255\n").string();
   EXPECT_EQ(import_error(huge, image).rfind(huge + ": error: the image is 20000 x 20000 pixels, more than", 0), 0U)
       << import_error(huge, image);
   const std::string black = write_pgm("black.pgm", 40, 40, [](int, int) { return kOccupied; }).string();
@@ -304,9 +299,9 @@ TEST(MapImport, BadInputsAreNamedWithTheirFileAndLine) {
   EXPECT_EQ(import_error(kMaps + "csc2f/CSC2F.map", crowd),
             kMaps + "csc2f/CSC2F.map: error: 5000 robots need as many cells, and the map has 458 passable at --cell "
                     "1.000; use fewer robots or a smaller --cell");
-  const std::string chars = write("chars.map", "type octile\nheight 2\nwidth 3\nmap\n...\n.x.\n").string();
+  const std::string chars = scratch_file("chars.map", "type octile\nheight 2\nwidth 3\nmap\n...\n.x.\n").string();
   EXPECT_EQ(import_error(chars), chars + ":6: error: column 2: 'x' is not a MovingAI terrain character (. G @ O T S W)");
-  const std::string rows = write("rows.map", "type octile\nheight 3\nwidth 3\nmap\n...\n...\n").string();
+  const std::string rows = scratch_file("rows.map", "type octile\nheight 3\nwidth 3\nmap\n...\n...\n").string();
   EXPECT_EQ(import_error(rows), rows + ":6: error: the map has 2 rows, its header 3");
 }
 
@@ -323,7 +318,7 @@ TEST(MapImport, CommandLineWritesTheScenarioOrNothing) {
   EXPECT_EQ(run.code, 0) << run.err;
 
   const fs::path bad_out = scratch("bad_map.yaml");
-  const fs::path bad = write("bad.map", "type octile\nheight 2\nwidth 3\nmap\n...\n");
+  const fs::path bad = scratch_file("bad.map", "type octile\nheight 2\nwidth 3\nmap\n...\n");
   const auto refused = hexswarm_cli("import map " + bad.string() + " --out " + bad_out.string());
   EXPECT_EQ(refused.code, 2);
   EXPECT_EQ(refused.err.rfind(bad.string() + ":5: error:", 0), 0U) << refused.err;

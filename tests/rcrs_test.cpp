@@ -17,15 +17,10 @@ namespace {
 
 using testing::hexswarm_cli;
 using testing::scratch;
+using testing::scratch_file;
 using testing::slurp;
 
 const std::string kSmall = std::string(HEXSWARM_SOURCE_DIR) + "/tests/rcrs/small/";
-
-fs::path write(const std::string& name, const std::string& text) {
-  const fs::path p = scratch(name);
-  std::ofstream(p) << text;
-  return p;
-}
 
 bool has_note(const RcrsImport& city, const std::string& part) {
   for (const std::string& n : city.notes)
@@ -184,7 +179,7 @@ TEST(RcrsImport, CutOffPartsAreDroppedAndSaid) {
   <rcr:roadlist/>
 </rcr:map>
 )";
-  const RcrsImport city = import_rcrs(write("cut.gml", gml).string(), "", RcrsOptions{});
+  const RcrsImport city = import_rcrs(scratch_file("cut.gml", gml).string(), "", RcrsOptions{});
   EXPECT_GT(city.dropped_cells, 0);
   EXPECT_TRUE(has_note(city, "dropped 1 part cut off from the largest")) << city.notes.front();
   // Which part: building 101 (x 70-80, y 0-10); the grid's first centre is at (5, 25), a row 8.66 m further
@@ -204,8 +199,8 @@ TEST(RcrsImport, CutOffPartsAreDroppedAndSaid) {
 
 // A malformed file is named with the line of the fault.
 std::string import_error(const std::string& gml, const std::string& scenario = "") {
-  const fs::path map = write("bad.gml", gml);
-  const fs::path placement = scenario.empty() ? fs::path() : write("bad.xml", scenario);
+  const fs::path map = scratch_file("bad.gml", gml);
+  const fs::path placement = scenario.empty() ? fs::path() : scratch_file("bad.xml", scenario);
   try {
     import_rcrs(map.string(), placement.string(), RcrsOptions{});
   } catch (const ImportError& e) {
@@ -276,7 +271,7 @@ TEST(RcrsImport, CommandLineWritesTheScenarioOrNothing) {
   EXPECT_EQ(valid.code, 0) << valid.out << valid.err;
 
   const fs::path bad_out = scratch("bad.yaml");
-  const fs::path bad = write("bad.gml", "<?xml version=\"1.0\"?>\n<rcr:map>\n");
+  const fs::path bad = scratch_file("bad.gml", "<?xml version=\"1.0\"?>\n<rcr:map>\n");
   const auto refused = hexswarm_cli("import rcrs " + bad.string() + " --out " + bad_out.string());
   EXPECT_EQ(refused.code, 2);
   EXPECT_EQ(refused.err.rfind(bad.string() + ":", 0), 0U) << refused.err;

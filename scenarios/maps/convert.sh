@@ -2,12 +2,9 @@
 # Makes scenarios/maps/*.yaml from the maps beside them (a ROS occupancy grid, a MovingAI map), or with
 # --check says whether the shipped files are what the importer makes now.
 # Usage: scenarios/maps/convert.sh HEXSWARM_BINARY [--check]
-set -euo pipefail
-bin=$(realpath "$1")
-check=${2:-}
 here=$(cd "$(dirname "$0")" && pwd)
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+# shellcheck source=../convert_common.sh
+source "$here/../convert_common.sh"
 
 # The scenario, its map, then the import's options: the TurtleBot3 world's arena (the map's mapped
 # part, clipped from its unknown surroundings) at 0.4 m cells with the team about the map's origin, where
@@ -16,7 +13,6 @@ scenarios=(
   "turtlebot3_world turtlebot3_world/map.yaml --cell 0.4 --clip -3,-2.7,2.75,2.65 --start origin --robots 10"
   "csc2f csc2f/CSC2F.map --cell 1.5 --robots 20"
 )
-status=0
 for entry in "${scenarios[@]}"; do
   read -r name map options <<<"$entry"
   # Relative paths, so that the file's comment names the maps as they lie here.
@@ -25,16 +21,6 @@ for entry in "${scenarios[@]}"; do
     { cat "$work/$name.log" >&2; exit 1; }
   # The command line names the scratch file written; the shipped file names itself.
   sed -i "s#--out $work/#--out #" "$work/$name.yaml"
-  if [[ "$check" == --check ]]; then
-    if ! cmp -s "$work/$name.yaml" "$here/$name.yaml"; then
-      echo "convert: $here/$name.yaml is not what the importer makes now (run $0 $1 to remake it):" >&2
-      diff "$here/$name.yaml" "$work/$name.yaml" | head -20 >&2 || true
-      status=1
-    fi
-  else
-    mv "$work/$name.yaml" "$here/$name.yaml"
-    echo "wrote $here/$name.yaml: $(grep "^import: $name:" "$work/$name.log" | sed "s/^import: $name: //")"
-  fi
+  keep_or_check "$name" "$here"
 done
-[[ "$check" == --check && $status == 0 ]] && echo "convert: every shipped map scenario is what the importer makes"
-exit $status
+finish map
