@@ -6,7 +6,6 @@
 #include <stb_image_write.h>
 
 #include <cmath>
-#include <fstream>
 #include <functional>
 
 #include "helpers.hpp"

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 
 #include "helpers.hpp"
 #include "hexswarm/io/rcrs_import.hpp"

@@ -45,8 +45,7 @@ class Physics {
   virtual std::vector<Touch>& touches() = 0;
 };
 
-// The engines motion.engine names, in the order `hexswarm keys` lists them (the first the default).
-const std::vector<std::string>& physics_engines();
+// One of physics_engines() (motion_world.hpp); empty: the first.
 std::unique_ptr<Physics> make_physics(const std::string& engine);
 
 std::unique_ptr<Physics> make_box2d_v2();

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "hexswarm/engine/motion_world.hpp"
 #include "physics.hpp"
 
 namespace hexswarm {
@@ -99,8 +100,8 @@ const std::vector<std::string>& physics_engines() {
 }
 
 std::unique_ptr<Physics> make_physics(const std::string& engine) {
-  if (engine.empty() || engine == "box2d_v2") return make_box2d_v2();
-  if (engine == "box2d_v3") return make_box2d_v3();
+  if (engine.empty() || engine == physics_engines()[0]) return make_box2d_v2();
+  if (engine == physics_engines()[1]) return make_box2d_v3();
   throw std::invalid_argument("no physics engine named " + engine);
 }
 

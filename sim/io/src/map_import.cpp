@@ -49,10 +49,23 @@ MapFormat format_of(const std::string& path) {
   return MapFormat::Image;
 }
 
+// The raster's extent in the map's metres, and the part of it the grid covers (--clip's window on it).
+MapBounds extent(const Raster& r) {
+  return {r.origin_x, r.origin_y, r.origin_x + r.width * r.resolution, r.origin_y + r.height * r.resolution};
+}
+MapBounds window(const Raster& r, const std::optional<MapWindow>& clip) {
+  MapBounds b = extent(r);
+  if (clip) {
+    b.min_x = std::max(b.min_x, clip->x0), b.max_x = std::min(b.max_x, clip->x1);
+    b.min_y = std::max(b.min_y, clip->y0), b.max_y = std::min(b.max_y, clip->y1);
+  }
+  return b;
+}
+
 class Importer {
  public:
   Importer(Raster raster, const MapOptions& o, const std::string& path)
-      : r_(std::move(raster)), o_(o), path_(path), grid_(bounds(), o.cell), map_(grid_.width(), grid_.height()) {
+      : r_(std::move(raster)), o_(o), path_(path), grid_(window(r_, o.clip), o.cell), map_(grid_.width(), grid_.height()) {
     R_ = grid_.layout().cell_radius();
     scale_ = std::min(1.0, R_ / kValidatedCellRadius);
     body_ = (kScaled[0].at_validated_size + kScaled[1].at_validated_size) * scale_;
@@ -81,16 +94,6 @@ class Importer {
   int height() const { return grid_.height(); }
 
  private:
-  MapBounds bounds() const {
-    MapBounds b{r_.origin_x, r_.origin_y, r_.origin_x + r_.width * r_.resolution,
-                r_.origin_y + r_.height * r_.resolution};
-    if (const auto& w = o_.clip) {
-      b.min_x = std::max(b.min_x, w->x0), b.max_x = std::min(b.max_x, w->x1);
-      b.min_y = std::max(b.min_y, w->y0), b.max_y = std::min(b.max_y, w->y1);
-    }
-    return b;
-  }
-
   // The map's metres of a pixel's centre.
   Eigen::Vector2d pixel_centre(int col, int row) const {
     return {r_.origin_x + (col + 0.5) * r_.resolution, r_.origin_y + (r_.height - row - 0.5) * r_.resolution};
@@ -398,25 +401,26 @@ MapImport import_map(const std::string& path, const MapOptions& o) {
   const MapFormat format = o.format.value_or(format_of(path));
   if (format == MapFormat::Image && !(o.resolution > 0))
     throw ImportError(path + ": error: an image needs --resolution, the metres a pixel stands for");
+  if (format == MapFormat::Ros && o.resolution > 0)
+    throw ImportError(path + ": error: --resolution is the ROS map file's own; leave it out");
   occupancy::Raster raster = format == MapFormat::Ros        ? occupancy::read_ros(path)
                              : format == MapFormat::MovingAi ? occupancy::read_movingai(path, o.resolution > 0 ? o.resolution : 1.0)
                                                              : occupancy::read_image(path, o.resolution);
-  if (format == MapFormat::Ros && o.resolution > 0)
-    throw ImportError(path + ": error: --resolution is the ROS map file's own; leave it out");
-  const MapBounds whole{raster.origin_x, raster.origin_y, raster.origin_x + raster.width * raster.resolution,
-                        raster.origin_y + raster.height * raster.resolution};
+  const MapBounds whole = extent(raster);
   if (const auto& w = o.clip)
     if (!(w->x0 < w->x1 && w->y0 < w->y1) || w->x1 <= whole.min_x || w->x0 >= whole.max_x || w->y1 <= whole.min_y ||
         w->y0 >= whole.max_y)
       throw ImportError(path + ": error: --clip is not a window X0,Y0,X1,Y1 (X0 < X1, Y0 < Y1) on the map, which spans " +
                         fixed(whole.min_x, 2) + "," + fixed(whole.min_y, 2) + " to " + fixed(whole.max_x, 2) + "," +
                         fixed(whole.max_y, 2) + " m");
+  // Refused before the grid's cells are made: a too small --cell would ask for hundreds of millions.
+  const HexOverlay probe(window(raster, o.clip), o.cell);
+  if (probe.width() > 4096 || probe.height() > 4096)
+    throw ImportError(path + ": error: at --cell " + fixed(o.cell, 3) + " the map is " + std::to_string(probe.width()) +
+                      " x " + std::to_string(probe.height()) +
+                      " cells, more than the 4096 a side a scenario allows; use a larger cell");
   const std::vector<std::string> files = raster.files;
   Importer importer(std::move(raster), o, path);
-  if (importer.width() > 4096 || importer.height() > 4096)
-    throw ImportError(path + ": error: at --cell " + fixed(o.cell, 3) + " the map is " + std::to_string(importer.width()) +
-                      " x " + std::to_string(importer.height()) +
-                      " cells, more than the 4096 a side a scenario allows; use a larger cell");
   MapImport out = importer.run();
   // ROS keeps a map as map.yaml in a folder of its own, which names it better than "map".
   const std::filesystem::path file(path);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "hexswarm/core/files.hpp"
@@ -148,21 +149,33 @@ Grey read_grey(const std::string& path) {
   return read_stb(path, bytes);
 }
 
-Raster raster_of(const Grey& g, double resolution) {
-  Raster r;
-  r.width = g.width, r.height = g.height;
-  r.resolution = resolution;
-  r.pixels.resize(g.value.size());
-  return r;
+// What a MovingAI map's character holds; none for a character it does not use.
+std::optional<Pixel> movingai_pixel(char c) {
+  switch (c) {
+    case '.':
+    case 'G': return Pixel::Free;
+    case '@':
+    case 'O': return Pixel::Occupied;
+    case 'T': return Pixel::Trees;
+    case 'S': return Pixel::Swamp;
+    case 'W': return Pixel::Water;
+    default: return std::nullopt;
+  }
 }
 
-Raster read_ros_keys(const std::string& yaml_path);
+// The raster takes the image's size, a pixel for each of its pixels.
+void size_to(Raster& r, const Grey& g) {
+  r.width = g.width, r.height = g.height;
+  r.pixels.resize(g.value.size());
+}
 
 }  // namespace
 
 Raster read_image(const std::string& path, double resolution) {
   const Grey g = read_grey(path);
-  Raster r = raster_of(g, resolution);
+  Raster r;
+  r.resolution = resolution;
+  size_to(r, g);
   // Dark is occupied: a pixel darker than mid-grey.
   for (std::size_t k = 0; k < g.value.size(); ++k)
     r.pixels[k] = 2 * g.value[k] < g.maxval ? Pixel::Occupied : Pixel::Free;
@@ -171,98 +184,88 @@ Raster read_image(const std::string& path, double resolution) {
 }
 
 Raster read_ros(const std::string& yaml_path) {
-  try {
-    return read_ros_keys(yaml_path);
-  } catch (const YAML::Exception& e) {
-    fail(at_line(yaml_path, e.mark.line + 1), e.msg);
-  }
-}
-
-namespace {
-
-Raster read_ros_keys(const std::string& yaml_path) {
   const std::string text = read_bytes(yaml_path);
-  YAML::Node doc;
+  // A YAML error (bad syntax, a key of the wrong shape) is named with its line wherever it is found.
   try {
-    doc = YAML::Load(text);
+    const YAML::Node doc = YAML::Load(text);
+    if (!doc.IsMap()) fail(yaml_path, "not a ROS map file: expected keys image, resolution, origin, ...");
+    auto where = [&](const YAML::Node& n) {
+      return n.Mark().line >= 0 ? at_line(yaml_path, n.Mark().line + 1) : yaml_path;
+    };
+    auto need = [&](const char* key) {
+      const YAML::Node n = doc[key];
+      if (!n) fail(yaml_path, std::string("the ROS map file has no '") + key + "' key");
+      return n;
+    };
+    auto real = [&](const YAML::Node& n, const char* key) {
+      try {
+        const double v = n.as<double>();
+        if (std::isfinite(v)) return v;
+      } catch (const YAML::Exception&) {
+      }
+      fail(where(n), std::string("'") + key + "' must be a number");
+    };
+    Raster r;
+    const YAML::Node image = need("image");
+    const YAML::Node resolution = need("resolution");
+    r.resolution = real(resolution, "resolution");
+    if (!(r.resolution > 0)) fail(where(resolution), "'resolution' must be a positive number of metres a pixel");
+    if (const YAML::Node origin = doc["origin"]) {
+      if (!origin.IsSequence() || origin.size() != 3) fail(where(origin), "'origin' must be [x, y, yaw]");
+      r.origin_x = real(origin[0], "origin"), r.origin_y = real(origin[1], "origin");
+      if (real(origin[2], "origin") != 0.0)
+        r.notes.push_back("the origin's yaw is ignored, as map_server ignores it: the map is taken unrotated");
+    } else {
+      r.notes.push_back("no origin: the map's lower-left corner is taken as (0, 0) m");
+    }
+    const bool negate = doc["negate"] ? real(doc["negate"], "negate") != 0.0 : false;
+    const double occupied = doc["occupied_thresh"] ? real(doc["occupied_thresh"], "occupied_thresh") : 0.65;
+    const double free = doc["free_thresh"] ? real(doc["free_thresh"], "free_thresh") : 0.196;
+    if (!(0 <= free && free < occupied && occupied <= 1))
+      fail(where(doc["free_thresh"] ? doc["free_thresh"] : doc["occupied_thresh"]),
+           "the thresholds must satisfy 0 <= free_thresh < occupied_thresh <= 1");
+    std::string mode = "trinary";
+    if (const YAML::Node m = doc["mode"]) {
+      mode = m.as<std::string>();
+      if (mode != "trinary" && mode != "scale" && mode != "raw")
+        fail(where(m), "'mode' must be trinary, scale or raw, not '" + mode + "'");
+    }
+    for (const auto& kv : doc) {
+      const std::string key = kv.first.as<std::string>();
+      static const std::vector<std::string> known = {"image",           "resolution",  "origin", "negate",
+                                                     "occupied_thresh", "free_thresh", "mode"};
+      if (std::find(known.begin(), known.end(), key) == known.end())
+        r.notes.push_back("key '" + key + "' of " + std::filesystem::path(yaml_path).filename().string() + " ignored");
+    }
+    const std::filesystem::path image_path =
+        std::filesystem::path(yaml_path).parent_path() / std::filesystem::path(image.as<std::string>());
+    if (!std::filesystem::exists(image_path))
+      fail(where(image), "the map's image " + image_path.string() + " does not exist");
+    const Grey g = read_grey(image_path.string());
+    size_to(r, g);
+    for (std::size_t k = 0; k < g.value.size(); ++k) {
+      const std::uint16_t v = g.value[k];
+      if (mode == "raw") {
+        // The value is the occupancy itself, 0-100; anything above (255, ROS's -1) is unknown.
+        r.pixels[k] = v > 100              ? Pixel::Unknown
+                      : v > occupied * 100 ? Pixel::Occupied
+                      : v < free * 100     ? Pixel::Free
+                                           : Pixel::Unknown;
+        continue;
+      }
+      // map_server's rule: the occupancy probability is how dark the pixel is (how light, negated).
+      const double p = negate ? static_cast<double>(v) / g.maxval : static_cast<double>(g.maxval - v) / g.maxval;
+      if (mode == "scale" && g.alpha[k] == 0)
+        r.pixels[k] = Pixel::Unknown;
+      else
+        r.pixels[k] = p > occupied ? Pixel::Occupied : p < free ? Pixel::Free : Pixel::Unknown;
+    }
+    r.files = {yaml_path, image_path.string()};
+    return r;
   } catch (const YAML::Exception& e) {
     fail(at_line(yaml_path, e.mark.line + 1), e.msg);
   }
-  if (!doc.IsMap()) fail(yaml_path, "not a ROS map file: expected keys image, resolution, origin, ...");
-  auto where = [&](const YAML::Node& n) { return n.Mark().line >= 0 ? at_line(yaml_path, n.Mark().line + 1) : yaml_path; };
-  auto need = [&](const char* key) {
-    const YAML::Node n = doc[key];
-    if (!n) fail(yaml_path, std::string("the ROS map file has no '") + key + "' key");
-    return n;
-  };
-  auto real = [&](const YAML::Node& n, const char* key) {
-    try {
-      const double v = n.as<double>();
-      if (std::isfinite(v)) return v;
-    } catch (const YAML::Exception&) {
-    }
-    fail(where(n), std::string("'") + key + "' must be a number");
-  };
-  Raster r;
-  const YAML::Node image = need("image");
-  const YAML::Node resolution = need("resolution");
-  r.resolution = real(resolution, "resolution");
-  if (!(r.resolution > 0)) fail(where(resolution), "'resolution' must be a positive number of metres a pixel");
-  if (const YAML::Node origin = doc["origin"]) {
-    if (!origin.IsSequence() || origin.size() != 3) fail(where(origin), "'origin' must be [x, y, yaw]");
-    r.origin_x = real(origin[0], "origin"), r.origin_y = real(origin[1], "origin");
-    if (real(origin[2], "origin") != 0.0)
-      r.notes.push_back("the origin's yaw is ignored, as map_server ignores it: the map is taken unrotated");
-  } else {
-    r.notes.push_back("no origin: the map's lower-left corner is taken as (0, 0) m");
-  }
-  const bool negate = doc["negate"] ? real(doc["negate"], "negate") != 0.0 : false;
-  const double occupied = doc["occupied_thresh"] ? real(doc["occupied_thresh"], "occupied_thresh") : 0.65;
-  const double free = doc["free_thresh"] ? real(doc["free_thresh"], "free_thresh") : 0.196;
-  if (!(0 <= free && free < occupied && occupied <= 1))
-    fail(where(doc["free_thresh"] ? doc["free_thresh"] : doc["occupied_thresh"]),
-         "the thresholds must satisfy 0 <= free_thresh < occupied_thresh <= 1");
-  std::string mode = "trinary";
-  if (const YAML::Node m = doc["mode"]) {
-    mode = m.as<std::string>();
-    if (mode != "trinary" && mode != "scale" && mode != "raw")
-      fail(where(m), "'mode' must be trinary, scale or raw, not '" + mode + "'");
-  }
-  for (const auto& kv : doc) {
-    const std::string key = kv.first.as<std::string>();
-    static const std::vector<std::string> known = {"image", "resolution", "origin", "negate",
-                                                   "occupied_thresh", "free_thresh", "mode"};
-    if (std::find(known.begin(), known.end(), key) == known.end())
-      r.notes.push_back("key '" + key + "' of " + std::filesystem::path(yaml_path).filename().string() + " ignored");
-  }
-  const std::filesystem::path image_path =
-      std::filesystem::path(yaml_path).parent_path() / std::filesystem::path(image.as<std::string>());
-  if (!std::filesystem::exists(image_path))
-    fail(where(image), "the map's image " + image_path.string() + " does not exist");
-  const Grey g = read_grey(image_path.string());
-  const double origin_x = r.origin_x, origin_y = r.origin_y;
-  std::vector<std::string> notes = r.notes;
-  r = raster_of(g, r.resolution);
-  r.origin_x = origin_x, r.origin_y = origin_y, r.notes = notes;
-  for (std::size_t k = 0; k < g.value.size(); ++k) {
-    const std::uint16_t v = g.value[k];
-    if (mode == "raw") {
-      // The value is the occupancy itself, 0-100; anything above (255, ROS's -1) is unknown.
-      r.pixels[k] = v > 100 ? Pixel::Unknown : v > occupied * 100 ? Pixel::Occupied : v < free * 100 ? Pixel::Free : Pixel::Unknown;
-      continue;
-    }
-    // map_server's rule: the occupancy probability is how dark the pixel is (how light, negated).
-    const double p = negate ? static_cast<double>(v) / g.maxval : static_cast<double>(g.maxval - v) / g.maxval;
-    if (mode == "scale" && g.alpha[k] == 0)
-      r.pixels[k] = Pixel::Unknown;
-    else
-      r.pixels[k] = p > occupied ? Pixel::Occupied : p < free ? Pixel::Free : Pixel::Unknown;
-  }
-  r.files = {yaml_path, image_path.string()};
-  return r;
 }
-
-}  // namespace
 
 Raster read_movingai(const std::string& path, double resolution) {
   const std::string text = read_bytes(path);
@@ -295,28 +298,25 @@ Raster read_movingai(const std::string& path, double resolution) {
       fail(at_line(path, number), "expected 'type octile', 'height H', 'width W' or 'map', found \"" + line + "\"");
     }
   }
-  if (width < 0 || height < 0) fail(at_line(path, number), "the header gives no " + std::string(width < 0 ? "width" : "height"));
+  if (width < 0 || height < 0)
+    fail(at_line(path, number), "the header gives no " + std::string(width < 0 ? "width" : "height"));
   check_size(path, width, height);
   Raster r;
   r.width = static_cast<int>(width), r.height = static_cast<int>(height);
   r.resolution = resolution;
   r.pixels.reserve(static_cast<std::size_t>(width * height));
   for (int row = 0; row < height; ++row) {
-    if (!next()) fail(at_line(path, number), "the map has " + std::to_string(row) + " rows, its header " + std::to_string(height));
+    if (!next())
+      fail(at_line(path, number), "the map has " + std::to_string(row) + " rows, its header " + std::to_string(height));
     if (static_cast<long long>(line.size()) != width)
-      fail(at_line(path, number), "a row of " + std::to_string(line.size()) + " characters, where the header gives a width of " +
-                                      std::to_string(width));
+      fail(at_line(path, number), "a row of " + std::to_string(line.size()) +
+                                      " characters, where the header gives a width of " + std::to_string(width));
     for (std::size_t col = 0; col < line.size(); ++col) {
-      switch (line[col]) {
-        case '.': case 'G': r.pixels.push_back(Pixel::Free); break;
-        case '@': case 'O': r.pixels.push_back(Pixel::Occupied); break;
-        case 'T': r.pixels.push_back(Pixel::Trees); break;
-        case 'S': r.pixels.push_back(Pixel::Swamp); break;
-        case 'W': r.pixels.push_back(Pixel::Water); break;
-        default:
-          fail(at_line(path, number), "column " + std::to_string(col + 1) + ": '" + std::string(1, line[col]) +
-                                          "' is not a MovingAI terrain character (. G @ O T S W)");
-      }
+      const std::optional<Pixel> p = movingai_pixel(line[col]);
+      if (!p)
+        fail(at_line(path, number), "column " + std::to_string(col + 1) + ": '" + std::string(1, line[col]) +
+                                        "' is not a MovingAI terrain character (. G @ O T S W)");
+      r.pixels.push_back(*p);
     }
   }
   r.files.push_back(path);
@@ -336,8 +336,8 @@ ScenStart read_scen_first_start(const std::string& path) {
     long long bucket = 0, w = 0, h = 0, x = -1, y = -1;
     ScenStart s;
     if (!(fields >> bucket >> s.map >> w >> h >> x >> y) || x < 0 || y < 0 || x >= w || y >= h)
-      fail(at_line(path, number), "expected 'bucket map width height start-x start-y goal-x goal-y length', found \"" +
-                                      line + "\"");
+      fail(at_line(path, number),
+           "expected 'bucket map width height start-x start-y goal-x goal-y length', found \"" + line + "\"");
     s.col = static_cast<int>(x), s.row = static_cast<int>(y);
     return s;
   }

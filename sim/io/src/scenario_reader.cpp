@@ -18,6 +18,7 @@
 #include "hexswarm/api/registry.hpp"
 #include "hexswarm/core/sha256.hpp"
 #include "hexswarm/engine/grid_run.hpp"
+#include "hexswarm/engine/motion_world.hpp"
 #include "yaml_reader.hpp"
 
 namespace hexswarm {
@@ -128,7 +129,7 @@ std::vector<SchemaSection> core_schema(const Registry& registry) {
                "physics steps from a reading to the command made from it; 1 runs sensing beside the physics")
       .real("safety_margin", 0.03, 0.0, 1000.0, "m the avoidance keeps clear beyond touching")
       .choice("avoidance", pilots.front(), pilots, "the pilot that steers the bodies (hexswarm list)")
-      .choice("engine", "box2d_v2", {"box2d_v2", "box2d_v3"},
+      .choice("engine", physics_engines().front(), physics_engines(),
               "the physics engine under the bodies: Box2D 2.4.1 (Debian's) or v3.1.1 (vendored); docs/benchmarks.md")
       .real_upto("rubble_density", 0.0, 0.0, 1.0, "chance per passable cell of a rubble piece, from the seed")
       .structured("rubble", "list of [col, row]", "[]", "cells on the map",

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "hexswarm/robots/diff_drive.hpp"
@@ -32,6 +33,10 @@ struct Obstacle {
 // centres by a robot's width, so no passable cell is ever made unreachable. An imported map's boxes
 // (motion.obstacles) count as rubble; its importer keeps them off every lane and cell's core.
 std::vector<Obstacle> static_obstacles(const Scenario& s, const HexMap& map);
+
+// The physics engines motion.engine may name, the default first: Debian's Box2D 2.4.1 and the vendored
+// Box2D v3.1.1 (docs/benchmarks.md, "Box2D v3 against 2.4.1").
+const std::vector<std::string>& physics_engines();
 
 struct ContactCounts {
   std::uint64_t robot_robot = 0;
