@@ -57,6 +57,10 @@ runs = [
     ["run", scenarios / "paper_fig4.yaml", "--level", "motion"],
     ["run", scenarios / "paper_fig4.yaml", "--strategy", "parallel_alignment"],
     ["compare", scenarios / "earthquake.yaml", "--runs", "2", "--levels", "grid,motion"],
+    ["compare", scenarios / "earthquake.yaml", "--runs", "2", "--set", "civilians.enabled=true",
+     "--set", "civilians.count=4", "--set", "civilians.needs={medic: 1}"],
+    ["run", scenarios / "earthquake.yaml", "--set", "civilians.enabled=true", "--set", "civilians.count=4",
+     "--set", "civilians.needs={medic: 1}"],
 ]
 missing = set()
 with tempfile.TemporaryDirectory() as tmp:

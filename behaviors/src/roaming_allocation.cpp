@@ -36,7 +36,8 @@ void RoamingAllocation::plan(const TaskView& view, std::vector<Assignment>& assi
   for (int i = 0; i < static_cast<int>(view.tasks.size()); ++i)
     if (view.tasks[i].found_at >= 0 && !noticed_[i]) {
       noticed_[i] = 1;
-      fresh.push_back(i);
+      // A rescue found too late: its finder, on the cell, sees the civilian dead and has nothing to lead.
+      if (!view.tasks[i].closed()) fresh.push_back(i);
     }
   for (RobotId r = 0; r < n; ++r) {
     if (view.alive[r]) {
@@ -64,7 +65,7 @@ void RoamingAllocation::step(RobotId r, const std::vector<int>& fresh) {
     if (task.unsolvable) {
       ++counts_["called_off"];
       release(r);
-    } else if (task.solved_at >= 0 && task.on_site(here)) {
+    } else if (task.closed() && task.on_site(here)) {
       release(r);
     }
   }
@@ -89,13 +90,13 @@ void RoamingAllocation::step(RobotId r, const std::vector<int>& fresh) {
   if (!a.hired()) a.slot = seek(r);
 }
 
-// The oldest task r knows of (its status map's tasks seen) that it has not heard solved, that needs its
+// The oldest task r knows of (its status map's tasks seen) that it has not heard closed, that needs its
 // type, and that it has not visited or left lately; -1 if none.
 int RoamingAllocation::seen_task(RobotId r) const {
   const Roamer& me = roamers_[r];
   int best = -1;
   for (const TaskSeen& t : v_->knowledge.view(r).tasks_seen()) {
-    if (t.solved) continue;
+    if (t.closed) continue;
     const auto i = static_cast<int>(
         std::find_if(v_->tasks.begin(), v_->tasks.end(), [&](const Task& x) { return x.cell == t.cell; }) -
         v_->tasks.begin());

@@ -92,8 +92,8 @@ bool Belief::note_task(const TaskSeen& t) {
     tasks_seen_.push_back(t);
     return true;
   }
-  if (known->solved || !t.solved) return false;
-  known->solved = true;
+  if (known->closed || !t.closed) return false;
+  known->closed = true;
   return true;
 }
 

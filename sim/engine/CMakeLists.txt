@@ -1,4 +1,5 @@
 add_library(hexswarm_engine
+  src/civilians.cpp
   src/grid_run.cpp
   src/memory_estimate.cpp
   src/motion_world.cpp

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "hexswarm/api/strategy.hpp"
 #include "hexswarm/api/tasks.hpp"
 #include "hexswarm/engine/grid_run.hpp"
+#include "civilians.hpp"
 
 namespace hexswarm {
 
@@ -26,6 +28,7 @@ class TaskBoard {
         paths_(map),
         courier_(comm, sc.seed),
         seed_(sc.seed) {
+    if (sc.civilians.enabled) civilians_.emplace(sc, map, tasks_);
     if (!tasks_.empty() && !allocator_)
       throw std::logic_error("the scenario has tasks, but the run was given no task allocator");
     const int n = sc.robot_count();
@@ -44,10 +47,11 @@ class TaskBoard {
     for (int i = 0; i < static_cast<int>(tasks_.size()); ++i) {
       const Task& t = tasks_[i];
       if (!t.appeared(now, k_)) continue;
-      const TaskState state = t.unsolvable       ? TaskState::Unsolvable
-                              : t.solved_at >= 0 ? TaskState::Solved
-                              : t.found_at >= 0  ? TaskState::Found
-                                                 : TaskState::Hidden;
+      // A rescue whose civilian died is drawn as a task that can no longer be solved.
+      const TaskState state = t.unsolvable || t.expired_at >= 0 ? TaskState::Unsolvable
+                              : t.solved_at >= 0                ? TaskState::Solved
+                              : t.found_at >= 0                 ? TaskState::Found
+                                                                : TaskState::Hidden;
       int on_site = 0;
       for (std::size_t r = 0; r < assignments_.size(); ++r)
         on_site += assignments_[r].task == i && cells[r] != kNoCell && t.on_site(cells[r]);
@@ -134,17 +138,18 @@ class TaskBoard {
                                      [&](const auto& need) { return present[need.first] >= need.second; });
       if (whole && ++task.progress >= task.duration * k_) task.solved_at = t + 1;
     }
+    if (civilians_ && (t + 1) % k_ == 0) civilians_->step(t + 1, tasks_);
   }
 
   // What robots sense of the tasks after tick t, for their status maps ("tasks seen"): every live robot
-  // on the site of a task that has been found sees it, and sees whether it is solved.
+  // on the site of a task that has been found sees it, and sees whether it is closed.
   std::vector<std::pair<RobotId, TaskSeen>> sensed(const std::vector<CellId>& cells) const {
     std::vector<std::pair<RobotId, TaskSeen>> out;
     for (const Task& task : tasks_) {
       if (task.found_at < 0) continue;
       for (std::size_t r = 0; r < cells.size(); ++r)
         if (cells[r] != kNoCell && task.on_site(cells[r]))
-          out.emplace_back(static_cast<RobotId>(r), TaskSeen{task.cell, task.found_at, task.solved_at >= 0});
+          out.emplace_back(static_cast<RobotId>(r), TaskSeen{task.cell, task.found_at, task.closed()});
     }
     return out;
   }
@@ -162,9 +167,10 @@ class TaskBoard {
     }
   }
 
-  // Nothing left to do: every task solved or unsolvable (tasks not found yet are not finished).
+  // Nothing left to do: every task closed or unsolvable (tasks not found yet are not finished). A rescue
+  // whose civilian died is over; the run still completes, and counts the dead (civilians in the summary).
   bool finished() const {
-    return std::all_of(tasks_.begin(), tasks_.end(), [](const Task& t) { return t.solved_at >= 0 || t.unsolvable; });
+    return std::all_of(tasks_.begin(), tasks_.end(), [](const Task& t) { return t.closed() || t.unsolvable; });
   }
   bool any_unsolvable() const {
     return std::any_of(tasks_.begin(), tasks_.end(), [](const Task& t) { return t.unsolvable; });
@@ -175,10 +181,11 @@ class TaskBoard {
     TaskResult out;
     out.allocator = allocator_->name();
     for (const Task& t : tasks_) {
-      TaskOutcome o{map_.offset(t.cell), t.size(),    t.duration,   t.appears,
-                    t.found_at,          t.solved_at, t.unsolvable, t.finder};
+      TaskOutcome o{map_.offset(t.cell), t.size(),    t.duration,   t.appears,    t.found_at,
+                    t.solved_at,         t.unsolvable, t.finder,    t.expired_at};
       // In grid steps, at both levels.
       if (o.found_at >= 0) o.found_at /= k_;
+      if (o.expired_at >= 0) o.expired_at /= k_;
       if (o.solved_at >= 0) o.solved_at = (o.solved_at + k_ - 1) / k_;
       out.tasks.push_back(o);
     }
@@ -190,11 +197,13 @@ class TaskBoard {
     out.messages = courier_.counts();
     out.counters = allocator_->counters();
     res.tasks = std::move(out);
+    if (civilians_) res.civilians = civilians_->result(tasks_);
   }
 
  private:
   const HexMap& map_;
   std::vector<Task> tasks_;
+  std::optional<Civilians> civilians_;  // their rescues are among tasks_
   TaskAllocator* allocator_;
   int k_;
   Tick hop_latency_;

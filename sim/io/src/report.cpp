@@ -111,7 +111,7 @@ void add_tasks(const RunResult& r, nlohmann::ordered_json& j) {
                         {"hops", t.messages.hops}};
   j["allocation_counters"] = t.counters;
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  for (const TaskOutcome& o : t.tasks)
+  for (const TaskOutcome& o : t.tasks) {
     list.push_back({{"cell", {o.cell.col, o.cell.row}},
                     {"robots", o.robots},
                     {"duration", o.duration},
@@ -120,7 +120,15 @@ void add_tasks(const RunResult& r, nlohmann::ordered_json& j) {
                     {"finder", o.finder},
                     {"solved_at", o.solved_at},
                     {"unsolvable", o.unsolvable}});
+    if (r.civilians) list.back()["died_at"] = o.expired_at;
+  }
   j["tasks"] = list;
+}
+
+// The buried civilians at the run's end and rcrs-server's score of them.
+void add_civilians(const CivilianResult& c, nlohmann::ordered_json& j) {
+  j["civilians"] = {{"total", c.total}, {"saved", c.saved}, {"dead", c.dead}, {"hp", c.hp_sum}};
+  j["score"] = c.score;
 }
 
 // Over a motion-level variant's runs: collisions, clearance, transit times and where time was lost.
@@ -167,6 +175,10 @@ nlohmann::ordered_json per_seed_json(const std::vector<RunResult>& rs) {
   column("messages", [](const RunResult& r) { return r.messages; });
   column("robots_failed", [](const RunResult& r) { return r.robots_failed; });
   if (!rs.empty() && rs.front().tasks) column("tasks_solved", tasks_solved);
+  if (!rs.empty() && rs.front().civilians) {
+    column("civilians_saved", [](const RunResult& r) { return r.civilians->saved; });
+    column("score", [](const RunResult& r) { return r.civilians->score; });
+  }
   return p;
 }
 
@@ -258,6 +270,7 @@ std::string summary_json(const RunResult& r, bool with_profile) {
   j["network_splits"] = r.network_splits;
   j["strategy_counters"] = r.strategy_counters;
   if (r.tasks) add_tasks(r, j);
+  if (r.civilians) add_civilians(*r.civilians, j);
   if (r.motion) {
     const MotionResult& m = *r.motion;
     j["collisions"] = {
@@ -408,6 +421,11 @@ std::string compare_json(const std::string& scenario, const std::vector<std::str
         latency.insert(latency.end(), l.begin(), l.end());
       }
       e["task_latency"] = stat_json(describe(latency));  // over every task solved in every run
+    }
+    if (!rs.empty() && rs.front().civilians) {
+      e["civilians_saved"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.civilians->saved); })));
+      e["civilians_dead"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.civilians->dead); })));
+      e["score"] = stat_json(describe(field(rs, [](const RunResult& r) { return r.civilians->score; })));
     }
     per[strategies[s]] = e;
   }

@@ -47,6 +47,7 @@ std::vector<SchemaSection> core_schema(const Registry& registry) {
       .structured("tasks", "list", "[]", "", "tasks found by exploring their cell: [{cell, needs, duration, appears}]")
       .section("motion", "the motion level's bodies, physics and sensors")
       .section("random_tasks", "tasks drawn from the seed")
+      .section("civilians", "buried civilians whose health runs out: rescues with a deadline (docs/rcrs.md)")
       .choice("task_allocation", allocators.front(), allocators, "who hires robots for tasks (hexswarm list)");
   out.push_back({"", std::move(top)});
   OptionSchema map;
@@ -113,6 +114,25 @@ std::vector<SchemaSection> core_schema(const Registry& registry) {
       .structured("duration", "[min, max]", "[1, 1]", "1..1000000", "grid steps, uniform per task")
       .structured("appears", "[min, max]", "[0, 0]", "0..100000000", "the grid step it appears, uniform per task");
   out.push_back({"random_tasks", std::move(random)});
+  // Defaults are rcrs-server's (maps/*/config/misc.cfg, the bury injury of a partly collapsed building).
+  OptionSchema civilians;
+  civilians.boolean("enabled", false, "buried civilians on the map, each a rescue task that ends when it dies")
+      .integer("count", 0, 0, 100000000, "civilians on distinct passable cells without a listed task, from the seed")
+      .structured("needs", "{type: count}", "{first type: 1}", "1..7 robots in all", "the rescue crew, as tasks[].needs")
+      .integer("hp", 10000, 1, 10000, "hit points at the start (rcrs-server: a human's 10000, the score's most)")
+      .structured("buriedness", "[min, max]", "[20, 60]", "1..1000000",
+                  "grid steps one robot digs to free it, uniform per civilian; a crew shares them (misc.buriedness.*)")
+      .real_upto("slight", 0.4, 0.0, 1.0, "chance of a slight injury (misc.injury.bury.*.slight)")
+      .real_upto("serious", 0.5, 0.0, 1.0, "chance of a serious injury; the chances sum to at most 1, the rest uninjured")
+      .real_upto("critical", 0.1, 0.0, 1.0, "chance of a critical injury")
+      .real_upto("slight_damage", 3, 0.0, 1e9, "the damage a slight injury starts with (misc.injury.bury.slight)")
+      .real_upto("serious_damage", 15, 0.0, 1e9, "the damage a serious injury starts with")
+      .real_upto("critical_damage", 100, 0.0, 1e9, "the damage a critical injury starts with")
+      .real_upto("damage_k", 0.000035, 0.0, 1.0, "damage grows by damage_k * damage^2 a step (misc.injury.bury.k)")
+      .real_upto("damage_l", 0.01, 0.0, 1e6, "and by damage_l a step (misc.injury.bury.l)")
+      .real_upto("noise_mean", 0.1, -1e6, 1e6, "and by a Gaussian noise of this mean (misc.injury.bury.noise.mean)")
+      .real_upto("noise_sd", 0.01, 0.0, 1e6, "and this standard deviation (misc.injury.bury.noise.sd)");
+  out.push_back({"civilians", std::move(civilians)});
   OptionSchema motion;
   motion.real("cell_radius", 1.0, 0.05, 1000.0, "m, a cell's centre to its corner")
       .real("robot_radius", 0.15, 0.001, 1000.0, "m; at most a quarter of cell_radius")
@@ -273,6 +293,34 @@ void read_tasks(const Reader& rd, const YAML::Node& root, Scenario& s, const Hex
     if (g.count + static_cast<int>(s.tasks.size()) > m.passable_count())
       rd.fail(r["count"], "random_tasks.count", "more tasks than passable cells");
   }
+}
+
+void read_civilians(const Reader& rd, const YAML::Node& root, Scenario& s, const HexMap& m) {
+  const YAML::Node c = root["civilians"];
+  if (!c) return;
+  rd.check_keys(c, "civilians", "civilians");
+  const Options o = rd.section(c, "civilians", "civilians");
+  CivilianConfig& g = s.civilians;
+  g.enabled = o.boolean("enabled");
+  g.count = static_cast<int>(o.integer("count"));
+  g.hp = static_cast<int>(o.integer("hp"));
+  g.needs = c["needs"] ? read_needs(rd, c["needs"], "civilians.needs", s)
+                       : std::vector<std::pair<std::string, int>>{{s.groups.front().type, 1}};
+  if (const YAML::Node b = c["buriedness"]) {
+    if (!b.IsSequence() || b.size() != 2) rd.fail(b, "civilians.buriedness", "expected [min, max] in grid steps");
+    g.buriedness_min = rd.integer32(b[0], "civilians.buriedness", 1, 1000000);
+    g.buriedness_max = rd.ordered_max(b[1], "civilians.buriedness", g.buriedness_min, 1000000);
+  }
+  g.injury_chance = {o.real("slight"), o.real("serious"), o.real("critical")};
+  if (g.injury_chance[0] + g.injury_chance[1] + g.injury_chance[2] > 1.0 + 1e-9)
+    rd.fail(c, "civilians", "the chances slight, serious and critical sum to more than 1");
+  g.injury_damage = {o.real("slight_damage"), o.real("serious_damage"), o.real("critical_damage")};
+  g.damage_k = o.real("damage_k");
+  g.damage_l = o.real("damage_l");
+  g.noise_mean = o.real("noise_mean");
+  g.noise_sd = o.real("noise_sd");
+  if (g.enabled && g.count + static_cast<int>(s.tasks.size()) + s.random_tasks.count > m.passable_count())
+    rd.fail(c["count"] ? c["count"] : c, "civilians.count", "more civilians and tasks than passable cells");
 }
 
 // map.terrain: a legend of characters and the map drawn with them, one character per cell. Cells drawn
@@ -669,6 +717,7 @@ LoadedScenario reading::read_scenario(YAML::Node root, const std::string& source
   read_failures(rd, root, s);
   read_motion(rd, root["motion"], s);
   read_tasks(rd, root, s, m);
+  read_civilians(rd, root, s, m);
   for (const Registry::Section& c : registry.sections())
     s.components.emplace(c.name, rd.section(root[c.name], c.name, c.name));
   for (const auto& kv : root)

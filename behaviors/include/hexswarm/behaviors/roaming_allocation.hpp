@@ -25,7 +25,8 @@
 //   committed    a Hire for an older task (wound-wait)           approaching  withdraws (tells its leader;
 //                                                                             a leader dissolves its group)
 //   committed    Cancel from whom it works for                   exploring    (a leader dissolves its group)
-//   committed    on the site, the task solved (sensed)           exploring
+//   committed    on the site, the task closed (sensed: solved,   exploring
+//                or its civilian dead)
 //   solving      its leader unheard or no longer leading, and    planning     takes the lead: keeps the
 //                it the lowest id of those solving on the site                robots on site, hires the rest
 //   solving      the task not worked on for one map crossing    exploring    withdraws: tells its leader,
@@ -40,7 +41,7 @@
 //   committed    the task called off (unsolvable)                exploring    (the world tells: a stand-in)
 //   exploring    free, every cell explored as far as it knows,   exploring    goes to the task's cell (a
 //                and a task seen (its status map) not heard                   leader there hires it if it
-//                solved that needs its type and that it has not               lacks its type); the oldest
+//                closed that needs its type and that it has not               lacks its type); the oldest
 //                visited for a map crossing                                   such task first
 //   exploring    free, and every cell explored as far as it      exploring    in rounds: goes looking for
 //                knows, no such task                                          the robots it lost contact

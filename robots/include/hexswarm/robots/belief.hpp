@@ -39,11 +39,11 @@ struct TableEntry {
 };
 
 // A task as a robot knows of it (the status map's "tasks seen"): where, when it was found, and whether
-// the robot has learnt that it is solved.
+// the robot has learnt that it is closed: solved, or a rescue whose civilian died.
 struct TaskSeen {
   CellId cell = kNoCell;
   Tick found_at = -1;
-  bool solved = false;
+  bool closed = false;
   friend bool operator==(const TaskSeen&, const TaskSeen&) = default;
 };
 
@@ -63,7 +63,7 @@ class Belief {
   bool mark_explored(CellId c);
   int explored_count() const { return explored_count_; }
 
-  // Returns true when `t` is news: a task not known yet, or known solved for the first time.
+  // Returns true when `t` is news: a task not known yet, or known closed for the first time.
   bool note_task(const TaskSeen& t);
   // In the order they became known to this object: a set in meaning, as two models of one meaning (a
   // belief per network or per robot) may learn the same tasks in another order.

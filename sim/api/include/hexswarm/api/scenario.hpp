@@ -104,6 +104,27 @@ struct RandomTasks {
   int appears_max = 0;
 };
 
+// Buried civilians whose health runs out (rcrs-server's misc simulator, docs/rcrs.md): `count` of them on
+// distinct passable cells without a listed task (stream "civilians"), each a rescue task for `needs`.
+// A civilian starts with `hp` hit points and a bury injury drawn by its chances (slight, serious,
+// critical; none for what they leave), whose damage grows every grid step by damage_k * d^2 + damage_l +
+// a Gaussian noise (stream "civilian_damage") and is taken off its hit points; it dies at 0, and is saved
+// once its rescuers have dug for its buriedness (in grid steps of one robot, shared by the crew).
+struct CivilianConfig {
+  bool enabled = false;
+  int count = 0;
+  std::vector<std::pair<std::string, int>> needs;  // empty: one robot of the team's first type
+  int hp = 10000;
+  int buriedness_min = 20;
+  int buriedness_max = 60;
+  std::array<double, 3> injury_chance{0.4, 0.5, 0.1};  // slight, serious, critical
+  std::array<double, 3> injury_damage{3, 15, 100};
+  double damage_k = 0.000035;
+  double damage_l = 0.01;
+  double noise_mean = 0.1;
+  double noise_sd = 0.01;
+};
+
 // The grid steps exploring a cell takes, drawn uniformly from [min, max] per cell.
 struct ExploreRange {
   int min = 1;
@@ -141,6 +162,7 @@ struct Scenario {
   MotionConfig motion;
   std::vector<TaskSpec> tasks;
   RandomTasks random_tasks;
+  CivilianConfig civilians;
   std::string task_allocation;  // a registered allocator; the reader sets the first registered by default
   int max_ticks = 0;            // 0: a generous bound derived from the map (see default_max_ticks)
   // Each registered component's options (its section, `gebea:` for gebea), defaults where not given.

@@ -30,8 +30,13 @@ struct Task {
   Tick solved_at = -1;
   bool unsolvable = false;  // a needed type has fewer live robots than the task needs
   int progress = 0;         // ticks a full group has worked on site, in all
+  // A rescue's deadline: the tick its civilian died (hexswarm/engine's civilians), after which there is
+  // nothing left to do there; -1 while it lives, and for every other task.
+  Tick expired_at = -1;
 
-  bool open() const { return found_at >= 0 && solved_at < 0 && !unsolvable; }
+  bool open() const { return found_at >= 0 && solved_at < 0 && !unsolvable && expired_at < 0; }
+  // Nothing left to do on its site, as a robot standing there sees: solved, or its civilian dead.
+  bool closed() const { return solved_at >= 0 || expired_at >= 0; }
   bool appeared(Tick now, int ticks_per_step) const { return now >= static_cast<Tick>(appears) * ticks_per_step; }
   int size() const;
   int needs_of(const std::string& type) const;

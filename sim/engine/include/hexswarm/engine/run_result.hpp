@@ -55,6 +55,7 @@ struct TaskOutcome {
   Tick solved_at = -1;
   bool unsolvable = false;
   RobotId finder = kNoRobot;
+  Tick expired_at = -1;  // grid step a rescue's civilian died
 };
 
 struct TaskResult {
@@ -65,6 +66,16 @@ struct TaskResult {
   double approach_connected_fraction = 1.0;
   MessageCounts messages;  // the allocator's messages (hiring), apart from the beliefs' broadcasts
   std::map<std::string, std::uint64_t> counters;
+};
+
+// The buried civilians at the run's end (docs/outputs.md): how many, saved (dug out), dead (out of hit
+// points), their hit points summed (the dead count 0) and rcrs-server's score of them.
+struct CivilianResult {
+  int total = 0;
+  int saved = 0;
+  int dead = 0;
+  double hp_sum = 0;
+  double score = 0;
 };
 
 // Wall time of each phase of the mission loop, summed over the ticks, and of the whole loop (b2Profile
@@ -119,6 +130,7 @@ struct RunResult {
   int ticks_per_step = 1;                // coverage times are ticks; a grid step is this many
   std::optional<MotionResult> motion;    // at the motion level
   std::optional<TaskResult> tasks;       // when the scenario has tasks
+  std::optional<CivilianResult> civilians;  // when the scenario's civilians are enabled
   RunProfile profile;
 };
 

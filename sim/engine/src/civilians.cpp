@@ -1,0 +1,81 @@
+#include "civilians.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace hexswarm {
+
+Civilians::Civilians(const Scenario& sc, const HexMap& map, std::vector<Task>& tasks)
+    : config_(sc.civilians), noise_(sc.seed, "civilian_damage") {
+  if (!config_.enabled) return;
+  std::vector<char> taken(static_cast<std::size_t>(map.cell_count()), 0);
+  for (const Task& t : tasks) taken[t.cell] = 1;
+  std::vector<CellId> free;
+  for (CellId c = 0; c < map.cell_count(); ++c)
+    if (map.passable(c) && !taken[c]) free.push_back(c);
+  RandomStream rng(sc.seed, "civilians");
+  int crew = 0;
+  for (const auto& [type, count] : config_.needs) crew += count;
+  while (static_cast<int>(civilians_.size()) < config_.count && !free.empty()) {
+    const auto pick = static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(free.size()) - 1));
+    const CellId c = free[pick];
+    free.erase(free.begin() + static_cast<std::ptrdiff_t>(pick));
+    Task t = make_task(map, c, config_.needs, 1);
+    if (static_cast<int>(t.site.size()) < crew) continue;  // too close to walls for its crew: draw again
+    const auto buried = rng.uniform_int(config_.buriedness_min, config_.buriedness_max);
+    t.duration = static_cast<int>((buried + crew - 1) / crew);  // each robot of the crew digs one unit a step
+    // The injury, as rcrs-server draws a bury injury: slight, serious or critical by their chances, the
+    // rest none (a civilian without damage never loses hit points).
+    const double u = rng.uniform();
+    double damage = 0, below = 0;
+    for (int i = 0; i < 3; ++i) {
+      if (u < below + config_.injury_chance[i]) {
+        damage = config_.injury_damage[i];
+        break;
+      }
+      below += config_.injury_chance[i];
+    }
+    civilians_.push_back({static_cast<int>(tasks.size()), config_.hp, damage});
+    tasks.push_back(std::move(t));
+  }
+}
+
+double Civilians::noise() {
+  // Box-Muller from our own stream (see rng.hpp for why not <random>); 1 - u keeps the logarithm finite.
+  const double u1 = 1.0 - noise_.uniform(), u2 = noise_.uniform();
+  return config_.noise_mean +
+         config_.noise_sd * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+void Civilians::step(Tick now, std::vector<Task>& tasks) {
+  for (Civilian& c : civilians_) {
+    Task& task = tasks[c.task];
+    if (task.closed() || c.damage <= 0) continue;
+    c.damage += config_.damage_k * c.damage * c.damage + config_.damage_l + noise();
+    c.hp = std::max(0, c.hp - static_cast<int>(std::lround(c.damage)));
+    if (c.hp == 0) task.expired_at = now;
+  }
+}
+
+CivilianResult Civilians::result(const std::vector<Task>& tasks) const {
+  CivilianResult out;
+  out.total = static_cast<int>(civilians_.size());
+  double hp_sum = 0;
+  for (const Civilian& c : civilians_) {
+    const Task& task = tasks[c.task];
+    out.saved += task.solved_at >= 0;
+    out.dead += task.expired_at >= 0;
+    hp_sum += c.hp;
+  }
+  out.hp_sum = hp_sum;
+  out.score = score(out.total - out.dead, hp_sum, out.total);
+  return out;
+}
+
+double Civilians::score(int alive, double hp_sum, int total) {
+  if (total == 0) return 0.0;
+  constexpr double kMaxHp = 10000;  // rcrs-server's RSL21ScoreFunction.MAX
+  return alive * std::exp(-5.0 * (1.0 - hp_sum / (kMaxHp * total)));
+}
+
+}  // namespace hexswarm
