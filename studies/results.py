@@ -1,6 +1,7 @@
 """What every study shares: its command line's --csv FILE, and the one way a table is kept and shown
 (tools/doc_tables.py): the rows written as CSV, the Markdown printed from that CSV."""
 import csv
+import math
 import pathlib
 import sys
 
@@ -35,3 +36,17 @@ def show(header, rows, csv_file):
 def pm(stat, digits=1):
     """A compare.json statistic as 'mean ± ci95'."""
     return f"{stat['mean']:.{digits}f} ± {stat['ci95']:.{digits}f}"
+
+
+def mean_ci(values):
+    """The mean and the half-width of its 95% interval (normal quantile)."""
+    n = len(values)
+    mean = sum(values) / n
+    sd = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1)) if n > 1 else 0.0
+    return mean, 1.96 * sd / math.sqrt(n)
+
+
+def ci(values, digits=1):
+    """Values as 'mean ± half-width of the 95% interval'."""
+    mean, half = mean_ci(values)
+    return f"{mean:.{digits}f} ± {half:.{digits}f}"

@@ -14,31 +14,17 @@ roaming / oracle. Keeps the table as FILE (bench/results/<machine>/tasks_SCENARI
 show).
 """
 import json
-import math
 import subprocess
 import sys
 import tempfile
 
-from results import csv_option, show
+from results import ci, csv_option, mean_ci, show
 
 SETTINGS = {
     "earthquake": [("as shipped", []), ("hop_latency 1, loss 0.2", ["comm.hop_latency=1", "comm.loss=0.2"]),
                    ("comm.share global", ["comm.share=global"])],
     "aftershock": [("as shipped", []), ("comm.share global", ["comm.share=global"])],
 }
-
-
-def mean_ci(values):
-    """The mean and the half-width of its 95% interval (normal quantile)."""
-    n = len(values)
-    mean = sum(values) / n
-    sd = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1)) if n > 1 else 0.0
-    return mean, 1.96 * sd / math.sqrt(n)
-
-
-def ci(values, digits=1):
-    mean, half = mean_ci(values)
-    return f"{mean:.{digits}f} ± {half:.{digits}f}"
 
 
 def run(build, scenario, seed, allocation, sets):

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "helpers.hpp"
 
@@ -100,6 +101,18 @@ TEST(Civilians, EveryRescueEndsSavedOrDeadUnderTheRoamingAllocation) {
   EXPECT_EQ(r.tasks->tasks.size(), 22U);
 }
 
+TEST(Civilians, ListedCellsComeFirstAndTheDrawnOnesAvoidThem) {
+  const Scenario s = scenario_from(kTeam + "civilians: {enabled: true, cells: [[5, 3], [0, 3]], count: 20}\n");
+  const RunResult r = testing::run(s, "gebea");
+  ASSERT_EQ(r.civilians->total, 22);
+  ASSERT_EQ(r.tasks->tasks.size(), 22U);
+  EXPECT_EQ(r.tasks->tasks[0].cell, (Offset{5, 3}));
+  EXPECT_EQ(r.tasks->tasks[1].cell, (Offset{0, 3}));
+  std::set<std::pair<int, int>> cells;
+  for (const TaskOutcome& t : r.tasks->tasks) cells.insert({t.cell.col, t.cell.row});
+  EXPECT_EQ(cells.size(), 22U) << "one civilian a cell";
+}
+
 TEST(Civilians, ASectionThatIsOffLeavesTheRunAsItWas) {
   auto results_only = [](const RunResult& r) {
     auto j = testing::summary(r);
@@ -130,6 +143,9 @@ TEST(Civilians, BadSectionsAreRefusedWithTheirKey) {
             std::string::npos);
   EXPECT_NE(error("civilians: {enabled: true, count: 1000}\n").find("civilians.count"), std::string::npos);
   EXPECT_NE(error("civilians: {enabled: true, hp: 20000}\n").find("civilians.hp"), std::string::npos);
+  EXPECT_NE(error("civilians: {enabled: true, cells: [[1, 1], [1, 1]]}\n").find("civilians.cells: the cell already holds"),
+            std::string::npos);
+  EXPECT_NE(error("civilians: {enabled: true, cells: [[9, 1]]}\n").find("civilians.cells"), std::string::npos);
 }
 
 }  // namespace

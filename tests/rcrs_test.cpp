@@ -80,6 +80,30 @@ TEST(RcrsImport, SmallCityGivesTheRobotsAndTasksWorkedOutByHand) {
   EXPECT_TRUE(has_note(city, "not imported, no counterpart in hexswarm: 1 firestation, 1 hydrant"));
 }
 
+// With --civilians buried the fire stays a task, and the civilians lie one a cell, in the file's order:
+// building 200's first on its cell (1, 0), the road's on its cell (2, 1), building 200's second on the
+// nearest free cell to (1, 0), (0, 0) (lowest id of the free neighbours); each for one ambulance team.
+TEST(RcrsImport, BuriedCiviliansLieOneACellNearTheirArea) {
+  RcrsOptions options;
+  options.buried_civilians = true;
+  const RcrsImport city = import_rcrs(kSmall + "map.gml", kSmall + "scenario.xml", options);
+  ASSERT_EQ(city.tasks.size(), 1U);
+  EXPECT_EQ(city.tasks[0].cell, (Offset{4, 0}));
+  ASSERT_EQ(city.civilians.size(), 3U);
+  EXPECT_EQ(city.civilians[0].cell, (Offset{1, 0}));
+  EXPECT_EQ(city.civilians[1].cell, (Offset{2, 1}));
+  EXPECT_EQ(city.civilians[2].cell, (Offset{0, 0}));
+  EXPECT_EQ(city.civilians[2].origin, "building 200");
+  EXPECT_EQ(city.civilian_needs, (std::vector<std::pair<std::string, int>>{{"ambulance_team", 1}}));
+  // The scenario written loads with them as its civilians, and every rescue ends, saved or dead.
+  const Scenario s = testing::scenario_from(scenario_text(city, {"made by the test"}));
+  EXPECT_EQ(s.civilians.cells, (std::vector<Offset>{{1, 0}, {2, 1}, {0, 0}}));
+  const RunResult r = testing::run(s, "gebea");
+  ASSERT_TRUE(r.civilians.has_value());
+  EXPECT_EQ(r.civilians->total, 3);
+  EXPECT_EQ(r.civilians->saved + r.civilians->dead, 3);
+}
+
 TEST(RcrsImport, RefugesCanBeTheStart) {
   RcrsOptions o;
   o.start = RcrsStart::Refuges;

@@ -7,13 +7,16 @@ here=$(cd "$(dirname "$0")" && pwd)
 source "$here/../convert_common.sh"
 
 # The scenario, its city, then the import's options: Sakae at the importer's defaults (10 m cells), with
-# the team in parallel alignment's line at the west edge, and its centre (300 m square) for the motion
-# level; the small test city at 5 m, where 10 m cells would leave little of its narrow streets.
+# its civilians buried and their health running out, with the team in parallel alignment's line at the
+# west edge, and its centre (300 m square) for the motion level; the small test city at 5 m, where 10 m
+# cells would leave little of its narrow streets, and its civilians buried.
 scenarios=(
   "sakae sakae"
+  "sakae_civilians sakae --civilians buried"
   "sakae_line sakae --start line"
   "sakae_centre sakae --clip 300,300,600,600"
   "test test --cell 5"
+  "test_civilians test --cell 5 --civilians buried"
 )
 for entry in "${scenarios[@]}"; do
   read -r name city options <<<"$entry"

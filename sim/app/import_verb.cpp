@@ -47,7 +47,9 @@ int run(const usecases::RcrsRequest& a) {
   std::cerr << "import: " << city.name << ": " << city.width << " x " << city.height << " cells (" << city.road_cells
             << " road, " << city.building_cells << " building, " << city.blocked_cells << " blocked), " << robots
             << " robots in " << city.groups.size() << " groups, " << city.tasks.size()
-            << (city.tasks.size() == 1 ? " task\n" : " tasks\n");
+            << (city.tasks.size() == 1 ? " task" : " tasks");
+  if (!city.civilians.empty()) std::cerr << ", " << city.civilians.size() << " buried civilians";
+  std::cerr << "\n";
   if (a.out.empty())
     std::cout << imported.text;
   else
@@ -194,6 +196,12 @@ std::vector<Verb> add_import(CLI::App& app, const std::vector<std::string>& argv
       ->transform(CLI::CheckedTransformer(starts).description(""))
       ->type_name("agents|refuges|line|corner|center")
       ->default_str("agents");
+  const std::map<std::string, bool> civilians = {{"tasks", false}, {"buried", true}};
+  rcrs->add_option("--civilians", a.options.buried_civilians,
+                   "tasks (one per area, timeless), or buried (whose health runs out: the civilians: section)")
+      ->transform(CLI::CheckedTransformer(civilians).description(""))
+      ->type_name("tasks|buried")
+      ->default_str("tasks");
   rcrs->add_option("--civilian-time", a.options.civilian_time, "grid steps of work per civilian")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();

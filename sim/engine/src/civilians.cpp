@@ -10,16 +10,28 @@ Civilians::Civilians(const Scenario& sc, const HexMap& map, std::vector<Task>& t
   if (!config_.enabled) return;
   std::vector<char> taken(static_cast<std::size_t>(map.cell_count()), 0);
   for (const Task& t : tasks) taken[t.cell] = 1;
-  std::vector<CellId> free;
-  for (CellId c = 0; c < map.cell_count(); ++c)
-    if (map.passable(c) && !taken[c]) free.push_back(c);
   RandomStream rng(sc.seed, "civilians");
   int crew = 0;
   for (const auto& [type, count] : config_.needs) crew += count;
-  while (static_cast<int>(civilians_.size()) < config_.count && !free.empty()) {
-    const auto pick = static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(free.size()) - 1));
-    const CellId c = free[pick];
-    free.erase(free.begin() + static_cast<std::ptrdiff_t>(pick));
+  // The listed cells (the reader checked them), then as many drawn.
+  std::vector<CellId> cells;
+  for (const Offset& o : config_.cells) {
+    cells.push_back(map.id(o));
+    taken[map.id(o)] = 1;
+  }
+  std::vector<CellId> free;
+  for (CellId c = 0; c < map.cell_count(); ++c)
+    if (map.passable(c) && !taken[c]) free.push_back(c);
+  const std::size_t wanted = cells.size() + static_cast<std::size_t>(config_.count);
+  for (std::size_t i = 0; civilians_.size() < wanted && (i < cells.size() || !free.empty()); ++i) {
+    CellId c = kNoCell;
+    if (i < cells.size()) {
+      c = cells[i];
+    } else {
+      const auto pick = static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(free.size()) - 1));
+      c = free[pick];
+      free.erase(free.begin() + static_cast<std::ptrdiff_t>(pick));
+    }
     Task t = make_task(map, c, config_.needs, 1);
     if (static_cast<int>(t.site.size()) < crew) continue;  // too close to walls for its crew: draw again
     const auto buried = rng.uniform_int(config_.buriedness_min, config_.buriedness_max);
@@ -28,12 +40,12 @@ Civilians::Civilians(const Scenario& sc, const HexMap& map, std::vector<Task>& t
     // rest none (a civilian without damage never loses hit points).
     const double u = rng.uniform();
     double damage = 0, below = 0;
-    for (int i = 0; i < 3; ++i) {
-      if (u < below + config_.injury_chance[i]) {
-        damage = config_.injury_damage[i];
+    for (int kind = 0; kind < 3; ++kind) {
+      if (u < below + config_.injury_chance[kind]) {
+        damage = config_.injury_damage[kind];
         break;
       }
-      below += config_.injury_chance[i];
+      below += config_.injury_chance[kind];
     }
     civilians_.push_back({static_cast<int>(tasks.size()), config_.hp, damage});
     tasks.push_back(std::move(t));

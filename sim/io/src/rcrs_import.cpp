@@ -405,6 +405,12 @@ class Importer {
     return 0;
   }
 
+  // "building 1234", as the file names the area.
+  std::string area_name(long long id) const {
+    const rcrs::Area& a = city_.areas[city_.by_id.at(id)];
+    return (a.kind == AreaKind::Building ? "building " : a.kind == AreaKind::Road ? "road " : "space ") + std::to_string(id);
+  }
+
   // The cell and its passable neighbours: how many robots can work a task there.
   int site(CellId c) const {
     std::array<CellId, 6> nb{};
@@ -421,8 +427,13 @@ class Importer {
     };
     std::vector<long long> order;
     std::map<long long, Work> work;
+    std::vector<long long> buried;  // civilians' areas, one entry a civilian, with --civilians buried
     for (const rcrs::Entity& e : p.entities) {
       if (e.kind != "civilian" && e.kind != "fire") continue;
+      if (e.kind == "civilian" && o_.buried_civilians) {
+        buried.push_back(e.location);
+        continue;
+      }
       if (!work.count(e.location)) order.push_back(e.location);
       Work& w = work[e.location];
       if (e.kind == "civilian")
@@ -458,12 +469,22 @@ class Importer {
       has_task[c] = 1;
       t.cell = map_.offset(c);
       t.duration = (ambulances > 0 ? w.civilians * o_.civilian_time : 0) + (w.fire && brigades > 0 ? o_.fire_time : 0);
-      const rcrs::Area& a = city_.areas[city_.by_id.at(where)];
       t.origin = (w.civilians > 0 ? plural(w.civilians, "civilian", "civilians") : std::string()) +
-                 (w.civilians > 0 && w.fire ? " and " : "") + (w.fire ? "a fire" : "") + " in " +
-                 (a.kind == AreaKind::Building ? "building " : a.kind == AreaKind::Road ? "road " : "space ") +
-                 std::to_string(where);
+                 (w.civilians > 0 && w.fire ? " and " : "") + (w.fire ? "a fire" : "") + " in " + area_name(where);
       out_.tasks.push_back(std::move(t));
+    }
+    // Buried civilians lie one a cell: each on the nearest cell to its area that holds no task or civilian.
+    if (!buried.empty() && ambulances == 0) unsolvable_civilians += static_cast<int>(buried.size());
+    if (ambulances > 0) out_.civilian_needs = {{"ambulance_team", 1}};
+    for (const long long where : ambulances > 0 ? buried : std::vector<long long>{}) {
+      const CellId from = anchor(where);
+      const CellId c = from == kNoCell ? kNoCell : nearest_from(from, [&](CellId x, int) { return !has_task[x]; });
+      if (c == kNoCell) {
+        ++cut_off;
+        continue;
+      }
+      has_task[c] = 1;
+      out_.civilians.push_back({map_.offset(c), area_name(where)});
     }
     if (unsolvable_civilians > 0)
       out_.notes.push_back(plural(unsolvable_civilians, "civilian", "civilians") +
@@ -471,7 +492,8 @@ class Importer {
     if (unsolvable_fires > 0)
       out_.notes.push_back(plural(unsolvable_fires, "fire", "fires") + " not imported: the team has no fire brigade");
     if (cut_off > 0)
-      out_.notes.push_back("tasks not imported, their area lying in a dropped part: " + std::to_string(cut_off));
+      out_.notes.push_back((o_.buried_civilians ? "tasks and civilians" : "tasks") +
+                           std::string(" not imported, their area lying in a dropped part: ") + std::to_string(cut_off));
   }
 
   // Entities that are not agents, civilians, fires or refuges: centres (which do not move), hydrants and

@@ -117,7 +117,9 @@ std::vector<SchemaSection> core_schema(const Registry& registry) {
   // Defaults are rcrs-server's (maps/*/config/misc.cfg, the bury injury of a partly collapsed building).
   OptionSchema civilians;
   civilians.boolean("enabled", false, "buried civilians on the map, each a rescue task that ends when it dies")
-      .integer("count", 0, 0, 100000000, "civilians on distinct passable cells without a listed task, from the seed")
+      .structured("cells", "list of [col, row]", "[]", "distinct passable cells without a listed task",
+                  "where civilians lie, one a cell (import rcrs --civilians buried writes scenario.xml's)")
+      .integer("count", 0, 0, 100000000, "civilians more, on distinct passable cells free of tasks and civilians, from the seed")
       .structured("needs", "{type: count}", "{first type: 1}", "1..7 robots in all", "the rescue crew, as tasks[].needs")
       .integer("hp", 10000, 1, 10000, "hit points at the start (rcrs-server: a human's 10000, the score's most)")
       .structured("buriedness", "[min, max]", "[20, 60]", "1..1000000",
@@ -306,6 +308,28 @@ void read_civilians(const Reader& rd, const YAML::Node& root, Scenario& s, const
   g.hp = static_cast<int>(o.integer("hp"));
   g.needs = c["needs"] ? read_needs(rd, c["needs"], "civilians.needs", s)
                        : std::vector<std::pair<std::string, int>>{{s.groups.front().type, 1}};
+  if (const YAML::Node cells = c["cells"]) {
+    if (!cells.IsSequence()) rd.fail(cells, "civilians.cells", "expected a list of [col, row] cells");
+    int crew = 0;
+    for (const auto& [type, n] : g.needs) crew += n;
+    std::set<std::pair<int, int>> taken;
+    for (const TaskSpec& t : s.tasks) taken.insert({t.cell.col, t.cell.row});
+    for (const auto& cell : cells) {
+      const Offset at = rd.cell(cell, "civilians.cells", s.width, s.height);
+      const CellId id = m.id(at);
+      if (!m.passable(id)) rd.fail(cell, "civilians.cells", "the cell is blocked");
+      if (!taken.insert({at.col, at.row}).second)
+        rd.fail(cell, "civilians.cells", "the cell already holds a task or a civilian: one a cell");
+      std::array<CellId, 6> nb{};
+      const int k = m.neighbours(id, nb);
+      const int site = 1 + static_cast<int>(std::count_if(nb.begin(), nb.begin() + k, [&](CellId x) { return m.passable(x); }));
+      if (site < crew)
+        rd.fail(cell, "civilians.cells",
+                "its site (the cell and its passable neighbours) holds " + std::to_string(site) + " robots, but the crew is " +
+                    std::to_string(crew));
+      g.cells.push_back(at);
+    }
+  }
   if (const YAML::Node b = c["buriedness"]) {
     if (!b.IsSequence() || b.size() != 2) rd.fail(b, "civilians.buriedness", "expected [min, max] in grid steps");
     g.buriedness_min = rd.integer32(b[0], "civilians.buriedness", 1, 1000000);
@@ -319,7 +343,8 @@ void read_civilians(const Reader& rd, const YAML::Node& root, Scenario& s, const
   g.damage_l = o.real("damage_l");
   g.noise_mean = o.real("noise_mean");
   g.noise_sd = o.real("noise_sd");
-  if (g.enabled && g.count + static_cast<int>(s.tasks.size()) + s.random_tasks.count > m.passable_count())
+  if (g.enabled &&
+      g.count + static_cast<int>(g.cells.size() + s.tasks.size()) + s.random_tasks.count > m.passable_count())
     rd.fail(c["count"] ? c["count"] : c, "civilians.count", "more civilians and tasks than passable cells");
 }
 

@@ -11,6 +11,12 @@ namespace {
 
 std::string cell(Offset o) { return "[" + std::to_string(o.col) + ", " + std::to_string(o.row) + "]"; }
 
+std::string needs(const std::vector<std::pair<std::string, int>>& crew) {
+  std::string out = "{";
+  for (std::size_t i = 0; i < crew.size(); ++i) out += (i ? ", " : "") + crew[i].first + ": " + std::to_string(crew[i].second);
+  return out + "}";
+}
+
 // A YAML key for a legend character: quoted, since '.', '#' and others mean something to YAML.
 std::string symbol_key(char c) { return std::string("'") + c + "'"; }
 
@@ -61,12 +67,13 @@ std::string scenario_text(const ImportedMap& city, const std::vector<std::string
   }
   if (!city.tasks.empty()) {
     os << "tasks:\n";
-    for (const ImportedTask& t : city.tasks) {
-      os << "  - {cell: " << cell(t.cell) << ", needs: {";
-      for (std::size_t i = 0; i < t.needs.size(); ++i)
-        os << (i ? ", " : "") << t.needs[i].first << ": " << t.needs[i].second;
-      os << "}, duration: " << t.duration << "}  # " << t.origin << "\n";
-    }
+    for (const ImportedTask& t : city.tasks)
+      os << "  - {cell: " << cell(t.cell) << ", needs: " << needs(t.needs) << ", duration: " << t.duration << "}  # "
+         << t.origin << "\n";
+  }
+  if (!city.civilians.empty()) {
+    os << "civilians:\n  enabled: true\n  needs: " << needs(city.civilian_needs) << "\n  cells:\n";
+    for (const ImportedCivilian& c : city.civilians) os << "    - " << cell(c.cell) << "  # " << c.origin << "\n";
   }
   return os.str();
 }

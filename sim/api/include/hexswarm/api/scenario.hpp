@@ -104,14 +104,16 @@ struct RandomTasks {
   int appears_max = 0;
 };
 
-// Buried civilians whose health runs out (rcrs-server's misc simulator, docs/rcrs.md): `count` of them on
-// distinct passable cells without a listed task (stream "civilians"), each a rescue task for `needs`.
+// Buried civilians whose health runs out (rcrs-server's misc simulator, docs/rcrs.md): one on each of
+// `cells`, then `count` more on distinct passable cells that hold neither a listed task nor a civilian
+// (stream "civilians"), each a rescue task for `needs`.
 // A civilian starts with `hp` hit points and a bury injury drawn by its chances (slight, serious,
 // critical; none for what they leave), whose damage grows every grid step by damage_k * d^2 + damage_l +
 // a Gaussian noise (stream "civilian_damage") and is taken off its hit points; it dies at 0, and is saved
 // once its rescuers have dug for its buriedness (in grid steps of one robot, shared by the crew).
 struct CivilianConfig {
   bool enabled = false;
+  std::vector<Offset> cells;
   int count = 0;
   std::vector<std::pair<std::string, int>> needs;  // empty: one robot of the team's first type
   int hp = 10000;
@@ -123,6 +125,7 @@ struct CivilianConfig {
   double damage_l = 0.01;
   double noise_mean = 0.1;
   double noise_sd = 0.01;
+  bool any() const { return enabled && (count > 0 || !cells.empty()); }
 };
 
 // The grid steps exploring a cell takes, drawn uniformly from [min, max] per cell.

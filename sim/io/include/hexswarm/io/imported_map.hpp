@@ -38,6 +38,12 @@ struct ImportedTask {
   std::string origin;  // "3 civilians and a fire in building 1234"
 };
 
+// A buried civilian of the civilians: section (docs/rcrs.md), one a cell.
+struct ImportedCivilian {
+  Offset cell;
+  std::string origin;  // "building 1234"
+};
+
 // A solid box of the motion level's world, [x0, y0, x1, y1] in its metres (motion.obstacles).
 using MotionBox = std::array<double, 4>;
 
@@ -51,6 +57,9 @@ struct ImportedMap {
   std::vector<ImportedGroup> groups;
   std::string team_start;  // line, corner or center: the whole team's start; empty: the groups' cells
   std::vector<ImportedTask> tasks;
+  // Civilians whose health runs out, rescued by `civilian_needs`; none: no civilians: section.
+  std::vector<ImportedCivilian> civilians;
+  std::vector<std::pair<std::string, int>> civilian_needs;
   // What the import changed, dropped or did not understand, one line each (also written to the file).
   std::vector<std::string> notes;
   // What the map held and what its cells became, for the file's comment block.

@@ -25,6 +25,9 @@ struct RcrsOptions {
   double floor_area_per_step = 5.0;    // m^2 of floor one robot searches in a grid step
   int road_time = 1;                   // grid steps to explore a road or open cell
   RcrsStart start = RcrsStart::Agents;
+  // Civilians as timeless tasks, one per area (civilian_time, rescuers), or buried civilians whose health
+  // runs out (the civilians: section), one a cell near their area, each for one ambulance team.
+  bool buried_civilians = false;
   int civilian_time = 10;              // grid steps of work per civilian in a building
   int rescuers = 2;                    // at most this many ambulance teams per civilian task
   int fire_time = 30;                  // grid steps to put out a fire
