@@ -1,17 +1,17 @@
 #!/usr/bin/env python3
-"""The lives table of docs/rcrs.md from the sweep of Sakae with its civilians buried
-(scenarios/sweeps/rcrs_sakae_civilians.yaml).
+"""The lives table of docs/rcrs.md from the sweeps of Sakae with its civilians buried
+(scenarios/sweeps/rcrs_sakae_civilians*.yaml), one per way of ranking tasks.
 
-    python3 studies/civilians_table.py SWEEP_DIR [--csv FILE] [--chart FILE.png]
+    python3 studies/civilians_table.py RANK=SWEEP_DIR [RANK=SWEEP_DIR ...] [--csv FILE] [--chart FILE.png]
 
-One row per allocation and strategy, over the sweep's runs (seeds 1..30), with 95% intervals (normal
+One row per rank, allocation and strategy, over each sweep's runs (seeds 1..30), with 95% intervals (normal
 quantile): runs completed, completion in grid steps, civilians saved and dead, the score
 (rcrs-server's RSL21), the civilians found while still alive, the rescue's wait (steps from a
 civilian's discovery to its rescue, over those saved, averaged per run), and, for the roaming rows,
 the lives the paper's allocation over the honest radio costs against the oracle: per seed the oracle's
 saved minus roaming's, paired. Prints the table, and keeps it as FILE
 (bench/results/<machine>/rcrs_sakae_civilians.csv, which the docs show). With --chart, draws the
-civilians saved and dead over the first steps, the mean over the seeds, each run's curves read from
+civilians saved and dead over the first steps of the first sweep, the mean over the seeds, each run's curves read from
 its tasks' solved_at and died_at.
 """
 import json
@@ -69,16 +69,9 @@ def chart(runs, path):
     fig.savefig(path, dpi=90)
 
 
-def main():
-    args = sys.argv[1:]
-    (csv_file,) = csv_option(args)
-    chart_file = None
-    if "--chart" in args:
-        at = args.index("--chart")
-        chart_file = args[at + 1]
-        del args[at:at + 2]
-    (sweep,) = args
-    runs = defaultdict(list)  # (allocation, strategy) -> records
+def read_sweep(sweep):
+    """(allocation, strategy) -> each run's figures."""
+    runs = defaultdict(list)
     for r in rows(f"{sweep}/runs.csv"):
         found_alive, waits, saved, dead = rescues(sweep, r["job"])
         runs[(r["task_allocation"], r["strategy"])].append({
@@ -87,22 +80,36 @@ def main():
             "dead": int(r["civilians.dead"]), "total": int(r["civilians.total"]), "score": float(r["score"]),
             "found_alive": found_alive, "wait": sum(waits) / len(waits) if waits else None,
             "saved_curve": saved, "dead_curve": dead})
+    return runs
+
+
+def main():
+    args = sys.argv[1:]
+    (csv_file,) = csv_option(args)
+    chart_file = None
+    if "--chart" in args:
+        at = args.index("--chart")
+        chart_file = args[at + 1]
+        del args[at:at + 2]
     table = []
-    for (allocation, strategy), rs in runs.items():
-        done = [r["completion"] for r in rs if r["completed"]]
-        waits = [r["wait"] for r in rs if r["wait"] is not None]
-        cost = ""
-        if allocation == "roaming" and ("oracle", strategy) in runs:
-            oracle = {r["seed"]: r["saved"] for r in runs[("oracle", strategy)]}
-            cost = ci([oracle[r["seed"]] - r["saved"] for r in rs if r["seed"] in oracle])
-        table.append([allocation, strategy, f"{len(done)}/{len(rs)}", ci(done, 0) if done else "-",
-                      f"{ci([r['saved'] for r in rs])} / {rs[0]['total']}", ci([r["dead"] for r in rs]),
-                      ci([r["score"] for r in rs], 2), ci([r["found_alive"] for r in rs]),
-                      ci(waits, 0) if waits else "-", cost])
-    show(["allocation", "strategy", "runs", "completion (steps)", "saved", "dead", "score", "found alive",
+    for n, arg in enumerate(args):
+        rank, sweep = arg.split("=", 1)
+        runs = read_sweep(sweep)
+        if n == 0 and chart_file:
+            chart(runs, chart_file)
+        for (allocation, strategy), rs in runs.items():
+            done = [r["completion"] for r in rs if r["completed"]]
+            waits = [r["wait"] for r in rs if r["wait"] is not None]
+            cost = ""
+            if allocation == "roaming" and ("oracle", strategy) in runs:
+                oracle = {r["seed"]: r["saved"] for r in runs[("oracle", strategy)]}
+                cost = ci([oracle[r["seed"]] - r["saved"] for r in rs if r["seed"] in oracle])
+            table.append([rank, allocation, strategy, f"{len(done)}/{len(rs)}", ci(done, 0) if done else "-",
+                          f"{ci([r['saved'] for r in rs])} / {rs[0]['total']}", ci([r["dead"] for r in rs]),
+                          ci([r["score"] for r in rs], 2), ci([r["found_alive"] for r in rs]),
+                          ci(waits, 0) if waits else "-", cost])
+    show(["rank", "allocation", "strategy", "runs", "completion (steps)", "saved", "dead", "score", "found alive",
           "rescue wait (steps)", "lives roaming costs (oracle - roaming, paired)"], table, csv_file)
-    if chart_file:
-        chart(runs, chart_file)
 
 
 if __name__ == "__main__":

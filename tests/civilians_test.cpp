@@ -20,11 +20,11 @@ const std::string kTeam =
     "strategy: gebea\n"
     "task_allocation: roaming\n";
 
-// `count` critically injured civilians with `hp` hit points, each needing a digger for `buriedness`
-// steps, their damage from 100 growing by k d^2 + l a step, without noise.
-std::string critical(int count, int hp, int buriedness, double k, double l) {
-  return "civilians: {enabled: true, count: " + std::to_string(count) + ", needs: {digger: 1}, hp: " +
-         std::to_string(hp) + ", buriedness: [" + std::to_string(buriedness) + ", " + std::to_string(buriedness) +
+// Critically injured civilians (`where`: "count: N" or "cells: [...]") with `hp` hit points, each needing a
+// digger for `buriedness` steps, their damage from 100 growing by k d^2 + l a step, without noise.
+std::string critical(const std::string& where, int hp, int buriedness, double k, double l) {
+  return "civilians: {enabled: true, " + where + ", needs: {digger: 1}, hp: " + std::to_string(hp) +
+         ", buriedness: [" + std::to_string(buriedness) + ", " + std::to_string(buriedness) +
          "], slight: 0, serious: 0, critical: 1, critical_damage: 100, damage_k: " + std::to_string(k) +
          ", damage_l: " + std::to_string(l) + ", noise_mean: 0, noise_sd: 0}\n";
 }
@@ -32,7 +32,7 @@ std::string critical(int count, int hp, int buriedness, double k, double l) {
 // One civilian buried too deep to be dug out in time: from 100, its damage growing by 10 a step, it
 // takes 110, 120, ... off 1,000 hit points, 980 after step 7 and 1,160 after step 8, so it dies at the
 // end of grid step 8.
-const std::string kDoomed = critical(1, 1000, 100000, 0, 10);
+const std::string kDoomed = critical("count: 1", 1000, 100000, 0, 10);
 
 TEST(Civilians, ACivilianDiesAtTheStepItsHitPointsRunOut) {
   for (const bool motion : {false, true}) {
@@ -53,7 +53,7 @@ TEST(Civilians, ACivilianDiesAtTheStepItsHitPointsRunOut) {
 TEST(Civilians, TheDamageGrowsQuadraticallyAsRcrsServersDoes) {
   // With damage_k the growth is d + k d^2: from 100 with k = 0.001, the damages are 110, 122.1, 137.0,
   // 155.8 (rounded 110, 122, 137, 156: 525 after four steps, 366 after three): 500 hit points last 4 steps.
-  const Scenario s = scenario_from(kTeam + critical(1, 500, 100000, 0.001, 0));
+  const Scenario s = scenario_from(kTeam + critical("count: 1", 500, 100000, 0.001, 0));
   const RunResult r = testing::run(s, "gebea");
   EXPECT_EQ(r.tasks->tasks[0].expired_at, 4);
 }
@@ -61,7 +61,7 @@ TEST(Civilians, TheDamageGrowsQuadraticallyAsRcrsServersDoes) {
 TEST(Civilians, RescuedCiviliansKeepTheirHitPointsAndTheScoreIsRcrsServersFormula) {
   // Two civilians losing 100 hit points a step from 10,000, two steps of digging each: the diggers save
   // what they reach in time; a saved civilian keeps what it had when its rescue ended.
-  const Scenario s = scenario_from(kTeam + critical(2, 10000, 2, 0, 0));
+  const Scenario s = scenario_from(kTeam + critical("count: 2", 10000, 2, 0, 0));
   const RunResult r = testing::run(s, "gebea");
   ASSERT_TRUE(r.completed) << r.status;
   ASSERT_EQ(r.civilians->total, 2);
@@ -111,6 +111,27 @@ TEST(Civilians, ListedCellsComeFirstAndTheDrawnOnesAvoidThem) {
   std::set<std::pair<int, int>> cells;
   for (const TaskOutcome& t : r.tasks->tasks) cells.insert({t.cell.col, t.cell.row});
   EXPECT_EQ(cells.size(), 22U) << "one civilian a cell";
+}
+
+TEST(Civilians, RankedByUrgencyTheOracleDigsOutTheDyingFirst) {
+  // A line of five cells; two scouts find a listed task at (3, 0) and a civilian at (4, 0) at the same tick;
+  // the one digger, three cells away, can serve one at a time. Found at once, the listed task comes
+  // first by its index; by urgency the civilian, whose finder judged it 100 steps from death.
+  const std::string line =
+      "seed: 1\nmap: {width: 5, height: 1, explore_time: [1, 1]}\n"
+      "robots: [{type: digger, count: 1, start: [[0, 0]]}, {type: scout, count: 2, start: [[3, 0], [4, 0]]}]\n"
+      "task_allocation: oracle\ntasks: [{cell: [3, 0], needs: {digger: 1}, duration: 5}]\n" +
+      critical("cells: [[4, 0]]", 10000, 3, 0, 0);
+  for (const char* rank : {"found", "urgency"}) {
+    const RunResult r = testing::run(scenario_from(line + "oracle: {rank: " + rank + "}\n"), "gebea");
+    ASSERT_TRUE(r.completed) << rank << ": " << r.status;
+    const TaskOutcome &listed = r.tasks->tasks[0], &civilian = r.tasks->tasks[1];
+    ASSERT_EQ(listed.found_at, civilian.found_at) << rank;
+    if (std::string(rank) == "found")
+      EXPECT_LT(listed.solved_at, civilian.solved_at);
+    else
+      EXPECT_LT(civilian.solved_at, listed.solved_at);
+  }
 }
 
 TEST(Civilians, ASectionThatIsOffLeavesTheRunAsItWas) {

@@ -17,11 +17,12 @@ void OracleAllocation::plan(const TaskView& v, std::vector<Assignment>& as) {
   // Robots of tasks that are over, or that failed, are free again.
   for (RobotId r = 0; r < n; ++r)
     if (!v.alive[r] || (as[r].hired() && !v.tasks[as[r].task].open())) as[r] = Assignment{};
-  // Earliest found first.
+  // Earliest found first, or the most urgent (see TaskRank).
   std::vector<int> order;
   for (int i = 0; i < static_cast<int>(v.tasks.size()); ++i)
     if (v.tasks[i].open()) order.push_back(i);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return v.tasks[a].found_at < v.tasks[b].found_at; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return rank_key(v.tasks[a], rank_) < rank_key(v.tasks[b], rank_); });
   for (const int i : order) {
     const Task& task = v.tasks[i];
     const std::vector<int>& dist = distances(v.map, task.cell);
@@ -68,10 +69,8 @@ std::map<std::string, std::uint64_t> OracleAllocation::counters() const {
 }
 
 AllocatorInfo oracle_info() {
-  return {
-      "oracle", "reference: hires with global knowledge of robots and tasks, without messages", {}, [](const Options&) {
-        return std::make_unique<OracleAllocation>();
-      }};
+  return {"oracle", "reference: hires with global knowledge of robots and tasks, without messages", task_rank_schema(),
+          [](const Options& o) { return std::make_unique<OracleAllocation>(task_rank(o.word("rank"))); }};
 }
 
 }  // namespace hexswarm

@@ -104,7 +104,8 @@ int RoamingAllocation::seen_task(RobotId r) const {
     if (task.unsolvable || task.needs_of(v_->robot_types[r]) == 0) continue;
     if (const auto v = me.visited.find(i); v != me.visited.end() && v->second > v_->now) continue;
     if (const auto s = me.shunned.find(i); s != me.shunned.end() && s->second > v_->now) continue;
-    if (best < 0 || std::pair(task.found_at, task.cell) < std::pair(v_->tasks[best].found_at, v_->tasks[best].cell))
+    if (best < 0 || std::pair(rank_key(task, rank_), task.cell) <
+                        std::pair(rank_key(v_->tasks[best], rank_), v_->tasks[best].cell))
       best = i;
   }
   return best;
@@ -518,7 +519,7 @@ bool RoamingAllocation::willing(RobotId r, int task) const {
 }
 
 bool RoamingAllocation::older(int a, int b) const {
-  return std::make_pair(v_->tasks[a].found_at, a) < std::make_pair(v_->tasks[b].found_at, b);
+  return std::make_pair(rank_key(v_->tasks[a], rank_), a) < std::make_pair(rank_key(v_->tasks[b], rank_), b);
 }
 
 // Ticks to wait for an answer from o: there and back at one hop per cell of distance, plus two steps.
@@ -543,8 +544,8 @@ void RoamingAllocation::send(Message::Kind kind, RobotId from, RobotId to, int t
 AllocatorInfo roaming_info() {
   return {"roaming",
           "the paper's sub-task period roaming: robots hire each other for tasks over the ad hoc network",
-          {},
-          [](const Options&) { return std::make_unique<RoamingAllocation>(); }};
+          task_rank_schema(),
+          [](const Options& o) { return std::make_unique<RoamingAllocation>(task_rank(o.word("rank"))); }};
 }
 
 }  // namespace hexswarm

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 
 #include "hexswarm/core/rng.hpp"
 
@@ -17,6 +18,21 @@ int Task::needs_of(const std::string& type) const {
   for (const auto& [t, count] : needs)
     if (t == type) return count;
   return 0;
+}
+
+TaskRank task_rank(const std::string& word) { return word == "urgency" ? TaskRank::Urgency : TaskRank::Found; }
+
+OptionSchema task_rank_schema() {
+  OptionSchema s;
+  s.choice("rank", "found", {"found", "urgency"},
+           "which task claims robots first: the earliest found; or the most urgent, by the deadline its finder "
+           "judged from a civilian's hit points and damage");
+  return s;
+}
+
+std::pair<Tick, Tick> rank_key(const Task& t, TaskRank rank) {
+  if (rank == TaskRank::Found) return {0, t.found_at};
+  return {t.judged_deadline >= 0 ? t.judged_deadline : std::numeric_limits<Tick>::max(), t.found_at};
 }
 
 Task make_task(const HexMap& map, CellId cell, std::vector<std::pair<std::string, int>> needs, int duration,

@@ -1,5 +1,6 @@
 #include "civilians.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -67,6 +68,12 @@ void Civilians::step(Tick now, std::vector<Task>& tasks) {
     c.hp = std::max(0, c.hp - static_cast<int>(std::lround(c.damage)));
     if (c.hp == 0) task.expired_at = now;
   }
+}
+
+Tick Civilians::judged_deadline(int task, Tick now, int ticks_per_step) const {
+  const auto c = std::find_if(civilians_.begin(), civilians_.end(), [&](const Civilian& x) { return x.task == task; });
+  if (c == civilians_.end() || c->damage <= 0) return -1;
+  return now + static_cast<Tick>(c->hp / c->damage) * ticks_per_step;
 }
 
 CivilianResult Civilians::result(const std::vector<Task>& tasks) const {

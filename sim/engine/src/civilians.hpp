@@ -23,6 +23,11 @@ class Civilians {
   // points, rounded as rcrs-server rounds it; one left with none dies at tick `now`.
   void step(Tick now, std::vector<Task>& tasks);
 
+  // What a robot finding the civilian of `task` at tick `now` judges from its hit points and damage: the
+  // tick it will die if its damage stopped growing (now + HP / damage grid steps, of `ticks_per_step`
+  // ticks); -1 when it has no damage, or `task` is no rescue.
+  Tick judged_deadline(int task, Tick now, int ticks_per_step) const;
+
   CivilianResult result(const std::vector<Task>& tasks) const;
 
   // rcrs-server's RSL21ScoreFunction: the civilians alive times exp(-5 (1 - H / H_max)), H their summed

@@ -69,20 +69,19 @@ class TaskBoard {
   void explored(RobotId r, CellId cell, Tick t) {
     const int i = task_at_[cell];
     if (i < 0 || tasks_[i].found_at >= 0 || !tasks_[i].appeared(t, k_)) return;
-    tasks_[i].found_at = t;
-    tasks_[i].finder = r;
+    found(i, r, t);
   }
 
   // After tick t's actions: a task that appeared in a cell already searched (`searched[c]` > 0) is found
   // by the lowest-id live robot standing on that cell. A searched cell is not searched again; whoever
   // stands on it sees what is new there.
   void sense(Tick t, const std::vector<CellId>& cells, const std::vector<int>& searched) {
-    for (Task& task : tasks_) {
+    for (int i = 0; i < static_cast<int>(tasks_.size()); ++i) {
+      const Task& task = tasks_[i];
       if (task.found_at >= 0 || searched[task.cell] == 0 || !task.appeared(t, k_)) continue;
       const auto on = std::find(cells.begin(), cells.end(), task.cell);
       if (on == cells.end()) continue;
-      task.found_at = t;
-      task.finder = static_cast<RobotId>(on - cells.begin());
+      found(i, static_cast<RobotId>(on - cells.begin()), t);
     }
   }
 
@@ -201,6 +200,13 @@ class TaskBoard {
   }
 
  private:
+  // Robot r finds task i at tick t, and sees what its civilian, if any, has left.
+  void found(int i, RobotId r, Tick t) {
+    tasks_[i].found_at = t;
+    tasks_[i].finder = r;
+    if (civilians_) tasks_[i].judged_deadline = civilians_->judged_deadline(i, t, k_);
+  }
+
   const HexMap& map_;
   std::vector<Task> tasks_;
   std::optional<Civilians> civilians_;  // their rescues are among tasks_

@@ -6,7 +6,9 @@
 // The rule table. The paper gives its first two rules and elides the rest ("....."); the others are ours,
 // each the smallest rule we found that the paper's narrative (figure 3 and the text after it) needs.
 // "Utility positive" means: the robot's type is one the task needs, and it is free (exploring) or works
-// for a younger task (found later; ties to the lower task index).
+// for a younger task (found later; ties to the lower task index). With `roaming: {rank: urgency}` "older"
+// reads "more urgent" throughout: the deadline the finder judged first (tasks without one last), then
+// the time found; a static order every robot reads alike, so the wound-wait below still cannot deadlock.
 //
 //   period       on its own view                                  becomes      and does
 //   exploring    explored a task's cell, utility positive        arriving     attaches, will lead  (paper)
@@ -73,6 +75,7 @@ namespace hexswarm {
 
 class RoamingAllocation final : public TaskAllocator {
  public:
+  explicit RoamingAllocation(TaskRank rank = TaskRank::Found) : rank_(rank) {}
   std::string name() const override { return "roaming"; }
   void plan(const TaskView& view, std::vector<Assignment>& assignments) override;
   std::map<std::string, std::uint64_t> counters() const override;
@@ -147,6 +150,7 @@ class RoamingAllocation final : public TaskAllocator {
   bool leader_gone(RobotId r) const;
   bool first_on_site(RobotId r) const;
   bool willing(RobotId r, int task) const;
+  // Task a takes precedence over b: found earlier (or, ranked by urgency, judged to have less time).
   bool older(int a, int b) const;
   Tick patience(RobotId r, RobotId o) const;
   // The post `holder` holds in the group r leads for `task`; null when r leads no such group.
@@ -154,6 +158,7 @@ class RoamingAllocation final : public TaskAllocator {
   void send(Message::Kind kind, RobotId from, RobotId to, int task, CellId slot = kNoCell, bool lead = false,
             bool leads = false);
 
+  TaskRank rank_;
   const TaskView* v_ = nullptr;
   std::vector<Assignment>* as_ = nullptr;
   std::vector<Roamer> roamers_;

@@ -33,6 +33,9 @@ struct Task {
   // A rescue's deadline: the tick its civilian died (hexswarm/engine's civilians), after which there is
   // nothing left to do there; -1 while it lives, and for every other task.
   Tick expired_at = -1;
+  // The tick by which its finder judged, from what it saw of the civilian (hit points over damage), that
+  // the civilian would die; -1 for a task without a deadline.
+  Tick judged_deadline = -1;
 
   bool open() const { return found_at >= 0 && solved_at < 0 && !unsolvable && expired_at < 0; }
   // Nothing left to do on its site, as a robot standing there sees: solved, or its civilian dead.
@@ -50,6 +53,15 @@ Task make_task(const HexMap& map, CellId cell, std::vector<std::pair<std::string
 // The scenario's tasks, then random_tasks drawn from the stream "tasks" (distinct passable cells that
 // hold no listed task), their appearances from the stream "task_appearances".
 std::vector<Task> make_tasks(const Scenario& s, const HexMap& map);
+
+// The order in which tasks claim robots: by when they were found (the paper's), or by urgency, the
+// deadline their finders judged first (tasks without one after every task with one), then when found.
+enum class TaskRank { Found, Urgency };
+TaskRank task_rank(const std::string& word);  // "found" or "urgency"
+// An allocator's section with its one option, `rank`.
+OptionSchema task_rank_schema();
+// A smaller key ranks first; callers break ties between tasks by their own rule (index, cell).
+std::pair<Tick, Tick> rank_key(const Task& t, TaskRank rank);
 
 // A robot's part in the tasks, as its allocator decided: its sub-task period and, while it works for a
 // task, which one, on which cell of the site, and who leads it there. A free robot (task -1) given a
