@@ -276,6 +276,27 @@ TEST(RcrsImport, ShippedCitiesCompleteWithEveryStrategy) {
 }
 
 // The binary: a scenario file written whole, and for a bad input exit 2 with nothing written.
+TEST(RcrsImport, TheTestCitysBuriedCiviliansAreSavedOrDeadWithEveryStrategyAndAllocation) {
+  for (const char* allocation : {"roaming", "oracle"}) {
+    for (const auto& strategy : testing::components().strategy_names()) {
+      const Scenario s = testing::shipped("rcrs/test_civilians.yaml", {{"task_allocation", allocation}});
+      const RunResult r = testing::run(s, strategy);
+      const std::string what = strategy + " under " + allocation;
+      EXPECT_TRUE(r.completed) << what << ": " << r.status;
+      ASSERT_TRUE(r.civilians.has_value()) << what;
+      EXPECT_EQ(r.civilians->total, 5) << what;
+      EXPECT_EQ(r.civilians->saved + r.civilians->dead, 5) << what;
+      // A rescue ends once, saved or dead; one that ends saved, after its discovery.
+      for (const TaskOutcome& t : r.tasks->tasks) {
+        EXPECT_NE(t.solved_at >= 0, t.expired_at >= 0) << what;
+        if (t.solved_at >= 0) {
+          EXPECT_GE(t.solved_at, t.found_at) << what;
+        }
+      }
+    }
+  }
+}
+
 TEST(RcrsImport, CommandLineWritesTheScenarioOrNothing) {
   const fs::path out = scratch("small.yaml");
   const auto ok = hexswarm_cli("import rcrs " + kSmall + "map.gml --scenario " + kSmall + "scenario.xml --out " +
