@@ -189,12 +189,30 @@ void draw_cells_and_rubble(Canvas& canvas, const Placement& p) {
   canvas.triangles(v, cs);
 }
 
-// Tasks: a ring inside the cell, coloured by state, with the crew on site out of the crew needed.
+// A rectangle as two triangles.
+void box(std::vector<Vec2>& v, std::vector<Rgb>& cs, Vec2 a, Vec2 b, Rgb colour) {
+  for (const Vec2 q : {a, Vec2{b.x, a.y}, b, a, b, Vec2{a.x, b.y}}) v.push_back(q);
+  cs.insert(cs.end(), 6, colour);
+}
+
+// Tasks: a ring inside the cell, coloured by state, with the crew on site out of the crew needed; below
+// a buried civilian's ring, a bar of its hit points left.
 void draw_tasks(Canvas& canvas, const Placement& p) {
   std::vector<Vec2> v;
   std::vector<Rgb> cs;
   for (const TaskMark& m : p.f.tasks) ring(v, cs, p.centre_of(m.cell), 0.75f * p.r, palette::task(m.state));
   if (!v.empty()) canvas.lines(v, cs, std::max(1.5f, p.r * 0.15f));
+  std::vector<Vec2> bars;
+  std::vector<Rgb> bar_colours;
+  for (const TaskMark& m : p.f.tasks) {
+    if (m.health < 0) continue;
+    const Vec2 c = p.centre_of(m.cell);
+    const float half = 0.7f * p.r, top = c.y + 0.8f * p.r, bottom = top + std::max(2.0f, 0.2f * p.r);
+    const float split = c.x - half + 2 * half * std::clamp(m.health, 0.0f, 1.0f);
+    box(bars, bar_colours, {c.x - half, top}, {c.x + half, bottom}, palette::health_lost);
+    box(bars, bar_colours, {c.x - half, top}, {split, bottom}, palette::health);
+  }
+  if (!bars.empty()) canvas.triangles(bars, bar_colours);
   for (const TaskMark& m : p.f.tasks) {
     if (m.state != TaskState::Found || !p.labels_fit()) continue;
     const Vec2 c = p.centre_of(m.cell);
@@ -354,8 +372,9 @@ void legend_line(Canvas& canvas, std::vector<Vec2>& sv, std::vector<Rgb>& scs, f
   }
 }
 
-// The tasks' states, the first named with `first_prefix` (the group's name where no heading says it).
-std::vector<LegendEntry> task_entries(const char* first_prefix) {
+// The tasks' states, the first named with `first_prefix` (the group's name where no heading says it), and
+// the civilians' health bar when the frame has rescues.
+std::vector<LegendEntry> task_entries(const char* first_prefix, const Frame& f) {
   std::vector<LegendEntry> entries;
   for (const auto& [label, state] : {std::pair{"hidden", TaskState::Hidden},
                                      {"found", TaskState::Found},
@@ -363,6 +382,8 @@ std::vector<LegendEntry> task_entries(const char* first_prefix) {
                                      {"unsolvable", TaskState::Unsolvable}})
     entries.push_back({(state == TaskState::Hidden ? first_prefix : "") + std::string(label), palette::task(state), false,
                        state == TaskState::Unsolvable});
+  if (std::any_of(f.tasks.begin(), f.tasks.end(), [](const TaskMark& m) { return m.health >= 0; }))
+    entries.push_back({"civilian's health", palette::health, false, false});
   return entries;
 }
 
@@ -391,7 +412,7 @@ void draw_compact_legend(Canvas& canvas, const Frame& f) {
   if (!f.rubble.empty()) places.push_back({"rubble", palette::rubble, false, false});
   if (!f.tasks.empty()) {
     places.push_back({"   tasks", {}, false, false, true});
-    for (const LegendEntry& e : task_entries("")) places.push_back(e);
+    for (const LegendEntry& e : task_entries("", f)) places.push_back(e);
   }
   legend_line(canvas, sv, scs, 26, places);
   std::vector<LegendEntry> robots = {{"robots", {}, false, false, true},
@@ -431,7 +452,7 @@ void draw_legend(Canvas& canvas, const Frame& f) {
     for (std::size_t g = 0; g < f.groups.size(); ++g)
       third.push_back({"type " + f.groups[g], palette::group(static_cast<int>(g)), true, false});
   if (!f.tasks.empty()) {
-    for (const LegendEntry& e : task_entries("task ")) third.push_back(e);
+    for (const LegendEntry& e : task_entries("task ", f)) third.push_back(e);
     for (const LegendEntry& e : period_entries("period ")) third.push_back(e);
   }
   legend_line(canvas, sv, scs, 44, third);

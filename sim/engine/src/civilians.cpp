@@ -5,6 +5,9 @@
 #include <numbers>
 
 namespace hexswarm {
+namespace {
+constexpr double kMaxHp = 10000;  // rcrs-server's RSL21ScoreFunction.MAX: a civilian's most hit points
+}  // namespace
 
 Civilians::Civilians(const Scenario& sc, const HexMap& map, std::vector<Task>& tasks)
     : config_(sc.civilians), noise_(sc.seed, "civilian_damage") {
@@ -70,10 +73,20 @@ void Civilians::step(Tick now, std::vector<Task>& tasks) {
   }
 }
 
-Tick Civilians::judged_deadline(int task, Tick now, int ticks_per_step) const {
+const Civilians::Civilian* Civilians::of_task(int task) const {
   const auto c = std::find_if(civilians_.begin(), civilians_.end(), [&](const Civilian& x) { return x.task == task; });
-  if (c == civilians_.end() || c->damage <= 0) return -1;
+  return c == civilians_.end() ? nullptr : &*c;
+}
+
+Tick Civilians::judged_deadline(int task, Tick now, int ticks_per_step) const {
+  const Civilian* c = of_task(task);
+  if (c == nullptr || c->damage <= 0) return -1;
   return now + static_cast<Tick>(c->hp / c->damage) * ticks_per_step;
+}
+
+float Civilians::health(int task) const {
+  const Civilian* c = of_task(task);
+  return c == nullptr ? -1.0f : static_cast<float>(c->hp / kMaxHp);
 }
 
 CivilianResult Civilians::result(const std::vector<Task>& tasks) const {
@@ -93,7 +106,6 @@ CivilianResult Civilians::result(const std::vector<Task>& tasks) const {
 
 double Civilians::score(int alive, double hp_sum, int total) {
   if (total == 0) return 0.0;
-  constexpr double kMaxHp = 10000;  // rcrs-server's RSL21ScoreFunction.MAX
   return alive * std::exp(-5.0 * (1.0 - hp_sum / (kMaxHp * total)));
 }
 

@@ -28,6 +28,10 @@ class Civilians {
   // ticks); -1 when it has no damage, or `task` is no rescue.
   Tick judged_deadline(int task, Tick now, int ticks_per_step) const;
 
+  // The hit points of the civilian of `task` as a share of the score's 10,000 most, for frames; -1 when
+  // `task` is no rescue.
+  float health(int task) const;
+
   CivilianResult result(const std::vector<Task>& tasks) const;
 
   // rcrs-server's RSL21ScoreFunction: the civilians alive times exp(-5 (1 - H / H_max)), H their summed
@@ -41,6 +45,7 @@ class Civilians {
     double damage;
   };
   double noise();
+  const Civilian* of_task(int task) const;
 
   CivilianConfig config_;
   std::vector<Civilian> civilians_;

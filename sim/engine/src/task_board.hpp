@@ -55,7 +55,7 @@ class TaskBoard {
       int on_site = 0;
       for (std::size_t r = 0; r < assignments_.size(); ++r)
         on_site += assignments_[r].task == i && cells[r] != kNoCell && t.on_site(cells[r]);
-      out.push_back({t.cell, state, on_site, t.size()});
+      out.push_back({t.cell, state, on_site, t.size(), civilians_ ? civilians_->health(i) : -1.0f});
     }
     return out;
   }

@@ -26,6 +26,8 @@ inline constexpr Rgb text{235, 235, 235};
 inline constexpr Rgb heading{150, 155, 170};  // a legend group's name, dimmer than its entries
 inline constexpr Rgb failed{20, 20, 20};  // a black square, outlined, where a robot failed
 inline constexpr Rgb failed_outline{200, 200, 200};
+inline constexpr Rgb health{235, 75, 75};       // a buried civilian's hit points: a bar below its task's ring
+inline constexpr Rgb health_lost{70, 30, 30};  // the bar's part its injury took
 Rgb robot(Activity a);
 // A dot at the centre of a robot busy with a task, in its sub-task period's colour (none while exploring).
 Rgb period(Period p);

@@ -33,6 +33,7 @@ struct TaskMark {
   TaskState state;
   int crew_on_site = 0;  // hired robots standing on their site cells
   int needs = 0;
+  float health = -1;  // a buried civilian's hit points, of the 10,000 most; -1: the task is no rescue
 };
 
 // A static obstacle's outline (rubble), in the same units as RobotMark's pose.
