@@ -160,6 +160,31 @@ TEST(Trace, CommandLineWritesTheTraceAndRefusesAnUnknownRobot) {
   EXPECT_FALSE(fs::exists(bad));
 }
 
+TEST(Trace, ABuriedCiviliansHitPointsFallUntilItIsSavedOrDead) {
+  // The earthquake map's twelve tasks and ten civilians: the civilians' entries carry their hit points.
+  const Scenario s = testing::shipped(
+      "earthquake.yaml", {{"civilians.enabled", "true"}, {"civilians.count", "10"}, {"civilians.needs", "{medic: 1}"}});
+  RunResult r;
+  const std::vector<json> lines = trace_of(s, "gebea", {}, r, {});
+  std::vector<int> last(22, 10000);
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const json& tasks = lines[i]["tasks"];
+    ASSERT_EQ(tasks.size(), 22U);
+    for (std::size_t k = 0; k < tasks.size(); ++k) {
+      ASSERT_EQ(tasks[k].size(), k < 12 ? 4U : 5U) << "only a rescue carries hit points";
+      if (k < 12) continue;
+      const int hp = tasks[k][4].get<int>();
+      EXPECT_LE(hp, last[k]);
+      EXPECT_EQ(hp == 0, tasks[k][1].get<int>() == 3) << "dead exactly when drawn as no longer solvable";
+      last[k] = hp;
+    }
+  }
+  // At the end, the hit points left are the summary's.
+  double sum = 0;
+  for (std::size_t k = 12; k < 22; ++k) sum += last[k];
+  EXPECT_EQ(sum, r.civilians->hp_sum);
+}
+
 TEST(Trace, AtTheMotionLevelFramesCarryPoses) {
   const fs::path out = scratch("trace-motion");
   const std::string demo = std::string(HEXSWARM_SOURCE_DIR) + "/scenarios/paper_fig4.yaml";

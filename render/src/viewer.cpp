@@ -34,7 +34,8 @@ std::string palette_script() {
          ",\n  task: " + list(4, [](int i) { return palette::task(static_cast<TaskState>(i)); }) +
          ",\n  group: " + list(5, [](int i) { return palette::group(i); }) + ",\n  link: " + rgb(palette::link) +
          ",\n  failed: " + rgb(palette::failed) + ",\n  rubble: " + rgb(palette::rubble) +
-         ",\n  text: " + rgb(palette::text) + "\n};\n";
+         ",\n  text: " + rgb(palette::text) + ",\n  health: " + rgb(palette::health) +
+         ",\n  health_lost: " + rgb(palette::health_lost) + "\n};\n";
 }
 
 }  // namespace hexswarm::render

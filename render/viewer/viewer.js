@@ -354,6 +354,13 @@ function draw() {
     ctx.strokeStyle = css(PALETTE.task[t[1]]);
     ctx.lineWidth = Math.max(1.5, R * 0.15);
     ctx.stroke();
+    if (t.length > 4) {  // a buried civilian: a bar of its hit points left below the ring, as the frames draw it
+      const half = 0.7 * R, top = y + 0.8 * R, height = Math.max(2, 0.2 * R);
+      ctx.fillStyle = css(PALETTE.health_lost);
+      ctx.fillRect(x - half, top, 2 * half, height);
+      ctx.fillStyle = css(PALETTE.health);
+      ctx.fillRect(x - half, top, 2 * half * Math.min(1, Math.max(0, t[4] / 10000)), height);
+    }
   }
   if (V.selected >= 0) {
     drawBelief(ctx);

@@ -3,7 +3,7 @@
 // against the trace itself (replayed here, independently of the viewer's code): the step, coverage and
 // networks at a step, a robot's colour at its pixel, an explored cell's colour, the belief overlay of a
 // clicked robot, playing and the keyboard, the server's refusals, a compare's directory as a list of
-// runs, and the self-contained file.
+// runs, the self-contained file, and a buried civilian's hit points.
 // Usage: node --test tests/browser/viewer.test.mjs   (HEXSWARM_BINARY names the binary)
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -215,6 +215,29 @@ test('the self-contained file opens from file:// and shows the same', async () =
   const { frame } = replay(STEP);
   assert.equal(await page.$eval('#tick', (e) => e.textContent), String(STEP));
   assert.equal(Number(await page.$eval('#coverage', (e) => e.dataset.value)), frame.explored);
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
+test('a buried civilian alive carries a bar of its hit points below its ring', async () => {
+  const dir = join(work, 'civilians');
+  execFileSync(binary, ['run', join(root, 'scenarios', 'rcrs', 'test_civilians.yaml'), '--trace', '--out', dir]);
+  const file = join(work, 'civilians.html');
+  execFileSync(binary, ['view', dir, '--html', file]);
+  const lines = gunzipSync(readFileSync(join(dir, 'trace.jsonl.gz'))).toString().split('\n').filter(Boolean);
+  const step = 50;
+  const frame = lines.slice(1).map((l) => JSON.parse(l)).find((f) => f.t === step);
+  const rescue = frame.tasks.find((t) => t.length > 4 && t[4] > 0);
+  assert.ok(rescue, 'a civilian alive at step 50');
+  const page = await open('file://' + file);
+  await seekWithTimeline(page, step);
+  const palette = await page.evaluate(() => PALETTE);
+  const [cx, cy] = await page.evaluate((c) => window.viewer.cellPixel(c), rescue[0]);
+  const [nx] = await page.evaluate((c) => window.viewer.cellPixel(c), rescue[0] + 1);  // its east neighbour
+  const R = Math.abs(nx - cx) / Math.sqrt(3);
+  // The bar's left end, inside it: the share of hit points left starts there.
+  const [x, y] = [Math.round(cx - 0.7 * R + 2), Math.round(cy + 0.8 * R + Math.max(2, 0.2 * R) / 2)];
+  assert.deepEqual(await pixel(page, x, y), palette.health);
   assert.deepEqual(page.errors, []);
   await page.close();
 });

@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -166,8 +167,10 @@ void TraceWriter::frame(const Frame& f) {
   line["links"] = links;
   if (!f.tasks.empty()) {
     json tasks = json::array();
-    for (const TaskMark& t : f.tasks)
+    for (const TaskMark& t : f.tasks) {
       tasks.push_back(json::array({t.cell, static_cast<int>(t.state), t.crew_on_site, t.needs}));
+      if (t.health >= 0) tasks.back().push_back(std::lround(t.health * 10000));  // hit points, of 10,000
+    }
     line["tasks"] = tasks;
   }
   if (f.knowledge && !s.info.beliefs.empty()) {
