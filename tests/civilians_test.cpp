@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <set>
+#include <sstream>
 
 #include "helpers.hpp"
 
@@ -84,6 +85,24 @@ TEST(Civilians, RescuedCiviliansKeepTheirHitPointsAndTheScoreIsRcrsServersFormul
   const auto j = testing::summary(r);
   EXPECT_EQ(j["civilians"]["saved"], alive);
   EXPECT_NEAR(j["score"].get<double>(), r.civilians->score, 1e-12);
+  // coverage.csv counts them over time: none dead before step 100, the dead from it on, the saved from
+  // the step each rescue ended.
+  std::istringstream csv(coverage_csv(r));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_NE(line.find(",civilians_saved,civilians_dead"), std::string::npos);
+  while (std::getline(csv, line)) {
+    const Tick step = std::stoi(line);
+    int saved_by = 0, dead_by = 0;
+    for (const TaskOutcome& t : r.tasks->tasks) {
+      saved_by += t.solved_at >= 0 && t.solved_at <= step;
+      dead_by += t.expired_at >= 0 && t.expired_at <= step;
+    }
+    ASSERT_TRUE(line.ends_with("," + std::to_string(saved_by) + "," + std::to_string(dead_by))) << line;
+    if (step < 100) {
+      ASSERT_EQ(dead_by, 0);
+    }
+  }
 }
 
 TEST(Civilians, EveryRescueEndsSavedOrDeadUnderTheRoamingAllocation) {

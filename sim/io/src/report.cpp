@@ -291,12 +291,30 @@ double completion_steps(const RunResult& r) {
 std::string coverage_csv(const RunResult& r) {
   // time is in grid steps; at the motion level a step holds several ticks, and seconds are given too.
   std::string out = "time,explored_fraction,networks,largest_network_share";
-  out += r.motion ? ",seconds\n" : "\n";
+  if (r.motion) out += ",seconds";
+  out += r.civilians ? ",civilians_saved,civilians_dead\n" : "\n";
+  // The rescues' ends, in grid steps, in order: the civilians saved and dead by each sample's time. The
+  // rescues are the last tasks, after the listed and drawn ones.
+  std::vector<Tick> saved, dead;
+  if (r.civilians)
+    for (std::size_t i = r.tasks->tasks.size() - static_cast<std::size_t>(r.civilians->total); i < r.tasks->tasks.size(); ++i) {
+      const TaskOutcome& t = r.tasks->tasks[i];
+      if (t.expired_at >= 0) dead.push_back(t.expired_at);
+      if (t.solved_at >= 0) saved.push_back(t.solved_at);
+    }
+  std::sort(saved.begin(), saved.end());
+  std::sort(dead.begin(), dead.end());
+  auto by = [](const std::vector<Tick>& ends, double step) {
+    return std::upper_bound(ends.begin(), ends.end(), step, [](double v, Tick e) { return v < static_cast<double>(e); }) -
+           ends.begin();
+  };
   for (const auto& s : r.coverage) {
-    out += r.motion ? fixed(static_cast<double>(s.time) / r.ticks_per_step, 3) : std::to_string(s.time);
+    const double step = static_cast<double>(s.time) / r.ticks_per_step;
+    out += r.motion ? fixed(step, 3) : std::to_string(s.time);
     out += "," + fixed(s.explored_fraction, 6) + "," + std::to_string(s.networks) + "," +
            fixed(s.largest_network_share, 6);
     if (r.motion) out += "," + fixed(s.time * r.motion->seconds_per_step / r.ticks_per_step, 3);
+    if (r.civilians) out += "," + std::to_string(by(saved, step)) + "," + std::to_string(by(dead, step));
     out += "\n";
   }
   return out;
