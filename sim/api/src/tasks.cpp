@@ -35,6 +35,12 @@ std::pair<Tick, Tick> rank_key(const Task& t, TaskRank rank) {
   return {t.judged_deadline >= 0 ? t.judged_deadline : std::numeric_limits<Tick>::max(), t.found_at};
 }
 
+int site_size(const HexMap& map, CellId cell) {
+  std::array<CellId, 6> nb{};
+  const int k = map.neighbours(cell, nb);
+  return 1 + static_cast<int>(std::count_if(nb.begin(), nb.begin() + k, [&](CellId c) { return map.passable(c); }));
+}
+
 Task make_task(const HexMap& map, CellId cell, std::vector<std::pair<std::string, int>> needs, int duration,
                int appears) {
   Task t;

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "hex_overlay.hpp"
+#include "hexswarm/api/tasks.hpp"
 #include "rcrs_files.hpp"
 
 namespace bg = boost::geometry;
@@ -411,13 +412,6 @@ class Importer {
     return (a.kind == AreaKind::Building ? "building " : a.kind == AreaKind::Road ? "road " : "space ") + std::to_string(id);
   }
 
-  // The cell and its passable neighbours: how many robots can work a task there.
-  int site(CellId c) const {
-    std::array<CellId, 6> nb{};
-    const int k = map_.neighbours(c, nb);
-    return 1 + static_cast<int>(std::count_if(nb.begin(), nb.begin() + k, [&](CellId x) { return map_.passable(x); }));
-  }
-
   // Civilians and fires, one task per area that holds some: civilians need ambulance teams and take
   // civilian_time each; a fire needs fire brigades for fire_time.
   void place_tasks(const rcrs::Placement& p) {
@@ -461,7 +455,7 @@ class Importer {
       }
       int size = 0;
       for (const auto& n : t.needs) size += n.second;
-      const CellId c = nearest_from(from, [&](CellId x, int) { return !has_task[x] && site(x) >= size; });
+      const CellId c = nearest_from(from, [&](CellId x, int) { return !has_task[x] && site_size(map_, x) >= size; });
       if (c == kNoCell) {
         ++cut_off;
         continue;
@@ -474,17 +468,20 @@ class Importer {
       out_.tasks.push_back(std::move(t));
     }
     // Buried civilians lie one a cell: each on the nearest cell to its area that holds no task or civilian.
-    if (!buried.empty() && ambulances == 0) unsolvable_civilians += static_cast<int>(buried.size());
-    if (ambulances > 0) out_.civilian_needs = {{"ambulance_team", 1}};
-    for (const long long where : ambulances > 0 ? buried : std::vector<long long>{}) {
-      const CellId from = anchor(where);
-      const CellId c = from == kNoCell ? kNoCell : nearest_from(from, [&](CellId x, int) { return !has_task[x]; });
-      if (c == kNoCell) {
-        ++cut_off;
-        continue;
+    if (ambulances == 0) {
+      unsolvable_civilians += static_cast<int>(buried.size());
+    } else if (!buried.empty()) {
+      out_.civilian_needs = {{"ambulance_team", 1}};
+      for (const long long where : buried) {
+        const CellId from = anchor(where);
+        const CellId c = from == kNoCell ? kNoCell : nearest_from(from, [&](CellId x, int) { return !has_task[x]; });
+        if (c == kNoCell) {
+          ++cut_off;
+          continue;
+        }
+        has_task[c] = 1;
+        out_.civilians.push_back({map_.offset(c), area_name(where)});
       }
-      has_task[c] = 1;
-      out_.civilians.push_back({map_.offset(c), area_name(where)});
     }
     if (unsolvable_civilians > 0)
       out_.notes.push_back(plural(unsolvable_civilians, "civilian", "civilians") +

@@ -260,10 +260,7 @@ void read_tasks(const Reader& rd, const YAML::Node& root, Scenario& s, const Hex
       task.cell = rd.cell(item["cell"], "tasks.cell", s.width, s.height);
       if (m.blocked(m.id(task.cell))) rd.fail(item["cell"], "tasks.cell", "the task's cell is blocked");
       task.needs = read_needs(rd, item["needs"], "tasks.needs", s);
-      std::array<CellId, 6> nb{};
-      const int k = m.neighbours(m.id(task.cell), nb);
-      const int site =
-          1 + static_cast<int>(std::count_if(nb.begin(), nb.begin() + k, [&](CellId c) { return m.passable(c); }));
+      const int site = site_size(m, m.id(task.cell));
       if (task.size() > site)
         rd.fail(item["needs"], "tasks.needs",
                 "needs " + std::to_string(task.size()) + " robots, but the site of this cell (the cell and its " +
@@ -320,9 +317,7 @@ void read_civilians(const Reader& rd, const YAML::Node& root, Scenario& s, const
       if (!m.passable(id)) rd.fail(cell, "civilians.cells", "the cell is blocked");
       if (!taken.insert({at.col, at.row}).second)
         rd.fail(cell, "civilians.cells", "the cell already holds a task or a civilian: one a cell");
-      std::array<CellId, 6> nb{};
-      const int k = m.neighbours(id, nb);
-      const int site = 1 + static_cast<int>(std::count_if(nb.begin(), nb.begin() + k, [&](CellId x) { return m.passable(x); }));
+      const int site = site_size(m, id);
       if (site < crew)
         rd.fail(cell, "civilians.cells",
                 "its site (the cell and its passable neighbours) holds " + std::to_string(site) + " robots, but the crew is " +

@@ -46,6 +46,9 @@ struct Task {
   bool on_site(CellId c) const { return std::find(site.begin(), site.end(), c) != site.end(); }
 };
 
+// How many robots can work a task on `cell`: the cell and its passable neighbours.
+int site_size(const HexMap& map, CellId cell);
+
 // A task on `cell`, its site built from the map; not found yet.
 Task make_task(const HexMap& map, CellId cell, std::vector<std::pair<std::string, int>> needs, int duration,
                int appears = 0);
