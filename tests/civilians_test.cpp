@@ -132,6 +132,18 @@ TEST(Civilians, ListedCellsComeFirstAndTheDrawnOnesAvoidThem) {
   EXPECT_EQ(cells.size(), 22U) << "one civilian a cell";
 }
 
+TEST(Civilians, DrawnTasksLeaveTheCiviliansCellsAlone) {
+  // Twenty drawn tasks on the 24 cells, two civilians listed: every task on a cell of its own.
+  const Scenario s = scenario_from(kTeam +
+                                   "random_tasks: {count: 20, needs: {digger: 1}}\n"
+                                   "civilians: {enabled: true, cells: [[5, 3], [0, 3]], needs: {digger: 1}}\n");
+  const RunResult r = testing::run(s, "gebea");
+  ASSERT_EQ(r.tasks->tasks.size(), 22U);
+  std::set<std::pair<int, int>> cells;
+  for (const TaskOutcome& t : r.tasks->tasks) cells.insert({t.cell.col, t.cell.row});
+  EXPECT_EQ(cells.size(), 22U);
+}
+
 TEST(Civilians, RankedByUrgencyTheOracleDigsOutTheDyingFirst) {
   // A line of five cells; two scouts find a listed task at (3, 0) and a civilian at (4, 0) at the same tick;
   // the one digger, three cells away, can serve one at a time. Found at once, the listed task comes

@@ -63,6 +63,8 @@ std::vector<Task> make_tasks(const Scenario& s, const HexMap& map) {
     out.push_back(make_task(map, map.id(spec.cell), spec.needs, spec.duration, spec.appears));
     taken[map.id(spec.cell)] = 1;
   }
+  if (s.civilians.enabled)
+    for (const Offset& o : s.civilians.cells) taken[map.id(o)] = 1;
   RandomStream rng(s.seed, "tasks"), appearances(s.seed, "task_appearances");
   std::vector<CellId> free;
   for (CellId c = 0; c < map.cell_count(); ++c)

@@ -54,7 +54,7 @@ Task make_task(const HexMap& map, CellId cell, std::vector<std::pair<std::string
                int appears = 0);
 
 // The scenario's tasks, then random_tasks drawn from the stream "tasks" (distinct passable cells that
-// hold no listed task), their appearances from the stream "task_appearances".
+// hold no listed task nor a listed civilian), their appearances from the stream "task_appearances".
 std::vector<Task> make_tasks(const Scenario& s, const HexMap& map);
 
 // The order in which tasks claim robots: by when they were found (the paper's), or by urgency, the
