@@ -4,7 +4,7 @@ add_executable(hexswarm_tests
   roaming_test.cpp motion_test.cpp hex_test.cpp belief_test.cpp topology_test.cpp knowledge_test.cpp gebea_test.cpp parallel_alignment_test.cpp scenario_test.cpp cli_test.cpp end_to_end_test.cpp render_test.cpp failure_test.cpp report_test.cpp registry_test.cpp observer_test.cpp grid_level_test.cpp frontier_test.cpp
   fuzz_regression_test.cpp fuzz/scenario_input.cpp signal_test.cpp memory_test.cpp guide_test.cpp sweep_test.cpp rcrs_test.cpp map_import_test.cpp trace_test.cpp
   cohesive_test.cpp crowd_test.cpp censoring_test.cpp provenance_test.cpp output_dir_test.cpp knowledge_oracle_test.cpp
-  civilians_test.cpp)
+  civilians_test.cpp fire_test.cpp)
 target_link_libraries(hexswarm_tests PRIVATE hexswarm::usecases hexswarm::behaviors
                       hexswarm::render nlohmann_json::nlohmann_json ZLIB::ZLIB GTest::gtest_main
                       ${STB_LIBRARIES} hexswarm_warnings)

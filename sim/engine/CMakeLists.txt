@@ -1,5 +1,6 @@
 add_library(hexswarm_engine
   src/civilians.cpp
+  src/fire.cpp
   src/grid_run.cpp
   src/memory_estimate.cpp
   src/motion_world.cpp

@@ -46,7 +46,7 @@ std::unique_ptr<Strategy> make_strategy(const Registry& registry, const Scenario
 }
 
 std::unique_ptr<TaskAllocator> make_allocator(const Registry& registry, const Scenario& s) {
-  if (s.tasks.empty() && s.random_tasks.count == 0 && !s.civilians.any()) return nullptr;
+  if (s.tasks.empty() && s.random_tasks.count == 0 && !s.civilians.any() && !s.fire.any()) return nullptr;
   const AllocatorInfo* info = registry.allocator(s.task_allocation);
   if (!info) throw ScenarioError(s.source + ": error: task_allocation: unknown allocator '" + s.task_allocation + "'");
   return info->make(options_for(s, *info));

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace hexswarm {
 namespace {
@@ -37,6 +36,7 @@ Civilians::Civilians(const Scenario& sc, const HexMap& map, std::vector<Task>& t
       free.erase(free.begin() + static_cast<std::ptrdiff_t>(pick));
     }
     Task t = make_task(map, c, config_.needs, 1);
+    t.kind = TaskKind::Rescue;
     if (static_cast<int>(t.site.size()) < crew) continue;  // too close to walls for its crew: draw again
     const auto buried = rng.uniform_int(config_.buriedness_min, config_.buriedness_max);
     t.duration = static_cast<int>((buried + crew - 1) / crew);  // each robot of the crew digs one unit a step
@@ -56,18 +56,11 @@ Civilians::Civilians(const Scenario& sc, const HexMap& map, std::vector<Task>& t
   }
 }
 
-double Civilians::noise() {
-  // Box-Muller from our own stream (see rng.hpp for why not <random>); 1 - u keeps the logarithm finite.
-  const double u1 = 1.0 - noise_.uniform(), u2 = noise_.uniform();
-  return config_.noise_mean +
-         config_.noise_sd * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-}
-
 void Civilians::step(Tick now, std::vector<Task>& tasks) {
   for (Civilian& c : civilians_) {
     Task& task = tasks[c.task];
     if (task.closed() || c.damage <= 0) continue;
-    c.damage += config_.damage_k * c.damage * c.damage + config_.damage_l + noise();
+    c.damage += config_.damage_k * c.damage * c.damage + config_.damage_l + noise_.normal(config_.noise_mean, config_.noise_sd);
     c.hp = std::max(0, c.hp - static_cast<int>(std::lround(c.damage)));
     if (c.hp == 0) task.expired_at = now;
   }

@@ -44,7 +44,6 @@ class Civilians {
     int hp;
     double damage;
   };
-  double noise();
   const Civilian* of_task(int task) const;
 
   CivilianConfig config_;

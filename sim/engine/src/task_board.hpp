@@ -13,6 +13,7 @@
 #include "hexswarm/api/tasks.hpp"
 #include "hexswarm/engine/grid_run.hpp"
 #include "civilians.hpp"
+#include "hexswarm/engine/fire.hpp"
 
 namespace hexswarm {
 
@@ -29,13 +30,20 @@ class TaskBoard {
         courier_(comm, sc.seed),
         seed_(sc.seed) {
     if (sc.civilians.enabled) civilians_.emplace(sc, map, tasks_);
+    task_at_.assign(static_cast<std::size_t>(map.cell_count()), -1);
+    for (int i = 0; i < static_cast<int>(tasks_.size()); ++i) task_at_[tasks_[i].cell] = i;
+    if (sc.fire.enabled) {
+      fire_.emplace(sc, map);
+      fire_needs_ = sc.fire.needs;
+      fire_water_ = sc.fire.water;
+      fire_task_at_.assign(static_cast<std::size_t>(map.cell_count()), -1);
+      for (const CellId c : fire_->burning_cells()) add_fire(c, 0);
+    }
     if (!tasks_.empty() && !allocator_)
       throw std::logic_error("the scenario has tasks, but the run was given no task allocator");
     const int n = sc.robot_count();
     for (RobotId r = 0; r < n; ++r) types_.push_back(sc.robot_type(r));
     assignments_.resize(static_cast<std::size_t>(n));
-    task_at_.assign(static_cast<std::size_t>(map.cell_count()), -1);
-    for (int i = 0; i < static_cast<int>(tasks_.size()); ++i) task_at_[tasks_[i].cell] = i;
   }
 
   bool empty() const { return tasks_.empty(); }
@@ -75,9 +83,16 @@ class TaskBoard {
   // After tick t's actions: a task that appeared in a cell already searched (`searched[c]` > 0) is found
   // by the lowest-id live robot standing on that cell. A searched cell is not searched again; whoever
   // stands on it sees what is new there.
+  // A fire is seen by the lowest-id live robot on its site (the cell and its neighbours): flames show.
   void sense(Tick t, const std::vector<CellId>& cells, const std::vector<int>& searched) {
     for (int i = 0; i < static_cast<int>(tasks_.size()); ++i) {
       const Task& task = tasks_[i];
+      if (task.kind == TaskKind::Fire) {
+        if (task.found_at >= 0 || task.closed()) continue;
+        const auto on = std::find_if(cells.begin(), cells.end(), [&](CellId c) { return c != kNoCell && task.on_site(c); });
+        if (on != cells.end()) found(i, static_cast<RobotId>(on - cells.begin()), t);
+        continue;
+      }
       if (task.found_at >= 0 || searched[task.cell] == 0 || !task.appeared(t, k_)) continue;
       const auto on = std::find(cells.begin(), cells.end(), task.cell);
       if (on == cells.end()) continue;
@@ -119,7 +134,8 @@ class TaskBoard {
   }
 
   // After the tick's actions: every open task works one tick while robots hired for it stand waiting on
-  // distinct cells of its site, as many of every needed type as it needs.
+  // distinct cells of its site, as many of every needed type as it needs. A fire's crew pours its water,
+  // a tick's share of a step's, and the fire's task ends when it burns no more (fire_out).
   void work(Tick t, const std::vector<CellId>& cells, const std::vector<char>& waiting) {
     for (int i = 0; i < static_cast<int>(tasks_.size()); ++i) {
       Task& task = tasks_[i];
@@ -135,9 +151,16 @@ class TaskBoard {
       }
       const bool whole = std::all_of(task.needs.begin(), task.needs.end(),
                                      [&](const auto& need) { return present[need.first] >= need.second; });
-      if (whole && ++task.progress >= task.duration * k_) task.solved_at = t + 1;
+      if (!whole) continue;
+      ++task.progress;
+      if (task.kind == TaskKind::Fire)
+        fire_->pour(task.cell, static_cast<double>(taken.size()) * fire_water_ / k_);
+      else if (task.progress >= task.duration * k_)
+        task.solved_at = t + 1;
     }
-    if (civilians_ && (t + 1) % k_ == 0) civilians_->step(t + 1, tasks_);
+    if ((t + 1) % k_ != 0) return;
+    if (civilians_) civilians_->step(t + 1, tasks_);
+    if (fire_) burn(t + 1);
   }
 
   // What robots sense of the tasks after tick t, for their status maps ("tasks seen"): every live robot
@@ -168,20 +191,23 @@ class TaskBoard {
 
   // Nothing left to do: every task closed or unsolvable (tasks not found yet are not finished). A rescue
   // whose civilian died is over; the run still completes, and counts the dead (civilians in the summary).
+  // While a building burns, more fires may come of it.
   bool finished() const {
-    return std::all_of(tasks_.begin(), tasks_.end(), [](const Task& t) { return t.closed() || t.unsolvable; });
+    return std::all_of(tasks_.begin(), tasks_.end(), [](const Task& t) { return t.closed() || t.unsolvable; }) &&
+           (!fire_ || fire_->burning() == 0);
   }
   bool any_unsolvable() const {
     return std::any_of(tasks_.begin(), tasks_.end(), [](const Task& t) { return t.unsolvable; });
   }
 
   void report(RunResult& res) const {
+    if (fire_) res.buildings = fire_->result();
     if (tasks_.empty()) return;
     TaskResult out;
     out.allocator = allocator_->name();
     for (const Task& t : tasks_) {
       TaskOutcome o{map_.offset(t.cell), t.size(),    t.duration,   t.appears,    t.found_at,
-                    t.solved_at,         t.unsolvable, t.finder,    t.expired_at};
+                    t.solved_at,         t.unsolvable, t.finder,    t.expired_at, t.kind};
       // In grid steps, at both levels.
       if (o.found_at >= 0) o.found_at /= k_;
       if (o.expired_at >= 0) o.expired_at /= k_;
@@ -207,9 +233,39 @@ class TaskBoard {
     if (civilians_) tasks_[i].judged_deadline = civilians_->judged_deadline(i, t, k_);
   }
 
+  // Step `now` of the fire: each building newly alight becomes a fire task (appearing now), and each fire
+  // that burns no more ends its task: solved if its crew's water put it out, else expired.
+  void burn(Tick now) {
+    std::vector<CellId> lit;
+    fire_->step(lit);
+    for (const CellId c : lit) add_fire(c, static_cast<int>(now / k_));
+    for (Task& task : tasks_) {
+      const Fieryness state = fire_->fieryness(task.cell);
+      if (task.kind != TaskKind::Fire || task.closed() || on_fire(state)) continue;
+      if (task.progress > 0 && state != Fieryness::BurntOut)
+        task.solved_at = now;
+      else
+        task.expired_at = now;
+    }
+  }
+  // A building alight is a task of its own unless its cell holds one already (one task a cell: a rescue
+  // in a burning building is still a rescue) or its site is too small for the crew.
+  void add_fire(CellId c, int step) {
+    if (task_at_[c] >= 0 || fire_task_at_[c] >= 0) return;
+    Task t = make_task(map_, c, fire_needs_, 1, step);
+    if (static_cast<int>(t.site.size()) < t.size()) return;
+    t.kind = TaskKind::Fire;
+    fire_task_at_[c] = static_cast<int>(tasks_.size());
+    tasks_.push_back(std::move(t));
+  }
+
   const HexMap& map_;
   std::vector<Task> tasks_;
   std::optional<Civilians> civilians_;  // their rescues are among tasks_
+  std::optional<Fire> fire_;            // and so are its fires, from the first tick each burns
+  std::vector<std::pair<std::string, int>> fire_needs_;
+  double fire_water_ = 0;
+  std::vector<int> fire_task_at_;  // per cell: its fire's task, -1 for none
   TaskAllocator* allocator_;
   int k_;
   Tick hop_latency_;

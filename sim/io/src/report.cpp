@@ -89,6 +89,18 @@ nlohmann::ordered_json mean_and_max(const std::vector<double>& v) {
   return {{"mean", describe(v).mean}, {"max", v.empty() ? 0.0 : *std::max_element(v.begin(), v.end())}};
 }
 
+const char* kind_name(TaskKind k) {
+  switch (k) {
+    case TaskKind::Rescue:
+      return "rescue";
+    case TaskKind::Fire:
+      return "fire";
+    case TaskKind::Listed:
+      break;
+  }
+  return "task";
+}
+
 // tasks_total, tasks_solved, task_latency (steps from a task's discovery to its solution),
 // task_detection (from its appearance to its discovery) and each task.
 void add_tasks(const RunResult& r, nlohmann::ordered_json& j) {
@@ -121,6 +133,10 @@ void add_tasks(const RunResult& r, nlohmann::ordered_json& j) {
                     {"solved_at", o.solved_at},
                     {"unsolvable", o.unsolvable}});
     if (r.civilians) list.back()["died_at"] = o.expired_at;
+    if (r.buildings) {
+      list.back()["kind"] = kind_name(o.kind);
+      list.back()["burnt_out_at"] = o.kind == TaskKind::Fire ? o.expired_at : -1;
+    }
   }
   j["tasks"] = list;
 }
@@ -129,6 +145,16 @@ void add_tasks(const RunResult& r, nlohmann::ordered_json& j) {
 void add_civilians(const CivilianResult& c, nlohmann::ordered_json& j) {
   j["civilians"] = {{"total", c.total}, {"saved", c.saved}, {"dead", c.dead}, {"hp", c.hp_sum}};
   j["score"] = c.score;
+}
+
+// The buildings at the run's end by fire state, and rcrs-server's building damage score.
+void add_buildings(const BuildingResult& b, nlohmann::ordered_json& j) {
+  j["buildings"] = {{"total", b.total},
+                    {"unburnt", b.unburnt},
+                    {"burning", b.burning},
+                    {"extinguished", b.extinguished},
+                    {"burnt_out", b.burnt_out}};
+  j["building_score"] = b.score;
 }
 
 // Over a motion-level variant's runs: collisions, clearance, transit times and where time was lost.
@@ -178,6 +204,10 @@ nlohmann::ordered_json per_seed_json(const std::vector<RunResult>& rs) {
   if (!rs.empty() && rs.front().civilians) {
     column("civilians_saved", [](const RunResult& r) { return r.civilians->saved; });
     column("score", [](const RunResult& r) { return r.civilians->score; });
+  }
+  if (!rs.empty() && rs.front().buildings) {
+    column("buildings_burnt_out", [](const RunResult& r) { return r.buildings->burnt_out; });
+    column("building_score", [](const RunResult& r) { return r.buildings->score; });
   }
   return p;
 }
@@ -271,6 +301,7 @@ std::string summary_json(const RunResult& r, bool with_profile) {
   j["strategy_counters"] = r.strategy_counters;
   if (r.tasks) add_tasks(r, j);
   if (r.civilians) add_civilians(*r.civilians, j);
+  if (r.buildings) add_buildings(*r.buildings, j);
   if (r.motion) {
     const MotionResult& m = *r.motion;
     j["collisions"] = {
@@ -293,12 +324,11 @@ std::string coverage_csv(const RunResult& r) {
   std::string out = "time,explored_fraction,networks,largest_network_share";
   if (r.motion) out += ",seconds";
   out += r.civilians ? ",civilians_saved,civilians_dead\n" : "\n";
-  // The rescues' ends, in grid steps, in order: the civilians saved and dead by each sample's time. The
-  // rescues are the last tasks, after the listed and drawn ones.
+  // The rescues' ends, in grid steps, in order: the civilians saved and dead by each sample's time.
   std::vector<Tick> saved, dead;
   if (r.civilians)
-    for (std::size_t i = r.tasks->tasks.size() - static_cast<std::size_t>(r.civilians->total); i < r.tasks->tasks.size(); ++i) {
-      const TaskOutcome& t = r.tasks->tasks[i];
+    for (const TaskOutcome& t : r.tasks->tasks) {
+      if (t.kind != TaskKind::Rescue) continue;
       if (t.expired_at >= 0) dead.push_back(t.expired_at);
       if (t.solved_at >= 0) saved.push_back(t.solved_at);
     }
@@ -444,6 +474,11 @@ std::string compare_json(const std::string& scenario, const std::vector<std::str
       e["civilians_saved"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.civilians->saved); })));
       e["civilians_dead"] = stat_json(describe(field(rs, [](const RunResult& r) { return double(r.civilians->dead); })));
       e["score"] = stat_json(describe(field(rs, [](const RunResult& r) { return r.civilians->score; })));
+    }
+    if (!rs.empty() && rs.front().buildings) {
+      e["buildings_burnt_out"] =
+          stat_json(describe(field(rs, [](const RunResult& r) { return double(r.buildings->burnt_out); })));
+      e["building_score"] = stat_json(describe(field(rs, [](const RunResult& r) { return r.buildings->score; })));
     }
     per[strategies[s]] = e;
   }

@@ -48,6 +48,7 @@ std::vector<SchemaSection> core_schema(const Registry& registry) {
       .section("motion", "the motion level's bodies, physics and sensors")
       .section("random_tasks", "tasks drawn from the seed")
       .section("civilians", "buried civilians whose health runs out: rescues with a deadline (docs/rcrs.md)")
+      .section("fire", "buildings that burn and spread fire, put out by robots: tasks that grow (docs/rcrs.md)")
       .choice("task_allocation", allocators.front(), allocators, "who hires robots for tasks (hexswarm list)");
   out.push_back({"", std::move(top)});
   OptionSchema map;
@@ -135,6 +136,33 @@ std::vector<SchemaSection> core_schema(const Registry& registry) {
       .real_upto("noise_mean", 0.1, -1e6, 1e6, "and by a Gaussian noise of this mean (misc.injury.bury.noise.mean)")
       .real_upto("noise_sd", 0.01, 0.0, 1e6, "and this standard deviation (misc.injury.bury.noise.sd)");
   out.push_back({"civilians", std::move(civilians)});
+  // Defaults are rcrs-server's (maps/sakae/config/resq-fire.cfg and ignition.cfg, wooden buildings).
+  OptionSchema fire;
+  fire.boolean("enabled", false, "buildings that burn, each fire a task while it burns")
+      .structured("starts", "list of [col, row]", "[]", "building cells", "cells set alight at step 0")
+      .integer("random_starts", 0, 0, 100000000, "building cells more set alight at step 0, from the seed")
+      .real_upto("ignition_lambda", 0.0, 0.0, 1000.0, "new fires a step, a Poisson mean (ignition.random.lambda)")
+      .structured("needs", "{type: count}", "{first type: 1}", "1..7 robots in all", "the crew of a fire, as tasks[].needs")
+      .real("cell_size", 10.0, 0.1, 1000.0, "m between neighbouring cell centres (import rcrs --cell)")
+      .structured("buildings", "{character: m^2}", "every passable cell", "terrain characters",
+                  "which terrain characters are buildings, with the m^2 of floor a cell of theirs holds")
+      .real("energy", 2400.0, 0.001, 1e9, "fuel per m^3 of building (resq-fire.wooden_energy)")
+      .real("capacity", 1.1, 0.001, 1e9, "heat capacity per m^3 (resq-fire.wooden_capacity)")
+      .real("ignition_point", 47.0, 0.001, 1e6, "degrees at which a building burns (resq-fire.wooden_ignition)")
+      .real_upto("burn_rate_mean", 0.15, 0.0, 1.0, "share of fuel a step at 1000 degrees (resq-fire.burn-rate-average)")
+      .real_upto("burn_rate_sd", 0.02, 0.0, 1.0, "its Gaussian deviation a building-step (resq-fire.burn-rate-variance)")
+      .real_upto("radiation_coefficient", 0.011, 0.0, 1e6, "resq-fire.radiation_coefficient")
+      .real_upto("air_to_building_flow", 0.0015, 0.0, 1e6, "resq-fire.air_to_building_flow")
+      .real_upto("air_to_air_flow", 1.0, 0.0, 1.0, "resq-fire.air_to_air_flow")
+      .real("air_cell_heat_capacity", 0.004, 1e-9, 1e6, "resq-fire.air_cell_heat_capacity")
+      .real("air_cell_size", 5.0, 0.01, 1000.0, "m, the side of an air sample (resq-fire.cell_size, in mm there)")
+      .real_upto("energy_loss", 0.86, 0.0, 1.0, "share of the air's heat kept a step (resq-fire.energy_loss)")
+      .real("max_ray_distance", 200.0, 0.01, 1e6, "m a building's heat rays reach (resq-fire.max_ray_distance)")
+      .integer("rays", 60, 6, 3600, "heat rays a building casts, evenly round its centre")
+      .real_upto("water", 12000.0, 0.0, 1e12, "water a robot pours a step (resq-fire.max_extinguish_power_sum)")
+      .real_upto("water_thermal_capacity", 20.0, 0.0, 1e6, "heat a unit of water takes (resq-fire.water_thermal_capacity)")
+      .real_upto("gamma", 0.2, 0.0, 1.0, "water's share of that on a building not burning (resq-fire.gamma)");
+  out.push_back({"fire", std::move(fire)});
   OptionSchema motion;
   motion.real("cell_radius", 1.0, 0.05, 1000.0, "m, a cell's centre to its corner")
       .real("robot_radius", 0.15, 0.001, 1000.0, "m; at most a quarter of cell_radius")
@@ -341,6 +369,75 @@ void read_civilians(const Reader& rd, const YAML::Node& root, Scenario& s, const
   if (g.enabled &&
       g.count + static_cast<int>(g.cells.size() + s.tasks.size()) + s.random_tasks.count > m.passable_count())
     rd.fail(c["count"] ? c["count"] : c, "civilians.count", "more civilians and tasks than passable cells");
+}
+
+// The m^2 of floor of each building cell: `buildings` names terrain characters (the rows were checked).
+std::vector<double> read_floor_areas(const Reader& rd, const YAML::Node& buildings, const YAML::Node& root,
+                                     const Scenario& s) {
+  const YAML::Node rows = root["map"]["terrain"]["rows"];
+  if (!rows) rd.fail(buildings, "fire.buildings", "names terrain characters, but the map has no terrain");
+  if (!buildings.IsMap()) rd.fail(buildings, "fire.buildings", "expected a mapping of character to m^2 of floor");
+  rd.check_unique(buildings, "fire.buildings");
+  std::map<char, double> area;
+  for (const auto& kv : buildings) {
+    const std::string ch = kv.first.Scalar();
+    const YAML::Node legend = root["map"]["terrain"]["legend"];
+    if (ch.size() != 1 || !legend[ch]) rd.fail(kv.first, "fire.buildings", "'" + ch + "' is not a character of the terrain's legend");
+    if (legend[ch].IsScalar()) rd.fail(kv.first, "fire.buildings", "'" + ch + "' stands for blocked cells, which cannot burn");
+    area[ch[0]] = rd.real(kv.second, "fire.buildings", 0.0, 1e9, false);
+  }
+  std::vector<double> out(static_cast<std::size_t>(s.width) * s.height, 0.0);
+  for (int row = 0; row < s.height; ++row) {
+    const std::string line = rows[row].Scalar();
+    for (int col = 0; col < s.width; ++col)
+      if (const auto it = area.find(line[col]); it != area.end()) out[static_cast<std::size_t>(row) * s.width + col] = it->second;
+  }
+  return out;
+}
+
+void read_fire(const Reader& rd, const YAML::Node& root, Scenario& s, const HexMap& m) {
+  const YAML::Node f = root["fire"];
+  if (!f) return;
+  rd.check_keys(f, "fire", "fire");
+  const Options o = rd.section(f, "fire", "fire");
+  FireConfig& g = s.fire;
+  g.enabled = o.boolean("enabled");
+  g.random_starts = static_cast<int>(o.integer("random_starts"));
+  g.ignition_lambda = o.real("ignition_lambda");
+  g.needs = f["needs"] ? read_needs(rd, f["needs"], "fire.needs", s)
+                       : std::vector<std::pair<std::string, int>>{{s.groups.front().type, 1}};
+  g.cell_size = o.real("cell_size");
+  if (const YAML::Node b = f["buildings"]) g.floor_area = read_floor_areas(rd, b, root, s);
+  auto building = [&](CellId c) { return m.passable(c) && (g.floor_area.empty() || g.floor_area[c] > 0); };
+  if (const YAML::Node starts = f["starts"]) {
+    if (!starts.IsSequence()) rd.fail(starts, "fire.starts", "expected a list of [col, row] cells");
+    for (const auto& cell : starts) {
+      const Offset at = rd.cell(cell, "fire.starts", s.width, s.height);
+      if (!building(m.id(at))) rd.fail(cell, "fire.starts", "the cell is no building (fire.buildings), so it cannot burn");
+      g.starts.push_back(at);
+    }
+  }
+  int buildings = 0;
+  for (CellId c = 0; c < m.cell_count(); ++c) buildings += building(c);
+  if (g.enabled && g.random_starts + static_cast<int>(g.starts.size()) > buildings)
+    rd.fail(f["random_starts"] ? f["random_starts"] : f, "fire.random_starts",
+            "more fires than the " + std::to_string(buildings) + " building cells");
+  g.energy = o.real("energy");
+  g.capacity = o.real("capacity");
+  g.ignition_point = o.real("ignition_point");
+  g.burn_rate_mean = o.real("burn_rate_mean");
+  g.burn_rate_sd = o.real("burn_rate_sd");
+  g.radiation_coefficient = o.real("radiation_coefficient");
+  g.air_to_building_flow = o.real("air_to_building_flow");
+  g.air_to_air_flow = o.real("air_to_air_flow");
+  g.air_cell_heat_capacity = o.real("air_cell_heat_capacity");
+  g.air_cell_size = o.real("air_cell_size");
+  g.energy_loss = o.real("energy_loss");
+  g.max_ray_distance = o.real("max_ray_distance");
+  g.rays = static_cast<int>(o.integer("rays"));
+  g.water = o.real("water");
+  g.water_thermal_capacity = o.real("water_thermal_capacity");
+  g.gamma = o.real("gamma");
 }
 
 // map.terrain: a legend of characters and the map drawn with them, one character per cell. Cells drawn
@@ -738,6 +835,7 @@ LoadedScenario reading::read_scenario(YAML::Node root, const std::string& source
   read_motion(rd, root["motion"], s);
   read_tasks(rd, root, s, m);
   read_civilians(rd, root, s, m);
+  read_fire(rd, root, s, m);
   for (const Registry::Section& c : registry.sections())
     s.components.emplace(c.name, rd.section(root[c.name], c.name, c.name));
   for (const auto& kv : root)

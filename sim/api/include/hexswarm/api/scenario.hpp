@@ -128,6 +128,42 @@ struct CivilianConfig {
   bool any() const { return enabled && (count > 0 || !cells.empty()); }
 };
 
+// Buildings that burn, heat their neighbours and are put out by robots (a reconstruction of rcrs-server's
+// resq-fire on the hex map, docs/rcrs.md): every building cell holds fuel from its floor area, heats up
+// by burning it, radiates to the buildings its rays reach and exchanges heat with its cell's air. Fires
+// start on `starts`, on `random_starts` more building cells (stream "fire_starts") at step 0, and, every
+// step, on as many cells as a Poisson draw of mean `ignition_lambda` says (stream "ignition"). A burning
+// building is a task for `needs`, whose crew on site pours `water` a robot a step until it burns no more.
+// Parameters keep resq-fire's names and units (energies per m^3, temperatures in degrees Celsius).
+struct FireConfig {
+  bool enabled = false;
+  std::vector<Offset> starts;
+  int random_starts = 0;
+  double ignition_lambda = 0;
+  std::vector<std::pair<std::string, int>> needs;  // empty: one robot of the team's first type
+  double cell_size = 10;  // m between neighbouring cell centres
+  // Per cell id: m^2 of floor; 0 for a cell that is no building. Empty: every passable cell is a
+  // one-floor building filling its hexagon.
+  std::vector<double> floor_area;
+  double energy = 2400;         // fuel per m^3 (resq-fire.wooden_energy)
+  double capacity = 1.1;        // heat capacity per m^3 (resq-fire.wooden_capacity)
+  double ignition_point = 47;   // resq-fire.wooden_ignition
+  double burn_rate_mean = 0.15; // resq-fire.burn-rate-average
+  double burn_rate_sd = 0.02;   // resq-fire.burn-rate-variance, taken as a deviation
+  double radiation_coefficient = 0.011;
+  double air_to_building_flow = 0.0015;
+  double air_to_air_flow = 1.0;
+  double air_cell_heat_capacity = 0.004;
+  double air_cell_size = 5;     // m (resq-fire.cell_size, in mm there)
+  double energy_loss = 0.86;
+  double max_ray_distance = 200;  // m
+  int rays = 60;                // per building, evenly spread from its centre
+  double water = 12000;         // a robot's per step (resq-fire.max_extinguish_power_sum)
+  double water_thermal_capacity = 20;
+  double gamma = 0.2;  // water's effect on a building not burning, as a share (resq-fire.gamma)
+  bool any() const { return enabled && (!starts.empty() || random_starts > 0 || ignition_lambda > 0); }
+};
+
 // The grid steps exploring a cell takes, drawn uniformly from [min, max] per cell.
 struct ExploreRange {
   int min = 1;
@@ -166,6 +202,7 @@ struct Scenario {
   std::vector<TaskSpec> tasks;
   RandomTasks random_tasks;
   CivilianConfig civilians;
+  FireConfig fire;
   std::string task_allocation;  // a registered allocator; the reader sets the first registered by default
   int max_ticks = 0;            // 0: a generous bound derived from the map (see default_max_ticks)
   // Each registered component's options (its section, `gebea:` for gebea), defaults where not given.

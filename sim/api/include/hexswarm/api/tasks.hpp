@@ -19,6 +19,9 @@
 
 namespace hexswarm {
 
+// A scenario's task (listed or drawn), a buried civilian's rescue, or a burning building.
+enum class TaskKind : std::uint8_t { Listed, Rescue, Fire };
+
 struct Task {
   CellId cell = kNoCell;
   std::vector<CellId> site;  // the cell, then its passable neighbours
@@ -30,15 +33,17 @@ struct Task {
   Tick solved_at = -1;
   bool unsolvable = false;  // a needed type has fewer live robots than the task needs
   int progress = 0;         // ticks a full group has worked on site, in all
-  // A rescue's deadline: the tick its civilian died (hexswarm/engine's civilians), after which there is
-  // nothing left to do there; -1 while it lives, and for every other task.
+  // When there was nothing left to do there without its being solved: the tick a rescue's civilian died
+  // (hexswarm/engine's civilians), or a fire burnt out or went out with nobody's water; -1 until then, and
+  // for every other task.
   Tick expired_at = -1;
   // The tick by which its finder judged, from what it saw of the civilian (hit points over damage), that
   // the civilian would die; -1 for a task without a deadline.
   Tick judged_deadline = -1;
+  TaskKind kind = TaskKind::Listed;
 
   bool open() const { return found_at >= 0 && solved_at < 0 && !unsolvable && expired_at < 0; }
-  // Nothing left to do on its site, as a robot standing there sees: solved, or its civilian dead.
+  // Nothing left to do on its site, as a robot standing there sees: solved, its civilian dead, its fire out.
   bool closed() const { return solved_at >= 0 || expired_at >= 0; }
   bool appeared(Tick now, int ticks_per_step) const { return now >= static_cast<Tick>(appears) * ticks_per_step; }
   int size() const;

@@ -3,7 +3,9 @@
 // drawing more numbers for one part of the model never reshuffles another. Everything here is our own
 // arithmetic (SplitMix64), not <random>'s distributions, whose output differs between standard libraries
 // and would break byte-identical results across machines.
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <string_view>
 
 namespace hexswarm {
@@ -38,6 +40,19 @@ class RandomStream {
     return lo + static_cast<std::int64_t>(span == 0 ? x : x % span);
   }
   bool chance(double p) { return p > 0.0 && uniform() < p; }
+  // Gaussian by Box-Muller, two uniforms a draw; 1 - u keeps the logarithm finite.
+  double normal(double mean, double sd) {
+    const double u1 = 1.0 - uniform(), u2 = uniform();
+    return mean + sd * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+  }
+  // Poisson by Knuth's product of uniforms (fine for the small means it is used with).
+  int poisson(double mean) {
+    if (mean <= 0) return 0;
+    const double limit = std::exp(-mean);
+    int k = 0;
+    for (double p = uniform(); p > limit; p *= uniform()) ++k;
+    return k;
+  }
 
  private:
   std::uint64_t state_;

@@ -55,7 +55,8 @@ struct TaskOutcome {
   Tick solved_at = -1;
   bool unsolvable = false;
   RobotId finder = kNoRobot;
-  Tick expired_at = -1;  // grid step a rescue's civilian died
+  Tick expired_at = -1;  // grid step a rescue's civilian died, or a fire ended that nobody put out
+  TaskKind kind = TaskKind::Listed;
 };
 
 struct TaskResult {
@@ -76,6 +77,18 @@ struct CivilianResult {
   int dead = 0;
   double hp_sum = 0;
   double score = 0;
+};
+
+// The buildings at the run's end by fire state (rcrs-server's fieryness: burning is heating, burning or
+// inferno; extinguished is put out with fuel left; unburnt includes water damage only), and rcrs-server's
+// building damage score: their floor area weighted by state, over all of it.
+struct BuildingResult {
+  int total = 0;
+  int unburnt = 0;
+  int burning = 0;
+  int extinguished = 0;
+  int burnt_out = 0;
+  double score = 1;
 };
 
 // Wall time of each phase of the mission loop, summed over the ticks, and of the whole loop (b2Profile
@@ -131,6 +144,7 @@ struct RunResult {
   std::optional<MotionResult> motion;    // at the motion level
   std::optional<TaskResult> tasks;       // when the scenario has tasks
   std::optional<CivilianResult> civilians;  // when the scenario's civilians are enabled
+  std::optional<BuildingResult> buildings;  // when its fire is enabled
   RunProfile profile;
 };
 
