@@ -61,6 +61,10 @@ runs = [
      "--set", "civilians.count=4", "--set", "civilians.needs={medic: 1}"],
     ["run", scenarios / "earthquake.yaml", "--set", "civilians.enabled=true", "--set", "civilians.count=4",
      "--set", "civilians.needs={medic: 1}"],
+    ["run", scenarios / "earthquake.yaml", "--set", "fire.enabled=true", "--set", "fire.random_starts=2",
+     "--set", "fire.needs={medic: 1}"],
+    ["compare", scenarios / "earthquake.yaml", "--runs", "2", "--set", "fire.enabled=true",
+     "--set", "fire.random_starts=2", "--set", "fire.needs={medic: 1}"],
 ]
 missing = set()
 with tempfile.TemporaryDirectory() as tmp:

@@ -98,7 +98,8 @@ int RoamingAllocation::seen_task(RobotId r) const {
   for (const TaskSeen& t : v_->knowledge.view(r).tasks_seen()) {
     if (t.closed) continue;
     const auto i = static_cast<int>(
-        std::find_if(v_->tasks.begin(), v_->tasks.end(), [&](const Task& x) { return x.cell == t.cell; }) -
+        std::find_if(v_->tasks.begin(), v_->tasks.end(),
+                     [&](const Task& x) { return x.cell == t.cell && x.found_at == t.found_at; }) -
         v_->tasks.begin());
     const Task& task = v_->tasks[i];
     if (task.unsolvable || task.needs_of(v_->robot_types[r]) == 0) continue;

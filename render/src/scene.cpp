@@ -172,6 +172,21 @@ void ring(std::vector<Vec2>& v, std::vector<Rgb>& cs, Vec2 c, float radius, Rgb 
   }
 }
 
+Rgb fire_colour(FireMark m) {
+  switch (m) {
+    case FireMark::Burning:
+      return palette::burning;
+    case FireMark::PutOut:
+      return palette::put_out;
+    case FireMark::BurntOut:
+      return palette::burnt_out;
+    case FireMark::None:
+      break;
+  }
+  return palette::unknown;
+}
+
+// Cells in their state's colour, a building's fire as a hexagon inside it, and rubble.
 void draw_cells_and_rubble(Canvas& canvas, const Placement& p) {
   std::vector<Vec2> v;
   std::vector<Rgb> cs;
@@ -181,6 +196,8 @@ void draw_cells_and_rubble(Canvas& canvas, const Placement& p) {
   const float fill = p.labels_fit() ? 0.94f : 1.0f;
   for (CellId c = 0; c < static_cast<CellId>(p.f.cells.size()); ++c)
     polygon(v, cs, p.centre_of(c), p.r * fill, 6, -kPi / 2, cell_colour(p.f.cells[c]));
+  for (CellId c = 0; c < static_cast<CellId>(p.f.fire.size()); ++c)
+    if (p.f.fire[c] != FireMark::None) polygon(v, cs, p.centre_of(c), p.r * 0.7f, 6, -kPi / 2, fire_colour(p.f.fire[c]));
   for (const Outline& o : p.f.rubble)
     for (std::size_t i = 1; i + 1 < o.size(); ++i) {
       for (const std::size_t k : {std::size_t{0}, i, i + 1}) v.push_back(p.layout.point(o[k].first, o[k].second));
@@ -372,6 +389,14 @@ void legend_line(Canvas& canvas, std::vector<Vec2>& sv, std::vector<Rgb>& scs, f
   }
 }
 
+// The buildings' fire states, when the frame has a fire.
+std::vector<LegendEntry> fire_entries(const Frame& f) {
+  if (f.fire.empty()) return {};
+  return {{"burning", palette::burning, false, false},
+          {"put out", palette::put_out, false, false},
+          {"burnt out", palette::burnt_out, false, true}};
+}
+
 // The tasks' states, the first named with `first_prefix` (the group's name where no heading says it), and
 // the civilians' health bar when the frame has rescues.
 std::vector<LegendEntry> task_entries(const char* first_prefix, const Frame& f) {
@@ -410,6 +435,7 @@ void draw_compact_legend(Canvas& canvas, const Frame& f) {
                                      {"again", palette::reexploring, false, false},
                                      {"blocked", palette::blocked, false, false}};
   if (!f.rubble.empty()) places.push_back({"rubble", palette::rubble, false, false});
+  for (const LegendEntry& e : fire_entries(f)) places.push_back(e);
   if (!f.tasks.empty()) {
     places.push_back({"   tasks", {}, false, false, true});
     for (const LegendEntry& e : task_entries("", f)) places.push_back(e);
@@ -438,6 +464,7 @@ void draw_legend(Canvas& canvas, const Frame& f) {
                                     {"explored again", palette::reexploring, false, false},
                                     {"blocked", palette::blocked, false, false}};
   if (!f.rubble.empty()) first.push_back({"rubble", palette::rubble, false, false});
+  for (const LegendEntry& e : fire_entries(f)) first.push_back(e);
   for (const LegendEntry& e : std::vector<LegendEntry>{{"robot idle", palette::robot(Activity::Idle), true, false},
                                                        {"moving", palette::robot(Activity::Moving), true, false},
                                                        {"exploring", palette::robot(Activity::Exploring), true, false},

@@ -87,7 +87,7 @@ void Belief::forget_openings() {
 
 bool Belief::note_task(const TaskSeen& t) {
   const auto known =
-      std::find_if(tasks_seen_.begin(), tasks_seen_.end(), [&](const TaskSeen& k) { return k.cell == t.cell; });
+      std::find_if(tasks_seen_.begin(), tasks_seen_.end(), [&](const TaskSeen& k) { return k.same_task(t); });
   if (known == tasks_seen_.end()) {
     tasks_seen_.push_back(t);
     return true;
@@ -287,7 +287,8 @@ std::string first_difference(const Belief& a, const Belief& b) {
     if (a.entry(r) != b.entry(r))
       return "robot " + std::to_string(r) + "'s entry: " + entry_text(a.entry(r)) + " against " + entry_text(b.entry(r));
   auto by_cell = [](std::vector<TaskSeen> seen) {
-    std::sort(seen.begin(), seen.end(), [](const TaskSeen& x, const TaskSeen& y) { return x.cell < y.cell; });
+    std::sort(seen.begin(), seen.end(),
+              [](const TaskSeen& x, const TaskSeen& y) { return std::pair(x.cell, x.found_at) < std::pair(y.cell, y.found_at); });
     return seen;
   };
   const std::vector<TaskSeen> ta = by_cell(a.tasks_seen()), tb = by_cell(b.tasks_seen());

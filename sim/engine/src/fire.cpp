@@ -57,6 +57,13 @@ Fire::Fire(const Scenario& sc, const HexMap& map)
     unlit.erase(unlit.begin() + static_cast<std::ptrdiff_t>(at));
   }
   for (const int i : starts) ignite(buildings_[i]);
+  count();
+}
+
+void Fire::count() {
+  int burnt_out = 0;
+  for (const Building& b : buildings_) burnt_out += b.fuel <= 0;
+  by_step_.emplace_back(burning(), burnt_out);
 }
 
 std::vector<CellId> Fire::burning_cells() const {
@@ -173,8 +180,14 @@ void Fire::step(std::vector<CellId>& lit) {
     buildings_[i].energy -= radiated[i];
   }
   for (Building& b : buildings_) cool(b);
-  for (std::size_t i = 0; i < buildings_.size(); ++i)
-    if (!was[i] && burns(buildings_[i])) lit.push_back(buildings_[i].cell);
+  for (std::size_t i = 0; i < buildings_.size(); ++i) {
+    Building& b = buildings_[i];
+    if (was[i] && !burns(b) && b.watered && b.fuel > 0) b.put_out = true;
+    if (was[i] || !burns(b)) continue;
+    lit.push_back(b.cell);
+    b.reignited = b.reignited || b.put_out;
+  }
+  count();
 }
 
 Fieryness Fire::fieryness(const Building& b) const {
@@ -217,10 +230,12 @@ BuildingResult Fire::result() const {
       ++out.burnt_out;
     else
       ++out.extinguished;
+    out.reignited += b.reignited;
     weighted += b.floor * kScoreWeight[static_cast<int>(f)];
     floor += b.floor;
   }
   out.score = floor > 0 ? weighted / floor : 1.0;
+  out.by_step = by_step_;
   return out;
 }
 

@@ -153,6 +153,7 @@ class FrameObserver final : public MissionObserver {
     }
     locomotion_.decorate(t, f);
     f.tasks = tasks_.marks(t, cells);
+    f.fire = tasks_.fire_marks();
     for (const RobotGroup& g : sc_.groups) f.groups.push_back(g.type);
     const Topology& topo = w.topology;
     for (RobotId r = 0; r < topo.robot_count(); ++r)

@@ -67,6 +67,20 @@ class TaskBoard {
     }
     return out;
   }
+  // For frames: per cell, its building's fire; empty without the scenario's fire.
+  std::vector<FireMark> fire_marks() const {
+    std::vector<FireMark> out;
+    if (!fire_) return out;
+    out.resize(static_cast<std::size_t>(map_.cell_count()), FireMark::None);
+    for (CellId c = 0; c < map_.cell_count(); ++c) {
+      const Fieryness f = fire_->fieryness(c);
+      out[c] = on_fire(f)                    ? FireMark::Burning
+               : f == Fieryness::BurntOut    ? FireMark::BurntOut
+               : f >= Fieryness::MinorDamage ? FireMark::PutOut
+                                             : FireMark::None;
+    }
+    return out;
+  }
   bool hired(RobotId r) const { return assignments_[r].hired(); }
   // Hired, or sent somewhere by the allocator: either way it follows command(), not the strategy.
   bool directed(RobotId r) const { return assignments_[r].slot != kNoCell; }
@@ -248,10 +262,11 @@ class TaskBoard {
         task.expired_at = now;
     }
   }
-  // A building alight is a task of its own unless its cell holds one already (one task a cell: a rescue
-  // in a burning building is still a rescue) or its site is too small for the crew.
+  // A building alight is a task of its own unless its cell holds another (a rescue in a burning building
+  // is still a rescue), its fire's task is still open, or its site is too small for the crew. A building
+  // that burns again after its fire ended is a new task there.
   void add_fire(CellId c, int step) {
-    if (task_at_[c] >= 0 || fire_task_at_[c] >= 0) return;
+    if (task_at_[c] >= 0 || (fire_task_at_[c] >= 0 && !tasks_[fire_task_at_[c]].closed())) return;
     Task t = make_task(map_, c, fire_needs_, 1, step);
     if (static_cast<int>(t.site.size()) < t.size()) return;
     t.kind = TaskKind::Fire;

@@ -153,7 +153,8 @@ void add_buildings(const BuildingResult& b, nlohmann::ordered_json& j) {
                     {"unburnt", b.unburnt},
                     {"burning", b.burning},
                     {"extinguished", b.extinguished},
-                    {"burnt_out", b.burnt_out}};
+                    {"burnt_out", b.burnt_out},
+                    {"reignited", b.reignited}};
   j["building_score"] = b.score;
 }
 
@@ -323,7 +324,8 @@ std::string coverage_csv(const RunResult& r) {
   // time is in grid steps; at the motion level a step holds several ticks, and seconds are given too.
   std::string out = "time,explored_fraction,networks,largest_network_share";
   if (r.motion) out += ",seconds";
-  out += r.civilians ? ",civilians_saved,civilians_dead\n" : "\n";
+  if (r.civilians) out += ",civilians_saved,civilians_dead";
+  out += r.buildings ? ",buildings_burning,buildings_burnt_out\n" : "\n";
   // The rescues' ends, in grid steps, in order: the civilians saved and dead by each sample's time.
   std::vector<Tick> saved, dead;
   if (r.civilians)
@@ -345,6 +347,12 @@ std::string coverage_csv(const RunResult& r) {
            fixed(s.largest_network_share, 6);
     if (r.motion) out += "," + fixed(s.time * r.motion->seconds_per_step / r.ticks_per_step, 3);
     if (r.civilians) out += "," + std::to_string(by(saved, step)) + "," + std::to_string(by(dead, step));
+    if (r.buildings && !r.buildings->by_step.empty()) {
+      // As they stood at the end of the last whole step.
+      const auto& counts = r.buildings->by_step;
+      const auto at = std::min(counts.size() - 1, static_cast<std::size_t>(std::floor(step)));
+      out += "," + std::to_string(counts[at].first) + "," + std::to_string(counts[at].second);
+    }
     out += "\n";
   }
   return out;

@@ -28,6 +28,10 @@ inline constexpr Rgb failed{20, 20, 20};  // a black square, outlined, where a r
 inline constexpr Rgb failed_outline{200, 200, 200};
 inline constexpr Rgb health{235, 75, 75};       // a buried civilian's hit points: a bar below its task's ring
 inline constexpr Rgb health_lost{70, 30, 30};  // the bar's part its injury took
+// A building's fire, a hexagon inside its cell: burning, put out with damage, burnt out.
+inline constexpr Rgb burning{255, 90, 20};
+inline constexpr Rgb put_out{90, 120, 170};
+inline constexpr Rgb burnt_out{35, 30, 30};
 Rgb robot(Activity a);
 // A dot at the centre of a robot busy with a task, in its sub-task period's colour (none while exploring).
 Rgb period(Period p);

@@ -39,11 +39,13 @@ struct TableEntry {
 };
 
 // A task as a robot knows of it (the status map's "tasks seen"): where, when it was found, and whether
-// the robot has learnt that it is closed: solved, or a rescue whose civilian died.
+// the robot has learnt that it is closed: solved, a rescue whose civilian died, a fire out. A cell holds
+// one open task at a time, so where and when found tell tasks apart (a building may burn again).
 struct TaskSeen {
   CellId cell = kNoCell;
   Tick found_at = -1;
   bool closed = false;
+  bool same_task(const TaskSeen& o) const { return cell == o.cell && found_at == o.found_at; }
   friend bool operator==(const TaskSeen&, const TaskSeen&) = default;
 };
 

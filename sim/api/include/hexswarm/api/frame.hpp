@@ -28,6 +28,9 @@ struct RobotMark {
 
 enum class TaskState : std::uint8_t { Hidden, Found, Solved, Unsolvable };
 
+// A building's fire as frames show it (hexswarm/engine/fire.hpp has the states behind it).
+enum class FireMark : std::uint8_t { None, Burning, PutOut, BurntOut };
+
 struct TaskMark {
   CellId cell;
   TaskState state;
@@ -52,6 +55,7 @@ struct Frame {
   float robot_radius = 0;  // at the motion level, in cell radii
   std::vector<Outline> rubble;
   std::vector<TaskMark> tasks;
+  std::vector<FireMark> fire;  // per cell, with a scenario's fire; empty without
   std::vector<std::string> groups;  // robot types, in the order the scenario lists its groups
   // The robots' beliefs, for a trace; set only while a trace's sink is called, and only valid then.
   const Knowledge* knowledge = nullptr;

@@ -71,6 +71,8 @@ class Fire {
     double energy = 0;
     double water = 0;
     bool watered = false;
+    bool put_out = false;    // it burnt, and water put it out
+    bool reignited = false;  // and it burnt again
     double wall_area;  // m^2
     double air_share;  // what resq-fire's air samples under it sum to: cover * samples * sample size
     std::vector<Link> links;
@@ -82,11 +84,13 @@ class Fire {
   Fieryness fieryness(const Building& b) const;
   void cool(Building& b) const;
   void spread_air();
+  void count();
 
   FireConfig config_;
   const HexMap& map_;
   std::vector<Building> buildings_;
   std::vector<int> index_;  // per cell: its building, -1 for none
+  std::vector<std::pair<int, int>> by_step_;  // burning and burnt out, after each step
   std::vector<double> air_;  // per cell: the air's temperature
   RandomStream burn_rate_;
   RandomStream ignition_;

@@ -88,7 +88,10 @@ struct BuildingResult {
   int burning = 0;
   int extinguished = 0;
   int burnt_out = 0;
+  int reignited = 0;  // buildings that caught fire again after water had put them out
   double score = 1;
+  // At the end of each grid step, from before the first: the buildings burning, and burnt out.
+  std::vector<std::pair<int, int>> by_step;
 };
 
 // Wall time of each phase of the mission loop, summed over the ticks, and of the whole loop (b2Profile
