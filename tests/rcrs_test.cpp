@@ -297,6 +297,32 @@ TEST(RcrsImport, TheTestCitysBuriedCiviliansAreSavedOrDeadWithEveryStrategyAndAl
   }
 }
 
+TEST(RcrsImport, TheTestCitysFiresEndWithEveryStrategyAndAllocation) {
+  for (const char* allocation : {"roaming", "oracle"}) {
+    for (const auto& strategy : testing::components().strategy_names()) {
+      const Scenario s = testing::shipped("rcrs/test_disaster.yaml", {{"task_allocation", allocation}});
+      ASSERT_EQ(s.fire.random_starts, 2);
+      const RunResult r = testing::run(s, strategy);
+      const std::string what = strategy + " under " + allocation;
+      EXPECT_TRUE(r.completed) << what << ": " << r.status;
+      ASSERT_TRUE(r.buildings.has_value()) << what;
+      EXPECT_EQ(r.buildings->burning, 0) << what << ": a run ends once no building burns";
+      EXPECT_GE(r.buildings->total - r.buildings->unburnt, 2) << what;
+      int fires = 0;
+      for (const TaskOutcome& t : r.tasks->tasks) {
+        if (t.kind != TaskKind::Fire) continue;
+        ++fires;
+        EXPECT_NE(t.solved_at >= 0, t.expired_at >= 0) << what << ": a fire's task ends once, put out or not";
+        if (t.solved_at >= 0) {
+          EXPECT_GE(t.solved_at, t.found_at) << what;
+        }
+      }
+      EXPECT_GE(fires, 2) << what;
+      EXPECT_EQ(r.civilians->saved + r.civilians->dead, 5) << what;
+    }
+  }
+}
+
 TEST(RcrsImport, CommandLineWritesTheScenarioOrNothing) {
   const fs::path out = scratch("small.yaml");
   const auto ok = hexswarm_cli("import rcrs " + kSmall + "map.gml --scenario " + kSmall + "scenario.xml --out " +

@@ -8,15 +8,19 @@ source "$here/../convert_common.sh"
 
 # The scenario, its city, then the import's options: Sakae at the importer's defaults (10 m cells), with
 # its civilians buried and their health running out, with the team in parallel alignment's line at the
-# west edge, and its centre (300 m square) for the motion level; the small test city at 5 m, where 10 m
-# cells would leave little of its narrow streets, and its civilians buried.
+# west edge, and its centre (300 m square) for the motion level; Sakae as a disaster that moves, its
+# civilians buried and 10 fires lit at step 0 (its scenario.xml lists none, and its ignition rate of 1e-6
+# a step would light none in a run); the small test city at 5 m, where 10 m cells would leave little of
+# its narrow streets, with its civilians buried, and with 2 fires besides.
 scenarios=(
   "sakae sakae"
   "sakae_civilians sakae --civilians buried"
   "sakae_line sakae --start line"
   "sakae_centre sakae --clip 300,300,600,600"
+  "sakae_disaster sakae --civilians buried --fires spread --fire-starts 10"
   "test test --cell 5"
   "test_civilians test --cell 5 --civilians buried"
+  "test_disaster test --cell 5 --civilians buried --fires spread --fire-starts 2"
 )
 for entry in "${scenarios[@]}"; do
   read -r name city options <<<"$entry"

@@ -49,6 +49,8 @@ int run(const usecases::RcrsRequest& a) {
             << " robots in " << city.groups.size() << " groups, " << city.tasks.size()
             << (city.tasks.size() == 1 ? " task" : " tasks");
   if (!city.civilians.empty()) std::cerr << ", " << city.civilians.size() << " buried civilians";
+  if (city.fire)
+    std::cerr << ", " << city.fire->starts.size() + static_cast<std::size_t>(city.fire->random_starts) << " fires to start";
   std::cerr << "\n";
   if (a.out.empty())
     std::cout << imported.text;
@@ -213,6 +215,16 @@ std::vector<Verb> add_import(CLI::App& app, const std::vector<std::string>& argv
       ->capture_default_str();
   rcrs->add_option("--fire-crew", a.options.fire_crew, "fire brigades a fire needs")
       ->check(CLI::Range(1, 7))
+      ->capture_default_str();
+  const std::map<std::string, bool> fires = {{"tasks", false}, {"spread", true}};
+  rcrs->add_option("--fires", a.options.spreading_fires,
+                   "tasks (one per building, timeless), or spread (buildings that burn: the fire: section)")
+      ->transform(CLI::CheckedTransformer(fires).description(""))
+      ->type_name("tasks|spread")
+      ->default_str("tasks");
+  rcrs->add_option("--fire-starts", a.options.fire_starts,
+                   "with --fires spread: buildings more set alight at step 0, drawn from the scenario's seed")
+      ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   rcrs->add_option("--name", a.name, "the scenario's name (default: the city's folder, maps/<city>/map/map.gml)");
   rcrs->add_option("--out", a.out, "the scenario file to write (default: standard output)")->type_name("FILE.yaml");

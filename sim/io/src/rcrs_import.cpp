@@ -302,6 +302,7 @@ class Importer {
       symbol[c] = kBuildingSymbols[k];
       ++out_.building_cells;
     }
+    if (o_.spreading_fires) describe_buildings(symbol);
     for (std::size_t k = 0; k < bins.size(); ++k)
       if (used[k]) {
         const double lo = bins[k].first * o_.floor_area_per_step, hi = (bins[k].second + 0.5) * o_.floor_area_per_step;
@@ -314,6 +315,21 @@ class Importer {
       for (int col = 0; col < out_.width; ++col) line += symbol[map_.id({col, row})];
       out_.rows.push_back(std::move(line));
     }
+  }
+
+  // The fire: section's buildings: each building character with the mean floor area of its cells.
+  void describe_buildings(const std::vector<char>& symbol) {
+    ImportedFire f;
+    f.random_starts = o_.fire_starts;
+    f.needs = {{"fire_brigade", 1}};
+    std::map<char, std::pair<double, int>> sums;
+    for (CellId c = 0; c < map_.cell_count(); ++c)
+      if (passable(c) && building(c)) {
+        sums[symbol[c]].first += floor_area_[c];
+        ++sums[symbol[c]].second;
+      }
+    for (const auto& [ch, sum] : sums) f.floor_area.emplace_back(ch, sum.first / sum.second);
+    out_.fire = std::move(f);
   }
 
   P centroid(long long area_id) const {
@@ -422,10 +438,15 @@ class Importer {
     std::vector<long long> order;
     std::map<long long, Work> work;
     std::vector<long long> buried;  // civilians' areas, one entry a civilian, with --civilians buried
+    std::vector<long long> burning;  // fires' buildings, with --fires spread
     for (const rcrs::Entity& e : p.entities) {
       if (e.kind != "civilian" && e.kind != "fire") continue;
       if (e.kind == "civilian" && o_.buried_civilians) {
         buried.push_back(e.location);
+        continue;
+      }
+      if (e.kind == "fire" && out_.fire) {
+        burning.push_back(e.location);
         continue;
       }
       if (!work.count(e.location)) order.push_back(e.location);
@@ -482,6 +503,23 @@ class Importer {
         has_task[c] = 1;
         out_.civilians.push_back({map_.offset(c), area_name(where)});
       }
+    }
+    // Fires that spread start on the building cell nearest their building's, one a cell.
+    for (const long long where : burning) {
+      const CellId from = anchor(where);
+      const CellId c = from == kNoCell ? kNoCell : nearest_from(from, [&](CellId x, int) {
+        return building(x) && std::none_of(out_.fire->starts.begin(), out_.fire->starts.end(),
+                                           [&](const auto& s) { return s.first == map_.offset(x); });
+      });
+      if (c == kNoCell) {
+        ++cut_off;
+        continue;
+      }
+      out_.fire->starts.emplace_back(map_.offset(c), area_name(where));
+    }
+    if (out_.fire && brigades == 0) {
+      out_.notes.push_back("no fire: section: the team has no fire brigade to put fires out");
+      out_.fire.reset();
     }
     if (unsolvable_civilians > 0)
       out_.notes.push_back(plural(unsolvable_civilians, "civilian", "civilians") +

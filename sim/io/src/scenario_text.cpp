@@ -75,6 +75,20 @@ std::string scenario_text(const ImportedMap& city, const std::vector<std::string
     os << "civilians:\n  enabled: true\n  needs: " << needs(city.civilian_needs) << "\n  cells:\n";
     for (const ImportedCivilian& c : city.civilians) os << "    - " << cell(c.cell) << "  # " << c.origin << "\n";
   }
+  if (city.fire) {
+    const ImportedFire& f = *city.fire;
+    os << "fire:\n  enabled: true\n  cell_size: " << city.cell << "\n  needs: " << needs(f.needs)
+       << "\n  buildings: {";
+    for (std::size_t i = 0; i < f.floor_area.size(); ++i)
+      os << (i ? ", " : "") << symbol_key(f.floor_area[i].first) << ": " << std::fixed << std::setprecision(1)
+         << f.floor_area[i].second << std::defaultfloat;
+    os << "}  # m^2 of floor a cell, the mean over the character's cells\n";
+    if (f.random_starts > 0) os << "  random_starts: " << f.random_starts << "\n";
+    if (!f.starts.empty()) {
+      os << "  starts:\n";
+      for (const auto& [at, origin] : f.starts) os << "    - " << cell(at) << "  # " << origin << "\n";
+    }
+  }
   return os.str();
 }
 

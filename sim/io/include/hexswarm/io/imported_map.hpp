@@ -2,6 +2,7 @@
 // What an importer makes of another tool's map (a RoboCup Rescue city, an occupancy grid, a grid
 // benchmark): plain data that scenario_text() writes as a scenario file the ordinary reader loads.
 #include <array>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -44,6 +45,15 @@ struct ImportedCivilian {
   std::string origin;  // "building 1234"
 };
 
+// The fire: section (docs/rcrs.md): which terrain characters are buildings and how much floor a cell of
+// each holds, where fires start, and who puts them out.
+struct ImportedFire {
+  std::vector<std::pair<char, double>> floor_area;  // m^2, the mean over the character's cells
+  std::vector<std::pair<Offset, std::string>> starts;  // and where each came from
+  int random_starts = 0;
+  std::vector<std::pair<std::string, int>> needs;
+};
+
 // A solid box of the motion level's world, [x0, y0, x1, y1] in its metres (motion.obstacles).
 using MotionBox = std::array<double, 4>;
 
@@ -60,6 +70,7 @@ struct ImportedMap {
   // Civilians whose health runs out, rescued by `civilian_needs`; none: no civilians: section.
   std::vector<ImportedCivilian> civilians;
   std::vector<std::pair<std::string, int>> civilian_needs;
+  std::optional<ImportedFire> fire;  // buildings that burn; none: no fire: section
   // What the import changed, dropped or did not understand, one line each (also written to the file).
   std::vector<std::string> notes;
   // What the map held and what its cells became, for the file's comment block.

@@ -32,6 +32,10 @@ struct RcrsOptions {
   int rescuers = 2;                    // at most this many ambulance teams per civilian task
   int fire_time = 30;                  // grid steps to put out a fire
   int fire_crew = 2;                   // fire brigades a fire needs (at most the team's)
+  // Fires as timeless tasks (fire_time, fire_crew), or buildings that burn and spread (the fire: section):
+  // scenario.xml's fires lit at step 0 and `fire_starts` more drawn from the seed, each for one brigade.
+  bool spreading_fires = false;
+  int fire_starts = 0;
 };
 
 struct RcrsImport : ImportedMap {
