@@ -26,6 +26,7 @@ frame cohesive_frame 300 paper_fig4.yaml --strategy cohesive
 frame tasks_frame 1370 earthquake.yaml
 frame rcrs_sakae 1000 rcrs/sakae.yaml
 frame rcrs_test 600 rcrs/test.yaml
+frame rcrs_sakae_fire_frame 80 rcrs/sakae_disaster.yaml
 # At the motion level render.every is in seconds: motion_demo's step is 3.6 s, so 180 s is step 50.
 "$bin" run "$here/scenarios/motion_demo.yaml" --level motion --set max_ticks=50 --set render.every=180 --frames \
   --out "$out/motion_frame" >/dev/null 2>&1 || true

@@ -217,7 +217,11 @@ void box(std::vector<Vec2>& v, std::vector<Rgb>& cs, Vec2 a, Vec2 b, Rgb colour)
 void draw_tasks(Canvas& canvas, const Placement& p) {
   std::vector<Vec2> v;
   std::vector<Rgb> cs;
-  for (const TaskMark& m : p.f.tasks) ring(v, cs, p.centre_of(m.cell), 0.75f * p.r, palette::task(m.state));
+  for (const TaskMark& m : p.f.tasks) {
+    // A fire nobody has seen yet is its building's flames alone: a grey ring on each would hide them.
+    const bool unseen_fire = m.state == TaskState::Hidden && !p.f.fire.empty() && p.f.fire[m.cell] == FireMark::Burning;
+    if (!unseen_fire) ring(v, cs, p.centre_of(m.cell), 0.75f * p.r, palette::task(m.state));
+  }
   if (!v.empty()) canvas.lines(v, cs, std::max(1.5f, p.r * 0.15f));
   std::vector<Vec2> bars;
   std::vector<Rgb> bar_colours;

@@ -35,7 +35,8 @@ std::string palette_script() {
          ",\n  group: " + list(5, [](int i) { return palette::group(i); }) + ",\n  link: " + rgb(palette::link) +
          ",\n  failed: " + rgb(palette::failed) + ",\n  rubble: " + rgb(palette::rubble) +
          ",\n  text: " + rgb(palette::text) + ",\n  health: " + rgb(palette::health) +
-         ",\n  health_lost: " + rgb(palette::health_lost) + "\n};\n";
+         ",\n  health_lost: " + rgb(palette::health_lost) + ",\n  fire: [" + rgb(palette::unknown) + ", " +
+         rgb(palette::burning) + ", " + rgb(palette::put_out) + ", " + rgb(palette::burnt_out) + "]\n};\n";
 }
 
 }  // namespace hexswarm::render

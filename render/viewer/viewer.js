@@ -103,6 +103,7 @@ function ingest(lines) {
   for (const c of h.blocked) cells[c] = 3;
   builder.state = {
     cells,
+    fire: new Uint8Array(cells.length),
     robots: new Array(h.robots),
     beliefs: new Map(h.beliefs.map((r) => [r, new Uint8Array(cells.length)])),
     tables: new Map(h.beliefs.map((r) => [r, new Map()])),
@@ -133,6 +134,7 @@ function frame(i) {
 // period, failed, target(, x, y, heading)].
 function apply(f, state) {
   for (const [c, s] of f.cells) state.cells[c] = s;
+  for (const [c, m] of f.fire || []) state.fire[c] = m;
   for (const m of f.robots) state.robots[m[0]] = m.slice(1);
   if (!f.beliefs) return;
   for (const [r, change] of Object.entries(f.beliefs)) {
@@ -147,6 +149,7 @@ function apply(f, state) {
 function snapshot(state) {
   return {
     cells: state.cells.slice(),
+    fire: state.fire.slice(),
     robots: state.robots.slice(),
     beliefs: new Map([...state.beliefs].map(([r, b]) => [r, b.slice()])),
     tables: new Map([...state.tables].map(([r, t]) => [r, new Map(t)])),
@@ -183,6 +186,7 @@ function seek(i) {
   const s = stateAt(i);
   V.index = i;
   V.cells = s.cells;
+  V.fire = s.fire;
   V.robots = s.robots;
   V.beliefs = s.beliefs;
   V.tables = s.tables;
@@ -286,10 +290,17 @@ function paintCellList(ctx, cells) {
   };
   // Below a few pixels a hexagon is a dot: a square covers it (and is an order of magnitude faster).
   const small = R < 2.5;
-  byColour(ctx, cells, visible, PALETTE.cells, (c) => {
+  const listed = Array.from(cells);
+  byColour(ctx, listed, visible, PALETTE.cells, (c) => {
     const [x, y] = centre(c);
     if (small) ctx.fillRect(x - R, y - R, 2 * R, 2 * R);
     else hexagonPath(ctx, x, y, R * 0.94);
+  }, () => small || ctx.fill());
+  // A building's fire, a hexagon inside its cell as the frames draw it.
+  byColour(ctx, listed, (c) => (visible(c) !== undefined && V.fire[c] ? V.fire[c] : undefined), PALETTE.fire, (c) => {
+    const [x, y] = centre(c);
+    if (small) ctx.fillRect(x - 0.7 * R, y - 0.7 * R, 1.4 * R, 1.4 * R);
+    else hexagonPath(ctx, x, y, R * 0.7);
   }, () => small || ctx.fill());
 }
 
@@ -321,7 +332,8 @@ function paintCells(canvas) {
   const key = [canvas.width, canvas.height, V.view.scale, V.view.ox, V.view.oy].join();
   const ctx = layer.canvas.getContext('2d');
   if (key === layer.key && layer.index === V.index - 1) {
-    paintCellList(ctx, frame(V.index).cells.map(([c]) => c));
+    const f = frame(V.index);
+    paintCellList(ctx, [...f.cells, ...(f.fire || [])].map(([c]) => c));
   } else if (key !== layer.key || layer.index !== V.index) {
     layer.canvas.width = canvas.width;
     layer.canvas.height = canvas.height;
@@ -528,6 +540,8 @@ function legend() {
   const rows = [['unknown', PALETTE.cells[0]], ['being explored', PALETTE.cells[1]], ['explored', PALETTE.cells[2]],
     ['blocked', PALETTE.cells[3]], ['explored again', PALETTE.cells[4]],
     ...ACTIVITY.map((a, i) => ['robot ' + a, PALETTE.activity[i]])];
+  if (V.header.fire)
+    rows.push(['burning', PALETTE.fire[1]], ['put out', PALETTE.fire[2]], ['burnt out', PALETTE.fire[3]]);
   $('legend').innerHTML = rows.map(([t, c]) => `<div><i style="background:${css(c)}"></i>${t}</div>`).join('');
 }
 

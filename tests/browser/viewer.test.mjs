@@ -241,3 +241,27 @@ test('a buried civilian alive carries a bar of its hit points below its ring', a
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+test('a burning building carries a hexagon of its fire, drawn on its cell as the frames draw it', async () => {
+  const dir = join(work, 'fire');
+  execFileSync(binary, ['run', join(root, 'scenarios', 'rcrs', 'test_disaster.yaml'), '--trace', '--out', dir]);
+  const file = join(work, 'fire.html');
+  execFileSync(binary, ['view', dir, '--html', file]);
+  const lines = gunzipSync(readFileSync(join(dir, 'trace.jsonl.gz'))).toString().split('\n').filter(Boolean);
+  assert.equal(JSON.parse(lines[0]).fire, true);
+  // Replay the fire's changes to step 20 and pick a building burning then.
+  const step = 20, burning = new Map();
+  for (const f of lines.slice(1).map((l) => JSON.parse(l))) {
+    if (f.t > step) break;
+    for (const [c, m] of f.fire) burning.set(c, m);
+  }
+  const alight = [...burning].find(([, m]) => m === 1);
+  assert.ok(alight, 'a building burning at step 20');
+  const page = await open('file://' + file);
+  await seekWithTimeline(page, step);
+  const palette = await page.evaluate(() => PALETTE);
+  const [cx, cy] = await page.evaluate((c) => window.viewer.cellPixel(c), alight[0]);
+  assert.deepEqual(await pixel(page, Math.round(cx), Math.round(cy)), palette.fire[1]);
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});

@@ -40,6 +40,7 @@ struct TraceWriter::State {
   gzFile file = nullptr;
   bool started = false;
   std::vector<CellState> cells;  // as of the last frame
+  std::vector<FireMark> fire;     // as of the last frame, with a fire
   std::vector<RobotMark> robots;  // as of the last frame
   std::vector<BeliefCopy> beliefs;
 
@@ -61,6 +62,7 @@ struct TraceWriter::State {
       if (f.cells[c] == CellState::Blocked) blocked.push_back(c);
     h["robot_groups"] = group;
     h["blocked"] = blocked;
+    if (!f.fire.empty()) h["fire"] = true;
     if (f.seconds >= 0) {
       h["robot_radius"] = f.robot_radius;
       json rubble = json::array();  // each piece's corners, flat, in cell radii as the poses are
@@ -75,6 +77,7 @@ struct TraceWriter::State {
       h["rubble"] = rubble;
     }
     write(h);
+    fire.assign(f.fire.size(), FireMark::None);
     cells.assign(f.cells.size(), CellState::Unknown);
     for (CellId c = 0; c < static_cast<CellId>(f.cells.size()); ++c)
       if (f.cells[c] == CellState::Blocked) cells[c] = CellState::Blocked;
@@ -141,6 +144,15 @@ void TraceWriter::frame(const Frame& f) {
       s.cells[c] = f.cells[c];
     }
   line["cells"] = cells;
+  if (!f.fire.empty()) {  // with a fire: the buildings whose fire changed
+    json fire = json::array();
+    for (CellId c = 0; c < static_cast<CellId>(f.fire.size()); ++c)
+      if (f.fire[c] != s.fire[c]) {
+        fire.push_back(json::array({c, static_cast<int>(f.fire[c])}));
+        s.fire[c] = f.fire[c];
+      }
+    line["fire"] = fire;
+  }
   // Robots whose state changed, each [id, cell, activity, period, failed, target(, x, y, heading)]; all of
   // them in the first frame.
   const bool first = s.robots.empty();
