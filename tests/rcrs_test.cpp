@@ -4,6 +4,8 @@
 // runs; malformed files are named with their line; cut-off parts are dropped and said.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <cmath>
 
 #include "helpers.hpp"
@@ -102,6 +104,63 @@ TEST(RcrsImport, BuriedCiviliansLieOneACellNearTheirArea) {
   ASSERT_TRUE(r.civilians.has_value());
   EXPECT_EQ(r.civilians->total, 3);
   EXPECT_EQ(r.civilians->saved + r.civilians->dead, 3);
+}
+
+// With --fires spread building 201's fire is no task but a fire started on the building cell nearest
+// its area's, (4, 0), for one fire brigade; the fire: section names the building characters with their
+// cells' floor area, and the scenario written loads and burns.
+TEST(RcrsImport, SpreadingFiresStartInTheirBuildings) {
+  RcrsOptions options;
+  options.spreading_fires = true;
+  options.fire_starts = 1;
+  const RcrsImport city = import_rcrs(kSmall + "map.gml", kSmall + "scenario.xml", options);
+  ASSERT_TRUE(city.fire.has_value());
+  for (const ImportedTask& t : city.tasks)
+    for (const auto& [type, n] : t.needs) EXPECT_NE(type, "fire_brigade") << "the fire is no task";
+  ASSERT_EQ(city.fire->starts.size(), 1U);
+  EXPECT_EQ(city.fire->starts[0].first, (Offset{4, 0}));
+  EXPECT_EQ(city.fire->starts[0].second, "building 201");
+  EXPECT_FALSE(city.fire->floor_area.empty());
+  const Scenario s = testing::scenario_from(scenario_text(city, {"made by the test"}));
+  EXPECT_EQ(s.fire.starts, (std::vector<Offset>{{4, 0}}));
+  EXPECT_EQ(s.fire.random_starts, 1);
+  EXPECT_EQ(s.fire.needs, (std::vector<std::pair<std::string, int>>{{"fire_brigade", 1}}));
+  const RunResult r = testing::run(s, "gebea");
+  ASSERT_TRUE(r.buildings.has_value());
+  EXPECT_GE(r.buildings->total - r.buildings->unburnt, 2);
+}
+
+// --config DIR: the sections take the folder's misc.cfg, resq-fire.cfg and ignition.cfg values, through
+// their !include lines; a line that is no `key: value` is an error naming its file and line.
+TEST(RcrsImport, AConfigFolderSetsTheCiviliansAndFiresParameters) {
+  const fs::path dir = scratch("rcrs-config");
+  fs::create_directories(dir);
+  auto write = [&](const char* name, const std::string& text) { std::ofstream(dir / name) << text; };
+  write("common.cfg", "# shared\nresq-fire.gamma: 0.3\n");
+  write("misc.cfg", "!include common.cfg\nmisc.buriedness.wood.partial.value: 10\nmisc.buriedness.wood.all.value: 40\n"
+                    "misc.injury.bury.critical: 200\n");
+  write("resq-fire.cfg", "!include common.cfg\nresq-fire.wooden_ignition: 50.0\nresq-fire.cell_size: 4000\n");
+  write("ignition.cfg", "ignition.random.lambda: 0.5\n");
+  RcrsOptions options;
+  options.buried_civilians = options.spreading_fires = true;
+  options.config_dir = dir.string();
+  const RcrsImport city = import_rcrs(kSmall + "map.gml", kSmall + "scenario.xml", options);
+  const Scenario s = testing::scenario_from(scenario_text(city, {"made by the test"}));
+  EXPECT_EQ(s.civilians.buriedness_min, 10);
+  EXPECT_EQ(s.civilians.buriedness_max, 40);
+  EXPECT_EQ(s.civilians.injury_damage[2], 200);
+  EXPECT_EQ(s.civilians.injury_damage[0], 3) << "keys the folder does not set keep their defaults";
+  EXPECT_EQ(s.fire.ignition_point, 50.0);
+  EXPECT_EQ(s.fire.air_cell_size, 4.0) << "resq-fire's mm, as m";
+  EXPECT_EQ(s.fire.gamma, 0.3) << "through !include";
+  EXPECT_EQ(s.fire.ignition_lambda, 0.5);
+  write("ignition.cfg", "ignition.random.lambda 0.5\n");
+  try {
+    import_rcrs(kSmall + "map.gml", kSmall + "scenario.xml", options);
+    ADD_FAILURE() << "a bad line was taken";
+  } catch (const ImportError& e) {
+    EXPECT_NE(std::string(e.what()).find("ignition.cfg:1: error: expected 'key: value'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(RcrsImport, RefugesCanBeTheStart) {

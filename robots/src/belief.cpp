@@ -86,12 +86,12 @@ void Belief::forget_openings() {
 }
 
 bool Belief::note_task(const TaskSeen& t) {
-  const auto known =
-      std::find_if(tasks_seen_.begin(), tasks_seen_.end(), [&](const TaskSeen& k) { return k.same_task(t); });
-  if (known == tasks_seen_.end()) {
+  const auto [at, fresh] = task_index_.try_emplace(task_key(t), static_cast<std::uint32_t>(tasks_seen_.size()));
+  if (fresh) {
     tasks_seen_.push_back(t);
     return true;
   }
+  TaskSeen* known = &tasks_seen_[at->second];
   if (known->closed || !t.closed) return false;
   known->closed = true;
   return true;

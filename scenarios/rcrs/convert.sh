@@ -10,14 +10,14 @@ source "$here/../convert_common.sh"
 # its civilians buried and their health running out, with the team in parallel alignment's line at the
 # west edge, and its centre (300 m square) for the motion level; Sakae as a disaster that moves, its
 # civilians buried and 10 fires lit at step 0 (its scenario.xml lists none, and its ignition rate of 1e-6
-# a step would light none in a run); the small test city at 5 m, where 10 m cells would leave little of
+# a step would light none in a run), their parameters from its config folder; the small test city at 5 m, where 10 m cells would leave little of
 # its narrow streets, with its civilians buried, and with 2 fires besides.
 scenarios=(
   "sakae sakae"
   "sakae_civilians sakae --civilians buried"
   "sakae_line sakae --start line"
   "sakae_centre sakae --clip 300,300,600,600"
-  "sakae_disaster sakae --civilians buried --fires spread --fire-starts 10"
+  "sakae_disaster sakae --civilians buried --fires spread --fire-starts 10 --config sakae/config"
   "test test --cell 5"
   "test_civilians test --cell 5 --civilians buried"
   "test_disaster test --cell 5 --civilians buried --fires spread --fire-starts 2"
@@ -27,6 +27,7 @@ for entry in "${scenarios[@]}"; do
   mkdir -p "$work/$city/map"
   gunzip -c "$here/sources/$city/map.gml.gz" >"$work/$city/map/map.gml"
   cp "$here/sources/$city/scenario.xml" "$work/$city/map/scenario.xml"
+  if [ -d "$here/sources/$city/config" ]; then cp -r "$here/sources/$city/config" "$work/$city/"; fi
   # Relative paths, so that the file's comment names the files as rcrs-server lays them out.
   # shellcheck disable=SC2086
   (cd "$work" && "$bin" import rcrs "$city/map/map.gml" --scenario "$city/map/scenario.xml" $options \

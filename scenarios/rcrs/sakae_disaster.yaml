@@ -1,5 +1,5 @@
 # A RoboCup Rescue city laid out as hex cells, made by:
-#   hexswarm import rcrs sakae/map/map.gml --scenario sakae/map/scenario.xml --civilians buried --fires spread --fire-starts 10 --name sakae_disaster --out sakae_disaster.yaml
+#   hexswarm import rcrs sakae/map/map.gml --scenario sakae/map/scenario.xml --civilians buried --fires spread --fire-starts 10 --config sakae/config --name sakae_disaster --out sakae_disaster.yaml
 # from the map map.gml (sakae/map/map.gml, 3964882 bytes) and the scenario scenario.xml (sakae/map/scenario.xml, 23033 bytes).
 # The RoboCup Rescue maps and scenarios (github.com/roborescue/rcrs-server) are Copyright (c) 2017-2021,
 # RoboCupRescue, under the BSD 3-Clause License: keep this notice and that licence with copies.
@@ -190,6 +190,17 @@ robots:
 civilians:
   enabled: true
   needs: {ambulance_team: 1}
+  buriedness: [20, 60]
+  slight: 0.4
+  serious: 0.5
+  critical: 0.1
+  slight_damage: 3
+  serious_damage: 15
+  critical_damage: 100
+  damage_k: 0.000035
+  damage_l: 0.01
+  noise_mean: 0.1
+  noise_sd: 0.01
   cells:
     - [9, 81]  # building 201036
     - [12, 27]  # building 199720
@@ -495,4 +506,20 @@ fire:
   cell_size: 10
   needs: {fire_brigade: 1}
   buildings: {'d': 25.3, 'e': 33.8, 'f': 47.1, 'g': 65.3, 'h': 85.4}  # m^2 of floor a cell, the mean over the character's cells
+  energy: 2400.0
+  capacity: 1.1
+  ignition_point: 47.0
+  burn_rate_mean: 0.15
+  burn_rate_sd: 0.02
+  radiation_coefficient: 0.011
+  air_to_building_flow: 0.0015
+  air_to_air_flow: 1.0
+  air_cell_heat_capacity: 0.004
+  air_cell_size: 5
+  energy_loss: 0.86
+  max_ray_distance: 200
+  water: 12000
+  water_thermal_capacity: 20
+  gamma: 0.2
+  ignition_lambda: 0.000001
   random_starts: 10

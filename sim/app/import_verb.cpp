@@ -226,6 +226,10 @@ std::vector<Verb> add_import(CLI::App& app, const std::vector<std::string>& argv
                    "with --fires spread: buildings more set alight at step 0, drawn from the scenario's seed")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
+  rcrs->add_option("--config", a.options.config_dir,
+                   "the map's config folder (maps/<city>/config): civilians' and fires' parameters from its "
+                   "misc.cfg, resq-fire.cfg and ignition.cfg")
+      ->type_name("DIR");
   rcrs->add_option("--name", a.name, "the scenario's name (default: the city's folder, maps/<city>/map/map.gml)");
   rcrs->add_option("--out", a.out, "the scenario file to write (default: standard output)")->type_name("FILE.yaml");
   auto map_request = std::make_shared<usecases::MapRequest>();

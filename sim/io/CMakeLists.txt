@@ -6,6 +6,7 @@ add_library(hexswarm_io
   src/plan.cpp
   src/gather.cpp
   src/rcrs_files.cpp
+  src/rcrs_config.cpp
   src/hex_overlay.cpp
   src/rcrs_import.cpp
   src/occupancy.cpp

@@ -45,6 +45,14 @@ Fire::Fire(const Scenario& sc, const HexMap& map)
     buildings_.push_back(b);
   }
   cast_rays();
+  // Every cell's neighbours, once: the air's spread reads them every step.
+  std::array<CellId, 6> around{};
+  around_begin_.push_back(0);
+  for (CellId c = 0; c < map.cell_count(); ++c) {
+    const int n = map.neighbours(c, around);
+    around_.insert(around_.end(), around.begin(), around.begin() + n);
+    around_begin_.push_back(around_.size());
+  }
   std::vector<int> starts;
   for (const Offset& o : config_.starts) starts.push_back(index_[map.id(o)]);
   RandomStream pick(sc.seed, "fire_starts");
@@ -133,11 +141,9 @@ void Fire::cool(Building& b) const {
 // count as cold air), then keeps energy_loss of it.
 void Fire::spread_air() {
   std::vector<double> next(air_.size());
-  std::array<CellId, 6> around{};
   for (CellId c = 0; c < map_.cell_count(); ++c) {
-    const int n = map_.neighbours(c, around);
     double sum = 0;
-    for (int i = 0; i < n; ++i) sum += air_[around[i]];
+    for (std::size_t k = around_begin_[c]; k < around_begin_[c + 1]; ++k) sum += air_[around_[k]];
     const double mean = sum / 6;
     next[c] = std::max(0.0, (air_[c] + (mean - air_[c]) * config_.air_to_air_flow) * config_.energy_loss);
   }

@@ -99,14 +99,10 @@ class TaskBoard {
   // stands on it sees what is new there.
   // A fire is seen by the lowest-id live robot on its site (the cell and its neighbours): flames show.
   void sense(Tick t, const std::vector<CellId>& cells, const std::vector<int>& searched) {
+    if (fire_) sense_fires(t, cells);
     for (int i = 0; i < static_cast<int>(tasks_.size()); ++i) {
       const Task& task = tasks_[i];
-      if (task.kind == TaskKind::Fire) {
-        if (task.found_at >= 0 || task.closed()) continue;
-        const auto on = std::find_if(cells.begin(), cells.end(), [&](CellId c) { return c != kNoCell && task.on_site(c); });
-        if (on != cells.end()) found(i, static_cast<RobotId>(on - cells.begin()), t);
-        continue;
-      }
+      if (task.kind == TaskKind::Fire) continue;
       if (task.found_at >= 0 || searched[task.cell] == 0 || !task.appeared(t, k_)) continue;
       const auto on = std::find(cells.begin(), cells.end(), task.cell);
       if (on == cells.end()) continue;
@@ -179,14 +175,18 @@ class TaskBoard {
 
   // What robots sense of the tasks after tick t, for their status maps ("tasks seen"): every live robot
   // on the site of a task that has been found sees it, and sees whether it is closed.
+  // In task order, then robot order. Each robot looks up the found tasks whose site holds its cell (a
+  // city on fire has thousands of tasks, a site seven cells).
   std::vector<std::pair<RobotId, TaskSeen>> sensed(const std::vector<CellId>& cells) const {
+    std::vector<std::pair<int, RobotId>> seen;
+    if (found_on_.empty()) return {};
+    for (std::size_t r = 0; r < cells.size(); ++r)
+      if (cells[r] != kNoCell)
+        for (const int i : found_on_[cells[r]]) seen.emplace_back(i, static_cast<RobotId>(r));
+    std::sort(seen.begin(), seen.end());
     std::vector<std::pair<RobotId, TaskSeen>> out;
-    for (const Task& task : tasks_) {
-      if (task.found_at < 0) continue;
-      for (std::size_t r = 0; r < cells.size(); ++r)
-        if (cells[r] != kNoCell && task.on_site(cells[r]))
-          out.emplace_back(static_cast<RobotId>(r), TaskSeen{task.cell, task.found_at, task.closed()});
-    }
+    out.reserve(seen.size());
+    for (const auto& [i, r] : seen) out.emplace_back(r, TaskSeen{tasks_[i].cell, tasks_[i].found_at, tasks_[i].closed()});
     return out;
   }
 
@@ -240,8 +240,26 @@ class TaskBoard {
   }
 
  private:
+  // The fires not yet seen that a live robot stands on the site of, each seen by the lowest id of them.
+  void sense_fires(Tick t, const std::vector<CellId>& cells) {
+    std::map<int, RobotId> seen;  // by task, in task order
+    std::array<CellId, 6> around{};
+    for (RobotId r = static_cast<RobotId>(cells.size()) - 1; r >= 0; --r) {
+      if (cells[r] == kNoCell) continue;
+      const int n = map_.neighbours(cells[r], around);
+      for (int k = -1; k < n; ++k) {
+        const int i = fire_task_at_[k < 0 ? cells[r] : around[k]];
+        if (i < 0 || tasks_[i].found_at >= 0 || tasks_[i].closed() || !tasks_[i].appeared(t, k_)) continue;
+        seen[i] = r;
+      }
+    }
+    for (const auto& [i, r] : seen) found(i, r, t);
+  }
+
   // Robot r finds task i at tick t, and sees what its civilian, if any, has left.
   void found(int i, RobotId r, Tick t) {
+    if (found_on_.empty()) found_on_.resize(static_cast<std::size_t>(map_.cell_count()));
+    for (const CellId c : tasks_[i].site) found_on_[c].push_back(i);
     tasks_[i].found_at = t;
     tasks_[i].finder = r;
     if (civilians_) tasks_[i].judged_deadline = civilians_->judged_deadline(i, t, k_);
@@ -281,6 +299,8 @@ class TaskBoard {
   std::vector<std::pair<std::string, int>> fire_needs_;
   double fire_water_ = 0;
   std::vector<int> fire_task_at_;  // per cell: its fire's task, -1 for none
+  // Per cell: the found tasks whose site holds it, in order found; empty until a task is found.
+  std::vector<std::vector<int>> found_on_;
   TaskAllocator* allocator_;
   int k_;
   Tick hop_latency_;

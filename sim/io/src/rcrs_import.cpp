@@ -17,6 +17,7 @@
 #include "hex_overlay.hpp"
 #include "hexswarm/api/tasks.hpp"
 #include "rcrs_files.hpp"
+#include "rcrs_config.hpp"
 
 namespace bg = boost::geometry;
 namespace bgi = boost::geometry::index;
@@ -146,6 +147,7 @@ class Importer {
       place_tasks(kept);
       list_other_kinds(kept);
     }
+    read_config();
     if (out_.groups.empty()) {
       // Without agents the scenario still needs a team: one robot per refuge would be arbitrary, so the
       // user is told to add one.
@@ -315,6 +317,15 @@ class Importer {
       for (int col = 0; col < out_.width; ++col) line += symbol[map_.id({col, row})];
       out_.rows.push_back(std::move(line));
     }
+  }
+
+  // The civilians' and fires' parameters from the map's config folder, for the sections written.
+  void read_config() {
+    if (o_.config_dir.empty()) return;
+    if (!out_.civilians.empty()) out_.civilian_keys = rcrs::civilian_keys(o_.config_dir);
+    if (out_.fire) out_.fire_keys = rcrs::fire_keys(o_.config_dir);
+    if (out_.civilians.empty() && !out_.fire)
+      out_.notes.push_back("--config " + o_.config_dir + " unused: its keys are for --civilians buried and --fires spread");
   }
 
   // The fire: section's buildings: each building character with the mean floor area of its cells.

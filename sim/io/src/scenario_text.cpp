@@ -72,7 +72,9 @@ std::string scenario_text(const ImportedMap& city, const std::vector<std::string
          << t.origin << "\n";
   }
   if (!city.civilians.empty()) {
-    os << "civilians:\n  enabled: true\n  needs: " << needs(city.civilian_needs) << "\n  cells:\n";
+    os << "civilians:\n  enabled: true\n  needs: " << needs(city.civilian_needs) << "\n";
+    for (const auto& [key, value] : city.civilian_keys) os << "  " << key << ": " << value << "\n";
+    os << "  cells:\n";
     for (const ImportedCivilian& c : city.civilians) os << "    - " << cell(c.cell) << "  # " << c.origin << "\n";
   }
   if (city.fire) {
@@ -83,6 +85,7 @@ std::string scenario_text(const ImportedMap& city, const std::vector<std::string
       os << (i ? ", " : "") << symbol_key(f.floor_area[i].first) << ": " << std::fixed << std::setprecision(1)
          << f.floor_area[i].second << std::defaultfloat;
     os << "}  # m^2 of floor a cell, the mean over the character's cells\n";
+    for (const auto& [key, value] : city.fire_keys) os << "  " << key << ": " << value << "\n";
     if (f.random_starts > 0) os << "  random_starts: " << f.random_starts << "\n";
     if (!f.starts.empty()) {
       os << "  starts:\n";

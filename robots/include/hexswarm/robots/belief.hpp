@@ -45,7 +45,6 @@ struct TaskSeen {
   CellId cell = kNoCell;
   Tick found_at = -1;
   bool closed = false;
-  bool same_task(const TaskSeen& o) const { return cell == o.cell && found_at == o.found_at; }
   friend bool operator==(const TaskSeen&, const TaskSeen&) = default;
 };
 
@@ -254,7 +253,12 @@ class Belief {
   };
   std::vector<ListedBlock> listed_;
   std::vector<RobotId> expired_;      // scratch for the de-listing sweep
-  std::vector<TaskSeen> tasks_seen_;  // a handful: searched linearly
+  std::vector<TaskSeen> tasks_seen_;
+  // Where each is in tasks_seen_, by cell and when found: a city on fire has thousands.
+  absl::flat_hash_map<std::uint64_t, std::uint32_t> task_index_;
+  static std::uint64_t task_key(const TaskSeen& t) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(t.cell)) << 32) | static_cast<std::uint32_t>(t.found_at);
+  }
   // Every place a listed entry of this belief's holds is noted there, so that "who stands on (or claims)
   // this cell" reads a few candidates, not the table. Null for a belief alone, which counts them below.
   std::shared_ptr<Whereabouts> whereabouts_;

@@ -92,6 +92,8 @@ class Fire {
   std::vector<int> index_;  // per cell: its building, -1 for none
   std::vector<std::pair<int, int>> by_step_;  // burning and burnt out, after each step
   std::vector<double> air_;  // per cell: the air's temperature
+  std::vector<CellId> around_;              // the cells' neighbours, cell after cell
+  std::vector<std::size_t> around_begin_;   // where each cell's begin in around_
   RandomStream burn_rate_;
   RandomStream ignition_;
   double sample_capacity_;  // heat capacity of the air over one cell

@@ -71,6 +71,8 @@ struct ImportedMap {
   std::vector<ImportedCivilian> civilians;
   std::vector<std::pair<std::string, int>> civilian_needs;
   std::optional<ImportedFire> fire;  // buildings that burn; none: no fire: section
+  // The sections' keys beyond those, as (key, value as YAML): what a map's config folder sets.
+  std::vector<std::pair<std::string, std::string>> civilian_keys, fire_keys;
   // What the import changed, dropped or did not understand, one line each (also written to the file).
   std::vector<std::string> notes;
   // What the map held and what its cells became, for the file's comment block.

@@ -36,6 +36,9 @@ struct RcrsOptions {
   // scenario.xml's fires lit at step 0 and `fire_starts` more drawn from the seed, each for one brigade.
   bool spreading_fires = false;
   int fire_starts = 0;
+  // A map's config folder (rcrs-server's maps/<city>/config): the civilians' and fires' parameters from
+  // its misc.cfg, resq-fire.cfg and ignition.cfg; empty: the sections' defaults.
+  std::string config_dir;
 };
 
 struct RcrsImport : ImportedMap {
