@@ -3,7 +3,7 @@
 # resq-fire's model has it on the hex map; ambulance teams dig, fire brigades pour water. The paper's
 # strategy, its baseline and cohesive, under sub-task period roaming and the oracle allocation, 30
 # paired seeds.
-# Run: hexswarm sweep scenarios/sweeps/rcrs_sakae_disaster.yaml (180 runs, about 8 minutes on 2 cores)
+# Run: hexswarm sweep scenarios/sweeps/rcrs_sakae_disaster.yaml (180 runs, about 3 minutes on 2 cores)
 sweep:
   scenario: ../rcrs/sakae_disaster.yaml
   axes:
