@@ -6,8 +6,10 @@ burning (scenarios/sweeps/rcrs_sakae_disaster.yaml).
 
 One row per allocation and strategy, over the sweep's runs (seeds 1..30), with 95% intervals (normal
 quantile): runs completed, civilians saved, the score (rcrs-server's RSL21), buildings burnt out,
-rcrs-server's building damage score, fires put out and fires found, the rescue's wait (steps from a
-civilian's discovery to its rescue, over those saved, averaged per run) and, for the roaming rows, what
+rcrs-server's building damage score, fires put out and fires found, the fire's wait (steps from a fire's
+discovery to its being put out, over those put out) beside how long a fire found burns on (to burnt out,
+over those that burnt out), the rescue's wait (steps from a civilian's discovery to its rescue, over
+those saved), each averaged per run, and, for the roaming rows, what
 the paper's allocation over the honest radio costs against the oracle, paired per seed: lives (oracle's
 saved minus roaming's) and buildings (roaming's burnt out minus the oracle's). Prints the table, and
 keeps it as FILE (bench/results/<machine>/rcrs_sakae_disaster.csv, which the docs show). With --chart,
@@ -36,6 +38,9 @@ def run_figures(sweep, job):
         summary = json.load(f)
     fires = [t for t in summary["tasks"] if t["kind"] == "fire"]
     waits = [t["solved_at"] - t["found_at"] for t in summary["tasks"] if t["kind"] == "rescue" and t["solved_at"] >= 0]
+    fought = [t["solved_at"] - t["found_at"] for t in fires if t["found_at"] >= 0 and t["solved_at"] >= 0]
+    lost = [t["burnt_out_at"] - t["found_at"] for t in fires if t["found_at"] >= 0 and t["burnt_out_at"] >= 0]
+    mean = lambda v: sum(v) / len(v) if v else None  # noqa: E731
     curves = {"burning": [0] * (CHART_STEPS + 1), "burnt_out": [0] * (CHART_STEPS + 1),
               "saved": [0] * (CHART_STEPS + 1)}
     with open(f"{sweep}/runs/{job}/coverage.csv") as f:
@@ -48,7 +53,7 @@ def run_figures(sweep, job):
             curves["saved"][step] = int(line["civilians_saved"])
     return {"fires_found": sum(t["found_at"] >= 0 for t in fires),
             "fires_put_out": sum(t["solved_at"] >= 0 for t in fires),
-            "wait": sum(waits) / len(waits) if waits else None,
+            "wait": mean(waits), "fire_wait": mean(fought), "burns_on": mean(lost),
             "buildings": summary["buildings"]["total"], "curves": curves}
 
 
@@ -105,6 +110,8 @@ def main():
     table = []
     for (allocation, strategy), rs in sorted(runs.items(), key=lambda kv: (kv[0][1], kv[0][0] != "roaming")):
         waits = [r["wait"] for r in rs if r["wait"] is not None]
+        fire_waits = [r["fire_wait"] for r in rs if r["fire_wait"] is not None]
+        burns_on = [r["burns_on"] for r in rs if r["burns_on"] is not None]
         lives = buildings = ""
         if allocation == "roaming" and ("oracle", strategy) in runs:
             oracle = {r["seed"]: r for r in runs[("oracle", strategy)]}
@@ -115,9 +122,11 @@ def main():
                       f"{ci([r['saved'] for r in rs])} / {rs[0]['total']}", ci([r["score"] for r in rs], 2),
                       f"{ci([r['burnt_out'] for r in rs], 0)} / {rs[0]['buildings']}",
                       ci([r["building_score"] for r in rs], 3), ci([r["fires_put_out"] for r in rs]),
-                      ci([r["fires_found"] for r in rs]), ci(waits, 0) if waits else "-", lives, buildings])
+                      ci([r["fires_found"] for r in rs]), ci(fire_waits) if fire_waits else "-",
+                      ci(burns_on) if burns_on else "-", ci(waits, 0) if waits else "-", lives, buildings])
     show(["allocation", "strategy", "runs completed", "civilians saved", "score", "buildings burnt out",
-          "building score", "fires put out", "fires found", "rescue wait (steps)",
+          "building score", "fires put out", "fires found", "fire wait (steps)", "found fire burns on (steps)",
+          "rescue wait (steps)",
           "lives roaming costs (paired)", "buildings roaming costs (paired)"], table, csv_file)
 
 
