@@ -70,6 +70,37 @@ TEST(Fire, RaysReachTheNearestBuildingsAndPassOverRoads) {
   EXPECT_LT(east, 0.5);
 }
 
+TEST(Fire, AWholeBuildingBurnsAsOne) {
+  // A building over three cells and one over a cell, a cell of street between: lit on its middle cell,
+  // the first burns on all three, with one heat (its capacity that of its 200 m^2), and its rays from
+  // each cell go over the street to the other, never to itself.
+  const Scenario sc = scenario_from(
+      "map: {width: 5, height: 1}\nrobots: {count: 1}\n"
+      "fire: {enabled: true, starts: [[1, 0]], whole_buildings: [{cells: [[0, 0], [1, 0], [2, 0]], floor: 200, walls: 60},"
+      " {cells: [[4, 0]], floor: 50}]}\n");
+  const HexMap map = build_map(sc);
+  Fire fire(sc, map);
+  EXPECT_FALSE(fire.building(map.id({3, 0})));
+  for (const int col : {0, 1, 2}) {
+    EXPECT_EQ(fire.fieryness(map.id({col, 0})), Fieryness::Heating) << col;
+    EXPECT_EQ(fire.task_cell(map.id({col, 0})), map.id({0, 0})) << "its fire's task stands on its first cell";
+  }
+  EXPECT_EQ(fire.fieryness(map.id({4, 0})), Fieryness::Unburnt);
+  EXPECT_EQ(fire.burning(), 1);
+  EXPECT_EQ(fire.burning_cells(), (std::vector<CellId>{map.id({0, 0})}));
+  const auto& links = fire.links(map.id({0, 0}));
+  ASSERT_EQ(links.size(), 1U);
+  EXPECT_EQ(fire.cell_of(links[0].to), map.id({4, 0}));
+  EXPECT_GT(links[0].share, 0.0);
+  EXPECT_LT(links[0].share, 1.0 / 6);
+  // 200 m^2 hold 600 m^3, a heat capacity of 660: lit at 70.5 degrees it holds 46,530.
+  std::vector<CellId> lit;
+  fire.pour(map.id({2, 0}), 46530.0 / 20 * 2);  // water on any of its cells cools the whole
+  fire.step(lit);
+  EXPECT_EQ(fire.burning(), 0);
+  for (const int col : {0, 1, 2}) EXPECT_EQ(fire.fieryness(map.id({col, 0})), Fieryness::WaterDamage) << col;
+}
+
 TEST(Fire, OnAnOpenMapTheBurntAreaGrowsSteadily) {
   // After it takes hold, a fire on an open map of wooden buildings spreads at a steady speed: the side
   // of the area it has reached grows by the same amount in equal times (0.32 cells a step on this map).
@@ -163,6 +194,14 @@ TEST(Fire, BadSectionsNameTheirKey) {
   EXPECT_NE(error("fire: {enabled: true, buildings: {b: 40}, random_starts: 4}").find("fire.random_starts"),
             std::string::npos);
   EXPECT_EQ(error("fire: {enabled: true, buildings: {b: 40}, random_starts: 3}"), "no error");
+  EXPECT_NE(error("fire: {enabled: true, whole_buildings: [{cells: [[0, 0], [1, 0]], floor: 9}, {cells: [[1, 0]], floor: 9}]}")
+                .find("fire.whole_buildings.cells"),
+            std::string::npos);
+  EXPECT_NE(error("fire: {enabled: true, whole_buildings: [{cells: [[4, 0]], floor: 9}]}").find("blocked"), std::string::npos);
+  EXPECT_NE(error("fire: {enabled: true, whole_buildings: [{cells: [[0, 0]]}]}").find("fire.whole_buildings.floor"),
+            std::string::npos);
+  EXPECT_NE(error("fire: {enabled: true, buildings: {b: 40}, whole_buildings: [{cells: [[0, 0]], floor: 9}]}").find("not both"),
+            std::string::npos);
 }
 
 }  // namespace

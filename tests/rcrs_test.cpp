@@ -120,7 +120,12 @@ TEST(RcrsImport, SpreadingFiresStartInTheirBuildings) {
   ASSERT_EQ(city.fire->starts.size(), 1U);
   EXPECT_EQ(city.fire->starts[0].first, (Offset{4, 0}));
   EXPECT_EQ(city.fire->starts[0].second, "building 201");
-  EXPECT_FALSE(city.fire->floor_area.empty());
+  ASSERT_FALSE(city.fire->buildings.empty());
+  for (const ImportedBuilding& b : city.fire->buildings) {
+    EXPECT_FALSE(b.cells.empty());
+    EXPECT_GT(b.floor, 0.0);
+    EXPECT_GT(b.walls, 0.0) << b.origin;
+  }
   const Scenario s = testing::scenario_from(scenario_text(city, {"made by the test"}));
   EXPECT_EQ(s.fire.starts, (std::vector<Offset>{{4, 0}}));
   EXPECT_EQ(s.fire.random_starts, 1);

@@ -27,22 +27,36 @@ Fire::Fire(const Scenario& sc, const HexMap& map)
   const double samples = cell_area / (config_.air_cell_size * config_.air_cell_size);
   const double sample_mm = config_.air_cell_size * 1000;  // resq-fire's SAMPLE_SIZE is in mm
   sample_capacity_ = samples * config_.air_cell_heat_capacity * sample_mm;
-  for (CellId c = 0; c < map.cell_count(); ++c) {
-    const double floor = config_.floor_area.empty() ? cell_area : config_.floor_area[c];
-    if (!map.passable(c) || floor <= 0) continue;
+  // A building of floor area `floor` over `cells`, its outline `walls` m long (0: a hexagon's of its
+  // ground, a floor at most the cells' area).
+  auto add = [&](std::vector<CellId> cells, double floor, double walls) {
     Building b;
-    b.cell = c;
     b.floor = floor;
     const double volume = floor * kFloorHeight;
     b.capacity = volume * config_.capacity;
     b.initial_fuel = b.fuel = volume * config_.energy;
-    // The building as a hexagon of its floor area (a floor of it, at most the cell) about the centre.
-    const double ground = std::min(floor, cell_area);
+    const double ground = std::min(floor, cell_area * static_cast<double>(cells.size()));
     const double side = std::sqrt(2.0 * ground / (3.0 * std::sqrt(3.0)));
-    b.wall_area = 6 * side * kFloorHeight;
-    b.air_share = config_.air_to_building_flow * (ground / (config_.air_cell_size * config_.air_cell_size)) * sample_mm;
-    index_[c] = static_cast<int>(buildings_.size());
-    buildings_.push_back(b);
+    b.wall_area = (walls > 0 ? walls : 6 * side) * kFloorHeight;
+    // Its air samples, spread evenly over its cells' air.
+    b.air_share = config_.air_to_building_flow * (ground / static_cast<double>(cells.size()) /
+                                                  (config_.air_cell_size * config_.air_cell_size)) * sample_mm;
+    for (const CellId c : cells) index_[c] = static_cast<int>(buildings_.size());
+    b.cells = std::move(cells);
+    buildings_.push_back(std::move(b));
+  };
+  if (!config_.whole_buildings.empty()) {
+    for (const FireConfig::Building& w : config_.whole_buildings) {
+      std::vector<CellId> cells;
+      for (const Offset& o : w.cells) cells.push_back(map.id(o));
+      std::sort(cells.begin(), cells.end());
+      add(std::move(cells), w.floor, w.walls);
+    }
+  } else {
+    for (CellId c = 0; c < map.cell_count(); ++c) {
+      const double floor = config_.floor_area.empty() ? cell_area : config_.floor_area[c];
+      if (map.passable(c) && floor > 0) add({c}, floor, 0);
+    }
   }
   cast_rays();
   // Every cell's neighbours, once: the air's spread reads them every step.
@@ -77,7 +91,7 @@ void Fire::count() {
 std::vector<CellId> Fire::burning_cells() const {
   std::vector<CellId> out;
   for (const Building& b : buildings_)
-    if (burns(b)) out.push_back(b.cell);
+    if (burns(b)) out.push_back(b.cells.front());
   return out;
 }
 
@@ -88,26 +102,30 @@ std::vector<CellId> Fire::burning_cells() const {
 void Fire::cast_rays() {
   const MetricLayout layout(1.0 / std::sqrt(3.0));  // centres one unit apart: distances in cells
   const double reach = config_.max_ray_distance / config_.cell_size;
-  for (Building& b : buildings_) {
-    const Eigen::Vector2d from = layout.centre(map_.offset(b.cell));
-    std::vector<int> hits(0);
-    for (int k = 0; k < config_.rays; ++k) {
-      const double angle = 2.0 * std::numbers::pi * (k + 0.5) / config_.rays;
-      const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
-      for (double d = kRayStep; d <= reach; d += kRayStep) {
-        const Offset at = layout.cell_at(from + d * dir);
-        if (!map_.contains(at)) break;
-        const int hit = index_[map_.id(at)];
-        if (hit < 0 || hit == index_[b.cell]) continue;
-        hits.push_back(hit);
-        break;
+  for (int self = 0; self < static_cast<int>(buildings_.size()); ++self) {
+    Building& b = buildings_[self];
+    std::vector<int> hits;
+    for (const CellId cell : b.cells) {
+      const Eigen::Vector2d from = layout.centre(map_.offset(cell));
+      for (int k = 0; k < config_.rays; ++k) {
+        const double angle = 2.0 * std::numbers::pi * (k + 0.5) / config_.rays;
+        const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
+        for (double d = kRayStep; d <= reach; d += kRayStep) {
+          const Offset at = layout.cell_at(from + d * dir);
+          if (!map_.contains(at)) break;
+          const int hit = index_[map_.id(at)];
+          if (hit < 0 || hit == self) continue;
+          hits.push_back(hit);
+          break;
+        }
       }
     }
+    const double rays = static_cast<double>(config_.rays) * static_cast<double>(b.cells.size());
     std::sort(hits.begin(), hits.end());
     for (std::size_t i = 0; i < hits.size();) {
       std::size_t j = i;
       while (j < hits.size() && hits[j] == hits[i]) ++j;
-      b.links.push_back({hits[i], static_cast<double>(j - i) / config_.rays});
+      b.links.push_back({hits[i], static_cast<double>(j - i) / rays});
       i = j;
     }
   }
@@ -171,9 +189,14 @@ void Fire::step(std::vector<CellId>& lit) {
   // Simulator.exchangeBuilding: each building with its cell's air, then radiation, all emitted from the
   // energies as they stand before anyone receives.
   for (Building& b : buildings_) {
-    const double transfer = (air_[b.cell] - b.temperature()) * b.air_share;
-    air_[b.cell] -= transfer / sample_capacity_;
-    b.energy += transfer;
+    const double t = b.temperature();
+    double gained = 0;
+    for (const CellId c : b.cells) {
+      const double transfer = (air_[c] - t) * b.air_share;
+      air_[c] -= transfer / sample_capacity_;
+      gained += transfer;
+    }
+    b.energy += gained;
   }
   std::vector<double> radiated(buildings_.size());
   for (std::size_t i = 0; i < buildings_.size(); ++i) {
@@ -190,7 +213,7 @@ void Fire::step(std::vector<CellId>& lit) {
     Building& b = buildings_[i];
     if (was[i] && !burns(b) && b.watered && b.fuel > 0) b.put_out = true;
     if (was[i] || !burns(b)) continue;
-    lit.push_back(b.cell);
+    lit.push_back(b.cells.front());
     b.reignited = b.reignited || b.put_out;
   }
   count();

@@ -240,7 +240,8 @@ class TaskBoard {
   }
 
  private:
-  // The fires not yet seen that a live robot stands on the site of, each seen by the lowest id of them.
+  // The fires not yet seen whose building a live robot stands on or beside, each seen by the lowest id of
+  // them (a building of many cells shows its flames along all of them).
   void sense_fires(Tick t, const std::vector<CellId>& cells) {
     std::map<int, RobotId> seen;  // by task, in task order
     std::array<CellId, 6> around{};
@@ -248,7 +249,8 @@ class TaskBoard {
       if (cells[r] == kNoCell) continue;
       const int n = map_.neighbours(cells[r], around);
       for (int k = -1; k < n; ++k) {
-        const int i = fire_task_at_[k < 0 ? cells[r] : around[k]];
+        const CellId at = fire_->task_cell(k < 0 ? cells[r] : around[k]);
+        const int i = at == kNoCell ? -1 : fire_task_at_[at];
         if (i < 0 || tasks_[i].found_at >= 0 || tasks_[i].closed() || !tasks_[i].appeared(t, k_)) continue;
         seen[i] = r;
       }

@@ -141,6 +141,7 @@ class Importer {
     classify_cells();
     keep_largest_part();
     write_terrain();
+    if (o_.spreading_fires) describe_buildings();
     if (placement) {
       const rcrs::Placement kept = inside_clip(*placement);
       place_agents(kept);
@@ -304,7 +305,6 @@ class Importer {
       symbol[c] = kBuildingSymbols[k];
       ++out_.building_cells;
     }
-    if (o_.spreading_fires) describe_buildings(symbol);
     for (std::size_t k = 0; k < bins.size(); ++k)
       if (used[k]) {
         const double lo = bins[k].first * o_.floor_area_per_step, hi = (bins[k].second + 0.5) * o_.floor_area_per_step;
@@ -328,18 +328,25 @@ class Importer {
       out_.notes.push_back("--config " + o_.config_dir + " unused: its keys are for --civilians buried and --fires spread");
   }
 
-  // The fire: section's buildings: each building character with the mean floor area of its cells.
-  void describe_buildings(const std::vector<char>& symbol) {
+  // The fire: section's buildings: each building of the city over the cells whose centre lies in it,
+  // with the floor those cells hold and its outline's length.
+  void describe_buildings() {
     ImportedFire f;
     f.random_starts = o_.fire_starts;
     f.needs = {{"fire_brigade", 1}};
-    std::map<char, std::pair<double, int>> sums;
-    for (CellId c = 0; c < map_.cell_count(); ++c)
-      if (passable(c) && building(c)) {
-        sums[symbol[c]].first += floor_area_[c];
-        ++sums[symbol[c]].second;
+    std::map<int, std::size_t> of_area;  // area -> its building in f.buildings
+    for (CellId c = 0; c < map_.cell_count(); ++c) {
+      if (!building(c)) continue;
+      const auto [at, fresh] = of_area.try_emplace(area_of_[c], f.buildings.size());
+      if (fresh) {
+        ImportedBuilding b;
+        b.walls = static_cast<double>(bg::perimeter(polygons_[area_of_[c]]));
+        b.origin = area_name(city_.areas[area_of_[c]].id);
+        f.buildings.push_back(std::move(b));
       }
-    for (const auto& [ch, sum] : sums) f.floor_area.emplace_back(ch, sum.first / sum.second);
+      f.buildings[at->second].cells.push_back(map_.offset(c));
+      f.buildings[at->second].floor += floor_area_[c];
+    }
     out_.fire = std::move(f);
   }
 

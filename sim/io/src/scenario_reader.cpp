@@ -146,6 +146,8 @@ std::vector<SchemaSection> core_schema(const Registry& registry) {
       .real("cell_size", 10.0, 0.1, 1000.0, "m between neighbouring cell centres (import rcrs --cell)")
       .structured("buildings", "{character: m^2}", "every passable cell", "terrain characters",
                   "which terrain characters are buildings, with the m^2 of floor a cell of theirs holds")
+      .structured("whole_buildings", "list of {cells, floor, walls}", "[]", "passable cells, each in one",
+                  "buildings of several cells, each burning as one: its cells, m^2 of floor, m of outline (import rcrs)")
       .real("energy", 2400.0, 0.001, 1e9, "fuel per m^3 of building (resq-fire.wooden_energy)")
       .real("capacity", 1.1, 0.001, 1e9, "heat capacity per m^3 (resq-fire.wooden_capacity)")
       .real("ignition_point", 47.0, 0.001, 1e6, "degrees at which a building burns (resq-fire.wooden_ignition)")
@@ -163,6 +165,11 @@ std::vector<SchemaSection> core_schema(const Registry& registry) {
       .real_upto("water_thermal_capacity", 20.0, 0.0, 1e6, "heat a unit of water takes (resq-fire.water_thermal_capacity)")
       .real_upto("gamma", 0.2, 0.0, 1.0, "water's share of that on a building not burning (resq-fire.gamma)");
   out.push_back({"fire", std::move(fire)});
+  OptionSchema whole;
+  whole.structured("cells", "list of [col, row]", "required", "passable cells", "the cells the building covers")
+      .real("floor", 0.0, 0.001, 1e9, "m^2 of floor, all its floors")
+      .real("walls", 0.0, 0.001, 1e9, "m of its outline; a hexagon's of its ground area if not given");
+  out.push_back({"fire.whole_buildings[]", std::move(whole)});
   OptionSchema motion;
   motion.real("cell_radius", 1.0, 0.05, 1000.0, "m, a cell's centre to its corner")
       .real("robot_radius", 0.15, 0.001, 1000.0, "m; at most a quarter of cell_radius")
@@ -395,6 +402,33 @@ std::vector<double> read_floor_areas(const Reader& rd, const YAML::Node& buildin
   return out;
 }
 
+// fire.whole_buildings: each {cells: [[col, row], ...], floor: m^2, walls: m}; returns, per cell,
+// whether a building holds it.
+std::vector<char> read_whole_buildings(const Reader& rd, const YAML::Node& list, const Scenario& s, const HexMap& m,
+                                       std::vector<FireConfig::Building>& out) {
+  if (!list.IsSequence()) rd.fail(list, "fire.whole_buildings", "expected a list of {cells, floor, walls}");
+  std::vector<char> taken(static_cast<std::size_t>(m.cell_count()), 0);
+  for (const auto& item : list) {
+    rd.check_keys(item, "fire.whole_buildings", "fire.whole_buildings[]");
+    FireConfig::Building b;
+    const YAML::Node cells = item["cells"];
+    if (!cells || !cells.IsSequence() || cells.size() == 0)
+      rd.fail(item, "fire.whole_buildings.cells", "expected a list of one or more [col, row] cells");
+    for (const auto& cell : cells) {
+      const Offset at = rd.cell(cell, "fire.whole_buildings.cells", s.width, s.height);
+      if (!m.passable(m.id(at))) rd.fail(cell, "fire.whole_buildings.cells", "the cell is blocked");
+      if (taken[m.id(at)]) rd.fail(cell, "fire.whole_buildings.cells", "the cell is in another building already");
+      taken[m.id(at)] = 1;
+      b.cells.push_back(at);
+    }
+    if (!item["floor"]) rd.fail(item, "fire.whole_buildings.floor", "needs floor, its m^2 of floor");
+    b.floor = rd.real(item["floor"], "fire.whole_buildings.floor", 0.001, 1e9, false);
+    if (item["walls"]) b.walls = rd.real(item["walls"], "fire.whole_buildings.walls", 0.001, 1e9, false);
+    out.push_back(std::move(b));
+  }
+  return taken;
+}
+
 void read_fire(const Reader& rd, const YAML::Node& root, Scenario& s, const HexMap& m) {
   const YAML::Node f = root["fire"];
   if (!f) return;
@@ -408,7 +442,15 @@ void read_fire(const Reader& rd, const YAML::Node& root, Scenario& s, const HexM
                        : std::vector<std::pair<std::string, int>>{{s.groups.front().type, 1}};
   g.cell_size = o.real("cell_size");
   if (const YAML::Node b = f["buildings"]) g.floor_area = read_floor_areas(rd, b, root, s);
-  auto building = [&](CellId c) { return m.passable(c) && (g.floor_area.empty() || g.floor_area[c] > 0); };
+  std::vector<char> in_whole;
+  if (const YAML::Node w = f["whole_buildings"]) {
+    if (f["buildings"]) rd.fail(w, "fire.whole_buildings", "give buildings or whole_buildings, not both");
+    in_whole = read_whole_buildings(rd, w, s, m, g.whole_buildings);
+  }
+  auto building = [&](CellId c) {
+    if (!in_whole.empty()) return in_whole[c] != 0;
+    return m.passable(c) && (g.floor_area.empty() || g.floor_area[c] > 0);
+  };
   if (const YAML::Node starts = f["starts"]) {
     if (!starts.IsSequence()) rd.fail(starts, "fire.starts", "expected a list of [col, row] cells");
     for (const auto& cell : starts) {

@@ -79,17 +79,19 @@ std::string scenario_text(const ImportedMap& city, const std::vector<std::string
   }
   if (city.fire) {
     const ImportedFire& f = *city.fire;
-    os << "fire:\n  enabled: true\n  cell_size: " << city.cell << "\n  needs: " << needs(f.needs)
-       << "\n  buildings: {";
-    for (std::size_t i = 0; i < f.floor_area.size(); ++i)
-      os << (i ? ", " : "") << symbol_key(f.floor_area[i].first) << ": " << std::fixed << std::setprecision(1)
-         << f.floor_area[i].second << std::defaultfloat;
-    os << "}  # m^2 of floor a cell, the mean over the character's cells\n";
+    os << "fire:\n  enabled: true\n  cell_size: " << city.cell << "\n  needs: " << needs(f.needs) << "\n";
     for (const auto& [key, value] : city.fire_keys) os << "  " << key << ": " << value << "\n";
     if (f.random_starts > 0) os << "  random_starts: " << f.random_starts << "\n";
     if (!f.starts.empty()) {
       os << "  starts:\n";
       for (const auto& [at, origin] : f.starts) os << "    - " << cell(at) << "  # " << origin << "\n";
+    }
+    os << "  whole_buildings:  # floor: m^2 its cells hold; walls: m of its outline\n";
+    for (const ImportedBuilding& b : f.buildings) {
+      os << "    - {cells: [";
+      for (std::size_t i = 0; i < b.cells.size(); ++i) os << (i ? ", " : "") << cell(b.cells[i]);
+      os << "], floor: " << std::fixed << std::setprecision(1) << b.floor << ", walls: " << b.walls
+         << std::defaultfloat << "}  # " << b.origin << "\n";
     }
   }
   return os.str();

@@ -145,6 +145,13 @@ struct FireConfig {
   // Per cell id: m^2 of floor; 0 for a cell that is no building. Empty: every passable cell is a
   // one-floor building filling its hexagon.
   std::vector<double> floor_area;
+  // Buildings of several cells each (an imported city's), instead: each burns as one.
+  struct Building {
+    std::vector<Offset> cells;
+    double floor = 0;  // m^2, all floors
+    double walls = 0;  // m of outline; 0: a hexagon's of its ground area
+  };
+  std::vector<Building> whole_buildings;
   double energy = 2400;         // fuel per m^3 (resq-fire.wooden_energy)
   double capacity = 1.1;        // heat capacity per m^3 (resq-fire.wooden_capacity)
   double ignition_point = 47;   // resq-fire.wooden_ignition

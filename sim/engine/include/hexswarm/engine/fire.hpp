@@ -32,13 +32,13 @@ inline bool on_fire(Fieryness f) { return f >= Fieryness::Heating && f <= Fieryn
 
 class Fire {
  public:
-  // Builds the buildings and their rays, and lights the fires of step 0: `starts`, then `random_starts`
-  // drawn (stream "fire_starts") among the other buildings.
+  // Builds the buildings (one a cell, or the whole buildings given) and their rays, and lights the fires
+  // of step 0: the buildings on `starts`, then `random_starts` drawn (stream "fire_starts") among the others.
   Fire(const Scenario& sc, const HexMap& map);
   std::vector<CellId> burning_cells() const;
 
-  // A grid step ends: the thermal update, the step's ignitions lit first. Appends to `lit` the building
-  // cells that burn now and did not before.
+  // A grid step ends: the thermal update, the step's ignitions lit first. Appends to `lit` the task cells
+  // (cell_of) of the buildings that burn now and did not before.
   void step(std::vector<CellId>& lit);
   // Water a crew sprays on `cell` during the coming step; it cools the building at the next step().
   void pour(CellId cell, double water);
@@ -57,13 +57,15 @@ class Fire {
     double share;
   };
   const std::vector<Link>& links(CellId c) const { return buildings_[index_[c]].links; }
-  CellId cell_of(int building) const { return buildings_[building].cell; }
+  CellId cell_of(int building) const { return buildings_[building].cells.front(); }
+  // The cell where the fire of the building on `c` stands as a task; kNoCell off any building.
+  CellId task_cell(CellId c) const { return index_[c] < 0 ? kNoCell : buildings_[index_[c]].cells.front(); }
   double temperature(CellId c) const;
   double air_temperature(CellId c) const { return air_[c]; }
 
  private:
   struct Building {
-    CellId cell;
+    std::vector<CellId> cells;  // in id order; the first is where its fire's task stands
     double floor;     // m^2
     double capacity;  // heat capacity: volume * capacity per m^3
     double initial_fuel;
@@ -74,7 +76,7 @@ class Fire {
     bool put_out = false;    // it burnt, and water put it out
     bool reignited = false;  // and it burnt again
     double wall_area;  // m^2
-    double air_share;  // what resq-fire's air samples under it sum to: cover * samples * sample size
+    double air_share;  // per cell: what resq-fire's air samples under it sum to, cover * samples * sample size
     std::vector<Link> links;
     double temperature() const { return energy / capacity; }
   };

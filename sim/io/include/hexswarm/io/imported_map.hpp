@@ -45,10 +45,17 @@ struct ImportedCivilian {
   std::string origin;  // "building 1234"
 };
 
-// The fire: section (docs/rcrs.md): which terrain characters are buildings and how much floor a cell of
-// each holds, where fires start, and who puts them out.
+// A building of the fire: section, burning as one over its cells.
+struct ImportedBuilding {
+  std::vector<Offset> cells;
+  double floor = 0;  // m^2: what its cells hold
+  double walls = 0;  // m of outline
+  std::string origin;  // "building 1234"
+};
+
+// The fire: section (docs/rcrs.md): the buildings, where fires start, and who puts them out.
 struct ImportedFire {
-  std::vector<std::pair<char, double>> floor_area;  // m^2, the mean over the character's cells
+  std::vector<ImportedBuilding> buildings;
   std::vector<std::pair<Offset, std::string>> starts;  // and where each came from
   int random_starts = 0;
   std::vector<std::pair<std::string, int>> needs;
