@@ -126,6 +126,7 @@ TEST(RcrsImport, SpreadingFiresStartInTheirBuildings) {
     EXPECT_GT(b.floor, 0.0);
     EXPECT_GT(b.walls, 0.0) << b.origin;
   }
+  EXPECT_FALSE(has_note(city, "burning as wood")) << "the small city is all wood";
   const Scenario s = testing::scenario_from(scenario_text(city, {"made by the test"}));
   EXPECT_EQ(s.fire.starts, (std::vector<Offset>{{4, 0}}));
   EXPECT_EQ(s.fire.random_starts, 1);
@@ -133,6 +134,19 @@ TEST(RcrsImport, SpreadingFiresStartInTheirBuildings) {
   const RunResult r = testing::run(s, "gebea");
   ASSERT_TRUE(r.buildings.has_value());
   EXPECT_GE(r.buildings->total - r.buildings->unburnt, 2);
+}
+
+// A building of steel or concrete burns as wood, and the import says so.
+TEST(RcrsImport, BuildingsNotOfWoodAreNoted) {
+  std::string gml = slurp(kSmall + "map.gml");
+  gml.replace(gml.find("rcr:buildingcode=\"0\""), 20, "rcr:buildingcode=\"2\"");
+  const fs::path dir = scratch("rcrs-concrete");
+  fs::create_directories(dir);
+  std::ofstream(dir / "map.gml") << gml;
+  RcrsOptions options;
+  options.spreading_fires = true;
+  const RcrsImport city = import_rcrs((dir / "map.gml").string(), "", options);
+  EXPECT_TRUE(has_note(city, "1 building of steel or concrete (rcr:buildingcode 1 or 2), burning as wood"));
 }
 
 // --config DIR: the sections take the folder's misc.cfg, resq-fire.cfg and ignition.cfg values, through

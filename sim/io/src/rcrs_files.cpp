@@ -206,6 +206,7 @@ City read_city(const std::string& gml_path) {
         if (area.floors < 1) f.fail(face, "floors must be a whole number of at least 1, got '" +
                                               std::string(floors.value()) + "'");
       }
+      if (const pugi::xml_attribute code = attribute(face, "buildingcode")) area.code = code.as_int(0);
       if (!city.by_id.emplace(area.id, city.areas.size()).second)
         f.fail(a, "id " + std::to_string(area.id) + " is used twice");
       city.areas.push_back(std::move(area));

@@ -18,6 +18,7 @@ struct Area {
   AreaKind kind = AreaKind::Road;
   std::vector<Point> ring;
   int floors = 1;
+  int code = 0;  // rcr:buildingcode: 0 wood, 1 steel frame, 2 reinforced concrete (resq-fire's materials)
 };
 
 struct City {

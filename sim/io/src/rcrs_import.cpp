@@ -335,10 +335,12 @@ class Importer {
     f.random_starts = o_.fire_starts;
     f.needs = {{"fire_brigade", 1}};
     std::map<int, std::size_t> of_area;  // area -> its building in f.buildings
+    int not_wood = 0;
     for (CellId c = 0; c < map_.cell_count(); ++c) {
       if (!building(c)) continue;
       const auto [at, fresh] = of_area.try_emplace(area_of_[c], f.buildings.size());
       if (fresh) {
+        not_wood += city_.areas[area_of_[c]].code != 0;
         ImportedBuilding b;
         b.walls = static_cast<double>(bg::perimeter(polygons_[area_of_[c]]));
         b.origin = area_name(city_.areas[area_of_[c]].id);
@@ -347,6 +349,9 @@ class Importer {
       f.buildings[at->second].cells.push_back(map_.offset(c));
       f.buildings[at->second].floor += floor_area_[c];
     }
+    if (not_wood > 0)
+      out_.notes.push_back(plural(not_wood, "building", "buildings") +
+                           " of steel or concrete (rcr:buildingcode 1 or 2), burning as wood: the fire: section has one material");
     out_.fire = std::move(f);
   }
 
