@@ -97,7 +97,7 @@ class TaskBoard {
   // After tick t's actions: a task that appeared in a cell already searched (`searched[c]` > 0) is found
   // by the lowest-id live robot standing on that cell. A searched cell is not searched again; whoever
   // stands on it sees what is new there.
-  // A fire is seen by the lowest-id live robot on its site (the cell and its neighbours): flames show.
+  // A fire is seen by the lowest-id live robot on or beside its building: flames show (sense_fires).
   void sense(Tick t, const std::vector<CellId>& cells, const std::vector<int>& searched) {
     if (fire_) sense_fires(t, cells);
     for (int i = 0; i < static_cast<int>(tasks_.size()); ++i) {
@@ -145,7 +145,7 @@ class TaskBoard {
 
   // After the tick's actions: every open task works one tick while robots hired for it stand waiting on
   // distinct cells of its site, as many of every needed type as it needs. A fire's crew pours its water,
-  // a tick's share of a step's, and the fire's task ends when it burns no more (fire_out).
+  // a tick's share of a step's, and the fire's task ends when it burns no more (burn).
   void work(Tick t, const std::vector<CellId>& cells, const std::vector<char>& waiting) {
     for (int i = 0; i < static_cast<int>(tasks_.size()); ++i) {
       Task& task = tasks_[i];
