@@ -202,6 +202,9 @@ TEST(Fire, BadSectionsNameTheirKey) {
             std::string::npos);
   EXPECT_NE(error("fire: {enabled: true, buildings: {b: 40}, whole_buildings: [{cells: [[0, 0]], floor: 9}]}").find("not both"),
             std::string::npos);
+  EXPECT_NE(error("fire: {enabled: true, random_starts: 2, whole_buildings: [{cells: [[0, 0], [1, 0]], floor: 9}]}")
+                .find("more fires than buildings, of which there are 1"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -96,8 +96,8 @@ std::vector<CellId> Fire::burning_cells() const {
 }
 
 // resq-fire casts rays from every wall and counts which building each hits first; a building takes the
-// share of the rays it caught of the heat radiated. Here `rays` rays leave the cell's centre evenly
-// spread (half a spacing off the cell's corners) and go through cells that are no building, up to
+// share of the rays it caught of the heat radiated. Here `rays` rays leave each of its cells' centres
+// evenly spread (half a spacing off the cells' corners) and go through cells of no other building, up to
 // max_ray_distance, or off the map, where they are lost.
 void Fire::cast_rays() {
   const MetricLayout layout(1.0 / std::sqrt(3.0));  // centres one unit apart: distances in cells

@@ -459,11 +459,12 @@ void read_fire(const Reader& rd, const YAML::Node& root, Scenario& s, const HexM
       g.starts.push_back(at);
     }
   }
-  int buildings = 0;
-  for (CellId c = 0; c < m.cell_count(); ++c) buildings += building(c);
+  int buildings = static_cast<int>(g.whole_buildings.size());
+  if (in_whole.empty())
+    for (CellId c = 0; c < m.cell_count(); ++c) buildings += building(c);
   if (g.enabled && g.random_starts + static_cast<int>(g.starts.size()) > buildings)
     rd.fail(f["random_starts"] ? f["random_starts"] : f, "fire.random_starts",
-            "more fires than the " + std::to_string(buildings) + " building cells");
+            "more fires than buildings, of which there are " + std::to_string(buildings));
   g.energy = o.real("energy");
   g.capacity = o.real("capacity");
   g.ignition_point = o.real("ignition_point");
