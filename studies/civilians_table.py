@@ -23,7 +23,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from results import ci, csv_option, rows, show  # noqa: E402
+from results import ci, csv_option, file_option, rows, show  # noqa: E402
 
 CHART_STEPS = 450  # past the last death (step 376 at the default injuries): nothing changes after it
 
@@ -86,11 +86,7 @@ def read_sweep(sweep):
 def main():
     args = sys.argv[1:]
     (csv_file,) = csv_option(args)
-    chart_file = None
-    if "--chart" in args:
-        at = args.index("--chart")
-        chart_file = args[at + 1]
-        del args[at:at + 2]
+    chart_file = file_option(args, "--chart")
     table = []
     for n, arg in enumerate(args):
         rank, sweep = arg.split("=", 1)

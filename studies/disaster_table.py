@@ -26,7 +26,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from results import ci, csv_option, rows, show  # noqa: E402
+from results import ci, csv_option, file_option, rows, show  # noqa: E402
 
 CHART_STEPS = 400  # past the last building burning and the last death in every run measured
 
@@ -98,11 +98,7 @@ def chart(runs, path):
 def main():
     args = sys.argv[1:]
     (csv_file,) = csv_option(args)
-    chart_file = None
-    if "--chart" in args:
-        at = args.index("--chart")
-        chart_file = args[at + 1]
-        del args[at:at + 2]
+    chart_file = file_option(args, "--chart")
     (sweep,) = args
     runs = read_sweep(sweep)
     if chart_file:

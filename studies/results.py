@@ -27,6 +27,18 @@ def csv_option(args, count=1):
     return files
 
 
+def file_option(args, name):
+    """Removes `NAME FILE` (`--chart out.png`) from args; returns the file (None when not given)."""
+    if name not in args:
+        return None
+    at = args.index(name)
+    if at + 1 >= len(args):
+        raise SystemExit(f"{name} needs a file name")
+    path = args[at + 1]
+    del args[at:at + 2]
+    return path
+
+
 def show(header, rows, csv_file):
     """Prints the table, keeping it as csv_file first when one is given (the docs' tables are those files)."""
     rows = [[str(cell) for cell in row] for row in rows]
