@@ -34,8 +34,6 @@ class TaskBoard {
     for (int i = 0; i < static_cast<int>(tasks_.size()); ++i) task_at_[tasks_[i].cell] = i;
     if (sc.fire.enabled) {
       fire_.emplace(sc, map);
-      fire_needs_ = sc.fire.needs;
-      fire_water_ = sc.fire.water;
       fire_task_at_.assign(static_cast<std::size_t>(map.cell_count()), -1);
       for (const CellId c : fire_->burning_cells()) add_fire(c, 0);
     }
@@ -164,7 +162,7 @@ class TaskBoard {
       if (!whole) continue;
       ++task.progress;
       if (task.kind == TaskKind::Fire)
-        fire_->pour(task.cell, static_cast<double>(taken.size()) * fire_water_ / k_);
+        fire_->pour(task.cell, static_cast<double>(taken.size()) * fire_->config().water / k_);
       else if (task.progress >= task.duration * k_)
         task.solved_at = t + 1;
     }
@@ -287,7 +285,7 @@ class TaskBoard {
   // that burns again after its fire ended is a new task there.
   void add_fire(CellId c, int step) {
     if (task_at_[c] >= 0 || (fire_task_at_[c] >= 0 && !tasks_[fire_task_at_[c]].closed())) return;
-    Task t = make_task(map_, c, fire_needs_, 1, step);
+    Task t = make_task(map_, c, fire_->config().needs, 1, step);
     if (static_cast<int>(t.site.size()) < t.size()) return;
     t.kind = TaskKind::Fire;
     fire_task_at_[c] = static_cast<int>(tasks_.size());
@@ -298,8 +296,6 @@ class TaskBoard {
   std::vector<Task> tasks_;
   std::optional<Civilians> civilians_;  // their rescues are among tasks_
   std::optional<Fire> fire_;            // and so are its fires, from the first tick each burns
-  std::vector<std::pair<std::string, int>> fire_needs_;
-  double fire_water_ = 0;
   std::vector<int> fire_task_at_;  // per cell: its fire's task, -1 for none
   // Per cell: the found tasks whose site holds it, in order found; empty until a task is found.
   std::vector<std::vector<int>> found_on_;

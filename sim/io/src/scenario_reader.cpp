@@ -329,6 +329,13 @@ void read_tasks(const Reader& rd, const YAML::Node& root, Scenario& s, const Hex
   }
 }
 
+// A dynamic's crew: its section's `needs`, or one robot of the team's first type.
+std::vector<std::pair<std::string, int>> read_crew(const Reader& rd, const YAML::Node& section, const std::string& name,
+                                                   const Scenario& s) {
+  if (const YAML::Node n = section["needs"]) return read_needs(rd, n, name + ".needs", s);
+  return {{s.groups.front().type, 1}};
+}
+
 void read_civilians(const Reader& rd, const YAML::Node& root, Scenario& s, const HexMap& m) {
   const YAML::Node c = root["civilians"];
   if (!c) return;
@@ -338,8 +345,7 @@ void read_civilians(const Reader& rd, const YAML::Node& root, Scenario& s, const
   g.enabled = o.boolean("enabled");
   g.count = static_cast<int>(o.integer("count"));
   g.hp = static_cast<int>(o.integer("hp"));
-  g.needs = c["needs"] ? read_needs(rd, c["needs"], "civilians.needs", s)
-                       : std::vector<std::pair<std::string, int>>{{s.groups.front().type, 1}};
+  g.needs = read_crew(rd, c, "civilians", s);
   if (const YAML::Node cells = c["cells"]) {
     if (!cells.IsSequence()) rd.fail(cells, "civilians.cells", "expected a list of [col, row] cells");
     int crew = 0;
@@ -438,8 +444,7 @@ void read_fire(const Reader& rd, const YAML::Node& root, Scenario& s, const HexM
   g.enabled = o.boolean("enabled");
   g.random_starts = static_cast<int>(o.integer("random_starts"));
   g.ignition_lambda = o.real("ignition_lambda");
-  g.needs = f["needs"] ? read_needs(rd, f["needs"], "fire.needs", s)
-                       : std::vector<std::pair<std::string, int>>{{s.groups.front().type, 1}};
+  g.needs = read_crew(rd, f, "fire", s);
   g.cell_size = o.real("cell_size");
   if (const YAML::Node b = f["buildings"]) g.floor_area = read_floor_areas(rd, b, root, s);
   std::vector<char> in_whole;

@@ -43,6 +43,7 @@ class Fire {
   // Water a crew sprays on `cell` during the coming step; it cools the building at the next step().
   void pour(CellId cell, double water);
 
+  const FireConfig& config() const { return config_; }
   bool building(CellId c) const { return index_[c] >= 0; }
   Fieryness fieryness(CellId c) const;
   // Share of its fuel left, 1 for a cell that is no building: for frames.
